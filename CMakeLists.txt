@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(motorka VERSION 0.1.0 DESCRIPTION "A small, exact Vulkan 3D engine" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+# Our own code builds warning-free; third-party headers come in as SYSTEM includes.
+add_library(motorka_warnings INTERFACE)
+# -Wno-missing-field-initializers: `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose.
+target_compile_options(motorka_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wno-missing-field-initializers)
+
+include(MotorkaShaders)
+
+add_subdirectory(shaders_glsl)
+add_subdirectory(engine)
+add_subdirectory(app)
+
+option(MOTORKA_BUILD_TESTS "Build the test suite" ON)
+if(MOTORKA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,49 @@
+// motorka: one executable, one subcommand per job.
+#include "options.hpp"
+#include "render_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#ifndef MOTORKA_VERSION
+#define MOTORKA_VERSION "0"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace motorka::app;
+  CLI::App app{"motorka: a small, exact Vulkan 3D engine (the course's 3D motorka on Vulkan 1.3)", "motorka"};
+  app.set_version_flag("--version", "motorka " MOTORKA_VERSION);
+  app.require_subcommand(1);
+
+  GlobalOptions global;
+  app.add_flag("--verbose,-v", global.verbose, "Print the Vulkan devices found and the one chosen");
+  app.add_flag("--validation", global.validation, "Enable the Khronos validation layer (or MOTORKA_VALIDATION=1)");
+  app.add_option("--device", global.device, "Use the device whose name contains NAME (or MOTORKA_DEVICE)");
+  app.footer("Environment: MOTORKA_DEVICE=NAME forces a device, MOTORKA_VALIDATION=1 enables validation.\n"
+             "Run 'motorka SUBCOMMAND --help' for a subcommand's options.");
+
+  RenderOptions render;
+  addRenderCommand(app, render);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "motorka: error: %s (see motorka --help)\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (app.got_subcommand("render")) return runRender(global, render);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "motorka: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+# One library per layer; dependencies point one way (see ../shared/DESIGN.md). Only gpu and render
+# see Vulkan.
+add_library(motorka_geometry STATIC
+  geometry/mesh_data.cpp
+  geometry/param_surface.cpp
+  geometry/surfaces.cpp)
+target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE motorka_warnings)
+
+add_library(motorka_scene STATIC
+  scene/camera.cpp
+  scene/transform.cpp
+  scene/object.cpp
+  scene/scene.cpp
+  scene/slice_scene.cpp)
+target_link_libraries(motorka_scene PUBLIC motorka_geometry PRIVATE motorka_warnings)
+
+add_library(motorka_image STATIC image/image.cpp)
+target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_image PUBLIC PkgConfig::STB PRIVATE motorka_warnings)
+
+add_library(motorka_gpu STATIC
+  gpu/error.cpp
+  gpu/context.cpp
+  gpu/memory.cpp
+  gpu/barriers.cpp
+  gpu/descriptors.cpp
+  gpu/pipeline.cpp
+  gpu/embedded_shaders.cpp
+  gpu/offscreen_target.cpp)
+target_include_directories(motorka_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE motorka_warnings)
+
+add_library(motorka_render STATIC
+  render/gpu_mesh.cpp
+  render/renderer.cpp)
+target_include_directories(motorka_render PRIVATE ${PROJECT_SOURCE_DIR}/shaders_glsl)
+target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE motorka_warnings)

@@ -1,0 +1,318 @@
+#include "gpu/context.hpp"
+
+#include "gpu/error.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace motorka::gpu {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                               VkDebugUtilsMessageTypeFlagsEXT,
+                                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    static_cast<ValidationLog*>(user)->add(data->pMessage ? data->pMessage : "(no message)");
+  }
+  return VK_FALSE;
+}
+
+VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
+  VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = onDebugMessage;
+  info.pUserData = log;
+  return info;
+}
+
+bool layerAvailable(const char* name) {
+  uint32_t count = 0;
+  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  std::vector<VkLayerProperties> layers(count);
+  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+int typeRank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
+
+const char* typeName(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+struct Candidate {
+  VkPhysicalDevice device;
+  VkPhysicalDeviceProperties properties;
+  int queueFamily;        // -1: no graphics queue
+  std::string unusable;   // why it cannot run motorka, empty if it can
+};
+
+Candidate inspect(VkPhysicalDevice device) {
+  Candidate c{device, {}, -1, {}};
+  vkGetPhysicalDeviceProperties(device, &c.properties);
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  for (uint32_t i = 0; i < count; ++i) {
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+      c.queueFamily = int(i);
+      break;
+    }
+  }
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+  if (c.properties.apiVersion < VK_API_VERSION_1_3) {
+    c.unusable = "supports Vulkan " + std::to_string(VK_API_VERSION_MAJOR(c.properties.apiVersion)) + "." +
+                 std::to_string(VK_API_VERSION_MINOR(c.properties.apiVersion)) + ", motorka needs 1.3";
+    return c;
+  }
+  vkGetPhysicalDeviceFeatures2(device, &features);
+  if (c.queueFamily < 0) c.unusable = "has no graphics queue";
+  else if (!f13.dynamicRendering) c.unusable = "lacks dynamicRendering";
+  else if (!f13.synchronization2) c.unusable = "lacks synchronization2";
+  return c;
+}
+
+}  // namespace
+
+ContextOptions optionsFromEnvironment() {
+  ContextOptions options;
+  if (const char* d = std::getenv("MOTORKA_DEVICE"); d && *d) options.device = d;
+  if (const char* v = std::getenv("MOTORKA_VALIDATION"); v && std::strcmp(v, "0") != 0 && *v) options.validation = true;
+  return options;
+}
+
+void ValidationLog::add(std::string message) {
+  if (echo_) std::fprintf(stderr, "motorka: validation: %s\n", message.c_str());
+  std::lock_guard lock(mutex_);
+  messages_.push_back(std::move(message));
+  ++count_;
+}
+
+std::vector<std::string> ValidationLog::messages() const {
+  std::lock_guard lock(mutex_);
+  return messages_;
+}
+
+Context::Context(const ContextOptions& options) {
+  log_->echo_ = options.echoMessages;
+  try {
+    createInstance(options);
+    choosePhysicalDevice(options);
+    createDevice();
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+Context::~Context() { destroy(); }
+
+void Context::destroy() {
+  fence_.reset();
+  commandPool_.reset();
+  if (device_) vkDestroyDevice(device_, nullptr);
+  device_ = VK_NULL_HANDLE;
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+    messenger_ = VK_NULL_HANDLE;
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+  instance_ = VK_NULL_HANDLE;
+}
+
+void Context::createInstance(const ContextOptions& options) {
+  validation_ = options.validation;
+  if (validation_ && !layerAvailable(kValidationLayer)) {
+    throw std::runtime_error(std::string(kValidationLayer) +
+                             " is not installed (Debian package vulkan-validationlayers)");
+  }
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "motorka";
+  app.pEngineName = "motorka";
+  app.apiVersion = VK_API_VERSION_1_3;
+
+  std::vector<const char*> layers, extensions;
+  VkDebugUtilsMessengerCreateInfoEXT debugInfo = messengerInfo(log_.get());
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  if (validation_) {
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    info.pNext = &debugInfo;  // also catches messages from instance creation and destruction
+  }
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+  if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    throw VulkanError(result, "no Vulkan 1.3 driver found (install mesa-vulkan-drivers for lavapipe)");
+  }
+  MOTORKA_VK(result);
+  if (validation_) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    MOTORKA_VK(create(instance_, &debugInfo, nullptr, &messenger_));
+    setObjectName_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
+  }
+}
+
+void Context::choosePhysicalDevice(const ContextOptions& options) {
+  uint32_t count = 0;
+  VkResult result = vkEnumeratePhysicalDevices(instance_, &count, nullptr);
+  if (result == VK_ERROR_INITIALIZATION_FAILED || (result == VK_SUCCESS && count == 0)) {
+    throw std::runtime_error("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
+  }
+  MOTORKA_VK(result);
+  std::vector<VkPhysicalDevice> devices(count);
+  MOTORKA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+
+  std::vector<Candidate> candidates;
+  for (VkPhysicalDevice d : devices) candidates.push_back(inspect(d));
+  if (options.verbose) {
+    for (const Candidate& c : candidates) {
+      std::fprintf(stderr, "motorka: device: %s (%s)%s%s\n", c.properties.deviceName, typeName(c.properties.deviceType),
+                   c.unusable.empty() ? "" : ": ", c.unusable.c_str());
+    }
+  }
+  const Candidate* chosen = nullptr;
+  if (!options.device.empty()) {
+    std::string wanted = lower(options.device);
+    for (const Candidate& c : candidates) {
+      if (lower(c.properties.deviceName).find(wanted) == std::string::npos) continue;
+      if (!c.unusable.empty()) throw std::runtime_error("device '" + std::string(c.properties.deviceName) + "' " + c.unusable);
+      chosen = &c;
+      break;
+    }
+    if (!chosen) {
+      std::string names;
+      for (const Candidate& c : candidates) names += (names.empty() ? "" : ", ") + std::string(c.properties.deviceName);
+      throw std::runtime_error("no Vulkan device matches '" + options.device + "' (found: " + names + ")");
+    }
+  } else {
+    for (const Candidate& c : candidates) {
+      if (!c.unusable.empty()) continue;
+      if (!chosen || typeRank(c.properties.deviceType) > typeRank(chosen->properties.deviceType)) chosen = &c;
+    }
+    if (!chosen) throw std::runtime_error("no Vulkan device supports Vulkan 1.3 with dynamic rendering and synchronization2");
+  }
+  physical_ = chosen->device;
+  properties_ = chosen->properties;
+  queueFamily_ = uint32_t(chosen->queueFamily);
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+  vkGetPhysicalDeviceProperties2(physical_, &props2);
+  driverName_ = driver.driverName;
+  driverInfo_ = driver.driverInfo;
+  if (options.verbose) {
+    std::fprintf(stderr, "motorka: using %s (%s), %s\n", properties_.deviceName, typeName(properties_.deviceType),
+                 driverDescription().c_str());
+  }
+}
+
+std::string Context::driverDescription() const { return driverName_ + ": " + driverInfo_; }
+
+void Context::createDevice() {
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queueInfo.queueFamilyIndex = queueFamily_;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  f13.dynamicRendering = VK_TRUE;
+  f13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queueInfo;
+  MOTORKA_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+
+  VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  poolInfo.queueFamilyIndex = queueFamily_;
+  VkCommandPool pool;
+  MOTORKA_VK(vkCreateCommandPool(device_, &poolInfo, nullptr, &pool));
+  commandPool_ = UniqueCommandPool(device_, pool);
+
+  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  MOTORKA_VK(vkCreateFence(device_, &fenceInfo, nullptr, &fence));
+  fence_ = UniqueFence(device_, fence);
+}
+
+void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = commandPool_.get();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  MOTORKA_VK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  struct Free {
+    VkDevice device;
+    VkCommandPool pool;
+    VkCommandBuffer cmd;
+    ~Free() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
+  } freeLater{device_, commandPool_.get(), cmd};
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  MOTORKA_VK(vkBeginCommandBuffer(cmd, &begin));
+  record(cmd);
+  MOTORKA_VK(vkEndCommandBuffer(cmd));
+
+  VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cmdInfo.commandBuffer = cmd;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &cmdInfo;
+  VkFence fence = fence_.get();
+  MOTORKA_VK(vkQueueSubmit2(queue_, 1, &submit, fence));
+  MOTORKA_VK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
+  MOTORKA_VK(vkResetFences(device_, 1, &fence));
+}
+
+void Context::name(VkObjectType type, uint64_t handle, const char* objectName) const {
+  if (!setObjectName_ || !handle) return;
+  VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  info.objectType = type;
+  info.objectHandle = handle;
+  info.pObjectName = objectName;
+  setObjectName_(device_, &info);
+}
+
+}  // namespace motorka::gpu

@@ -1,0 +1,54 @@
+#include "gpu/offscreen_target.hpp"
+
+#include "gpu/barriers.hpp"
+#include "gpu/context.hpp"
+
+#include <cstring>
+
+namespace motorka::gpu {
+
+OffscreenTarget::OffscreenTarget(const Context& ctx, VkExtent2D extent)
+    : color_(createImage2D(ctx, extent, kColorFormat,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, "offscreen colour")),
+      depth_(createImage2D(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                           VK_IMAGE_ASPECT_DEPTH_BIT, "offscreen depth")),
+      readback_(createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 "readback", /*forReading=*/true)) {}
+
+void OffscreenTarget::beginFrame(VkCommandBuffer cmd) const {
+  // Previous frame's copy (or nothing) -> colour writes; old contents are not needed.
+  transition(cmd, {color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
+  constexpr VkPipelineStageFlags2 depthStages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  transition(cmd, {depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   depthStages,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL});
+}
+
+void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
+  transition(cmd, {color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+  VkBufferImageCopy region{};
+  region.bufferRowLength = 0;  // tightly packed: row pitch = width * 4 bytes
+  region.bufferImageHeight = 0;
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {color_.extent.width, color_.extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_HOST_READ_BIT);
+}
+
+Image8 OffscreenTarget::read(const Context& ctx) const {
+  invalidate(ctx, readback_);
+  Image8 image(color_.extent.width, color_.extent.height);
+  // R8G8B8A8 in memory is the PNG's byte order: no swizzle.
+  std::memcpy(image.rgba.data(), readback_.mapped, image.rgba.size());
+  return image;
+}
+
+}  // namespace motorka::gpu

@@ -1,0 +1,59 @@
+#include "scene/camera.hpp"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <stdexcept>
+
+namespace motorka {
+
+glm::mat4 Camera::view() const { return lookAtView(eye, lookat, up); }
+
+glm::mat4 Camera::projection() const { return perspectiveVulkan(fov, aspect, nearPlane, farPlane, depth); }
+
+glm::mat4 lookAtView(const glm::vec3& eye, const glm::vec3& lookat, const glm::vec3& up) {
+  glm::vec3 toEye = eye - lookat;
+  if (glm::length(toEye) == 0.0f) throw std::invalid_argument("camera eye and lookat coincide");
+  glm::vec3 w = glm::normalize(toEye);
+  glm::vec3 side = glm::cross(up, w);
+  if (glm::length(side) < 1e-6f * glm::length(up) || glm::length(up) == 0.0f) {
+    // Up is parallel to the view direction: take the coordinate axis least aligned with w.
+    glm::vec3 a = glm::abs(w);
+    glm::vec3 fallback = (a.x <= a.y && a.x <= a.z) ? glm::vec3(1, 0, 0) : (a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+    side = glm::cross(fallback, w);
+  }
+  glm::vec3 u = glm::normalize(side);
+  glm::vec3 v = glm::cross(w, u);
+  glm::mat4 V(1.0f);  // GLM is column-major: V[column][row]
+  for (int c = 0; c < 3; ++c) {
+    V[c][0] = u[c];
+    V[c][1] = v[c];
+    V[c][2] = w[c];
+  }
+  V[3][0] = -glm::dot(u, eye);
+  V[3][1] = -glm::dot(v, eye);
+  V[3][2] = -glm::dot(w, eye);
+  return V;
+}
+
+glm::mat4 perspectiveVulkan(float fov, float aspect, float n, float f, DepthMode depth) {
+  if (!(fov > 0.0f && fov < 3.14159265f)) throw std::invalid_argument("field of view must be in (0, pi)");
+  if (!(aspect > 0.0f)) throw std::invalid_argument("aspect ratio must be positive");
+  if (!(n > 0.0f && f > n)) throw std::invalid_argument("need 0 < near < far");
+  const float sy = 1.0f / std::tan(fov / 2.0f);
+  glm::mat4 P(0.0f);
+  P[0][0] = sy / aspect;
+  P[1][1] = -sy;   // Vulkan's y points down
+  P[2][3] = -1.0f;  // w_clip = -z_view: the camera looks down -z
+  // depth = (A * z + B) / -z, chosen so that z = -n and z = -f land on the mode's ends.
+  const bool infinite = std::isinf(f);
+  if (depth == DepthMode::Reversed) {
+    P[2][2] = infinite ? 0.0f : n / (f - n);
+    P[3][2] = infinite ? n : n * f / (f - n);
+  } else {
+    P[2][2] = infinite ? -1.0f : f / (n - f);
+    P[3][2] = infinite ? -n : n * f / (n - f);
+  }
+  return P;
+}
+
+}  // namespace motorka

@@ -1,0 +1,39 @@
+#pragma once
+// The course's camera (SEED.md section 3) with Vulkan's conventions: column vectors (M * v),
+// clip space y down and depth 0..1. Reversed-Z by default: near maps to depth 1, far to 0, which
+// keeps float depth's relative precision near 2^-24 at every distance.
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <limits>
+
+namespace motorka {
+
+enum class DepthMode { Standard, Reversed };
+
+struct Camera {
+  glm::vec3 eye{0.0f, 0.0f, 5.0f};
+  glm::vec3 lookat{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov = 0.785398163f;  // vertical field of view, radians
+  float aspect = 1.0f;       // width / height
+  float nearPlane = 0.1f;    // the seed's fp
+  float farPlane = 100.0f;   // the seed's bp; +infinity for an infinite far plane
+  DepthMode depth = DepthMode::Reversed;
+
+  glm::mat4 view() const;
+  glm::mat4 projection() const;
+  // The depth test that goes with `depth`: GREATER_OR_EQUAL for reversed, LESS_OR_EQUAL for standard.
+  bool depthGreater() const { return depth == DepthMode::Reversed; }
+  // The depth buffer's clear value: the far plane's depth.
+  float clearDepth() const { return depth == DepthMode::Reversed ? 0.0f : 1.0f; }
+};
+
+// V = R * T(-eye), rows of R = (u, v, w), w = normalize(eye - lookat), u = normalize(cross(up, w)),
+// v = cross(w, u) (the seed's V = Translate(-eye) * [u v w], transposed for column vectors). When
+// up is parallel to the view direction, another up (the axis least aligned with w) is used.
+glm::mat4 lookAtView(const glm::vec3& eye, const glm::vec3& lookat, const glm::vec3& up);
+
+// Perspective for Vulkan clip space: x right, y down, depth in [0, 1]. sy = 1 / tan(fov / 2).
+glm::mat4 perspectiveVulkan(float fov, float aspect, float nearPlane, float farPlane, DepthMode depth);
+
+}  // namespace motorka

@@ -1,0 +1,24 @@
+#include "scene/object.hpp"
+
+namespace motorka {
+
+void Object::draw(RenderState state, std::vector<DrawItem>& out) const {
+  // Column vectors: world = M_parent * M_own * v; the inverse composes the other way round.
+  state.M = state.M * transform.matrix();
+  state.Minv = transform.inverse() * state.Minv;
+  state.material = material;
+  if (geometry) out.push_back({geometry, state.M, state.Minv, state.material, name});
+  for (const auto& child : children) child->draw(state, out);
+}
+
+void Object::animateTree(double t0, double t1) {
+  animate(t0, t1);
+  for (auto& child : children) child->animateTree(t0, t1);
+}
+
+Object& Object::add(std::unique_ptr<Object> child) {
+  children.push_back(std::move(child));
+  return *children.back();
+}
+
+}  // namespace motorka

@@ -1,0 +1,49 @@
+#pragma once
+// The course's object tree (SEED.md section 5). Drawing passes a RenderState by value down the
+// tree; each object composes its own transform into its copy, so a child cannot disturb a sibling.
+#include "geometry/geometry.hpp"
+#include "scene/light.hpp"
+#include "scene/material.hpp"
+#include "scene/transform.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace motorka {
+
+struct RenderState {
+  glm::mat4 M{1.0f}, Minv{1.0f}, V{1.0f}, P{1.0f};
+  glm::vec3 eye{0.0f};
+  Material material;
+};
+
+// One object ready to draw, in the order the tree was walked.
+struct DrawItem {
+  std::shared_ptr<const Geometry> geometry;
+  glm::mat4 M, Minv;
+  Material material;
+  std::string name;
+};
+
+class Object {
+ public:
+  std::string name;
+  std::shared_ptr<const Geometry> geometry;  // may be null for a pure transform node
+  Material material;
+  Transform transform;
+  std::vector<std::unique_ptr<Object>> children;
+
+  virtual ~Object() = default;
+  // Advance the object's own animation from time t0 to t1 (seconds); children animate themselves.
+  virtual void animate(double /*t0*/, double /*t1*/) {}
+
+  // Composes this object's transform into `state` and appends itself and its children to `out`.
+  void draw(RenderState state, std::vector<DrawItem>& out) const;
+  void animateTree(double t0, double t1);
+
+  Object& add(std::unique_ptr<Object> child);
+};
+
+}  // namespace motorka

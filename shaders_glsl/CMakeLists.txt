@@ -1,0 +1,4 @@
+motorka_add_shaders(TARGET motorka_shaders SOURCES
+  phong.vert
+  phong.frag
+)
