@@ -36,3 +36,6 @@ add_library(motorka_render STATIC
   render/renderer.cpp)
 target_include_directories(motorka_render PRIVATE ${PROJECT_SOURCE_DIR}/shaders_glsl)
 target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE motorka_warnings)
+
+add_library(motorka_reference STATIC reference/ray_caster.cpp)
+target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE motorka_warnings)

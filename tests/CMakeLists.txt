@@ -1,1 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_program(SPIRV_VAL spirv-val REQUIRED)
 
+# Tests without a device: geometry, scene, camera, reference renderer.
+add_executable(motorka_cpu_tests
+  cpu/tessellation_test.cpp
+  cpu/camera_test.cpp
+  cpu/transform_test.cpp
+  cpu/reference_test.cpp
+  cpu/options_test.cpp
+  ${PROJECT_SOURCE_DIR}/app/options.cpp)
+target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference GTest::gtest_main motorka_warnings)
+gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
+
+# Device tests: lavapipe with the validation layer on; any validation message fails the test.
+add_executable(motorka_gpu_tests
+  support/gpu_fixture.cpp
+  gpu/slice_render_test.cpp
+  gpu/backend_test.cpp)
+target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings)
+gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+
+# Every SPIR-V module we ship passes spirv-val.
+add_test(NAME spirv_val_all_modules
+  COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL}
+          -DLIST=${PROJECT_BINARY_DIR}/shaders_glsl/motorka_shaders_modules.txt
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
+
+# The command line as a user meets it.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)
+set_tests_properties(cli PROPERTIES LABELS gpu)

@@ -121,7 +121,7 @@ std::vector<std::string> ValidationLog::messages() const {
 }
 
 Context::Context(const ContextOptions& options) {
-  log_->echo_ = options.echoMessages;
+  log_ = options.log ? options.log : std::make_shared<ValidationLog>(options.echoMessages);
   try {
     createInstance(options);
     choosePhysicalDevice(options);

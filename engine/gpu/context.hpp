@@ -13,11 +13,15 @@
 
 namespace motorka::gpu {
 
+class ValidationLog;
+
 struct ContextOptions {
   bool validation = false;   // enable VK_LAYER_KHRONOS_validation and count its messages
   std::string device;        // force a device whose name contains this (case-insensitive)
   bool verbose = false;      // print the devices found and the choice, on stderr
   bool echoMessages = true;  // print validation messages on stderr as they arrive
+  // Where messages are counted; one that outlives the Context also sees those from its destruction.
+  std::shared_ptr<ValidationLog> log;
 };
 
 // Options as the user's environment sets them: MOTORKA_DEVICE and MOTORKA_VALIDATION=1.
@@ -26,6 +30,7 @@ ContextOptions optionsFromEnvironment();
 // What the debug messenger saw: warnings and errors count, info and verbose messages do not.
 class ValidationLog {
  public:
+  explicit ValidationLog(bool echo = true) : echo_(echo) {}
   void add(std::string message);
   size_t count() const { return count_.load(); }
   std::vector<std::string> messages() const;
@@ -35,7 +40,6 @@ class ValidationLog {
   mutable std::mutex mutex_;
   std::vector<std::string> messages_;
   bool echo_ = true;
-  friend class Context;
 };
 
 class Context {
@@ -72,7 +76,7 @@ class Context {
   void createDevice();
   void destroy();  // idempotent: used by the destructor and by a constructor that failed half-way
 
-  std::unique_ptr<ValidationLog> log_ = std::make_unique<ValidationLog>();
+  std::shared_ptr<ValidationLog> log_;
   bool validation_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -1,0 +1,13 @@
+# cmake -DSPIRV_VAL=... -DLIST=modules.txt -P spirv_val.cmake: runs spirv-val on every module listed.
+file(STRINGS "${LIST}" modules)
+list(LENGTH modules count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "no SPIR-V modules listed in ${LIST}")
+endif()
+foreach(module IN LISTS modules)
+  execute_process(COMMAND "${SPIRV_VAL}" --target-env vulkan1.3 "${module}" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "spirv-val rejected ${module}")
+  endif()
+  message(STATUS "spirv-val ok: ${module}")
+endforeach()

@@ -1,0 +1,41 @@
+#include "support/gpu_fixture.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace motorka::test {
+
+std::unique_ptr<gpu::Context> GpuTest::context_;
+std::unique_ptr<render::Renderer> GpuTest::renderer_;
+std::shared_ptr<gpu::ValidationLog> GpuTest::log_;
+
+void GpuTest::SetUpTestSuite() {
+  gpu::ContextOptions options;
+  options.validation = true;
+  log_ = std::make_shared<gpu::ValidationLog>();
+  options.log = log_;
+  const char* device = std::getenv("MOTORKA_TEST_DEVICE");
+  options.device = device && *device ? device : "llvmpipe";
+  context_ = std::make_unique<gpu::Context>(options);
+  renderer_ = std::make_unique<render::Renderer>(*context_);
+}
+
+void GpuTest::TearDownTestSuite() {
+  size_t before = log_->count();
+  renderer_.reset();
+  context_.reset();
+  // Destruction reports leaked objects; the log outlives the context to hear it.
+  EXPECT_EQ(log_->count(), before) << "validation messages during device destruction (see stderr)";
+}
+
+void GpuTest::TearDown() {
+  EXPECT_EQ(context_->validationMessageCount(), 0u) << "the validation layer reported messages (see stderr)";
+}
+
+std::string testOutputPath(const std::string& fileName) {
+  std::filesystem::path dir = std::filesystem::current_path() / "test-output";
+  std::filesystem::create_directories(dir);
+  return (dir / fileName).string();
+}
+
+}  // namespace motorka::test

@@ -1,0 +1,32 @@
+#pragma once
+// A device test: lavapipe (or MOTORKA_TEST_DEVICE), the validation layer on, and a check after
+// every test that the layer said nothing.
+#include "gpu/context.hpp"
+#include "image/image.hpp"
+#include "render/renderer.hpp"
+
+#include <gtest/gtest.h>
+#include <memory>
+#include <string>
+
+namespace motorka::test {
+
+class GpuTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  void TearDown() override;
+
+  static gpu::Context& context() { return *context_; }
+  static render::Renderer& renderer() { return *renderer_; }
+
+ private:
+  static std::unique_ptr<gpu::Context> context_;
+  static std::unique_ptr<render::Renderer> renderer_;
+  static std::shared_ptr<gpu::ValidationLog> log_;
+};
+
+// Where tests write images worth looking at after a failure (the build tree's test output).
+std::string testOutputPath(const std::string& fileName);
+
+}  // namespace motorka::test
