@@ -17,6 +17,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(TINYOBJ REQUIRED IMPORTED_TARGET tinyobjloader)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Our own code builds warning-free; third-party headers come in as SYSTEM includes.

@@ -1,17 +1,24 @@
 #include "options.hpp"
 
+#include <cctype>
 #include <charconv>
+#include <cstdio>
 #include <stdexcept>
 
 namespace motorka::app {
 namespace {
 
-uint32_t parseSide(std::string_view digits, const std::string& whole) {
+uint64_t parseUnsigned(std::string_view digits, bool& ok) {
   uint64_t value = 0;
   auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) {
-    throw std::invalid_argument("size '" + whole + "' is not WxH (for example 640x480)");
-  }
+  ok = !digits.empty() && ec == std::errc() && end == digits.data() + digits.size();
+  return value;
+}
+
+uint32_t parseSide(std::string_view digits, const std::string& whole) {
+  bool ok = false;
+  uint64_t value = parseUnsigned(digits, ok);
+  if (!ok) throw std::invalid_argument("size '" + whole + "' is not WxH (for example 640x480)");
   if (value < 1 || value > kMaxImageSide) {
     throw std::invalid_argument("size '" + whole + "': each side must be 1 to " + std::to_string(kMaxImageSide));
   }
@@ -25,6 +32,73 @@ Size parseSize(const std::string& text) {
   if (x == std::string::npos) throw std::invalid_argument("size '" + text + "' is not WxH (for example 640x480)");
   std::string_view all(text);
   return {parseSide(all.substr(0, x), text), parseSide(all.substr(x + 1), text)};
+}
+
+FrameRange parseFrameRange(const std::string& text) {
+  size_t colon = text.find(':');
+  bool okA = false, okB = false;
+  std::string_view all(text);
+  uint64_t a = colon == std::string::npos ? 0 : parseUnsigned(all.substr(0, colon), okA);
+  uint64_t b = colon == std::string::npos ? 0 : parseUnsigned(all.substr(colon + 1), okB);
+  if (!okA || !okB) throw std::invalid_argument("frames '" + text + "' is not A:B (for example 0:48)");
+  constexpr uint64_t kMaxFrame = 100'000'000;
+  if (a >= b || b > kMaxFrame) {
+    throw std::invalid_argument("frames '" + text + "': need A < B <= " + std::to_string(kMaxFrame));
+  }
+  return {int64_t(a), int64_t(b)};
+}
+
+ShadingMode parseShading(const std::string& text) {
+  if (text == "gouraud") return ShadingMode::Gouraud;
+  if (text == "phong") return ShadingMode::Phong;
+  if (text == "npr") return ShadingMode::Npr;
+  throw std::invalid_argument("shading '" + text + "' is not gouraud, phong or npr");
+}
+
+void checkFramePattern(const std::string& pattern) {
+  int conversions = 0;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-')) ++j;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+    if (j >= pattern.size() || pattern[j] != 'd' || j - i > 4) {
+      throw std::invalid_argument("output pattern '" + pattern + "' may hold only %d-style conversions (like %04d)");
+    }
+    ++conversions;
+    i = j;
+  }
+  if (conversions != 1) {
+    throw std::invalid_argument("output pattern '" + pattern + "' needs exactly one frame number, like frame_%04d.png");
+  }
+}
+
+std::string formatFrame(const std::string& pattern, int64_t frame) {
+  checkFramePattern(pattern);
+  // Turn the single %..d into %..lld so the 64-bit frame number is printed as it is.
+  std::string wide;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    wide += pattern[i];
+    if (pattern[i] == '%' && i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      wide += pattern[++i];
+      continue;
+    }
+    if (pattern[i] == '%') {
+      size_t j = i + 1;
+      while (pattern[j] != 'd') wide += pattern[j++];
+      wide += "lld";
+      i = j;
+    }
+  }
+  int n = std::snprintf(nullptr, 0, wide.c_str(), static_cast<long long>(frame));
+  std::string out(size_t(n) + 1, '\0');
+  std::snprintf(out.data(), out.size(), wide.c_str(), static_cast<long long>(frame));
+  out.resize(size_t(n));
+  return out;
 }
 
 }  // namespace motorka::app

@@ -1,5 +1,7 @@
 #pragma once
 // Options shared by every subcommand, and the small value parsers the CLI needs.
+#include "scene/shading_model.hpp"
+
 #include <cstdint>
 #include <string>
 
@@ -19,5 +21,19 @@ constexpr uint32_t kMaxImageSide = 16384;
 
 // "WxH" with 1 <= W, H <= kMaxImageSide; throws std::invalid_argument with a readable reason.
 Size parseSize(const std::string& text);
+
+// "A:B" with 0 <= A < B: frames A to B-1.
+struct FrameRange {
+  int64_t first = 0, end = 0;
+};
+FrameRange parseFrameRange(const std::string& text);
+
+// "gouraud", "phong" or "npr".
+ShadingMode parseShading(const std::string& text);
+
+// A printf-style pattern with exactly one integer conversion (%d, %04d, ...) and no other
+// conversion; throws std::invalid_argument otherwise. formatFrame fills it in.
+void checkFramePattern(const std::string& pattern);
+std::string formatFrame(const std::string& pattern, int64_t frame);
 
 }  // namespace motorka::app

@@ -2,43 +2,103 @@
 
 #include "gpu/context.hpp"
 #include "render/renderer.hpp"
+#include "scene/luxo_scene.hpp"
 #include "scene/scene.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 namespace motorka::app {
+namespace {
+
+Scene buildScene(const RenderOptions& options, double time) {
+  if (options.scene == "luxo") return makeLuxoScene({options.tessellation, time});
+  if (options.scene == "slice") {
+    Scene scene = makeSliceScene(options.tessellation);
+    scene.animate(0.0, time);
+    return scene;
+  }
+  throw std::invalid_argument("unknown scene '" + options.scene + "' (luxo or slice)");
+}
+
+gpu::ContextOptions contextOptions(const GlobalOptions& global) {
+  gpu::ContextOptions options = gpu::optionsFromEnvironment();
+  options.verbose = global.verbose;
+  options.validation = options.validation || global.validation;
+  if (!global.device.empty()) options.device = global.device;
+  return options;
+}
+
+}  // namespace
 
 void addRenderCommand(CLI::App& app, RenderOptions& options) {
-  CLI::App* render = app.add_subcommand("render", "Render a frame headless and write it as a PNG");
-  render->add_option("--out,-o", options.out, "Output PNG file")->capture_default_str();
+  CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
+  render->add_option("--scene", options.scene, "Scene: luxo (LuxoGrandpa) or slice (a sphere over a plane)")
+      ->check(CLI::IsMember({"luxo", "slice"}))
+      ->capture_default_str();
+  render->add_option("--out,-o", options.out,
+                     "Output PNG (default <scene>.png); with --frames a pattern like 'frame_%04d.png'");
   render->add_option("--size", options.size, "Image size WxH")->capture_default_str();
-  render->add_option("--tess", options.tessellation, "Tessellation of curved surfaces (N = M)")
+  render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon)")
+      ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+      ->capture_default_str();
+  render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
+  render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
+  render->add_option("--frames", options.frames, "Render frames A to B-1 of the animation (A:B)");
+  render->add_option("--fps", options.fps, "Frames per second for --frames")->capture_default_str();
 }
 
 int runRender(const GlobalOptions& global, const RenderOptions& options) {
+  // Check every input before touching the device.
   Size size = parseSize(options.size);
-  gpu::ContextOptions contextOptions = gpu::optionsFromEnvironment();
-  contextOptions.verbose = global.verbose;
-  contextOptions.validation = contextOptions.validation || global.validation;
-  if (!global.device.empty()) contextOptions.device = global.device;
+  ShadingMode shading = parseShading(options.shading);
+  if (!std::isfinite(options.time)) throw std::invalid_argument("--time must be a finite number");
+  if (!std::isfinite(options.fps) || options.fps <= 0 || options.fps > 10000) {
+    throw std::invalid_argument("--fps must be a number in (0, 10000]");
+  }
+  const bool sequence = !options.frames.empty();
+  FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
+  std::string out = options.out.empty() ? options.scene + (sequence ? "_%04d.png" : ".png") : options.out;
+  if (sequence) checkFramePattern(out);
 
   auto start = std::chrono::steady_clock::now();
-  gpu::Context ctx(contextOptions);
+  gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx);
-  Scene scene = makeSliceScene(options.tessellation);
-  scene.camera.aspect = float(size.width) / float(size.height);
-  Image8 image = renderer.render(scene, size.width, size.height);
-  writePng(options.out, image);
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-  std::printf("wrote %s (%ux%u, %zu triangles, %s, %.0f ms)\n", std::filesystem::absolute(options.out).c_str(),
-              size.width, size.height, renderer.lastFrame().triangles, ctx.deviceName().c_str(), ms);
+  for (int64_t frame = range.first; frame < range.end; ++frame) {
+    // Each frame is built from its own time: frames are independent and deterministic.
+    double time = sequence ? double(frame) / options.fps : options.time;
+    Scene scene = buildScene(options, time);
+    scene.setShading(shading);
+    scene.camera.aspect = float(size.width) / float(size.height);
+    Image8 image = renderer.render(scene, size.width, size.height);
+    std::string path = sequence ? formatFrame(out, frame) : out;
+    writePng(path, image);
+    if (!sequence) {
+      double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      std::printf("wrote %s (%s, t = %g s, %ux%u, %s, N = %d, %zu triangles, %s, %.0f ms)\n",
+                  std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
+                  options.shading.c_str(), options.tessellation, renderer.lastFrame().triangles,
+                  ctx.deviceName().c_str(), ms);
+    } else {
+      std::fprintf(stderr, "\rmotorka: frame %lld of %lld-%lld", static_cast<long long>(frame),
+                   static_cast<long long>(range.first), static_cast<long long>(range.end - 1));
+    }
+  }
+  if (sequence) {
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\n");
+    std::printf("wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),
+                std::filesystem::absolute(formatFrame(out, range.first)).c_str(),
+                std::filesystem::absolute(formatFrame(out, range.end - 1)).c_str(), s,
+                double(range.end - range.first) / s);
+  }
   if (ctx.validationMessageCount() > 0) {
-    std::fprintf(stderr, "motorka: %zu validation message(s)\n", ctx.validationMessageCount());
+    std::fprintf(stderr, "motorka: error: %zu validation message(s)\n", ctx.validationMessageCount());
     return 3;
   }
   return 0;

@@ -1,5 +1,5 @@
 #pragma once
-// `motorka render`: a headless frame to a PNG.
+// `motorka render`: headless frames to PNG files.
 #include "options.hpp"
 
 #include <CLI/CLI.hpp>
@@ -8,9 +8,14 @@
 namespace motorka::app {
 
 struct RenderOptions {
-  std::string out = "motorka.png";
+  std::string scene = "luxo";
+  std::string out;               // default: <scene>.png, or <scene>_%04d.png for --frames
   std::string size = "600x600";  // the course's default window
-  int tessellation = 64;
+  std::string shading = "phong";
+  std::string frames;            // "A:B": frames A to B-1
+  int tessellation = 32;
+  double time = 0.0;
+  double fps = 30.0;
 };
 
 void addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -3,17 +3,21 @@
 add_library(motorka_geometry STATIC
   geometry/mesh_data.cpp
   geometry/param_surface.cpp
-  geometry/surfaces.cpp)
+  geometry/surfaces.cpp
+  geometry/geometry.cpp
+  geometry/polygon_mesh.cpp)
 target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE motorka_warnings)
+target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOBJ motorka_warnings)
 
 add_library(motorka_scene STATIC
   scene/camera.cpp
   scene/transform.cpp
   scene/object.cpp
   scene/scene.cpp
-  scene/slice_scene.cpp)
-target_link_libraries(motorka_scene PUBLIC motorka_geometry PRIVATE motorka_warnings)
+  scene/slice_scene.cpp
+  scene/luxo_scene.cpp
+  scene/texture.cpp)
+target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
 
 add_library(motorka_image STATIC image/image.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,7 +31,8 @@ add_library(motorka_gpu STATIC
   gpu/descriptors.cpp
   gpu/pipeline.cpp
   gpu/embedded_shaders.cpp
-  gpu/offscreen_target.cpp)
+  gpu/offscreen_target.cpp
+  gpu/texture.cpp)
 target_include_directories(motorka_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE motorka_warnings)
 

@@ -1,4 +1,4 @@
 motorka_add_shaders(TARGET motorka_shaders SOURCES
-  phong.vert
-  phong.frag
+  surface.vert
+  surface.frag
 )

@@ -1,4 +1,4 @@
-// Descriptor bindings and push constants shared by every motorka stage.
+// Descriptor bindings, push constants and specialization constants shared by every stage.
 #include "interface.h"
 
 layout(std140, set = 0, binding = MOTORKA_BINDING_FRAME) uniform Frame {
@@ -9,6 +9,11 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
+layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
+
 layout(push_constant) uniform Push {
   uint objectIndex;
 } push;
+
+layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
+layout(constant_id = MOTORKA_SPEC_TEXTURED) const bool kTextured = false;

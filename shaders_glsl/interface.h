@@ -7,6 +7,16 @@
 #define MOTORKA_MAX_LIGHTS 8
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
+#define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
+
+// Specialization constants of surface.vert / surface.frag.
+#define MOTORKA_SPEC_SHADING 0   // 0 Gouraud, 1 Phong, 2 NPR
+#define MOTORKA_SPEC_TEXTURED 1  // 0 or 1
+#define MOTORKA_SHADING_GOURAUD 0
+#define MOTORKA_SHADING_PHONG 1
+#define MOTORKA_SHADING_NPR 2
+
+#define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
 
 #ifdef __cplusplus
 #include <glm/glm.hpp>
@@ -21,6 +31,7 @@ struct LightData {
   vec4 La;
   vec4 Le;
   vec4 position;
+  vec4 cone;  // xyz: unit axis, w: cosine of the half-angle; w <= -1: no cone (the angle test)
 };
 
 // Written once per frame.
@@ -38,12 +49,13 @@ struct ObjectData {
   vec4 ka;         // rgb
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess
+  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(LightData) == 48);
-static_assert(sizeof(FrameData) == 64 + 16 + 16 + 48 * MOTORKA_MAX_LIGHTS);
-static_assert(sizeof(ObjectData) == 2 * 64 + 3 * 16);
+static_assert(sizeof(LightData) == 64);
+static_assert(sizeof(FrameData) == 64 + 16 + 16 + 64 * MOTORKA_MAX_LIGHTS);
+static_assert(sizeof(ObjectData) == 2 * 64 + 4 * 16);
 }  // namespace motorka::gpu_interface
 #endif
 

@@ -1,20 +1,57 @@
-// Blinn-Phong exactly as the course writes it (SEED.md section 4), summed over the lights:
-//   L = sum_i ( ka*La_i + (kd*max(N.L,0) + ks*max(N.H,0)^shine) * Le_i ),  H = normalize(L + V).
+// The course's local illumination (SEED.md section 4), summed over the lights:
+//   L = sum_i ka*La_i + (kd*max(N.L,0) + ks*max(N.H,0)^shine)*Le_i,  H = normalize(L + V).
 // The light vector comes from the homogeneous position: wLight = Lpos.xyz*wPos.w - wPos.xyz*Lpos.w,
-// so w = 0 is a directional light. No attenuation, as in the course.
+// so w = 0 is a directional light. No attenuation, as in the course. A light with a cone (the
+// lamp) adds Le only inside it: the angle test, skipped on the light's own housing.
+// With a texture, its colour multiplies ka and kd (the course's textured shaders); so the result is
+// split into the part the texture multiplies and the specular part it does not.
+struct Radiance {
+  vec3 modulated;  // ka*La + kd*cos*Le: multiplied by the texture colour
+  vec3 specular;   // ks*cos^shine*Le
+};
+
 vec3 lightVector(vec4 lightPos, vec3 worldPos) {
   return lightPos.xyz - worldPos * lightPos.w;
 }
 
-vec3 blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
-  vec3 radiance = vec3(0.0);
+bool lightReaches(uint i, vec3 worldPos, uint exemptMask) {
+  LightData light = frame.lights[i];
+  if (light.cone.w <= -1.0 || light.position.w == 0.0 || (exemptMask & (1u << i)) != 0u) return true;
+  vec3 toPoint = worldPos - light.position.xyz;
+  float len = length(toPoint);
+  return len == 0.0 || dot(toPoint / len, light.cone.xyz) >= light.cone.w;
+}
+
+Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
+  Radiance r = Radiance(vec3(0.0), vec3(0.0));
   for (uint i = 0u; i < frame.counts.x; ++i) {
-    vec3 L = normalize(lightVector(frame.lights[i].position, worldPos));
+    LightData light = frame.lights[i];
+    r.modulated += obj.ka.rgb * light.La.rgb;
+    if (!lightReaches(i, worldPos, obj.flags.x)) continue;
+    vec3 L = normalize(lightVector(light.position, worldPos));
     vec3 H = normalize(L + V);
     float cost = max(dot(N, L), 0.0);
     float cosd = max(dot(N, H), 0.0);
-    radiance += obj.ka.rgb * frame.lights[i].La.rgb
-              + (obj.kd.rgb * cost + obj.ks.rgb * pow(cosd, obj.ks.w)) * frame.lights[i].Le.rgb;
+    r.modulated += obj.kd.rgb * cost * light.Le.rgb;
+    r.specular += obj.ks.rgb * pow(cosd, obj.ks.w) * light.Le.rgb;
   }
-  return radiance;
+  return r;
+}
+
+// The course's toon shading: y = 1 where some light that reaches the point has N.L > 0.5, else
+// 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
+vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
+  if (abs(dot(N, V)) < 0.2) return vec3(0.0);
+  float y = 0.5;
+  for (uint i = 0u; i < frame.counts.x; ++i) {
+    if (!lightReaches(i, worldPos, obj.flags.x)) continue;
+    vec3 L = normalize(lightVector(frame.lights[i].position, worldPos));
+    if (dot(N, L) > 0.5) y = 1.0;
+  }
+  return y * obj.kd.rgb * texColor;
+}
+
+// Open surfaces are seen from both sides: turn the normal toward the viewer.
+vec3 facing(vec3 N, vec3 V, ObjectData obj) {
+  return ((obj.flags.y & MOTORKA_FLAG_TWO_SIDED) != 0u && dot(N, V) < 0.0) ? -N : N;
 }

@@ -3,7 +3,9 @@
 #include "geometry/mesh_data.hpp"
 #include "geometry/param_surface.hpp"
 
+#include <glm/mat4x4.hpp>
 #include <memory>
+#include <vector>
 
 namespace motorka {
 
@@ -11,7 +13,8 @@ class Geometry {
  public:
   virtual ~Geometry() = default;
   virtual MeshData mesh() const = 0;
-  // A closed solid shows only its outside, so back faces can be culled; an open surface cannot.
+  // A closed solid shows only its outside, so back faces can be culled; an open surface is seen
+  // from both sides and is shaded two-sided.
   virtual bool closed() const = 0;
 };
 
@@ -24,11 +27,38 @@ class SurfaceGeometry final : public Geometry {
   MeshData mesh() const override { return surface_->tessellate(n_, m_); }
   bool closed() const override { return closed_; }
   const ParamSurface& surface() const { return *surface_; }
+  std::shared_ptr<const ParamSurface> surfacePtr() const { return surface_; }
+  int n() const { return n_; }
+  int m() const { return m_; }
 
  private:
   std::shared_ptr<const ParamSurface> surface_;
   int n_, m_;
   bool closed_;
 };
+
+// Several surfaces placed in one frame and merged into one mesh (one draw), e.g. a closed
+// cylinder: its side and two cap discs.
+class CompositeGeometry final : public Geometry {
+ public:
+  struct Part {
+    std::shared_ptr<const ParamSurface> surface;
+    glm::mat4 placement;  // must keep orientation (positive determinant)
+    int N, M;
+  };
+  CompositeGeometry(std::vector<Part> parts, bool closed) : parts_(std::move(parts)), closed_(closed) {}
+
+  MeshData mesh() const override;
+  bool closed() const override { return closed_; }
+  const std::vector<Part>& parts() const { return parts_; }
+
+ private:
+  std::vector<Part> parts_;
+  bool closed_;
+};
+
+// The unit cylinder (axis y, from -1 to 1) with both caps: the lamp's base. `around` segments
+// around the axis, `along` strips up the side.
+std::shared_ptr<CompositeGeometry> makeClosedCylinder(int around, int along);
 
 }  // namespace motorka

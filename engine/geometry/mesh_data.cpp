@@ -1,6 +1,7 @@
 #include "geometry/mesh_data.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace motorka {
 
@@ -9,6 +10,7 @@ size_t MeshData::stripVertexCount() const {
 }
 
 size_t MeshData::triangleCount() const {
+  if (topology == Topology::Triangles) return indices.size() / 3;
   size_t triangles = 0, run = 0;
   for (uint32_t index : indices) {
     if (index == kPrimitiveRestart) {
@@ -19,6 +21,16 @@ size_t MeshData::triangleCount() const {
     }
   }
   return triangles + (run >= 3 ? run - 2 : 0);
+}
+
+void MeshData::append(const MeshData& other) {
+  if (other.topology != topology) throw std::invalid_argument("cannot append meshes of different topology");
+  auto base = static_cast<uint32_t>(vertices.size());
+  if (topology == Topology::TriangleStrips && !indices.empty() && !other.indices.empty()) {
+    indices.push_back(kPrimitiveRestart);
+  }
+  for (uint32_t index : other.indices) indices.push_back(index == kPrimitiveRestart ? index : index + base);
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
 }
 
 }  // namespace motorka

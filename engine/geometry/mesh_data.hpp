@@ -13,17 +13,24 @@ struct Vertex {
   glm::vec2 texcoord;
 };
 
-// Triangle strips in one index list, separated by kPrimitiveRestart, so that a whole geometry is
-// one vertex buffer, one index buffer and one draw call.
+enum class Topology {
+  TriangleStrips,  // strips in one index list, separated by kPrimitiveRestart (tessellated surfaces)
+  Triangles,       // an indexed triangle list (loaded meshes)
+};
+
+// One vertex buffer and one index buffer: a whole geometry is one draw call.
 struct MeshData {
   static constexpr uint32_t kPrimitiveRestart = 0xFFFFFFFFu;
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
+  Topology topology = Topology::TriangleStrips;
 
   // Indices that name a vertex (everything but the restart markers): the seed's strip vertex count.
   size_t stripVertexCount() const;
-  // Triangles the strips describe: each strip of k vertices gives k - 2.
+  // Triangles described: each strip of k vertices gives k - 2; a list gives a third of its indices.
   size_t triangleCount() const;
+  // Appends `other` (of the same topology) after a restart, renumbering its indices.
+  void append(const MeshData& other);
 };
 
 }  // namespace motorka

@@ -1,5 +1,6 @@
 #include "geometry/surfaces.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace motorka {
@@ -13,6 +14,36 @@ ParamSurface::Xyz Sphere::eval(Dnum2 u, Dnum2 v) const {
 
 ParamSurface::Xyz Plane::eval(Dnum2 u, Dnum2 v) const {
   return {u * Dnum2(2) - Dnum2(1), v * Dnum2(2) - Dnum2(1), Dnum2(0)};
+}
+
+ParamSurface::Xyz Disc::eval(Dnum2 u, Dnum2 v) const {
+  Dnum2 U = u * Dnum2(2 * pi);
+  return {v * Cos(U), v * Sin(U), Dnum2(0)};
+}
+
+ParamSurface::Xyz Cylinder::eval(Dnum2 u, Dnum2 v) const {
+  Dnum2 U = u * Dnum2(2 * pi), V = v * Dnum2(2) - Dnum2(1);
+  return {Cos(U), V, Sin(U)};
+}
+
+ParamSurface::Xyz Paraboloid::eval(Dnum2 u, Dnum2 v) const {
+  Dnum2 U = u * Dnum2(2 * pi), V = v * Dnum2(rim_);
+  return {V * Cos(U), V * V, V * Sin(U)};
+}
+
+double Paraboloid::openingCosine() const {
+  double dy = rim_ * rim_ - focusHeight();
+  return dy / std::sqrt(dy * dy + rim_ * rim_);
+}
+
+ParamSurface::Xyz Torus::eval(Dnum2 u, Dnum2 v) const {
+  Dnum2 U = u * Dnum2(2 * pi), V = v * Dnum2(2 * pi);
+  Dnum2 ring = Dnum2(R_) + Dnum2(r_) * Cos(V);
+  return {ring * Cos(U), ring * Sin(U), Dnum2(r_) * Sin(V)};
+}
+
+ParamSurface::Xyz Flag::eval(Dnum2 u, Dnum2 v) const {
+  return {u * Dnum2(shape_.W), v * Dnum2(shape_.H), Dnum2(shape_.D) * Sin(u * Dnum2(shape_.K) + Dnum2(phase_))};
 }
 
 }  // namespace motorka

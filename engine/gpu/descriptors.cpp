@@ -47,6 +47,17 @@ void writeBufferDescriptor(const Context& ctx, VkDescriptorSet set, uint32_t bin
   vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
 }
 
+void writeImageDescriptor(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler) {
+  VkDescriptorImageInfo imageInfo{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &imageInfo;
+  vkUpdateDescriptorSets(ctx.device(), 1, &write, 0, nullptr);
+}
+
 UniquePipelineLayout createPipelineLayout(const Context& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                           const std::vector<VkPushConstantRange>& pushConstants) {
   VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};

@@ -21,6 +21,9 @@ VkDescriptorSet allocateDescriptorSet(const Context& ctx, VkDescriptorPool pool,
 void writeBufferDescriptor(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                            VkBuffer buffer, VkDeviceSize range = VK_WHOLE_SIZE);
 
+// Points `binding` of `set` at a sampled image and its sampler.
+void writeImageDescriptor(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
+
 UniquePipelineLayout createPipelineLayout(const Context& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                           const std::vector<VkPushConstantRange>& pushConstants);
 

@@ -107,12 +107,12 @@ Buffer uploadBuffer(Context& ctx, const void* bytes, VkDeviceSize size, VkBuffer
 }
 
 Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect, const char* name) {
+                    VkImageAspectFlags aspect, const char* name, uint32_t mipLevels) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {extent.width, extent.height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mipLevels;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -125,6 +125,7 @@ Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
   image.image = UniqueImage(ctx.device(), handle);
   image.format = format;
   image.extent = extent;
+  image.mipLevels = mipLevels;
   ctx.name(VK_OBJECT_TYPE_IMAGE, uint64_t(handle), name);
 
   VkMemoryRequirements req;
@@ -136,7 +137,7 @@ Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
   viewInfo.image = handle;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format;
-  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, 1};
   VkImageView view;
   MOTORKA_VK(vkCreateImageView(ctx.device(), &viewInfo, nullptr, &view));
   image.view = UniqueImageView(ctx.device(), view);

@@ -54,12 +54,13 @@ struct Image {
   UniqueImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
+  uint32_t mipLevels = 1;
 
   VkImage get() const { return image.get(); }
 };
 
-// A 2D single-mip device-local image with a view over its whole `aspect`.
+// A 2D device-local image with a view over its whole `aspect` and all `mipLevels`.
 Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect, const char* name);
+                    VkImageAspectFlags aspect, const char* name, uint32_t mipLevels = 1);
 
 }  // namespace motorka::gpu

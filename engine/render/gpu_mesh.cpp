@@ -13,6 +13,7 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
   gpuMesh.indices = gpu::uploadBuffer(ctx, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t),
                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "indices");
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
+  gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
   return gpuMesh;
 }

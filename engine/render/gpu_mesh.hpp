@@ -9,6 +9,7 @@ struct GpuMesh {
   gpu::Buffer vertices;
   gpu::Buffer indices;
   uint32_t indexCount = 0;
+  Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
 };
 

@@ -4,12 +4,33 @@
 
 namespace motorka {
 
+class Object;
+
 // A light as the course has it: ambient La, emitted Le and a homogeneous world position
 // (w = 1: point light at xyz; w = 0: directional light from direction xyz).
 struct Light {
   glm::vec3 La{0.0f};
   glm::vec3 Le{1.0f};
   glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};
+
+  // An optional cone (the lamp's angle test): Le reaches a point only if the direction from the
+  // light to it is within acos(coneCos) of coneAxis. coneCos <= -1 means no cone.
+  glm::vec3 coneAxis{0.0f, -1.0f, 0.0f};
+  float coneCos = -2.0f;
+
+  // A light mounted on an object follows the hierarchy: each frame its position, axis and cone
+  // are computed from that object's M, the same matrix the shaders use (see Scene::resolveLights).
+  // `housing` (usually the mount itself, the lamp's shade) receives the light without the test:
+  // the light lights the inside of its own shade.
+  struct Mount {
+    const Object* object = nullptr;
+    glm::vec4 localPosition{0, 0, 0, 1};
+    glm::vec3 localAxis{0, 1, 0};
+    glm::vec3 localRim{1, 1, 0};  // a point of the opening's rim: gives the cone's angle
+    const Object* housing = nullptr;
+  } mount;
+
+  bool hasCone() const { return coneCos > -1.0f; }
 };
 
 }  // namespace motorka

@@ -7,7 +7,10 @@ void Object::draw(RenderState state, std::vector<DrawItem>& out) const {
   state.M = state.M * transform.matrix();
   state.Minv = transform.inverse() * state.Minv;
   state.material = material;
-  if (geometry) out.push_back({geometry, state.M, state.Minv, state.material, name});
+  state.texture = texture;
+  if (geometry && visible) {
+    out.push_back({geometry, state.M, state.Minv, state.material, state.texture, shading, this, name});
+  }
   for (const auto& child : children) child->draw(state, out);
 }
 

@@ -4,6 +4,8 @@
 #include "geometry/geometry.hpp"
 #include "scene/light.hpp"
 #include "scene/material.hpp"
+#include "scene/shading_model.hpp"
+#include "scene/texture.hpp"
 #include "scene/transform.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -17,6 +19,7 @@ struct RenderState {
   glm::mat4 M{1.0f}, Minv{1.0f}, V{1.0f}, P{1.0f};
   glm::vec3 eye{0.0f};
   Material material;
+  std::shared_ptr<const Texture> texture;
 };
 
 // One object ready to draw, in the order the tree was walked.
@@ -24,14 +27,20 @@ struct DrawItem {
   std::shared_ptr<const Geometry> geometry;
   glm::mat4 M, Minv;
   Material material;
+  std::shared_ptr<const Texture> texture;  // null: untextured
+  ShadingMode shading;
+  const class Object* object;
   std::string name;
 };
 
 class Object {
  public:
   std::string name;
-  std::shared_ptr<const Geometry> geometry;  // may be null for a pure transform node
+  std::shared_ptr<const Geometry> geometry;  // null for a pure transform node (a joint)
   Material material;
+  std::shared_ptr<const Texture> texture;
+  ShadingMode shading = ShadingMode::Phong;
+  bool visible = true;  // a hidden object still places its children and mounted lights
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;
 
@@ -42,6 +51,11 @@ class Object {
   // Composes this object's transform into `state` and appends itself and its children to `out`.
   void draw(RenderState state, std::vector<DrawItem>& out) const;
   void animateTree(double t0, double t1);
+  template <class F>
+  void forEach(F&& f) {
+    f(*this);
+    for (auto& child : children) child->forEach(f);
+  }
 
   Object& add(std::unique_ptr<Object> child);
 };

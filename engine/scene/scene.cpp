@@ -1,8 +1,34 @@
 #include "scene/scene.hpp"
 
+#include <cmath>
+#include <glm/geometric.hpp>
 #include <stdexcept>
 
 namespace motorka {
+namespace {
+
+// The world matrix of `target` if it is in the subtree, composed as Object::draw composes it.
+bool worldMatrix(const Object& node, const Object* target, const glm::mat4& parent, glm::mat4& out) {
+  glm::mat4 M = parent * node.transform.matrix();
+  if (&node == target) {
+    out = M;
+    return true;
+  }
+  for (const auto& child : node.children) {
+    if (worldMatrix(*child, target, M, out)) return true;
+  }
+  return false;
+}
+
+Object* findIn(Object& node, const std::string& name) {
+  if (node.name == name) return &node;
+  for (auto& child : node.children) {
+    if (Object* found = findIn(*child, name)) return found;
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 std::vector<DrawItem> Scene::collectDraws() const {
   if (lights.size() > 8) throw std::invalid_argument("a scene has at most 8 lights");
@@ -15,13 +41,57 @@ std::vector<DrawItem> Scene::collectDraws() const {
   return draws;
 }
 
+std::vector<Light> Scene::resolveLights() const {
+  std::vector<Light> world = lights;
+  for (Light& light : world) {
+    if (!light.mount.object) continue;
+    glm::mat4 M(1.0f);
+    bool found = false;
+    for (const auto& object : objects) {
+      if ((found = worldMatrix(*object, light.mount.object, glm::mat4(1.0f), M))) break;
+    }
+    if (!found) throw std::invalid_argument("a light is mounted on an object that is not in the scene");
+    light.position = M * light.mount.localPosition;
+    glm::vec3 focus = glm::vec3(light.position) / light.position.w;
+    light.coneAxis = glm::normalize(glm::vec3(M * glm::vec4(light.mount.localAxis, 0.0f)));
+    glm::vec3 rim = glm::vec3(M * glm::vec4(light.mount.localRim, 1.0f));
+    light.coneCos = glm::dot(glm::normalize(rim - focus), light.coneAxis);
+  }
+  return world;
+}
+
+unsigned Scene::coneExemptMask(const Object* object) const {
+  unsigned mask = 0;
+  for (size_t i = 0; i < lights.size(); ++i) {
+    if (lights[i].mount.housing && lights[i].mount.housing == object) mask |= 1u << i;
+  }
+  return mask;
+}
+
 void Scene::animate(double t0, double t1) {
   for (auto& object : objects) object->animateTree(t0, t1);
+  if (orbit) {
+    double a = double(orbit->phase) + double(orbit->speed) * t1;
+    camera.eye = orbit->centre + glm::vec3(float(double(orbit->radius) * std::cos(a)), orbit->height,
+                                           float(double(orbit->radius) * std::sin(a)));
+    camera.lookat = orbit->centre;
+  }
+}
+
+void Scene::setShading(ShadingMode mode) {
+  for (auto& object : objects) object->forEach([mode](Object& o) { o.shading = mode; });
 }
 
 Object& Scene::add(std::unique_ptr<Object> object) {
   objects.push_back(std::move(object));
   return *objects.back();
+}
+
+Object* Scene::find(const std::string& name) {
+  for (auto& object : objects) {
+    if (Object* found = findIn(*object, name)) return found;
+  }
+  return nullptr;
 }
 
 }  // namespace motorka

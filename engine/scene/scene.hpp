@@ -5,20 +5,39 @@
 
 #include <glm/vec4.hpp>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace motorka {
 
+// The camera circling a centre: eye = centre + (r cos(a), height, r sin(a)), a = phase + speed * t.
+struct CameraOrbit {
+  glm::vec3 centre{0.0f};
+  float radius = 5.0f;
+  float height = 1.0f;
+  float speed = 0.3f;  // radians per second
+  float phase = 0.0f;
+};
+
 struct Scene {
   Camera camera;
+  std::optional<CameraOrbit> orbit;
   std::vector<Light> lights;  // at most 8
   std::vector<std::unique_ptr<Object>> objects;
   glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
 
-  // Every object to draw this frame, with its composed M and Minv.
+  // Every visible object to draw this frame, with its composed M and Minv.
   std::vector<DrawItem> collectDraws() const;
+  // The lights in world space this frame: mounted lights placed by their object's M.
+  std::vector<Light> resolveLights() const;
+  // Bit i set: light i skips its angle test on this object (its housing).
+  unsigned coneExemptMask(const Object* object) const;
+
+  // Advances every object's animation and the camera's orbit from t0 to t1 (seconds).
   void animate(double t0, double t1);
+  void setShading(ShadingMode mode);
   Object& add(std::unique_ptr<Object> object);
+  Object* find(const std::string& name);
 };
 
 // The foundation slice: a unit sphere resting on a square ground plane, one point light plus

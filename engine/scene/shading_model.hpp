@@ -1,33 +1,50 @@
 #pragma once
 // The shading formulas of SEED.md section 4 on the CPU, in double precision: the same sums the
-// shaders make, for tests and the reference renderer to compare against.
+// shaders make (shaders_glsl/lighting.glsl), for tests and the reference renderer.
 #include "scene/light.hpp"
 #include "scene/material.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
-#include <cmath>
 #include <span>
 
 namespace motorka {
+
+enum class ShadingMode { Gouraud, Phong, Npr };
 
 // wLight = Lpos.xyz * wPos.w - wPos.xyz * Lpos.w with wPos.w = 1.
 inline glm::dvec3 lightVector(const Light& light, const glm::dvec3& worldPos) {
   return glm::dvec3(light.position) - worldPos * double(light.position.w);
 }
 
-// N and V unit length; returns the radiance sum over the lights (before any clamping to [0, 1]).
-inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos,
-                             const Material& m, std::span<const Light> lights) {
+// The lamp's angle test: does the light's Le reach `worldPos`? Always, without a cone.
+inline bool insideCone(const Light& light, const glm::dvec3& worldPos) {
+  if (!light.hasCone() || light.position.w == 0.0f) return true;
+  glm::dvec3 toPoint = worldPos - glm::dvec3(light.position);
+  double length = glm::length(toPoint);
+  if (length == 0.0) return true;  // at the light itself
+  return glm::dot(toPoint / length, glm::dvec3(light.coneAxis)) >= double(light.coneCos);
+}
+
+// Blinn-Phong summed over the lights: L = sum ka*La + (kd*max(N.L,0) + ks*max(N.H,0)^s)*Le, with
+// Le only where the light reaches (coneExempt: bit i set = light i skips its angle test here).
+// N and V unit length; texColor multiplies ka and kd, as the course's textured shaders do.
+inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos, const Material& m,
+                             std::span<const Light> lights, unsigned coneExempt = 0,
+                             glm::dvec3 texColor = glm::dvec3(1.0)) {
   glm::dvec3 radiance(0.0);
-  for (const Light& light : lights) {
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const Light& light = lights[i];
+    radiance += glm::dvec3(m.ka) * texColor * glm::dvec3(light.La);
+    if (!(coneExempt & (1u << i)) && !insideCone(light, worldPos)) continue;
     glm::dvec3 L = glm::normalize(lightVector(light, worldPos));
     glm::dvec3 H = glm::normalize(L + V);
     double cost = std::max(glm::dot(N, L), 0.0);
     double cosd = std::max(glm::dot(N, H), 0.0);
-    radiance += glm::dvec3(m.ka) * glm::dvec3(light.La) +
-                (glm::dvec3(m.kd) * cost + glm::dvec3(m.ks) * std::pow(cosd, double(m.shininess))) *
-                    glm::dvec3(light.Le);
+    radiance += (glm::dvec3(m.kd) * texColor * cost + glm::dvec3(m.ks) * std::pow(cosd, double(m.shininess))) *
+                glm::dvec3(light.Le);
   }
   return radiance;
 }

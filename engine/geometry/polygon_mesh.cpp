@@ -1,0 +1,130 @@
+#include "geometry/polygon_mesh.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <tiny_obj_loader.h>
+#include <tuple>
+
+namespace motorka {
+namespace {
+
+// tinyobjloader's messages can span lines; keep the first non-empty one.
+std::string firstLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return line;
+  }
+  return "unknown error";
+}
+
+bool finite(float x) { return std::isfinite(x); }
+
+MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  for (float x : attrib.vertices) {
+    if (!finite(x)) throw std::runtime_error(name + ": a vertex position is not a finite number");
+  }
+  MeshData mesh;
+  mesh.topology = Topology::Triangles;
+  const bool hasNormals = !attrib.normals.empty();
+  std::map<std::tuple<int, int, int>, uint32_t> shared;
+  std::vector<int> positionOf;  // per output vertex: its position index, for smooth normals
+
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto& indices = shape.mesh.indices;
+    size_t offset = 0;
+    for (unsigned char faceSize : shape.mesh.num_face_vertices) {
+      if (faceSize != 3) throw std::runtime_error(name + ": a face could not be triangulated");
+      for (size_t k = 0; k < 3; ++k) {
+        const tinyobj::index_t& idx = indices[offset + k];
+        int normal = hasNormals ? idx.normal_index : -1;
+        auto key = std::make_tuple(idx.vertex_index, normal, idx.texcoord_index);
+        auto [it, inserted] = shared.emplace(key, uint32_t(mesh.vertices.size()));
+        if (inserted) {
+          Vertex v{};
+          v.position = {attrib.vertices[3 * size_t(idx.vertex_index)], attrib.vertices[3 * size_t(idx.vertex_index) + 1],
+                        attrib.vertices[3 * size_t(idx.vertex_index) + 2]};
+          if (normal >= 0) {
+            v.normal = {attrib.normals[3 * size_t(normal)], attrib.normals[3 * size_t(normal) + 1],
+                        attrib.normals[3 * size_t(normal) + 2]};
+            float length = glm::length(v.normal);
+            v.normal = length > 0 && std::isfinite(length) ? v.normal / length : glm::vec3(0);
+          }
+          if (idx.texcoord_index >= 0) {
+            v.texcoord = {attrib.texcoords[2 * size_t(idx.texcoord_index)],
+                          attrib.texcoords[2 * size_t(idx.texcoord_index) + 1]};
+          }
+          mesh.vertices.push_back(v);
+          positionOf.push_back(idx.vertex_index);
+        }
+        mesh.indices.push_back(it->second);
+      }
+      offset += 3;
+    }
+  }
+  if (mesh.indices.empty()) throw std::runtime_error(name + ": no faces");
+
+  // Smooth normals where the file gave none: sum the (area-weighted) face normals at each position,
+  // so vertices that differ only in texture coordinate still get one normal.
+  bool anyMissing = false;
+  for (const Vertex& v : mesh.vertices) anyMissing |= v.normal == glm::vec3(0);
+  if (anyMissing) {
+    std::vector<glm::vec3> sum(attrib.vertices.size() / 3, glm::vec3(0));
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      const Vertex& a = mesh.vertices[mesh.indices[t]];
+      const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+      const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+      glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
+      for (size_t k = 0; k < 3; ++k) sum[size_t(positionOf[mesh.indices[t + k]])] += face;
+    }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+      Vertex& v = mesh.vertices[i];
+      if (v.normal != glm::vec3(0)) continue;
+      glm::vec3 n = sum[size_t(positionOf[i])];
+      float length = glm::length(n);
+      v.normal = length > 0 ? n / length : glm::vec3(0, 0, 1);  // an isolated degenerate face
+    }
+  }
+  return mesh;
+}
+
+std::shared_ptr<PolygonMesh> finish(tinyobj::ObjReader& reader, bool ok, const std::string& name) {
+  if (!ok) throw std::runtime_error("cannot load mesh " + name + ": " + firstLine(reader.Error()));
+  // tinyobjloader reports some malformed input only as a warning (e.g. an index out of range).
+  if (reader.Warning().find("line") != std::string::npos && reader.Warning().find("out of") != std::string::npos) {
+    throw std::runtime_error("cannot load mesh " + name + ": " + firstLine(reader.Warning()));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot open mesh " + path);
+  std::stringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw std::runtime_error("cannot read mesh " + path);
+  return parse(text.str(), path, closed);
+}
+
+std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  bool ok = reader.ParseFromString(objText, "", config);
+  finish(reader, ok, name);
+  try {
+    return std::shared_ptr<PolygonMesh>(new PolygonMesh(build(reader, name), closed));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot load mesh " + std::string(e.what()));
+  }
+}
+
+}  // namespace motorka

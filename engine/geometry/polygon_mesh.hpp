@@ -1,0 +1,31 @@
+#pragma once
+// A mesh read from a Wavefront OBJ file (tinyobjloader), kept as an indexed triangle list.
+#include "geometry/geometry.hpp"
+
+#include <memory>
+#include <string>
+
+namespace motorka {
+
+class PolygonMesh final : public Geometry {
+ public:
+  // Reads `path`: its positions, normals and texture coordinates; faces with more than three
+  // vertices are triangulated; where the file has no normals, smooth normals are computed
+  // (area-weighted face normals summed at each position). Vertices that share position, normal and
+  // texture coordinate are shared. Throws std::runtime_error naming the file (and the line, where
+  // the parser reports one) if the file is missing, malformed, or has no faces.
+  static std::shared_ptr<PolygonMesh> load(const std::string& path, bool closed = false);
+  // The same from OBJ text in memory; `name` is used in error messages.
+  static std::shared_ptr<PolygonMesh> parse(const std::string& objText, const std::string& name, bool closed = false);
+
+  MeshData mesh() const override { return mesh_; }
+  bool closed() const override { return closed_; }
+  const MeshData& data() const { return mesh_; }
+
+ private:
+  PolygonMesh(MeshData mesh, bool closed) : mesh_(std::move(mesh)), closed_(closed) {}
+  MeshData mesh_;
+  bool closed_;
+};
+
+}  // namespace motorka

@@ -1,0 +1,51 @@
+#pragma once
+// LuxoGrandpa, the course's homework scene (SEED.md section 6): a lamp on a checkerboard plane.
+//
+// The tree, as the seed draws it: ground plane; then the lamp: closed cylinder base, sphere
+// joint 1, cylinder rod 1, sphere joint 2, cylinder rod 2, sphere joint 3, paraboloid shade with a
+// point light at its focus. Each joint is a transform node (its sphere and the next rod are its
+// children), so a rod's scale does not squash what hangs from it.
+//
+// Joint motion (angles in radians, t in seconds), about axes that are not coordinate axes:
+//   joint 1 turns:  axis normalize(0.15, 1, 0.1),   angle = 0.45 t          (full turns)
+//   joint 2 swings: axis normalize(1, 0.25, 0.35),  angle = 0.55 + 0.35 sin(0.8 t)
+//   joint 3 swings: axis normalize(0.3, 0.2, 1),    angle = 2.0 + 0.3 sin(1.3 t + 1)
+// Joints 2 and 3 swing rather than spin so the lamp never dips into the ground.
+// The camera orbits the lamp at 0.25 rad/s.
+#include "scene/scene.hpp"
+
+namespace motorka {
+
+struct LuxoOptions {
+  int tessellation = 32;  // N = M for every curved surface and the ground
+  double time = 0.0;      // seconds
+};
+
+Scene makeLuxoScene(const LuxoOptions& options = {});
+
+// The names of the objects, for tests and tools.
+namespace luxo {
+inline constexpr const char* kGround = "ground";
+inline constexpr const char* kBase = "base";
+inline constexpr const char* kJoint1 = "joint1";
+inline constexpr const char* kJoint2 = "joint2";
+inline constexpr const char* kJoint3 = "joint3";
+inline constexpr const char* kShade = "shade";
+inline constexpr size_t kLampLight = 0;  // index of the light at the shade's focus
+}  // namespace luxo
+
+// A joint of the lamp: a transform node whose rotation angle is a closed-form function of time,
+// so any frame can be rendered on its own (frames are independent and deterministic).
+class Joint final : public Object {
+ public:
+  enum class Motion { Turn, Swing };
+  Joint(Motion motion, glm::vec3 axis, float base, float speed, float amplitude = 0.0f, float phase = 0.0f);
+  void animate(double t0, double t1) override;
+  float angleAt(double t) const;
+
+ private:
+  Motion motion_;
+  float base_, speed_, amplitude_, phase_;
+};
+
+}  // namespace motorka

@@ -1,0 +1,30 @@
+#pragma once
+// A texture as the scene describes it: pixels plus how to sample them. The renderer uploads it.
+#include "image/image.hpp"
+
+#include <memory>
+#include <string>
+
+namespace motorka {
+
+enum class TextureFilter {
+  Nearest,    // the course's checkerboard: crisp cells
+  Linear,     // bilinear, no mipmaps
+  Trilinear,  // bilinear within and linear between mip levels
+};
+
+struct Texture {
+  std::string name;
+  Image8 image;  // stored unencoded, like the colour target (see gpu/offscreen_target.hpp)
+  TextureFilter filter = TextureFilter::Nearest;
+  bool mipmaps = false;  // build the full mip chain on upload
+};
+
+// The course's procedural checkerboard: cellsX x cellsY cells, yellow (1,1,0) and blue (0,0,1),
+// one texel per cell, sampled nearest.
+std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY);
+
+// A PNG or JPEG file (stb_image). Trilinear filtering with mipmaps unless told otherwise.
+std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter = TextureFilter::Trilinear);
+
+}  // namespace motorka
