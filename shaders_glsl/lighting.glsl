@@ -2,7 +2,9 @@
 //   L = sum_i ka*La_i + (kd*max(N.L,0) + ks*max(N.H,0)^shine)*Le_i,  H = normalize(L + V).
 // The light vector comes from the homogeneous position: wLight = Lpos.xyz*wPos.w - wPos.xyz*Lpos.w,
 // so w = 0 is a directional light. No attenuation, as in the course. A light with a cone (the
-// lamp) adds Le only inside it: the angle test, skipped on the light's own housing.
+// lamp) adds Le only inside it: the angle test. On the light's own housing (the shade) the test is
+// replaced by "the point faces the light" (N.L > 0): the inside of the shade is lit, the outside
+// is not. Where L + V = 0, H is taken as 0 (no highlight) instead of normalize(0) = NaN.
 // With a texture, its colour multiplies ka and kd (the course's textured shaders); so the result is
 // split into the part the texture multiplies and the specular part it does not.
 struct Radiance {
@@ -14,9 +16,10 @@ vec3 lightVector(vec4 lightPos, vec3 worldPos) {
   return lightPos.xyz - worldPos * lightPos.w;
 }
 
-bool lightReaches(uint i, vec3 worldPos, uint exemptMask) {
+bool lightReaches(uint i, vec3 worldPos, vec3 N, uint exemptMask) {
   LightData light = frame.lights[i];
-  if (light.cone.w <= -1.0 || light.position.w == 0.0 || (exemptMask & (1u << i)) != 0u) return true;
+  if ((exemptMask & (1u << i)) != 0u) return dot(N, lightVector(light.position, worldPos)) > 0.0;
+  if (light.cone.w <= -1.0 || light.position.w == 0.0) return true;
   vec3 toPoint = worldPos - light.position.xyz;
   float len = length(toPoint);
   return len == 0.0 || dot(toPoint / len, light.cone.xyz) >= light.cone.w;
@@ -27,9 +30,10 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
   for (uint i = 0u; i < frame.counts.x; ++i) {
     LightData light = frame.lights[i];
     r.modulated += obj.ka.rgb * light.La.rgb;
-    if (!lightReaches(i, worldPos, obj.flags.x)) continue;
+    if (!lightReaches(i, worldPos, N, obj.flags.x)) continue;
     vec3 L = normalize(lightVector(light.position, worldPos));
-    vec3 H = normalize(L + V);
+    vec3 halfway = L + V;
+    vec3 H = halfway / max(length(halfway), 1e-30);
     float cost = max(dot(N, L), 0.0);
     float cosd = max(dot(N, H), 0.0);
     r.modulated += obj.kd.rgb * cost * light.Le.rgb;
@@ -44,7 +48,7 @@ vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
   float y = 0.5;
   for (uint i = 0u; i < frame.counts.x; ++i) {
-    if (!lightReaches(i, worldPos, obj.flags.x)) continue;
+    if (!lightReaches(i, worldPos, N, obj.flags.x)) continue;
     vec3 L = normalize(lightVector(frame.lights[i].position, worldPos));
     if (dot(N, L) > 0.5) y = 1.0;
   }

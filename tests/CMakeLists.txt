@@ -9,6 +9,11 @@ add_executable(motorka_cpu_tests
   cpu/transform_test.cpp
   cpu/reference_test.cpp
   cpu/options_test.cpp
+  cpu/dnum_test.cpp
+  cpu/surfaces_test.cpp
+  cpu/luxo_test.cpp
+  cpu/polygon_mesh_test.cpp
+  cpu/texture_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference GTest::gtest_main motorka_warnings)
@@ -17,9 +22,12 @@ gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cp
 # Device tests: lavapipe with the validation layer on; any validation message fails the test.
 add_executable(motorka_gpu_tests
   support/gpu_fixture.cpp
+  support/image_compare.cpp
   gpu/slice_render_test.cpp
+  gpu/luxo_render_test.cpp
   gpu/backend_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
 target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings)
 gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 

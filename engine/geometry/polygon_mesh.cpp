@@ -1,5 +1,7 @@
 #include "geometry/polygon_mesh.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
@@ -23,6 +25,33 @@ std::string firstLine(const std::string& text) {
 }
 
 bool finite(float x) { return std::isfinite(x); }
+
+// tinyobjloader reads an unparsable number as 0; check every coordinate of v, vt and vn lines
+// first, so "v nan 0 0" or "v 1 x 2" is refused with its line number.
+void checkNumbers(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  for (size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword != "v" && keyword != "vt" && keyword != "vn") continue;
+    std::string word;
+    int count = 0;
+    while (words >> word) {
+      if (word[0] == '#') break;
+      double value = 0;
+      auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+      if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is not a finite number");
+      }
+      ++count;
+    }
+    if (count < (keyword == "vt" ? 1 : 3)) {
+      throw std::runtime_error(name + ":" + std::to_string(number) + ": too few coordinates for '" + keyword + "'");
+    }
+  }
+}
 
 MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
@@ -69,8 +98,9 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
   }
   if (mesh.indices.empty()) throw std::runtime_error(name + ": no faces");
 
-  // Smooth normals where the file gave none: sum the (area-weighted) face normals at each position,
-  // so vertices that differ only in texture coordinate still get one normal.
+  // Smooth normals where the file gave none: sum the face normals at each position, weighted by
+  // the face's angle there (independent of how polygons were split into triangles), so vertices
+  // that differ only in texture coordinate still get one normal.
   bool anyMissing = false;
   for (const Vertex& v : mesh.vertices) anyMissing |= v.normal == glm::vec3(0);
   if (anyMissing) {
@@ -80,7 +110,16 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
       const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
       const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
       glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-      for (size_t k = 0; k < 3; ++k) sum[size_t(positionOf[mesh.indices[t + k]])] += face;
+      float area = glm::length(face);
+      if (!(area > 0)) continue;
+      const glm::vec3* corners[3] = {&a.position, &b.position, &c.position};
+      for (size_t k = 0; k < 3; ++k) {
+        glm::vec3 e1 = *corners[(k + 1) % 3] - *corners[k], e2 = *corners[(k + 2) % 3] - *corners[k];
+        float l1 = glm::length(e1), l2 = glm::length(e2);
+        if (!(l1 > 0 && l2 > 0)) continue;
+        float angle = std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
+        sum[size_t(positionOf[mesh.indices[t + k]])] += face / area * angle;
+      }
     }
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
       Vertex& v = mesh.vertices[i];
@@ -114,6 +153,11 @@ std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool clo
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
+  try {
+    checkNumbers(objText, name);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot load mesh " + std::string(e.what()));
+  }
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

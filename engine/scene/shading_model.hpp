@@ -28,9 +28,16 @@ inline bool insideCone(const Light& light, const glm::dvec3& worldPos) {
   return glm::dot(toPoint / length, glm::dvec3(light.coneAxis)) >= double(light.coneCos);
 }
 
+// Does light i's Le reach a point with normal N? Its angle test, or, on its housing (coneExempt bit
+// i set), whether the point faces it: the inside of the lamp's shade is lit, the outside is not.
+inline bool lightReaches(const Light& light, const glm::dvec3& worldPos, const glm::dvec3& N, bool housing) {
+  if (housing) return glm::dot(N, lightVector(light, worldPos)) > 0.0;
+  return insideCone(light, worldPos);
+}
+
 // Blinn-Phong summed over the lights: L = sum ka*La + (kd*max(N.L,0) + ks*max(N.H,0)^s)*Le, with
-// Le only where the light reaches (coneExempt: bit i set = light i skips its angle test here).
-// N and V unit length; texColor multiplies ka and kd, as the course's textured shaders do.
+// Le only where the light reaches. N and V unit length; texColor multiplies ka and kd, as the
+// course's textured shaders do. Where L + V = 0, H is 0 (no highlight) rather than NaN.
 inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos, const Material& m,
                              std::span<const Light> lights, unsigned coneExempt = 0,
                              glm::dvec3 texColor = glm::dvec3(1.0)) {
@@ -38,9 +45,11 @@ inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
     radiance += glm::dvec3(m.ka) * texColor * glm::dvec3(light.La);
-    if (!(coneExempt & (1u << i)) && !insideCone(light, worldPos)) continue;
+    if (!lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0)) continue;
     glm::dvec3 L = glm::normalize(lightVector(light, worldPos));
-    glm::dvec3 H = glm::normalize(L + V);
+    glm::dvec3 halfway = L + V;
+    double length = glm::length(halfway);
+    glm::dvec3 H = length > 0 ? halfway / length : glm::dvec3(0.0);
     double cost = std::max(glm::dot(N, L), 0.0);
     double cosd = std::max(glm::dot(N, H), 0.0);
     radiance += (glm::dvec3(m.kd) * texColor * cost + glm::dvec3(m.ks) * std::pow(cosd, double(m.shininess))) *

@@ -1,0 +1,110 @@
+// OBJ loading through tinyobjloader: data, smooth normals, and clear errors.
+#include "geometry/polygon_mesh.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+namespace motorka {
+namespace {
+
+const char* kQuadWithEverything = R"(# a unit quad in z = 0, two triangles
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 0 1
+f 1/1/1 2/2/1 3/3/1
+f 1/1/1 3/3/1 4/4/1
+)";
+
+TEST(PolygonMesh, ReadsPositionsTexcoordsAndNormals) {
+  auto mesh = PolygonMesh::parse(kQuadWithEverything, "quad.obj");
+  const MeshData& d = mesh->data();
+  EXPECT_EQ(d.topology, Topology::Triangles);
+  EXPECT_EQ(d.indices.size(), 6u);
+  EXPECT_EQ(d.vertices.size(), 4u);  // shared between the two triangles
+  EXPECT_EQ(d.triangleCount(), 2u);
+  for (const Vertex& v : d.vertices) {
+    EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+    EXPECT_EQ(v.texcoord, glm::vec2(v.position.x, v.position.y));
+  }
+}
+
+TEST(PolygonMesh, TriangulatesPolygonsAndComputesSmoothNormals) {
+  // A unit cube's six quads, no normals: each corner's normal is the normalized sum of its faces'.
+  const char* cube = R"(
+v -1 -1 -1
+v 1 -1 -1
+v 1 1 -1
+v -1 1 -1
+v -1 -1 1
+v 1 -1 1
+v 1 1 1
+v -1 1 1
+f 1 4 3 2
+f 5 6 7 8
+f 1 2 6 5
+f 4 8 7 3
+f 1 5 8 4
+f 2 3 7 6
+)";
+  auto mesh = PolygonMesh::parse(cube, "cube.obj", true);
+  const MeshData& d = mesh->data();
+  EXPECT_EQ(d.triangleCount(), 12u);
+  EXPECT_EQ(d.vertices.size(), 8u);
+  EXPECT_TRUE(mesh->closed());
+  for (const Vertex& v : d.vertices) {
+    EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::dot(v.normal, glm::normalize(v.position)), 1.0f, 1e-6f);  // corners point outward
+  }
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    PolygonMesh::parse(text, "bad.obj");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PolygonMesh, MissingFileNamesTheFile) {
+  try {
+    PolygonMesh::load("/nonexistent/dir/teapot.obj");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/teapot.obj"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PolygonMesh, MalformedFilesGiveOneClearError) {
+  for (const char* bad : {"", "# nothing but a comment\n", "v 0 0 0\nv 1 0 0\n", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}) {
+    std::string error = errorOf(bad);
+    EXPECT_FALSE(error.empty()) << "accepted: " << bad;
+    EXPECT_NE(error.find("bad.obj"), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << "more than one line: " << error;
+  }
+}
+
+TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
+  std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  EXPECT_NE(error.find("line"), std::string::npos) << error;
+}
+
+TEST(PolygonMesh, LoadsFromAFile) {
+  auto path = std::filesystem::temp_directory_path() / "motorka_quad_test.obj";
+  std::ofstream(path) << kQuadWithEverything;
+  auto mesh = PolygonMesh::load(path.string());
+  EXPECT_EQ(mesh->data().triangleCount(), 2u);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace motorka
