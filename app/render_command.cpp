@@ -2,6 +2,7 @@
 
 #include "gpu/context.hpp"
 #include "render/renderer.hpp"
+#include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
 #include "scene/scene.hpp"
 
@@ -16,12 +17,13 @@ namespace {
 
 Scene buildScene(const RenderOptions& options, double time) {
   if (options.scene == "luxo") return makeLuxoScene({options.tessellation, time});
+  if (options.scene == "gallery") return makeGalleryScene({options.tessellation, time, options.mesh});
   if (options.scene == "slice") {
     Scene scene = makeSliceScene(options.tessellation);
     scene.animate(0.0, time);
     return scene;
   }
-  throw std::invalid_argument("unknown scene '" + options.scene + "' (luxo or slice)");
+  throw std::invalid_argument("unknown scene '" + options.scene + "' (luxo, gallery or slice)");
 }
 
 gpu::ContextOptions contextOptions(const GlobalOptions& global) {
@@ -36,8 +38,9 @@ gpu::ContextOptions contextOptions(const GlobalOptions& global) {
 
 void addRenderCommand(CLI::App& app, RenderOptions& options) {
   CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
-  render->add_option("--scene", options.scene, "Scene: luxo (LuxoGrandpa) or slice (a sphere over a plane)")
-      ->check(CLI::IsMember({"luxo", "slice"}))
+  render->add_option("--scene", options.scene,
+                     "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ) or slice (a sphere over a plane)")
+      ->check(CLI::IsMember({"luxo", "gallery", "slice"}))
       ->capture_default_str();
   render->add_option("--out,-o", options.out,
                      "Output PNG (default <scene>.png); with --frames a pattern like 'frame_%04d.png'");
@@ -49,6 +52,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
   render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
+  render->add_option("--mesh", options.mesh, "An OBJ file to show in the gallery scene");
   render->add_option("--frames", options.frames, "Render frames A to B-1 of the animation (A:B)");
   render->add_option("--fps", options.fps, "Frames per second for --frames")->capture_default_str();
 }
@@ -63,6 +67,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   }
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
+  if (!options.mesh.empty() && options.scene != "gallery") {
+    throw std::invalid_argument("--mesh is shown by --scene gallery");
+  }
   std::string out = options.out.empty() ? options.scene + (sequence ? "_%04d.png" : ".png") : options.out;
   if (sequence) checkFramePattern(out);
 

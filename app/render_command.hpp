@@ -13,6 +13,7 @@ struct RenderOptions {
   std::string size = "600x600";  // the course's default window
   std::string shading = "phong";
   std::string frames;            // "A:B": frames A to B-1
+  std::string mesh;              // an OBJ for the gallery
   int tessellation = 32;
   double time = 0.0;
   double fps = 30.0;

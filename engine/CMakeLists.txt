@@ -16,6 +16,7 @@ add_library(motorka_scene STATIC
   scene/scene.cpp
   scene/slice_scene.cpp
   scene/luxo_scene.cpp
+  scene/gallery_scene.cpp
   scene/texture.cpp)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
 

@@ -17,6 +17,7 @@
 #define MOTORKA_SHADING_NPR 2
 
 #define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
+#define MOTORKA_DEFORM_FLAG 1u     // ObjectData.flags.z: the vertex stage evaluates the course's flag
 
 #ifdef __cplusplus
 #include <glm/glm.hpp>
@@ -49,13 +50,16 @@ struct ObjectData {
   vec4 ka;         // rgb
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess
-  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*
+  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*;
+                   // z: MOTORKA_DEFORM_*
+  vec4 deform;     // the flag: W, H, D, K
+  vec4 deformPhase;  // x: the flag's phase
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 64);
 static_assert(sizeof(FrameData) == 64 + 16 + 16 + 64 * MOTORKA_MAX_LIGHTS);
-static_assert(sizeof(ObjectData) == 2 * 64 + 4 * 16);
+static_assert(sizeof(ObjectData) == 2 * 64 + 6 * 16);
 }  // namespace motorka::gpu_interface
 #endif
 

@@ -16,12 +16,25 @@ layout(location = 2) out vec2 texcoord;
 layout(location = 3) out vec3 gouraudModulated;
 layout(location = 4) out vec3 gouraudSpecular;
 
+// The course's flag, evaluated here from (u, v) = the texture coordinates so that its animation
+// costs no re-tessellation or upload per frame: (uW, vH, D sin(uK + phase)), normal
+// (-K D cos(uK + phase), 0, W). The same equation as Flag::eval (geometry/surfaces.cpp); a device
+// test checks that the two agree.
+void flag(ObjectData obj, vec2 uv, out vec3 position, out vec3 normal) {
+  float W = obj.deform.x, H = obj.deform.y, D = obj.deform.z, K = obj.deform.w;
+  float arg = uv.x * K + obj.deformPhase.x;
+  position = vec3(uv.x * W, uv.y * H, D * sin(arg));
+  normal = normalize(vec3(-K * D * cos(arg), 0.0, W));
+}
+
 void main() {
   ObjectData obj = objects[push.objectIndex];
-  vec4 world = obj.M * vec4(inPosition, 1.0);
+  vec3 position = inPosition, normal = inNormal;
+  if (obj.flags.z == MOTORKA_DEFORM_FLAG) flag(obj, inTexcoord, position, normal);
+  vec4 world = obj.M * vec4(position, 1.0);
   wPos = world.xyz / world.w;
   // Normals transform with the inverse transpose: (Minv^T n) = n * Minv in GLSL.
-  wNormal = (vec4(inNormal, 0.0) * obj.Minv).xyz;
+  wNormal = (vec4(normal, 0.0) * obj.Minv).xyz;
   texcoord = inTexcoord;
   gouraudModulated = vec3(0.0);
   gouraudSpecular = vec3(0.0);

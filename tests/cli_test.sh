@@ -36,4 +36,32 @@ header=$(od -An -tx1 -N24 "$dir/slice.png" | tr -d ' \n')
 [ "${header:0:16}" = "89504e470d0a1a0a" ] || fail "not a PNG"
 [ "$((16#${header:32:8}))x$((16#${header:40:8}))" = "333x199" ] || fail "PNG size is not 333x199"
 ls "$dir" | grep -q tmp && fail "a temporary file was left behind"
+
+# Scenes, shading modes and the CLI's checks of them.
+expect_error "unknown scene" render --scene teapot --out "$dir/a.png"
+expect_error "unknown shading" render --shading flat --out "$dir/a.png"
+expect_error "bad frames" render --frames 5:2 --out "$dir/f_%d.png"
+expect_error "frames without a pattern" render --frames 0:2 --out "$dir/f.png"
+expect_error "missing mesh" render --scene gallery --mesh "$dir/none.obj" --size 8x8 --out "$dir/a.png"
+expect_error "mesh outside the gallery" render --scene luxo --mesh "$dir/none.obj" --out "$dir/a.png"
+expect_error "nan time" render --time nan --out "$dir/a.png"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' >"$dir/bad.obj"
+expect_error "malformed mesh" render --scene gallery --mesh "$dir/bad.obj" --size 8x8 --out "$dir/a.png"
+grep -q "bad.obj" "$dir/err" || fail "the mesh error does not name the file"
+[ -e "$dir/a.png" ] && fail "a failed render left an output file"
+
+for shading in gouraud phong npr; do
+  "$motorka" render --scene luxo --shading $shading --tess 8 --size 64x48 --out "$dir/luxo_$shading.png" >/dev/null \
+    || fail "luxo $shading"
+done
+cmp -s "$dir/luxo_phong.png" "$dir/luxo_gouraud.png" && fail "phong and gouraud frames are identical"
+
+# A sequence: frames are independent, so frame 3 at 10 fps is the frame at t = 0.3 s.
+"$motorka" render --scene luxo --tess 8 --size 64x48 --frames 2:5 --fps 10 --out "$dir/seq_%03d.png" >/dev/null 2>&1 \
+  || fail "frame sequence"
+for f in 002 003 004; do [ -s "$dir/seq_$f.png" ] || fail "frame $f missing"; done
+[ -e "$dir/seq_001.png" ] || [ -e "$dir/seq_005.png" ] && fail "frames outside A:B were written"
+"$motorka" render --scene luxo --tess 8 --size 64x48 --time 0.3 --out "$dir/t03.png" >/dev/null || fail "--time"
+cmp -s "$dir/seq_003.png" "$dir/t03.png" || fail "frame 3 at 10 fps differs from --time 0.3"
+cmp -s "$dir/seq_002.png" "$dir/seq_003.png" && fail "consecutive frames are identical: nothing moves"
 echo "cli: all checks passed"

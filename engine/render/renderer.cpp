@@ -56,7 +56,13 @@ gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt) {
   o.ka = glm::vec4(item.material.ka, 1.0f);
   o.kd = glm::vec4(item.material.kd, item.material.alpha);
   o.ks = glm::vec4(item.material.ks, item.material.shininess);
-  o.flags = glm::uvec4(coneExempt, item.geometry->closed() ? 0u : MOTORKA_FLAG_TWO_SIDED, 0u, 0u);
+  o.flags = glm::uvec4(coneExempt, item.geometry->closed() ? 0u : MOTORKA_FLAG_TWO_SIDED,
+                       item.wave ? MOTORKA_DEFORM_FLAG : 0u, 0u);
+  if (item.wave) {
+    const FlagShape& f = item.wave->shape;
+    o.deform = glm::vec4(float(f.W), float(f.H), float(f.D), float(f.K));
+    o.deformPhase = glm::vec4(float(item.wave->phase), 0.0f, 0.0f, 0.0f);
+  }
   return o;
 }
 

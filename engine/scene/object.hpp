@@ -2,6 +2,7 @@
 // The course's object tree (SEED.md section 5). Drawing passes a RenderState by value down the
 // tree; each object composes its own transform into its copy, so a child cannot disturb a sibling.
 #include "geometry/geometry.hpp"
+#include "geometry/surfaces.hpp"
 #include "scene/light.hpp"
 #include "scene/material.hpp"
 #include "scene/shading_model.hpp"
@@ -10,10 +11,18 @@
 
 #include <glm/mat4x4.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace motorka {
+
+// The flag's wave, evaluated by the vertex stage from each vertex's (u, v) (see surface.vert):
+// the mesh is tessellated once and animating the phase costs nothing per frame.
+struct FlagWave {
+  FlagShape shape;
+  double phase = 0.0;
+};
 
 struct RenderState {
   glm::mat4 M{1.0f}, Minv{1.0f}, V{1.0f}, P{1.0f};
@@ -29,6 +38,7 @@ struct DrawItem {
   Material material;
   std::shared_ptr<const Texture> texture;  // null: untextured
   ShadingMode shading;
+  std::optional<FlagWave> wave;
   const class Object* object;
   std::string name;
 };
@@ -41,6 +51,7 @@ class Object {
   std::shared_ptr<const Texture> texture;
   ShadingMode shading = ShadingMode::Phong;
   bool visible = true;  // a hidden object still places its children and mounted lights
+  std::optional<FlagWave> wave;  // set: the geometry is the flag's (u, v) grid, waved on the GPU
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;
 
