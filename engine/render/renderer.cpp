@@ -51,8 +51,8 @@ gpu::SamplerDesc samplerFor(TextureFilter filter) {
 gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt) {
   if (!(item.material.shininess > 0.0f)) throw std::invalid_argument("material shininess must be positive (" + item.name + ")");
   gi::ObjectData o{};
-  o.M = item.M;
-  o.Minv = item.Minv;
+  o.M = glm::mat4(item.M);
+  o.Minv = glm::mat4(item.Minv);
   o.ka = glm::vec4(item.material.ka, 1.0f);
   o.kd = glm::vec4(item.material.kd, item.material.alpha);
   o.ks = glm::vec4(item.material.ks, item.material.shininess);

@@ -25,8 +25,10 @@ struct FlagWave {
 };
 
 struct RenderState {
-  glm::mat4 M{1.0f}, Minv{1.0f}, V{1.0f}, P{1.0f};
+  glm::dmat4 M{1.0}, Minv{1.0};  // double: see Transform
+  glm::mat4 V{1.0f}, P{1.0f};
   glm::vec3 eye{0.0f};
+  const std::vector<Light>* lights = nullptr;  // the scene's lights as given (mounted ones unplaced)
   Material material;
   std::shared_ptr<const Texture> texture;
 };
@@ -34,7 +36,7 @@ struct RenderState {
 // One object ready to draw, in the order the tree was walked.
 struct DrawItem {
   std::shared_ptr<const Geometry> geometry;
-  glm::mat4 M, Minv;
+  glm::dmat4 M, Minv;
   Material material;
   std::shared_ptr<const Texture> texture;  // null: untextured
   ShadingMode shading;

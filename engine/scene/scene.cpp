@@ -8,8 +8,8 @@ namespace motorka {
 namespace {
 
 // The world matrix of `target` if it is in the subtree, composed as Object::draw composes it.
-bool worldMatrix(const Object& node, const Object* target, const glm::mat4& parent, glm::mat4& out) {
-  glm::mat4 M = parent * node.transform.matrix();
+bool worldMatrix(const Object& node, const Object* target, const glm::dmat4& parent, glm::dmat4& out) {
+  glm::dmat4 M = parent * node.transform.matrix();
   if (&node == target) {
     out = M;
     return true;
@@ -36,6 +36,7 @@ std::vector<DrawItem> Scene::collectDraws() const {
   state.V = camera.view();
   state.P = camera.projection();
   state.eye = camera.eye;
+  state.lights = &lights;
   std::vector<DrawItem> draws;
   for (const auto& object : objects) object->draw(state, draws);
   return draws;
@@ -45,17 +46,19 @@ std::vector<Light> Scene::resolveLights() const {
   std::vector<Light> world = lights;
   for (Light& light : world) {
     if (!light.mount.object) continue;
-    glm::mat4 M(1.0f);
+    glm::dmat4 M(1.0);
     bool found = false;
     for (const auto& object : objects) {
-      if ((found = worldMatrix(*object, light.mount.object, glm::mat4(1.0f), M))) break;
+      if ((found = worldMatrix(*object, light.mount.object, glm::dmat4(1.0), M))) break;
     }
     if (!found) throw std::invalid_argument("a light is mounted on an object that is not in the scene");
-    light.position = M * light.mount.localPosition;
-    glm::vec3 focus = glm::vec3(light.position) / light.position.w;
-    light.coneAxis = glm::normalize(glm::vec3(M * glm::vec4(light.mount.localAxis, 0.0f)));
-    glm::vec3 rim = glm::vec3(M * glm::vec4(light.mount.localRim, 1.0f));
-    light.coneCos = glm::dot(glm::normalize(rim - focus), light.coneAxis);
+    glm::dvec4 position = M * glm::dvec4(light.mount.localPosition);
+    glm::dvec3 focus = glm::dvec3(position) / position.w;
+    glm::dvec3 axis = glm::normalize(glm::dvec3(M * glm::dvec4(glm::dvec3(light.mount.localAxis), 0.0)));
+    glm::dvec3 rim(M * glm::dvec4(glm::dvec3(light.mount.localRim), 1.0));
+    light.position = glm::vec4(position);
+    light.coneAxis = glm::vec3(axis);
+    light.coneCos = float(glm::dot(glm::normalize(rim - focus), axis));
   }
   return world;
 }

@@ -6,22 +6,25 @@
 namespace motorka {
 namespace {
 
-glm::mat4 rotation(const glm::vec3& axis, float angle) {
-  if (glm::length(axis) == 0.0f || angle == 0.0f) return glm::mat4(1.0f);
-  return glm::rotate(glm::mat4(1.0f), angle, glm::normalize(axis));
+glm::dmat4 rotation(const glm::vec3& axis, float angle) {
+  glm::dvec3 a(axis);
+  if (glm::length(a) == 0.0 || angle == 0.0f) return glm::dmat4(1.0);
+  return glm::rotate(glm::dmat4(1.0), double(angle), glm::normalize(a));
 }
 
 }  // namespace
 
-glm::mat4 Transform::matrix() const {
-  return glm::translate(glm::mat4(1.0f), translation) * rotation(axis, angle) * glm::scale(glm::mat4(1.0f), scale);
+glm::dmat4 Transform::matrix() const {
+  const glm::dmat4 I(1.0);
+  return glm::translate(I, glm::dvec3(translation)) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale));
 }
 
-glm::mat4 Transform::inverse() const {
+glm::dmat4 Transform::inverse() const {
   // The inverse of a rotation is its transpose; a zero scale has no inverse and gives infinity,
   // which the caller must not ask for (the scene refuses zero scales until the cofactor path).
-  return glm::scale(glm::mat4(1.0f), 1.0f / scale) * glm::transpose(rotation(axis, angle)) *
-         glm::translate(glm::mat4(1.0f), -translation);
+  const glm::dmat4 I(1.0);
+  return glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
+         glm::translate(I, -glm::dvec3(translation));
 }
 
 }  // namespace motorka

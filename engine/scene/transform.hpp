@@ -2,6 +2,8 @@
 // An object's own transformation: scale, rotation by an angle about an axis, translation.
 // The seed writes row vectors, M = S*R*T; with GLM's column vectors the same map is M = T*R*S,
 // and Minv = S^-1 * R^-1 * T^-1 is composed from the inverse factors, never by inverting M.
+// Both are built in double precision: deep trees compose many of them, and M * Minv stays I to
+// about 1e-12; the renderer rounds to float once, at upload.
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -13,8 +15,8 @@ struct Transform {
   float angle = 0.0f;                // radians, counter-clockwise about `axis`
   glm::vec3 translation{0.0f};
 
-  glm::mat4 matrix() const;
-  glm::mat4 inverse() const;
+  glm::dmat4 matrix() const;
+  glm::dmat4 inverse() const;
 };
 
 }  // namespace motorka

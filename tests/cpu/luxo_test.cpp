@@ -45,9 +45,9 @@ TEST(Luxo, TheShadeDrawsWithTheMatrixTheLightUses) {
   ASSERT_NE(shade, nullptr);
   for (const DrawItem& d : scene.collectDraws()) {
     if (d.object != shade) continue;
-    glm::vec4 focus = d.M * glm::vec4(0, 0.25f, 0, 1);
-    glm::vec4 light = scene.resolveLights()[luxo::kLampLight].position;
-    EXPECT_NEAR(glm::length(glm::vec3(focus - light)), 0.0f, 1e-6f);
+    glm::dvec4 focus = d.M * glm::dvec4(0, 0.25, 0, 1);
+    glm::dvec4 light(scene.resolveLights()[luxo::kLampLight].position);
+    EXPECT_NEAR(glm::length(glm::dvec3(focus - light)), 0.0, 1e-6);
     return;
   }
   FAIL() << "the shade was not drawn";
@@ -108,7 +108,7 @@ TEST(Luxo, FramesAreDeterministicAndIndependent) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[i].M[c][r], b[i].M[c][r], 1e-5f);
+      for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[i].M[c][r], b[i].M[c][r], 1e-6);
   }
   EXPECT_NEAR(glm::length(direct.camera.eye - stepped.camera.eye), 0.0f, 1e-5f);
   // And the camera does orbit the lamp.

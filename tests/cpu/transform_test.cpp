@@ -9,7 +9,7 @@
 namespace motorka {
 namespace {
 
-void expectIdentity(const glm::mat4& m, float tolerance) {
+void expectIdentity(const glm::dmat4& m, double tolerance) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) EXPECT_NEAR(m[c][r], c == r ? 1.0f : 0.0f, tolerance) << "at " << c << "," << r;
 }
@@ -30,7 +30,7 @@ TEST(Transform, ScalesThenRotatesThenTranslates) {
   t.axis = {0, 0, 1};
   t.angle = 3.14159265f / 2;
   t.translation = {10, 0, 0};
-  glm::vec4 p = t.matrix() * glm::vec4(1, 0, 0, 1);  // (1,0,0) -> (2,0,0) -> (0,2,0) -> (10,2,0)
+  glm::dvec4 p = t.matrix() * glm::dvec4(1, 0, 0, 1);  // (1,0,0) -> (2,0,0) -> (0,2,0) -> (10,2,0)
   EXPECT_NEAR(p.x, 10.0f, 1e-5f);
   EXPECT_NEAR(p.y, 2.0f, 1e-5f);
   EXPECT_NEAR(p.z, 0.0f, 1e-5f);
@@ -40,7 +40,7 @@ TEST(Transform, InverseUndoesIt) {
   std::mt19937 rng(7);
   for (int i = 0; i < 200; ++i) {
     Transform t = randomTransform(rng);
-    expectIdentity(t.matrix() * t.inverse(), 1e-5f);
+    expectIdentity(t.matrix() * t.inverse(), 1e-12);
   }
 }
 
@@ -62,7 +62,7 @@ TEST(ObjectTree, ComposedMTimesMinvIsIdentity) {
     scene.add(std::move(root));
     std::vector<DrawItem> draws = scene.collectDraws();
     ASSERT_EQ(draws.size(), 6u);
-    for (const DrawItem& d : draws) expectIdentity(d.M * d.Minv, 1e-4f);
+    for (const DrawItem& d : draws) expectIdentity(d.M * d.Minv, 1e-5);
   }
 }
 
@@ -80,8 +80,8 @@ TEST(ObjectTree, StateIsPassedByValueSoSiblingsDoNotInterfere) {
   scene.add(std::move(root));
   std::vector<DrawItem> draws = scene.collectDraws();
   ASSERT_EQ(draws.size(), 2u);
-  EXPECT_EQ(glm::vec3(draws[0].M[3]), glm::vec3(1, 5, 0));
-  EXPECT_EQ(glm::vec3(draws[1].M[3]), glm::vec3(1, 7, 0));  // not 1, 12
+  EXPECT_EQ(glm::dvec3(draws[0].M[3]), glm::dvec3(1, 5, 0));
+  EXPECT_EQ(glm::dvec3(draws[1].M[3]), glm::dvec3(1, 7, 0));  // not 1, 12
 }
 
 }  // namespace
