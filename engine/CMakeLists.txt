@@ -17,6 +17,7 @@ add_library(motorka_scene STATIC
   scene/slice_scene.cpp
   scene/luxo_scene.cpp
   scene/gallery_scene.cpp
+  scene/shadow_views.cpp
   scene/texture.cpp)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
 
@@ -39,7 +40,9 @@ target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_sh
 
 add_library(motorka_render STATIC
   render/gpu_mesh.cpp
-  render/renderer.cpp)
+  render/renderer.cpp
+  render/pipeline_cache.cpp
+  render/shadow_maps.cpp)
 target_include_directories(motorka_render PRIVATE ${PROJECT_SOURCE_DIR}/shaders_glsl)
 target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE motorka_warnings)
 

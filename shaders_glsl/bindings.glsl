@@ -9,11 +9,15 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
+layout(set = 0, binding = MOTORKA_BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadowMaps;
+
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
 
 layout(push_constant) uniform Push {
   uint objectIndex;
+  uint view;  // 0: the camera; k > 0: shadow view k - 1
 } push;
 
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
 layout(constant_id = MOTORKA_SPEC_TEXTURED) const bool kTextured = false;
+layout(constant_id = MOTORKA_SPEC_PASS) const int kPass = MOTORKA_PASS_COLOR;

@@ -7,6 +7,8 @@
 #define MOTORKA_MAX_LIGHTS 8
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
+#define MOTORKA_BINDING_SHADOW_MAPS 2  // sampler2DArrayShadow: every light's shadow views, one layer each
+#define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
 #define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
 
 // Specialization constants of surface.vert / surface.frag.
@@ -15,6 +17,10 @@
 #define MOTORKA_SHADING_GOURAUD 0
 #define MOTORKA_SHADING_PHONG 1
 #define MOTORKA_SHADING_NPR 2
+#define MOTORKA_SPEC_PASS 2  // what the pipeline draws:
+#define MOTORKA_PASS_COLOR 0          //   shaded colour
+#define MOTORKA_PASS_SHADOW_DEPTH 1   //   depth from a light (push.view selects the shadow view)
+#define MOTORKA_PASS_PLANAR_SHADOW 2  //   the seed's planar shadow: geometry flattened onto the plane, dark
 
 #define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
 #define MOTORKA_DEFORM_FLAG 1u     // ObjectData.flags.z: the vertex stage evaluates the course's flag
@@ -33,6 +39,8 @@ struct LightData {
   vec4 Le;
   vec4 position;
   vec4 cone;  // xyz: unit axis, w: cosine of the half-angle; w <= -1: no cone (the angle test)
+  uvec4 shadow;  // x: first shadow view, y: views (0 none, 1 a cone's map, 6 a point light's cube),
+                 // z: 1 if points outside the map are in shadow (a cone light: behind its housing)
 };
 
 // Written once per frame.
@@ -41,6 +49,9 @@ struct FrameData {
   vec4 eye;        // world-space eye position, w = 1
   uvec4 counts;    // x: number of lights in use
   LightData lights[MOTORKA_MAX_LIGHTS];
+  mat4 shadowViewProj[MOTORKA_MAX_SHADOW_VIEWS];  // light clip space, reversed-Z like the camera
+  mat4 planarShadow;  // projects world points onto the shadow plane from the planar-shadow light
+  vec4 shadowParams;  // x: 1 / shadow map size (the PCF step), y: planar shadow opacity
 };
 
 // One per drawn object, indexed by the push constant.
@@ -57,8 +68,8 @@ struct ObjectData {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(LightData) == 64);
-static_assert(sizeof(FrameData) == 64 + 16 + 16 + 64 * MOTORKA_MAX_LIGHTS);
+static_assert(sizeof(LightData) == 80);
+static_assert(sizeof(FrameData) == 64 + 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS + 64 + 16);
 static_assert(sizeof(ObjectData) == 2 * 64 + 6 * 16);
 }  // namespace motorka::gpu_interface
 #endif

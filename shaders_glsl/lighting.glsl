@@ -7,6 +7,8 @@
 // is not. Where L + V = 0, H is taken as 0 (no highlight) instead of normalize(0) = NaN.
 // With a texture, its colour multiplies ka and kd (the course's textured shaders); so the result is
 // split into the part the texture multiplies and the specular part it does not.
+#include "shadows.glsl"
+
 struct Radiance {
   vec3 modulated;  // ka*La + kd*cos*Le: multiplied by the texture colour
   vec3 specular;   // ks*cos^shine*Le
@@ -36,13 +38,15 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
     vec3 H = halfway / max(length(halfway), 1e-30);
     float cost = max(dot(N, L), 0.0);
     float cosd = max(dot(N, H), 0.0);
-    r.modulated += obj.kd.rgb * cost * light.Le.rgb;
-    r.specular += obj.ks.rgb * pow(cosd, obj.ks.w) * light.Le.rgb;
+    vec3 Le = light.Le.rgb * shadowFactor(light, worldPos);
+    r.modulated += obj.kd.rgb * cost * Le;
+    r.specular += obj.ks.rgb * pow(cosd, obj.ks.w) * Le;
   }
   return r;
 }
 
-// The course's toon shading: y = 1 where some light that reaches the point has N.L > 0.5, else
+// The course's toon shading: y = 1 where some light that reaches the point (and does not shadow
+// it) has N.L > 0.5, else
 // 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
 vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
@@ -50,7 +54,7 @@ vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
   for (uint i = 0u; i < frame.counts.x; ++i) {
     if (!lightReaches(i, worldPos, N, obj.flags.x)) continue;
     vec3 L = normalize(lightVector(frame.lights[i].position, worldPos));
-    if (dot(N, L) > 0.5) y = 1.0;
+    if (dot(N, L) > 0.5 && shadowFactor(frame.lights[i], worldPos) > 0.5) y = 1.0;
   }
   return y * obj.kd.rgb * texColor;
 }

@@ -13,6 +13,10 @@ layout(location = 4) in vec3 gouraudSpecular;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  if (kPass == MOTORKA_PASS_PLANAR_SHADOW) {
+    outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);  // the seed's ShadowShader: dark
+    return;
+  }
   ObjectData obj = objects[push.objectIndex];
   vec3 texColor = kTextured ? texture(diffuseTexture, texcoord).rgb : vec3(1.0);
   vec3 color;

@@ -38,6 +38,14 @@ void main() {
   texcoord = inTexcoord;
   gouraudModulated = vec3(0.0);
   gouraudSpecular = vec3(0.0);
+  if (kPass == MOTORKA_PASS_SHADOW_DEPTH) {
+    gl_Position = frame.shadowViewProj[push.view - 1u] * world;
+    return;
+  }
+  if (kPass == MOTORKA_PASS_PLANAR_SHADOW) {
+    gl_Position = frame.viewProj * (frame.planarShadow * world);
+    return;
+  }
   if (kShading == MOTORKA_SHADING_GOURAUD) {
     vec3 V = normalize(frame.eye.xyz - wPos);
     vec3 N = facing(normalize(wNormal), V, obj);

@@ -106,14 +106,17 @@ Buffer uploadBuffer(Context& ctx, const void* bytes, VkDeviceSize size, VkBuffer
   return target;
 }
 
-Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
-                    VkImageAspectFlags aspect, const char* name, uint32_t mipLevels) {
+namespace {
+
+Image createImage(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                  VkImageAspectFlags aspect, const char* name, uint32_t mipLevels, uint32_t layers,
+                  VkImageViewType viewType) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {extent.width, extent.height, 1};
   info.mipLevels = mipLevels;
-  info.arrayLayers = 1;
+  info.arrayLayers = layers;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
@@ -126,6 +129,7 @@ Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
   image.format = format;
   image.extent = extent;
   image.mipLevels = mipLevels;
+  image.layers = layers;
   ctx.name(VK_OBJECT_TYPE_IMAGE, uint64_t(handle), name);
 
   VkMemoryRequirements req;
@@ -135,13 +139,36 @@ Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
 
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = handle;
-  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.viewType = viewType;
   viewInfo.format = format;
-  viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, 1};
+  viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, layers};
   VkImageView view;
   MOTORKA_VK(vkCreateImageView(ctx.device(), &viewInfo, nullptr, &view));
   image.view = UniqueImageView(ctx.device(), view);
   return image;
+}
+
+}  // namespace
+
+Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                    VkImageAspectFlags aspect, const char* name, uint32_t mipLevels) {
+  return createImage(ctx, extent, format, usage, aspect, name, mipLevels, 1, VK_IMAGE_VIEW_TYPE_2D);
+}
+
+Image createImageArray(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       VkImageAspectFlags aspect, uint32_t layers, const char* name) {
+  return createImage(ctx, extent, format, usage, aspect, name, 1, layers, VK_IMAGE_VIEW_TYPE_2D_ARRAY);
+}
+
+UniqueImageView createLayerView(const Context& ctx, const Image& image, uint32_t layer, VkImageAspectFlags aspect) {
+  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = image.get();
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = image.format;
+  viewInfo.subresourceRange = {aspect, 0, 1, layer, 1};
+  VkImageView view;
+  MOTORKA_VK(vkCreateImageView(ctx.device(), &viewInfo, nullptr, &view));
+  return UniqueImageView(ctx.device(), view);
 }
 
 }  // namespace motorka::gpu

@@ -55,6 +55,7 @@ struct Image {
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
   uint32_t mipLevels = 1;
+  uint32_t layers = 1;
 
   VkImage get() const { return image.get(); }
 };
@@ -62,5 +63,12 @@ struct Image {
 // A 2D device-local image with a view over its whole `aspect` and all `mipLevels`.
 Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
                     VkImageAspectFlags aspect, const char* name, uint32_t mipLevels = 1);
+
+// A 2D array image (`layers` layers, one mip) with a 2D_ARRAY view over all of them.
+Image createImageArray(const Context& ctx, VkExtent2D extent, VkFormat format, VkImageUsageFlags usage,
+                       VkImageAspectFlags aspect, uint32_t layers, const char* name);
+
+// A 2D view of one layer of an array image (to render into it).
+UniqueImageView createLayerView(const Context& ctx, const Image& image, uint32_t layer, VkImageAspectFlags aspect);
 
 }  // namespace motorka::gpu

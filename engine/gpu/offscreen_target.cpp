@@ -7,12 +7,21 @@
 
 namespace motorka::gpu {
 
-OffscreenTarget::OffscreenTarget(const Context& ctx, VkExtent2D extent)
+namespace {
+
+VkImageAspectFlags depthAspects(VkFormat format) {
+  return format == kDepthStencilFormat ? VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT
+                                       : VK_IMAGE_ASPECT_DEPTH_BIT;
+}
+
+}  // namespace
+
+OffscreenTarget::OffscreenTarget(const Context& ctx, VkExtent2D extent, VkFormat depthFormat)
     : color_(createImage2D(ctx, extent, kColorFormat,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, "offscreen colour")),
-      depth_(createImage2D(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                           VK_IMAGE_ASPECT_DEPTH_BIT, "offscreen depth")),
+      depth_(createImage2D(ctx, extent, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                           depthAspects(depthFormat), "offscreen depth")),
       readback_(createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  "readback", /*forReading=*/true)) {}
 
@@ -23,10 +32,10 @@ void OffscreenTarget::beginFrame(VkCommandBuffer cmd) const {
                    VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
   constexpr VkPipelineStageFlags2 depthStages =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  transition(cmd, {depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+  transition(cmd, {depth_.get(), depthAspects(depth_.format), depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                    depthStages,
                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL});
+                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL});
 }
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {

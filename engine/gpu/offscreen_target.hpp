@@ -18,12 +18,16 @@ class Context;
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kDepthStencilFormat = VK_FORMAT_D32_SFLOAT_S8_UINT;  // only for planar shadows
 
 class OffscreenTarget {
  public:
-  OffscreenTarget(const Context& ctx, VkExtent2D extent);
+  // depthFormat: kDepthFormat, or kDepthStencilFormat when a pass needs the stencil.
+  OffscreenTarget(const Context& ctx, VkExtent2D extent, VkFormat depthFormat = kDepthFormat);
 
   VkExtent2D extent() const { return color_.extent; }
+  VkFormat depthFormat() const { return depth_.format; }
+  bool hasStencil() const { return depth_.format == kDepthStencilFormat; }
   const Image& color() const { return color_; }
   const Image& depth() const { return depth_; }
 

@@ -75,6 +75,8 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipeline
   depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
   depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = desc.depthCompare;
+  depth.stencilTestEnable = desc.stencilTest ? VK_TRUE : VK_FALSE;
+  depth.front = depth.back = desc.stencil;
 
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
@@ -102,6 +104,7 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipeline
   rendering.colorAttachmentCount = hasColor ? 1 : 0;
   rendering.pColorAttachmentFormats = &desc.colorFormat;
   rendering.depthAttachmentFormat = desc.depthFormat;
+  rendering.stencilAttachmentFormat = desc.stencilFormat;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
   info.stageCount = uint32_t(stages.size());

@@ -39,8 +39,12 @@ struct GraphicsPipelineDesc {
 
   bool alphaBlend = false;  // SRC_ALPHA, ONE_MINUS_SRC_ALPHA
 
+  bool stencilTest = false;
+  VkStencilOpState stencil{};  // front and back alike
+
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: depth-only
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  VkFormat stencilFormat = VK_FORMAT_UNDEFINED;  // the depth format again when it has a stencil
   const char* name = "pipeline";
 };
 

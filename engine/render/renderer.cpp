@@ -2,14 +2,17 @@
 
 #include "gpu/context.hpp"
 #include "gpu/descriptors.hpp"
+#include "gpu/error.hpp"
 #include "gpu/offscreen_target.hpp"
-#include "gpu/pipeline.hpp"
 #include "gpu/texture.hpp"
 #include "interface.h"
 #include "render/gpu_mesh.hpp"
+#include "render/pipeline_cache.hpp"
+#include "render/shadow_maps.hpp"
+#include "scene/shadow_views.hpp"
 
+#include <algorithm>
 #include <cstring>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <unordered_map>
@@ -20,24 +23,12 @@ namespace gi = gpu_interface;
 
 namespace {
 
-// What makes two pipelines differ; only the keys a scene uses are ever built.
-struct PipelineKey {
-  ShadingMode shading;
-  bool textured;
-  bool cullBack;
-  Topology topology;
-  bool depthGreater;
-  auto operator<=>(const PipelineKey&) const = default;
-};
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-uint32_t shadingConstant(ShadingMode mode) {
-  switch (mode) {
-    case ShadingMode::Gouraud: return MOTORKA_SHADING_GOURAUD;
-    case ShadingMode::Npr: return MOTORKA_SHADING_NPR;
-    case ShadingMode::Phong: break;
-  }
-  return MOTORKA_SHADING_PHONG;
-}
+struct Push {
+  uint32_t objectIndex;
+  uint32_t view;  // 0: the camera; k: shadow view k - 1
+};
 
 gpu::SamplerDesc samplerFor(TextureFilter filter) {
   switch (filter) {
@@ -66,7 +57,36 @@ gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt) {
   return o;
 }
 
-gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights) {
+// What the frame needs from its lights: the shadow views of map-shadowed lights and the planar
+// shadow, if any.
+struct ShadowPlan {
+  std::vector<glm::mat4> views;
+  std::vector<glm::uvec4> perLight;  // LightData.shadow
+  std::optional<glm::mat4> planar;
+};
+
+ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
+  ShadowPlan plan;
+  for (const Light& light : lights) {
+    glm::uvec4 info(0);
+    if (light.shadow == ShadowTechnique::Map) {
+      std::vector<glm::mat4> views = shadowViews(light);
+      info = glm::uvec4(uint32_t(plan.views.size()), uint32_t(views.size()), light.hasCone() ? 1u : 0u, 0u);
+      plan.views.insert(plan.views.end(), views.begin(), views.end());
+    } else if (light.shadow == ShadowTechnique::Planar) {
+      if (plan.planar) throw std::invalid_argument("only one light can cast planar shadows");
+      plan.planar = planarShadowMatrix(scene.shadowPlane, light.position);
+    }
+    plan.perLight.push_back(info);
+  }
+  if (plan.views.size() > MOTORKA_MAX_SHADOW_VIEWS) {
+    throw std::invalid_argument("too many shadow views (" + std::to_string(plan.views.size()) + ", at most " +
+                                std::to_string(MOTORKA_MAX_SHADOW_VIEWS) + ": a point light takes 6, a cone light 1)");
+  }
+  return plan;
+}
+
+gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float mapSize) {
   if (lights.size() > MOTORKA_MAX_LIGHTS) throw std::invalid_argument("a scene has at most 8 lights");
   gi::FrameData f{};
   f.viewProj = scene.camera.projection() * scene.camera.view();
@@ -75,8 +95,11 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights) {
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
     f.lights[i] = {glm::vec4(l.La, 0.0f), glm::vec4(l.Le, 0.0f), l.position,
-                   glm::vec4(l.coneAxis, l.hasCone() ? l.coneCos : -2.0f)};
+                   glm::vec4(l.coneAxis, l.testsCone() ? l.coneCos : -2.0f), plan.perLight[i]};
   }
+  for (size_t i = 0; i < plan.views.size(); ++i) f.shadowViewProj[i] = plan.views[i];
+  f.planarShadow = plan.planar.value_or(glm::mat4(1.0f));
+  f.shadowParams = glm::vec4(1.0f / mapSize, scene.planarShadowOpacity, 0.0f, 0.0f);
   return f;
 }
 
@@ -93,40 +116,52 @@ struct Renderer::Impl {
   gpu::UniqueDescriptorSetLayout setLayout, textureLayout;
   gpu::UniquePipelineLayout pipelineLayout;
   gpu::UniqueDescriptorPool pool;
+  VkDescriptorSet set = VK_NULL_HANDLE;
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
   std::unordered_map<const Texture*, TextureBinding> textures;
   std::optional<TextureBinding> white;  // bound for untextured objects
-  VkDescriptorSet set = VK_NULL_HANDLE;
   gpu::Buffer frameBuffer;
   gpu::Buffer objectBuffer;
   size_t objectCapacity = 0;
-  gpu::UniqueShaderModule vertex, fragment;
-  std::map<PipelineKey, gpu::UniquePipeline> pipelines;
+  std::optional<PipelineCache> pipelines;
   // Holding the geometry keeps its address from being reused by another while the mesh is cached.
   std::unordered_map<const Geometry*, std::pair<std::shared_ptr<const Geometry>, GpuMesh>> meshes;
+  std::optional<ShadowMaps> shadowStandIn;  // one texel, bound when no light casts map shadows
+  std::optional<ShadowMaps> shadowMaps;
+  const ShadowMaps* boundShadows = nullptr;
   std::optional<gpu::OffscreenTarget> target;
+  gpu::UniqueQueryPool statisticsQuery;
   FrameStats stats;
 
   explicit Impl(gpu::Context& context) : ctx(context) {
-    constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     setLayout = gpu::createDescriptorSetLayout(
-        ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}});
+        ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
+              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
+              {MOTORKA_BINDING_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
     textureLayout = gpu::createDescriptorSetLayout(
         ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
-    pipelineLayout =
-        gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get()}, {{stages, 0, sizeof(uint32_t)}});
-    pool = gpu::createDescriptorPool(
-        ctx, 1, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}});
+    pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get()}, {{kStages, 0, sizeof(Push)}});
+    pool = gpu::createDescriptorPool(ctx, 1,
+                                     {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
     set = gpu::allocateDescriptorSet(ctx, pool.get(), setLayout.get());
     frameBuffer = gpu::createHostBuffer(ctx, sizeof(gi::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame data");
     gpu::writeBufferDescriptor(ctx, set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer.get());
-    vertex = gpu::createShaderModule(ctx, "surface.vert");
-    fragment = gpu::createShaderModule(ctx, "surface.frag");
+    pipelines.emplace(ctx, pipelineLayout.get());
     Image8 texel(1, 1);
     texel.set(0, 0, {255, 255, 255, 255});
     white.emplace(makeBinding(nullptr, texel, false, TextureFilter::Nearest));
+    shadowStandIn.emplace(ctx, 1, 1);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) { shadowStandIn->clearForReading(cmd); });
+    bindShadows(*shadowStandIn);
+  }
+
+  void bindShadows(const ShadowMaps& maps) {
+    if (boundShadows == &maps) return;
+    gpu::writeImageDescriptor(ctx, set, MOTORKA_BINDING_SHADOW_MAPS, maps.arrayView(), maps.sampler());
+    boundShadows = &maps;
   }
 
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
@@ -169,60 +204,147 @@ struct Renderer::Impl {
     return it->second.second;
   }
 
-  VkPipeline pipeline(const PipelineKey& key) {
-    auto it = pipelines.find(key);
-    if (it != pipelines.end()) return it->second.get();
-    gpu::GraphicsPipelineDesc desc;
-    desc.vertex = vertex.get();
-    desc.fragment = fragment.get();
-    desc.layout = pipelineLayout.get();
-    desc.specialization.values = {shadingConstant(key.shading), key.textured ? 1u : 0u};
-    desc.vertexBindings = {vertexBinding()};
-    desc.vertexAttributes = vertexAttributes();
-    desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
-                                                        : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
-    desc.primitiveRestart = key.topology == Topology::TriangleStrips;
-    // Tessellation winds front faces counter-clockwise in world space; the projection's y flip
-    // keeps them counter-clockwise in Vulkan's framebuffer coordinates.
-    desc.cullMode = key.cullBack ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
-    desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    desc.depthCompare = key.depthGreater ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
-    desc.colorFormat = gpu::kColorFormat;
-    desc.depthFormat = gpu::kDepthFormat;
-    desc.name = "surface";
-    return pipelines.emplace(key, gpu::createGraphicsPipeline(ctx, desc)).first->second.get();
+  void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat) {
+    const auto& limits = ctx.properties().limits;
+    if (width > limits.maxImageDimension2D || height > limits.maxImageDimension2D) {
+      throw std::invalid_argument("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                                  " exceeds the device's limit of " + std::to_string(limits.maxImageDimension2D));
+    }
+    if (target && target->extent().width == width && target->extent().height == height &&
+        target->depthFormat() == depthFormat) {
+      return;
+    }
+    target.reset();
+    target.emplace(ctx, VkExtent2D{width, height}, depthFormat);
   }
 
-  Image8 render(const Scene& scene, uint32_t width, uint32_t height) {
-    if (width == 0 || height == 0) throw std::invalid_argument("image size must be at least 1x1");
-    if (!target || target->extent().width != width || target->extent().height != height) {
-      target.reset();
-      target.emplace(ctx, VkExtent2D{width, height});
+  void ensureShadowMaps(uint32_t views, uint32_t size) {
+    if (views == 0) {
+      bindShadows(*shadowStandIn);
+      return;
     }
-    std::vector<DrawItem> draws = scene.collectDraws();
-    reserveObjects(draws.size());
+    if (!shadowMaps || shadowMaps->layers() != views || shadowMaps->size() != size) {
+      boundShadows = nullptr;
+      shadowMaps.reset();
+      shadowMaps.emplace(ctx, size, views);
+    }
+    bindShadows(*shadowMaps);
+  }
 
-    gi::FrameData frame = frameData(scene, scene.resolveLights());
+  struct Draw {
+    uint32_t index;  // into the object buffer
+    const GpuMesh* mesh;
+    VkDescriptorSet texture;
+    const DrawItem* item;
+  };
+
+  void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, uint32_t view, VkPipeline& bound,
+            VkDescriptorSet& boundTexture) {
+    if (pipeline != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      bound = pipeline;
+    }
+    if (d.texture != boundTexture) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_TEXTURE, 1,
+                              &d.texture, 0, nullptr);
+      boundTexture = d.texture;
+    }
+    Push push{d.index, view};
+    vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
+    VkDeviceSize offset = 0;
+    VkBuffer vb = d.mesh->vertices.get();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, d.mesh->indexCount, 1, 0, 0, 0);
+    ++stats.drawCalls;
+    stats.triangles += d.mesh->triangleCount;
+  }
+
+  static void setViewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
+    VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {width, height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+  }
+
+  void recordShadowPass(VkCommandBuffer cmd, const std::vector<Draw>& casters, uint32_t views) {
+    shadowMaps->beginWriting(cmd);
+    VkPipeline bound = VK_NULL_HANDLE;
+    VkDescriptorSet boundTexture = VK_NULL_HANDLE;
+    for (uint32_t view = 0; view < views; ++view) {
+      VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      depth.imageView = shadowMaps->layerView(view);
+      depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+      depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+      depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: far
+      VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+      rendering.renderArea = {{0, 0}, {shadowMaps->size(), shadowMaps->size()}};
+      rendering.layerCount = 1;
+      rendering.pDepthAttachment = &depth;
+      vkCmdBeginRendering(cmd, &rendering);
+      setViewport(cmd, shadowMaps->size(), shadowMaps->size());
+      for (const Draw& d : casters) {
+        PipelineKey key;
+        key.pass = Pass::ShadowDepth;
+        key.topology = d.mesh->topology;
+        key.depthFormat = kShadowFormat;
+        draw(cmd, d, pipelines->get(key), view + 1, bound, boundTexture);
+      }
+      vkCmdEndRendering(cmd);
+      ++stats.shadowViews;
+    }
+    shadowMaps->beginReading(cmd);
+  }
+
+  Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {
+    if (width == 0 || height == 0) throw std::invalid_argument("image size must be at least 1x1");
+    std::vector<DrawItem> items = scene.collectDraws();
+    std::vector<Light> lights = scene.resolveLights();
+    ShadowPlan plan = planShadows(scene, lights);
+    const bool planar = plan.planar.has_value();
+    const VkFormat depthFormat = planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
+    ensureTarget(width, height, depthFormat);
+    ensureShadowMaps(uint32_t(plan.views.size()), options.shadowMapSize);
+    reserveObjects(items.size());
+
+    gi::FrameData frame = frameData(scene, lights, plan, float(options.shadowMapSize));
     std::memcpy(frameBuffer.mapped, &frame, sizeof frame);
     gpu::flush(ctx, frameBuffer);
     auto* objects = static_cast<gi::ObjectData*>(objectBuffer.mapped);
-    for (size_t i = 0; i < draws.size(); ++i) objects[i] = objectData(draws[i], scene.coneExemptMask(draws[i].object));
+    for (size_t i = 0; i < items.size(); ++i) objects[i] = objectData(items[i], scene.coneExemptMask(items[i].object));
     gpu::flush(ctx, objectBuffer);
 
+    // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
+    std::vector<Draw> opaque, transparent, casters;
+    for (uint32_t i = 0; i < items.size(); ++i) {
+      Draw d{i, &mesh(items[i].geometry), textureSet(items[i].texture), &items[i]};
+      (items[i].material.alpha < 1.0f ? transparent : opaque).push_back(d);
+      if (items[i].castsShadow) casters.push_back(d);
+    }
+    const glm::dmat4 V(scene.camera.view());
+    auto viewDepth = [&](const Draw& d) { return (V * d.item->M * glm::dvec4(0, 0, 0, 1)).z; };
+    std::stable_sort(transparent.begin(), transparent.end(),
+                     [&](const Draw& a, const Draw& b) { return viewDepth(a) < viewDepth(b); });  // farthest (most negative z) first
+
     stats = {};
-    struct Prepared {
-      const GpuMesh* mesh;
-      VkPipeline pipeline;
-      VkDescriptorSet texture;
-    };
-    std::vector<Prepared> prepared;
-    for (const DrawItem& d : draws) {
-      const GpuMesh& m = mesh(d.geometry);
-      PipelineKey key{d.shading, d.texture != nullptr, d.geometry->closed(), m.topology, scene.camera.depthGreater()};
-      prepared.push_back({&m, pipeline(key), textureSet(d.texture)});
+    stats.transparentDraws = transparent.size();
+    const bool count = options.countFragments && ctx.pipelineStatistics();
+    if (count && !statisticsQuery) {
+      VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+      info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+      info.queryCount = 1;
+      info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
+      VkQueryPool poolHandle;
+      MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &poolHandle));
+      statisticsQuery = gpu::UniqueQueryPool(ctx.device(), poolHandle);
     }
 
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &set, 0, nullptr);
+      if (!plan.views.empty()) recordShadowPass(cmd, casters, uint32_t(plan.views.size()));
+      if (count) vkCmdResetQueryPool(cmd, statisticsQuery.get(), 0, 1);
+
       target->beginFrame(cmd);
       VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
       color.imageView = target->color().view.get();
@@ -232,7 +354,7 @@ struct Renderer::Impl {
       color.clearValue.color = {{scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a}};
       VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
       depth.imageView = target->depth().view.get();
-      depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+      depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
       depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
       depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
       depth.clearValue.depthStencil = {scene.camera.clearDepth(), 0};
@@ -242,40 +364,59 @@ struct Renderer::Impl {
       rendering.colorAttachmentCount = 1;
       rendering.pColorAttachments = &color;
       rendering.pDepthAttachment = &depth;
+      rendering.pStencilAttachment = target->hasStencil() ? &depth : nullptr;
+      if (count) vkCmdBeginQuery(cmd, statisticsQuery.get(), 0, 0);
       vkCmdBeginRendering(cmd, &rendering);
+      setViewport(cmd, width, height);
 
-      VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-      VkRect2D scissor{{0, 0}, {width, height}};
-      vkCmdSetViewport(cmd, 0, 1, &viewport);
-      vkCmdSetScissor(cmd, 0, 1, &scissor);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &set, 0, nullptr);
       VkPipeline bound = VK_NULL_HANDLE;
       VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-      for (uint32_t i = 0; i < prepared.size(); ++i) {
-        if (prepared[i].pipeline != bound) {
-          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, prepared[i].pipeline);
-          bound = prepared[i].pipeline;
+      auto colorKey = [&](const Draw& d) {
+        PipelineKey key;
+        key.shading = d.item->shading;
+        key.textured = d.item->texture != nullptr;
+        key.cullBack = options.cullBackFaces && d.item->geometry->closed();
+        key.topology = d.mesh->topology;
+        key.depthGreater = scene.camera.depthGreater();
+        key.depthFormat = depthFormat;
+        return key;
+      };
+      for (const Draw& d : opaque) {
+        PipelineKey key = colorKey(d);
+        if (planar && d.item->shadowPlane) key.stencil = Stencil::Mark;
+        draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
+      }
+      if (planar) {
+        // The seed's ShadowShader: every caster flattened onto the plane from the light, dark,
+        // only where the plane was drawn, each pixel once.
+        for (const Draw& d : casters) {
+          PipelineKey key;
+          key.pass = Pass::PlanarShadow;
+          key.topology = d.mesh->topology;
+          key.depthGreater = scene.camera.depthGreater();
+          key.stencil = Stencil::Once;
+          key.depthFormat = depthFormat;
+          draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
+          ++stats.planarShadows;
         }
-        if (prepared[i].texture != boundTexture) {
-          vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_TEXTURE, 1,
-                                  &prepared[i].texture, 0, nullptr);
-          boundTexture = prepared[i].texture;
-        }
-        const GpuMesh& m = *prepared[i].mesh;
-        vkCmdPushConstants(cmd, pipelineLayout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(uint32_t), &i);
-        VkDeviceSize offset = 0;
-        VkBuffer vb = m.vertices.get();
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-        vkCmdBindIndexBuffer(cmd, m.indices.get(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, m.indexCount, 1, 0, 0, 0);
-        ++stats.drawCalls;
-        stats.triangles += m.triangleCount;
+      }
+      for (const Draw& d : transparent) {
+        PipelineKey key = colorKey(d);
+        key.blend = true;
+        key.cullBack = false;  // the far side of a transparent solid shows through its near side
+        draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
       }
       vkCmdEndRendering(cmd);
+      if (count) vkCmdEndQuery(cmd, statisticsQuery.get(), 0);
       target->recordReadback(cmd);
     });
-    stats.pipelines = pipelines.size();
+    if (count) {
+      uint64_t invocations = 0;
+      MOTORKA_VK(vkGetQueryPoolResults(ctx.device(), statisticsQuery.get(), 0, 1, sizeof invocations, &invocations,
+                                       sizeof invocations, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+      stats.fragmentInvocations = invocations;
+    }
+    stats.pipelines = pipelines->size();
     return target->read(ctx);
   }
 };
@@ -283,7 +424,9 @@ struct Renderer::Impl {
 Renderer::Renderer(gpu::Context& ctx) : impl_(std::make_unique<Impl>(ctx)) {}
 Renderer::~Renderer() = default;
 
-Image8 Renderer::render(const Scene& scene, uint32_t width, uint32_t height) { return impl_->render(scene, width, height); }
+Image8 Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {
+  return impl_->render(scene, width, height, options);
+}
 const FrameStats& Renderer::lastFrame() const { return impl_->stats; }
 
 }  // namespace motorka::render

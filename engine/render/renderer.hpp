@@ -1,5 +1,10 @@
 #pragma once
 // Turns a Scene into a frame. Vulkan stays behind this interface: callers see scenes and images.
+//
+// The frame is made of the passes the scene needs, and no others: a shadow pass (depth from every
+// view of every light that casts map shadows) only if some light does; the opaque pass; the seed's
+// planar shadows (with a stencil) only if some light casts them; a blended pass for materials with
+// alpha < 1, drawn back to front, only if there are any.
 #include "image/image.hpp"
 #include "scene/scene.hpp"
 
@@ -12,10 +17,20 @@ class Context;
 
 namespace motorka::render {
 
+struct RenderOptions {
+  bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
+  bool countFragments = false;   // count fragment shader invocations of the main pass
+  uint32_t shadowMapSize = 2048;  // texels per side of each shadow view
+};
+
 struct FrameStats {
   size_t drawCalls = 0;
   size_t triangles = 0;
-  size_t pipelines = 0;  // pipelines created so far (one per key the scenes used)
+  size_t pipelines = 0;         // pipelines created so far (one per key the scenes used)
+  size_t shadowViews = 0;       // depth passes rendered from lights
+  size_t planarShadows = 0;     // casters flattened onto the shadow plane
+  size_t transparentDraws = 0;  // objects in the blended pass
+  uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count
 };
 
 class Renderer {
@@ -26,7 +41,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders `scene` at width x height (the camera's aspect is taken as given) and reads it back.
-  Image8 render(const Scene& scene, uint32_t width, uint32_t height);
+  Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options = {});
   const FrameStats& lastFrame() const;
 
  private:

@@ -6,6 +6,11 @@ namespace motorka {
 
 class Object;
 
+// How a light's shadows are made: not at all, by a shadow map (a perspective map for a cone light,
+// six cube faces for a point light), or by the seed's planar projection onto the scene's shadow
+// plane (cheap, for shadows that fall only on a plane).
+enum class ShadowTechnique { None, Map, Planar };
+
 // A light as the course has it: ambient La, emitted Le and a homogeneous world position
 // (w = 1: point light at xyz; w = 0: directional light from direction xyz).
 struct Light {
@@ -17,6 +22,10 @@ struct Light {
   // light to it is within acos(coneCos) of coneAxis. coneCos <= -1 means no cone.
   glm::vec3 coneAxis{0.0f, -1.0f, 0.0f};
   float coneCos = -2.0f;
+  // false: the cone only frames the light's shadow map, and the map decides what is lit (the
+  // lamp with --lamp-shadow map: its shade's geometry blocks the light instead of the angle test).
+  bool coneTest = true;
+  ShadowTechnique shadow = ShadowTechnique::None;
 
   // A light mounted on an object follows the hierarchy: each frame its position, axis and cone
   // are computed from that object's M, the same matrix the shaders use (see Scene::resolveLights).
@@ -31,6 +40,7 @@ struct Light {
   } mount;
 
   bool hasCone() const { return coneCos > -1.0f; }
+  bool testsCone() const { return hasCone() && coneTest; }
 };
 
 }  // namespace motorka

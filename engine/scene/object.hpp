@@ -41,6 +41,8 @@ struct DrawItem {
   std::shared_ptr<const Texture> texture;  // null: untextured
   ShadingMode shading;
   std::optional<FlagWave> wave;
+  bool castsShadow;
+  bool shadowPlane;
   const class Object* object;
   std::string name;
 };
@@ -53,6 +55,8 @@ class Object {
   std::shared_ptr<const Texture> texture;
   ShadingMode shading = ShadingMode::Phong;
   bool visible = true;  // a hidden object still places its children and mounted lights
+  bool castsShadow = true;    // opaque objects cast shadows in shadow maps and planar shadows
+  bool shadowPlane = false;   // the surface that planar shadows fall on (the ground)
   std::optional<FlagWave> wave;  // set: the geometry is the flag's (u, v) grid, waved on the GPU
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;

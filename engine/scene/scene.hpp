@@ -25,6 +25,9 @@ struct Scene {
   std::vector<Light> lights;  // at most 8
   std::vector<std::unique_ptr<Object>> objects;
   glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+  // The plane (n, d: n.x + d = 0) that planar shadows fall on, and how dark they are.
+  glm::vec4 shadowPlane{0.0f, 1.0f, 0.0f, 0.0f};
+  float planarShadowOpacity = 0.5f;
 
   // Every visible object to draw this frame, with its composed M and Minv.
   std::vector<DrawItem> collectDraws() const;

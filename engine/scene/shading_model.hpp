@@ -21,7 +21,7 @@ inline glm::dvec3 lightVector(const Light& light, const glm::dvec3& worldPos) {
 
 // The lamp's angle test: does the light's Le reach `worldPos`? Always, without a cone.
 inline bool insideCone(const Light& light, const glm::dvec3& worldPos) {
-  if (!light.hasCone() || light.position.w == 0.0f) return true;
+  if (!light.testsCone() || light.position.w == 0.0f) return true;
   glm::dvec3 toPoint = worldPos - glm::dvec3(light.position);
   double length = glm::length(toPoint);
   if (length == 0.0) return true;  // at the light itself

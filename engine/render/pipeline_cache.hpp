@@ -1,0 +1,44 @@
+#pragma once
+// One pipeline per key a scene actually uses, built on first use and kept.
+#include "geometry/mesh_data.hpp"
+#include "gpu/pipeline.hpp"
+#include "scene/shading_model.hpp"
+
+#include <map>
+
+namespace motorka::render {
+
+enum class Pass { Color, ShadowDepth, PlanarShadow };
+enum class Stencil {
+  None,
+  Mark,  // write 1 where drawn (the shadow plane)
+  Once,  // draw only where 1, then bump it to 2: each pixel darkened once (planar shadows)
+};
+
+struct PipelineKey {
+  Pass pass = Pass::Color;
+  ShadingMode shading = ShadingMode::Phong;
+  bool textured = false;
+  bool cullBack = false;
+  Topology topology = Topology::TriangleStrips;
+  bool depthGreater = true;  // reversed-Z
+  bool blend = false;        // transparent: alpha blended, no depth writes
+  Stencil stencil = Stencil::None;
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  auto operator<=>(const PipelineKey&) const = default;
+};
+
+class PipelineCache {
+ public:
+  PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout);
+  VkPipeline get(const PipelineKey& key);
+  size_t size() const { return pipelines_.size(); }
+
+ private:
+  const gpu::Context& ctx_;
+  VkPipelineLayout layout_;
+  gpu::UniqueShaderModule vertex_, fragment_;
+  std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
+};
+
+}  // namespace motorka::render

@@ -1,0 +1,36 @@
+// Shadow-map lookups. Every shadow view is one layer of a sampler2DArrayShadow with its own matrix:
+// a cone light has one perspective view along its axis; a point light has six 90-degree views,
+// the faces of a cube, chosen by the major axis of the direction from the light. Depth is
+// reversed-Z like the camera's, so a point is lit when its depth is >= the stored one. 3x3 taps
+// of the comparison sampler (PCF) soften the edge by about a texel.
+
+// The layer and clip position of `worldPos` in light i's shadow views.
+uint shadowLayer(LightData light, vec3 worldPos) {
+  if (light.shadow.y == 1u) return light.shadow.x;
+  vec3 d = worldPos - light.position.xyz;
+  vec3 a = abs(d);
+  uint face = (a.x >= a.y && a.x >= a.z) ? (d.x >= 0.0 ? 0u : 1u)
+            : (a.y >= a.z)               ? (d.y >= 0.0 ? 2u : 3u)
+                                         : (d.z >= 0.0 ? 4u : 5u);
+  return light.shadow.x + face;
+}
+
+// 1: lit, 0: in shadow, between: the edge.
+float shadowFactor(LightData light, vec3 worldPos) {
+  if (light.shadow.y == 0u) return 1.0;
+  uint layer = shadowLayer(light, worldPos);
+  vec4 clip = frame.shadowViewProj[layer] * vec4(worldPos, 1.0);
+  float outside = light.shadow.z != 0u ? 0.0 : 1.0;
+  if (clip.w <= 0.0) return outside;
+  vec3 ndc = clip.xyz / clip.w;
+  vec2 uv = ndc.xy * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z < 0.0) return outside;
+  float step = frame.shadowParams.x, lit = 0.0;
+  for (int y = -1; y <= 1; ++y) {
+    for (int x = -1; x <= 1; ++x) {
+      // textureGrad works in the vertex stage too (Gouraud); the map has one level.
+      lit += textureGrad(shadowMaps, vec4(uv + vec2(x, y) * step, float(layer), ndc.z), vec2(0.0), vec2(0.0));
+    }
+  }
+  return lit / 9.0;
+}
