@@ -15,8 +15,19 @@
 namespace motorka::app {
 namespace {
 
+ShadowTechnique parseShadows(const std::string& text) {
+  if (text == "none") return ShadowTechnique::None;
+  if (text == "planar") return ShadowTechnique::Planar;
+  if (text == "map") return ShadowTechnique::Map;
+  throw std::invalid_argument("shadows '" + text + "' is not none, planar or map");
+}
+
 Scene buildScene(const RenderOptions& options, double time) {
-  if (options.scene == "luxo") return makeLuxoScene({options.tessellation, time});
+  if (options.scene == "luxo") {
+    LuxoOptions luxo{options.tessellation, time, parseShadows(options.shadows),
+                     options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone, options.glass};
+    return makeLuxoScene(luxo);
+  }
   if (options.scene == "gallery") return makeGalleryScene({options.tessellation, time, options.mesh});
   if (options.scene == "slice") {
     Scene scene = makeSliceScene(options.tessellation);
@@ -53,6 +64,17 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->capture_default_str();
   render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
   render->add_option("--mesh", options.mesh, "An OBJ file to show in the gallery scene");
+  render->add_option("--shadows", options.shadows, "luxo: how the lamp shadows the second light: none, planar or map")
+      ->check(CLI::IsMember({"none", "planar", "map"}))
+      ->capture_default_str();
+  render->add_option("--lamp-shadow", options.lampShadow,
+                     "luxo: the lamp's own light, by the angle test (cone) or a shadow map of its shade (map)")
+      ->check(CLI::IsMember({"cone", "map"}))
+      ->capture_default_str();
+  render->add_flag("--glass", options.glass, "luxo: add a translucent glass pane (blended pass)");
+  render->add_option("--depth", options.depth, "Depth: reversed (reversed-Z float) or standard")
+      ->check(CLI::IsMember({"reversed", "standard"}))
+      ->capture_default_str();
   render->add_option("--frames", options.frames, "Render frames A to B-1 of the animation (A:B)");
   render->add_option("--fps", options.fps, "Frames per second for --frames")->capture_default_str();
 }
@@ -67,6 +89,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   }
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
+  const bool luxoOnly = options.glass || options.shadows != "map" || options.lampShadow != "cone";
+  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--shadows, --lamp-shadow and --glass are for --scene luxo");
   if (!options.mesh.empty() && options.scene != "gallery") {
     throw std::invalid_argument("--mesh is shown by --scene gallery");
   }
@@ -82,6 +106,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     Scene scene = buildScene(options, time);
     scene.setShading(shading);
     scene.camera.aspect = float(size.width) / float(size.height);
+    scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
     Image8 image = renderer.render(scene, size.width, size.height);
     std::string path = sequence ? formatFrame(out, frame) : out;
     writePng(path, image);

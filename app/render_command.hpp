@@ -14,6 +14,10 @@ struct RenderOptions {
   std::string shading = "phong";
   std::string frames;            // "A:B": frames A to B-1
   std::string mesh;              // an OBJ for the gallery
+  std::string shadows = "map";   // luxo: none, planar or map
+  std::string lampShadow = "cone";
+  std::string depth = "reversed";
+  bool glass = false;
   int tessellation = 32;
   double time = 0.0;
   double fps = 30.0;

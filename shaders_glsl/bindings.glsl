@@ -9,7 +9,7 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
-layout(set = 0, binding = MOTORKA_BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadowMaps;
+layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow shadowMaps;
 
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
 

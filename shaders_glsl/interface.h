@@ -7,7 +7,8 @@
 #define MOTORKA_MAX_LIGHTS 8
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
-#define MOTORKA_BINDING_SHADOW_MAPS 2  // sampler2DArrayShadow: every light's shadow views, one layer each
+#define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per shadow view
+                                   // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
 #define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
 

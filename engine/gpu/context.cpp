@@ -109,7 +109,10 @@ ContextOptions optionsFromEnvironment() {
 }
 
 void ValidationLog::add(std::string message) {
-  if (echo_) std::fprintf(stderr, "motorka: validation: %s\n", message.c_str());
+  constexpr size_t kShown = 10;  // the first few say what is wrong; the rest are counted
+  size_t seen = count_.load();
+  if (echo_ && seen < kShown) std::fprintf(stderr, "motorka: validation: %s\n", message.c_str());
+  if (echo_ && seen == kShown) std::fprintf(stderr, "motorka: validation: (further messages are counted, not shown)\n");
   std::lock_guard lock(mutex_);
   messages_.push_back(std::move(message));
   ++count_;

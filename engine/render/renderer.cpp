@@ -113,10 +113,13 @@ struct TextureBinding {
 
 struct Renderer::Impl {
   gpu::Context& ctx;
-  gpu::UniqueDescriptorSetLayout setLayout, textureLayout;
+  gpu::UniqueDescriptorSetLayout setLayout, textureLayout, shadowLayout;
   gpu::UniquePipelineLayout pipelineLayout;
   gpu::UniqueDescriptorPool pool;
   VkDescriptorSet set = VK_NULL_HANDLE;
+  // Set 2: the stand-in while drawing shadow maps (the depth pass's vertex stage declares the
+  // sampler too), the shadow maps when shading.
+  VkDescriptorSet standInSet = VK_NULL_HANDLE, shadowSet = VK_NULL_HANDLE;
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
   std::unordered_map<const Texture*, TextureBinding> textures;
@@ -137,16 +140,20 @@ struct Renderer::Impl {
   explicit Impl(gpu::Context& context) : ctx(context) {
     setLayout = gpu::createDescriptorSetLayout(
         ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
-              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
-              {MOTORKA_BINDING_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
+              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr}});
+    shadowLayout = gpu::createDescriptorSetLayout(
+        ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
     textureLayout = gpu::createDescriptorSetLayout(
         ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
-    pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get()}, {{kStages, 0, sizeof(Push)}});
-    pool = gpu::createDescriptorPool(ctx, 1,
+    pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get(), shadowLayout.get()},
+                                               {{kStages, 0, sizeof(Push)}});
+    pool = gpu::createDescriptorPool(ctx, 3,
                                      {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}});
+                                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
     set = gpu::allocateDescriptorSet(ctx, pool.get(), setLayout.get());
+    standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
+    shadowSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
     frameBuffer = gpu::createHostBuffer(ctx, sizeof(gi::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame data");
     gpu::writeBufferDescriptor(ctx, set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer.get());
     pipelines.emplace(ctx, pipelineLayout.get());
@@ -155,12 +162,13 @@ struct Renderer::Impl {
     white.emplace(makeBinding(nullptr, texel, false, TextureFilter::Nearest));
     shadowStandIn.emplace(ctx, 1, 1);
     ctx.submitAndWait([&](VkCommandBuffer cmd) { shadowStandIn->clearForReading(cmd); });
+    gpu::writeImageDescriptor(ctx, standInSet, 0, shadowStandIn->arrayView(), shadowStandIn->sampler());
     bindShadows(*shadowStandIn);
   }
 
   void bindShadows(const ShadowMaps& maps) {
     if (boundShadows == &maps) return;
-    gpu::writeImageDescriptor(ctx, set, MOTORKA_BINDING_SHADOW_MAPS, maps.arrayView(), maps.sampler());
+    gpu::writeImageDescriptor(ctx, shadowSet, 0, maps.arrayView(), maps.sampler());
     boundShadows = &maps;
   }
 
@@ -342,7 +350,13 @@ struct Renderer::Impl {
 
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &set, 0, nullptr);
-      if (!plan.views.empty()) recordShadowPass(cmd, casters, uint32_t(plan.views.size()));
+      if (!plan.views.empty()) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
+                                &standInSet, 0, nullptr);
+        recordShadowPass(cmd, casters, uint32_t(plan.views.size()));
+      }
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
+                              &shadowSet, 0, nullptr);
       if (count) vkCmdResetQueryPool(cmd, statisticsQuery.get(), 0, 1);
 
       target->beginFrame(cmd);
@@ -383,7 +397,7 @@ struct Renderer::Impl {
       };
       for (const Draw& d : opaque) {
         PipelineKey key = colorKey(d);
-        if (planar && d.item->shadowPlane) key.stencil = Stencil::Mark;
+        if (planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
         draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
       }
       if (planar) {

@@ -61,6 +61,8 @@ Scene makeLuxoScene(const LuxoOptions& options) {
   ground->transform.axis = {1, 0, 0};
   ground->transform.angle = -std::numbers::pi_v<float> / 2;
   ground->texture = makeCheckerboard(12, 12);
+  ground->castsShadow = false;
+  ground->planarShadowReceiver = true;  // planar shadows fall on it
   scene.add(std::move(ground));
 
   // The lamp. Heights: base 0.3, joint 1 at 0.3, rod 1 of 1.6, rod 2 of 1.4.
@@ -95,16 +97,35 @@ Scene makeLuxoScene(const LuxoOptions& options) {
   lamplight.mount.localPosition = {0.0f, float(Paraboloid::focusHeight()), 0.0f, 1.0f};
   lamplight.mount.localAxis = {0, 1, 0};
   lamplight.mount.localRim = {float(shadeSurface->rimRadius()), float(shadeSurface->rimRadius() * shadeSurface->rimRadius()), 0};
-  lamplight.mount.housing = &shade;
   lamplight.coneCos = 0.0f;  // replaced from the hierarchy each frame
+  if (options.lampShadow == LampShadow::Map) {
+    lamplight.coneTest = false;  // the cone only frames the map
+    lamplight.shadow = ShadowTechnique::Map;
+  } else {
+    lamplight.mount.housing = &shade;
+  }
   scene.lights.push_back(lamplight);
   // The second point light and the ambient light.
-  scene.lights.push_back({glm::vec3(0.12f), glm::vec3(0.45f, 0.45f, 0.55f), glm::vec4(-4.0f, 7.0f, 3.0f, 1.0f)});
+  Light second{glm::vec3(0.12f), glm::vec3(0.45f, 0.45f, 0.55f), glm::vec4(-4.0f, 7.0f, 3.0f, 1.0f)};
+  second.shadow = options.shadows;
+  scene.lights.push_back(second);
+  scene.shadowPlane = {0.0f, 1.0f, 0.0f, 0.0f};  // the ground, y = 0
 
   joint2->add(std::move(joint3));
   joint1->add(std::move(joint2));
   lamp->add(std::move(joint1));
   scene.add(std::move(lamp));
+
+  if (options.glass) {
+    // A pane of glass standing on the ground in front of the lamp: drawn in the blended pass.
+    auto glass = part(luxo::kGlass, std::make_shared<SurfaceGeometry>(std::make_shared<Plane>(), 1, 1, false),
+                      Material{glm::vec3(0.1f, 0.15f, 0.2f), glm::vec3(0.5f, 0.75f, 0.95f), glm::vec3(0.8f), 80.0f, 0.4f},
+                      {1.2f, 0.9f, 1.0f}, {1.6f, 0.9f, 1.2f});
+    glass->transform.axis = {0, 1, 0};
+    glass->transform.angle = 0.9f;
+    glass->castsShadow = false;
+    scene.add(std::move(glass));
+  }
   scene.animate(0.0, options.time);
   return scene;
 }

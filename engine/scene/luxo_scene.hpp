@@ -16,9 +16,18 @@
 
 namespace motorka {
 
+enum class LampShadow {
+  Cone,  // the seed's angle test: the lamp lights what lies inside its shade's opening
+  Map,   // a perspective shadow map from the focus: the shade's own geometry blocks the light
+};
+
 struct LuxoOptions {
   int tessellation = 32;  // N = M for every curved surface and the ground
   double time = 0.0;      // seconds
+  // How the lamp's parts shadow the second light onto the ground.
+  ShadowTechnique shadows = ShadowTechnique::Map;
+  LampShadow lampShadow = LampShadow::Cone;
+  bool glass = false;  // a translucent glass pane stands on the ground beside the lamp
 };
 
 Scene makeLuxoScene(const LuxoOptions& options = {});
@@ -31,7 +40,9 @@ inline constexpr const char* kJoint1 = "joint1";
 inline constexpr const char* kJoint2 = "joint2";
 inline constexpr const char* kJoint3 = "joint3";
 inline constexpr const char* kShade = "shade";
-inline constexpr size_t kLampLight = 0;  // index of the light at the shade's focus
+inline constexpr const char* kGlass = "glass";
+inline constexpr size_t kLampLight = 0;    // index of the light at the shade's focus
+inline constexpr size_t kSecondLight = 1;  // the other point light
 }  // namespace luxo
 
 // A joint of the lamp: a transform node whose rotation angle is a closed-form function of time,

@@ -10,7 +10,7 @@ void Object::draw(RenderState state, std::vector<DrawItem>& out) const {
   state.texture = texture;
   if (geometry && visible) {
     out.push_back({geometry, state.M, state.Minv, state.material, state.texture, shading, wave,
-                   castsShadow && material.alpha >= 1.0f, shadowPlane, this, name});
+                   castsShadow && material.alpha >= 1.0f, planarShadowReceiver, this, name});
   }
   for (const auto& child : children) child->draw(state, out);
 }

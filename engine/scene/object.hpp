@@ -42,7 +42,7 @@ struct DrawItem {
   ShadingMode shading;
   std::optional<FlagWave> wave;
   bool castsShadow;
-  bool shadowPlane;
+  bool planarShadowReceiver;
   const class Object* object;
   std::string name;
 };
@@ -56,7 +56,7 @@ class Object {
   ShadingMode shading = ShadingMode::Phong;
   bool visible = true;  // a hidden object still places its children and mounted lights
   bool castsShadow = true;    // opaque objects cast shadows in shadow maps and planar shadows
-  bool shadowPlane = false;   // the surface that planar shadows fall on (the ground)
+  bool planarShadowReceiver = false;  // the surface that planar shadows fall on (the ground)
   std::optional<FlagWave> wave;  // set: the geometry is the flag's (u, v) grid, waved on the GPU
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;
