@@ -9,6 +9,10 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
+layout(std430, set = 0, binding = MOTORKA_BINDING_COUNTERS) buffer Counters {
+  uint fragments;
+} counters;
+
 layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow shadowMaps;
 
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
@@ -21,3 +25,4 @@ layout(push_constant) uniform Push {
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
 layout(constant_id = MOTORKA_SPEC_TEXTURED) const bool kTextured = false;
 layout(constant_id = MOTORKA_SPEC_PASS) const int kPass = MOTORKA_PASS_COLOR;
+layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;

@@ -7,6 +7,7 @@
 #define MOTORKA_MAX_LIGHTS 8
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
+#define MOTORKA_BINDING_COUNTERS 2  // uint counters, written by counting pipelines only
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
@@ -22,6 +23,7 @@
 #define MOTORKA_PASS_COLOR 0          //   shaded colour
 #define MOTORKA_PASS_SHADOW_DEPTH 1   //   depth from a light (push.view selects the shadow view)
 #define MOTORKA_PASS_PLANAR_SHADOW 2  //   the seed's planar shadow: geometry flattened onto the plane, dark
+#define MOTORKA_SPEC_COUNT 3  // 1: every fragment shader invocation adds one to counters.fragments
 
 #define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
 #define MOTORKA_DEFORM_FLAG 1u     // ObjectData.flags.z: the vertex stage evaluates the course's flag

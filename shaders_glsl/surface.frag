@@ -13,6 +13,9 @@ layout(location = 4) in vec3 gouraudSpecular;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  // The counter's store makes depth testing happen after shading in counting pipelines, so they
+  // count every rasterized fragment: what culling saves, not what early depth tests save.
+  if (kCountFragments) atomicAdd(counters.fragments, 1u);
   if (kPass == MOTORKA_PASS_PLANAR_SHADOW) {
     outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);  // the seed's ShadowShader: dark
     return;

@@ -258,11 +258,12 @@ void Context::createDevice() {
   f13.dynamicRendering = VK_TRUE;
   f13.synchronization2 = VK_TRUE;
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-  // Optional: counting shaded fragments (tests and the benchmark), when the device can.
+  // Optional: counting shaded fragments with an atomic counter (tests and the benchmark). The
+  // pipeline-statistics query would do, but lavapipe 22.3 crashes executing one.
   VkPhysicalDeviceFeatures supported;
   vkGetPhysicalDeviceFeatures(physical_, &supported);
-  features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
-  pipelineStatistics_ = supported.pipelineStatisticsQuery == VK_TRUE;
+  features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
+  fragmentCounting_ = supported.fragmentStoresAndAtomics == VK_TRUE;
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   info.queueCreateInfoCount = 1;

@@ -59,7 +59,7 @@ class Context {
   std::string deviceName() const { return properties_.deviceName; }
   std::string driverDescription() const;  // driver name and info, e.g. "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
   bool validationEnabled() const { return validation_; }
-  bool pipelineStatistics() const { return pipelineStatistics_; }  // the feature is enabled
+  bool fragmentCounting() const { return fragmentCounting_; }  // fragmentStoresAndAtomics is enabled
 
   // Validation warnings and errors seen so far (0 when validation is off).
   size_t validationMessageCount() const { return log_->count(); }
@@ -79,7 +79,7 @@ class Context {
 
   std::shared_ptr<ValidationLog> log_;
   bool validation_ = false;
-  bool pipelineStatistics_ = false;
+  bool fragmentCounting_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;

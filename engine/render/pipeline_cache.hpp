@@ -24,6 +24,7 @@ struct PipelineKey {
   bool depthGreater = true;  // reversed-Z
   bool blend = false;        // transparent: alpha blended, no depth writes
   Stencil stencil = Stencil::None;
+  bool countFragments = false;
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   auto operator<=>(const PipelineKey&) const = default;
 };

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include "gpu/barriers.hpp"
 #include "gpu/context.hpp"
 #include "gpu/descriptors.hpp"
 #include "gpu/error.hpp"
@@ -125,6 +126,7 @@ struct Renderer::Impl {
   std::unordered_map<const Texture*, TextureBinding> textures;
   std::optional<TextureBinding> white;  // bound for untextured objects
   gpu::Buffer frameBuffer;
+  gpu::Buffer counterBuffer;
   gpu::Buffer objectBuffer;
   size_t objectCapacity = 0;
   std::optional<PipelineCache> pipelines;
@@ -134,13 +136,13 @@ struct Renderer::Impl {
   std::optional<ShadowMaps> shadowMaps;
   const ShadowMaps* boundShadows = nullptr;
   std::optional<gpu::OffscreenTarget> target;
-  gpu::UniqueQueryPool statisticsQuery;
   FrameStats stats;
 
   explicit Impl(gpu::Context& context) : ctx(context) {
     setLayout = gpu::createDescriptorSetLayout(
         ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
-              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr}});
+              {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
+              {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
     shadowLayout = gpu::createDescriptorSetLayout(
         ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
     textureLayout = gpu::createDescriptorSetLayout(
@@ -149,13 +151,15 @@ struct Renderer::Impl {
                                                {{kStages, 0, sizeof(Push)}});
     pool = gpu::createDescriptorPool(ctx, 3,
                                      {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+                                      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2},
                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
     set = gpu::allocateDescriptorSet(ctx, pool.get(), setLayout.get());
     standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
     shadowSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
     frameBuffer = gpu::createHostBuffer(ctx, sizeof(gi::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame data");
     gpu::writeBufferDescriptor(ctx, set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameBuffer.get());
+    counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
+    gpu::writeBufferDescriptor(ctx, set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
     pipelines.emplace(ctx, pipelineLayout.get());
     Image8 texel(1, 1);
     texel.set(0, 0, {255, 255, 255, 255});
@@ -337,15 +341,10 @@ struct Renderer::Impl {
 
     stats = {};
     stats.transparentDraws = transparent.size();
-    const bool count = options.countFragments && ctx.pipelineStatistics();
-    if (count && !statisticsQuery) {
-      VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-      info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
-      info.queryCount = 1;
-      info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
-      VkQueryPool poolHandle;
-      MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &poolHandle));
-      statisticsQuery = gpu::UniqueQueryPool(ctx.device(), poolHandle);
+    const bool count = options.countFragments && ctx.fragmentCounting();
+    if (count) {
+      std::memset(counterBuffer.mapped, 0, 16);
+      gpu::flush(ctx, counterBuffer);
     }
 
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -357,7 +356,6 @@ struct Renderer::Impl {
       }
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
                               &shadowSet, 0, nullptr);
-      if (count) vkCmdResetQueryPool(cmd, statisticsQuery.get(), 0, 1);
 
       target->beginFrame(cmd);
       VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -379,7 +377,6 @@ struct Renderer::Impl {
       rendering.pColorAttachments = &color;
       rendering.pDepthAttachment = &depth;
       rendering.pStencilAttachment = target->hasStencil() ? &depth : nullptr;
-      if (count) vkCmdBeginQuery(cmd, statisticsQuery.get(), 0, 0);
       vkCmdBeginRendering(cmd, &rendering);
       setViewport(cmd, width, height);
 
@@ -393,6 +390,7 @@ struct Renderer::Impl {
         key.topology = d.mesh->topology;
         key.depthGreater = scene.camera.depthGreater();
         key.depthFormat = depthFormat;
+        key.countFragments = count;
         return key;
       };
       for (const Draw& d : opaque) {
@@ -421,14 +419,15 @@ struct Renderer::Impl {
         draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
       }
       vkCmdEndRendering(cmd);
-      if (count) vkCmdEndQuery(cmd, statisticsQuery.get(), 0);
       target->recordReadback(cmd);
+      if (count) {
+        gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+      }
     });
     if (count) {
-      uint64_t invocations = 0;
-      MOTORKA_VK(vkGetQueryPoolResults(ctx.device(), statisticsQuery.get(), 0, 1, sizeof invocations, &invocations,
-                                       sizeof invocations, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-      stats.fragmentInvocations = invocations;
+      gpu::invalidate(ctx, counterBuffer);
+      stats.fragmentInvocations = *static_cast<const uint32_t*>(counterBuffer.mapped);
     }
     stats.pipelines = pipelines->size();
     return target->read(ctx);

@@ -19,7 +19,7 @@ namespace motorka::render {
 
 struct RenderOptions {
   bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
-  bool countFragments = false;   // count fragment shader invocations of the main pass
+  bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
   uint32_t shadowMapSize = 2048;  // texels per side of each shadow view
 };
 

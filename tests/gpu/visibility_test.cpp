@@ -15,7 +15,7 @@ namespace {
 class Visibility : public GpuTest {};
 
 TEST_F(Visibility, CullingKeepsTheImageAndShadesFewerFragments) {
-  if (!context().pipelineStatistics()) GTEST_SKIP() << "the device cannot count fragments";
+  ASSERT_TRUE(context().fragmentCounting()) << "lavapipe can count fragments";
   Scene scene = makeSliceScene(64);
   scene.objects.erase(scene.objects.begin());  // the closed sphere alone
   scene.camera.aspect = 4.0f / 3.0f;
