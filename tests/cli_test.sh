@@ -56,6 +56,18 @@ for shading in gouraud phong npr; do
 done
 cmp -s "$dir/luxo_phong.png" "$dir/luxo_gouraud.png" && fail "phong and gouraud frames are identical"
 
+# Visibility, blending and shadow options.
+for opts in "--shadows none" "--shadows planar" "--shadows map" "--lamp-shadow map" "--glass" "--depth standard"; do
+  MOTORKA_VALIDATION=1 "$motorka" render --tess 8 --size 64x48 $opts --out "$dir/opt.png" >/dev/null 2>"$dir/err" \
+    || { cat "$dir/err"; fail "render $opts"; }
+  [ -s "$dir/err" ] && { cat "$dir/err"; fail "render $opts printed on stderr"; }
+done
+"$motorka" render --tess 8 --size 64x48 --shadows none --out "$dir/none.png" >/dev/null
+"$motorka" render --tess 8 --size 64x48 --shadows map --out "$dir/map.png" >/dev/null
+cmp -s "$dir/none.png" "$dir/map.png" && fail "--shadows map draws no shadow"
+expect_error "bad shadows" render --shadows soft --out "$dir/a.png"
+expect_error "shadows outside luxo" render --scene slice --shadows planar --out "$dir/a.png"
+
 # A sequence: frames are independent, so frame 3 at 10 fps is the frame at t = 0.3 s.
 "$motorka" render --scene luxo --tess 8 --size 64x48 --frames 2:5 --fps 10 --out "$dir/seq_%03d.png" >/dev/null 2>&1 \
   || fail "frame sequence"
