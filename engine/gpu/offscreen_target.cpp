@@ -26,8 +26,8 @@ OffscreenTarget::OffscreenTarget(const Context& ctx, VkExtent2D extent, VkFormat
                                  "readback", /*forReading=*/true)) {}
 
 void OffscreenTarget::beginFrame(VkCommandBuffer cmd) const {
-  // Previous frame's copy (or nothing) -> colour writes; old contents are not needed.
-  transition(cmd, {color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+  // The previous frame's copy or blit out of it (or nothing) -> colour writes; old contents are not needed.
+  transition(cmd, {color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                    VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
   constexpr VkPipelineStageFlags2 depthStages =

@@ -1,0 +1,119 @@
+#pragma once
+// The renderer's insides, shared by the headless path (Renderer::render) and the presenter that
+// shows frames in a window: one way to draw a frame, whichever way it leaves.
+#include "gpu/context.hpp"
+#include "gpu/descriptors.hpp"
+#include "gpu/offscreen_target.hpp"
+#include "gpu/texture.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/pipeline_cache.hpp"
+#include "render/renderer.hpp"
+#include "render/shadow_maps.hpp"
+
+#include <array>
+#include <optional>
+#include <unordered_map>
+
+namespace motorka::render {
+
+constexpr uint32_t kFramesInFlight = 2;
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+struct Push {
+  uint32_t objectIndex;
+  uint32_t view;  // 0: the camera; k: shadow view k - 1
+};
+
+struct TextureBinding {
+  std::shared_ptr<const Texture> source;  // keeps the address from being reused while cached
+  gpu::GpuTexture texture;
+  VkDescriptorSet set;
+};
+
+// What the frame needs from its lights: the shadow views of map-shadowed lights and the planar
+// shadow, if any.
+struct ShadowPlan {
+  std::vector<glm::mat4> views;
+  std::vector<glm::uvec4> perLight;  // LightData.shadow
+  std::optional<glm::mat4> planar;
+};
+
+struct Renderer::Impl {
+  // What a frame in flight owns: the host-written data the GPU reads while the CPU writes the next.
+  struct Slot {
+    gpu::Buffer frameBuffer;
+    gpu::Buffer objectBuffer;
+    size_t objectCapacity = 0;
+    VkDescriptorSet set = VK_NULL_HANDLE;        // set 0: frame, objects, counters
+    VkDescriptorSet shadowSet = VK_NULL_HANDLE;  // set 2: the shadow maps (or the stand-in)
+    const ShadowMaps* boundShadows = nullptr;
+    uint64_t shadowGeneration = 0;
+  };
+
+  struct Draw {
+    uint32_t index;  // into the object buffer
+    const GpuMesh* mesh;
+    VkDescriptorSet texture;
+    const DrawItem* item;
+  };
+
+  // The frame being drawn, from prepare() to record().
+  struct Frame {
+    uint32_t slot = 0;
+    std::vector<DrawItem> items;
+    std::vector<Draw> opaque, transparent, casters;
+    bool planar = false, depthGreater = true, cullBackFaces = true, count = false;
+    uint32_t shadowViews = 0;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    uint32_t width = 0, height = 0;
+    glm::vec4 clearColor{0.0f};
+    float clearDepth = 0.0f;
+  };
+
+  explicit Impl(gpu::Context& context);
+  ~Impl();
+
+  // Host work for a frame: draw lists, uploads on first use, the slot's buffers. The slot's
+  // previous frame must have finished.
+  void prepare(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options, uint32_t slot);
+  // Records the prepared frame into the offscreen target (and, with readback, copies it out).
+  void record(VkCommandBuffer cmd, bool readback);
+  // After the recorded frame has finished on the GPU: results that come back to the host.
+  void finish();
+  Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options);
+
+  TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
+                             TextureFilter filter);
+  VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture);
+  const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry);
+  void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
+  void ensureShadowMaps(uint32_t views, uint32_t size);
+  void reserveObjects(Slot& slot, size_t count);
+  PipelineKey colorKey(const Draw& d) const;
+  void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, uint32_t view, VkPipeline& bound,
+            VkDescriptorSet& boundTexture);
+  void recordShadowPass(VkCommandBuffer cmd);
+
+  gpu::Context& ctx;
+  gpu::UniqueDescriptorSetLayout setLayout, textureLayout, shadowLayout;
+  gpu::UniquePipelineLayout pipelineLayout;
+  gpu::UniqueDescriptorPool pool;
+  std::array<Slot, kFramesInFlight> frames;
+  VkDescriptorSet standInSet = VK_NULL_HANDLE;  // set 2 while drawing shadow maps: their vertex stage declares it too
+  gpu::Buffer counterBuffer;
+  std::vector<gpu::UniqueDescriptorPool> texturePools;
+  uint32_t texturePoolFree = 0;
+  std::unordered_map<const Texture*, TextureBinding> textures;
+  std::optional<TextureBinding> white;  // bound for untextured objects
+  std::optional<PipelineCache> pipelines;
+  // Holding the geometry keeps its address from being reused by another while the mesh is cached.
+  std::unordered_map<const Geometry*, std::pair<std::shared_ptr<const Geometry>, GpuMesh>> meshes;
+  std::optional<ShadowMaps> shadowStandIn;  // one texel, bound when no light casts map shadows
+  std::optional<ShadowMaps> shadowMaps;
+  uint64_t shadowGeneration = 0;  // bumped when shadowMaps is made anew
+  std::optional<gpu::OffscreenTarget> target;
+  FrameStats stats;
+  Frame frame;
+};
+
+}  // namespace motorka::render
