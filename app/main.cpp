@@ -1,4 +1,5 @@
 // motorka: one executable, one subcommand per job.
+#include "demo_command.hpp"
 #include "options.hpp"
 #include "render_command.hpp"
 
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
 
   RenderOptions render;
   addRenderCommand(app, render);
+  DemoOptions demo;
+  addDemoCommand(app, demo);
 
   try {
     app.parse(argc, argv);
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
 
   try {
     if (app.got_subcommand("render")) return runRender(global, render);
+    if (app.got_subcommand("demo")) return runDemo(global, demo);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "motorka: error: %s\n", e.what());
     return 1;

@@ -100,13 +100,16 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   auto start = std::chrono::steady_clock::now();
   gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx);
+  // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
+  // closed-form function of time, so each frame is posed from its own time alone: frames are
+  // independent and deterministic.
+  Scene scene = buildScene(options, 0.0);
+  scene.setShading(shading);
+  scene.camera.aspect = float(size.width) / float(size.height);
+  scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
   for (int64_t frame = range.first; frame < range.end; ++frame) {
-    // Each frame is built from its own time: frames are independent and deterministic.
     double time = sequence ? double(frame) / options.fps : options.time;
-    Scene scene = buildScene(options, time);
-    scene.setShading(shading);
-    scene.camera.aspect = float(size.width) / float(size.height);
-    scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+    scene.animate(0.0, time);
     Image8 image = renderer.render(scene, size.width, size.height);
     std::string path = sequence ? formatFrame(out, frame) : out;
     writePng(path, image);

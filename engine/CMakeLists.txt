@@ -21,7 +21,7 @@ add_library(motorka_scene STATIC
   scene/texture.cpp)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
 
-add_library(motorka_image STATIC image/image.cpp)
+add_library(motorka_image STATIC image/image.cpp image/compare.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motorka_image PUBLIC PkgConfig::STB PRIVATE motorka_warnings)
 
@@ -34,15 +34,18 @@ add_library(motorka_gpu STATIC
   gpu/pipeline.cpp
   gpu/embedded_shaders.cpp
   gpu/offscreen_target.cpp
-  gpu/texture.cpp)
+  gpu/texture.cpp
+  gpu/swapchain.cpp
+  gpu/glfw_surface.cpp)
 target_include_directories(motorka_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE motorka_warnings)
+target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE glfw motorka_warnings)
 
 add_library(motorka_render STATIC
   render/gpu_mesh.cpp
   render/renderer.cpp
   render/pipeline_cache.cpp
-  render/shadow_maps.cpp)
+  render/shadow_maps.cpp
+  render/presenter.cpp)
 target_include_directories(motorka_render PRIVATE ${PROJECT_SOURCE_DIR}/shaders_glsl)
 target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE motorka_warnings)
 

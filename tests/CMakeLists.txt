@@ -22,7 +22,6 @@ gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cp
 # Device tests: lavapipe with the validation layer on; any validation message fails the test.
 add_executable(motorka_gpu_tests
   support/gpu_fixture.cpp
-  support/image_compare.cpp
   gpu/slice_render_test.cpp
   gpu/luxo_render_test.cpp
   gpu/flag_test.cpp
@@ -43,3 +42,7 @@ add_test(NAME spirv_val_all_modules
 # The command line as a user meets it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(cli PROPERTIES LABELS gpu)
+
+# The windowed demo under Xvfb, against the headless renderer.
+add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
+set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300)

@@ -72,7 +72,15 @@ struct Candidate {
   std::string unusable;   // why it cannot run motorka, empty if it can
 };
 
-Candidate inspect(VkPhysicalDevice device) {
+bool hasExtension(VkPhysicalDevice device, const char* name) {
+  uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> all(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, all.data());
+  return std::any_of(all.begin(), all.end(), [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+Candidate inspect(VkPhysicalDevice device, VkSurfaceKHR surface) {
   Candidate c{device, {}, -1, {}};
   vkGetPhysicalDeviceProperties(device, &c.properties);
   uint32_t count = 0;
@@ -80,7 +88,9 @@ Candidate inspect(VkPhysicalDevice device) {
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
   for (uint32_t i = 0; i < count; ++i) {
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+    VkBool32 present = VK_TRUE;
+    if (surface) vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present);
+    if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && present) {
       c.queueFamily = int(i);
       break;
     }
@@ -93,7 +103,8 @@ Candidate inspect(VkPhysicalDevice device) {
     return c;
   }
   vkGetPhysicalDeviceFeatures2(device, &features);
-  if (c.queueFamily < 0) c.unusable = "has no graphics queue";
+  if (c.queueFamily < 0) c.unusable = surface ? "has no graphics queue that can present to the window" : "has no graphics queue";
+  else if (surface && !hasExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) c.unusable = "cannot present (no VK_KHR_swapchain)";
   else if (!f13.dynamicRendering) c.unusable = "lacks dynamicRendering";
   else if (!f13.synchronization2) c.unusable = "lacks synchronization2";
   return c;
@@ -148,6 +159,8 @@ void Context::destroy() {
     if (destroy) destroy(instance_, messenger_, nullptr);
     messenger_ = VK_NULL_HANDLE;
   }
+  if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  surface_ = VK_NULL_HANDLE;
   if (instance_) vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
 }
@@ -164,6 +177,9 @@ void Context::createInstance(const ContextOptions& options) {
   app.apiVersion = VK_API_VERSION_1_3;
 
   std::vector<const char*> layers, extensions;
+  if (options.surface) {
+    for (const std::string& e : options.surface->instanceExtensions) extensions.push_back(e.c_str());
+  }
   VkDebugUtilsMessengerCreateInfoEXT debugInfo = messengerInfo(log_.get());
   VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   if (validation_) {
@@ -188,6 +204,10 @@ void Context::createInstance(const ContextOptions& options) {
     setObjectName_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
         vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   }
+  if (options.surface) {
+    surface_ = options.surface->create(instance_);
+    if (!surface_) throw std::runtime_error("cannot create a window surface");
+  }
 }
 
 void Context::choosePhysicalDevice(const ContextOptions& options) {
@@ -201,7 +221,7 @@ void Context::choosePhysicalDevice(const ContextOptions& options) {
   MOTORKA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
 
   std::vector<Candidate> candidates;
-  for (VkPhysicalDevice d : devices) candidates.push_back(inspect(d));
+  for (VkPhysicalDevice d : devices) candidates.push_back(inspect(d, surface_));
   if (options.verbose) {
     for (const Candidate& c : candidates) {
       std::fprintf(stderr, "motorka: device: %s (%s)%s%s\n", c.properties.deviceName, typeName(c.properties.deviceType),
@@ -268,6 +288,11 @@ void Context::createDevice() {
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queueInfo;
+  const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (surface_) {
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &swapchain;
+  }
   MOTORKA_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -15,6 +16,13 @@ namespace motorka::gpu {
 
 class ValidationLog;
 
+// A window surface to present to: the instance extensions it needs and how to make it. The
+// Context creates it right after the instance and picks a device and queue that can present to it.
+struct SurfaceSource {
+  std::vector<std::string> instanceExtensions;
+  std::function<VkSurfaceKHR(VkInstance)> create;
+};
+
 struct ContextOptions {
   bool validation = false;   // enable VK_LAYER_KHRONOS_validation and count its messages
   std::string device;        // force a device whose name contains this (case-insensitive)
@@ -22,6 +30,7 @@ struct ContextOptions {
   bool echoMessages = true;  // print validation messages on stderr as they arrive
   // Where messages are counted; one that outlives the Context also sees those from its destruction.
   std::shared_ptr<ValidationLog> log;
+  std::optional<SurfaceSource> surface;  // set: a windowed context (swapchain enabled)
 };
 
 // Options as the user's environment sets them: MOTORKA_DEVICE and MOTORKA_VALIDATION=1.
@@ -60,6 +69,7 @@ class Context {
   std::string driverDescription() const;  // driver name and info, e.g. "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
   bool validationEnabled() const { return validation_; }
   bool fragmentCounting() const { return fragmentCounting_; }  // fragmentStoresAndAtomics is enabled
+  VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE for a headless context
 
   // Validation warnings and errors seen so far (0 when validation is off).
   size_t validationMessageCount() const { return log_->count(); }
@@ -82,6 +92,7 @@ class Context {
   bool fragmentCounting_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};

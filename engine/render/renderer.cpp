@@ -420,4 +420,12 @@ Image8 Renderer::render(const Scene& scene, uint32_t width, uint32_t height, con
 }
 const FrameStats& Renderer::lastFrame() const { return impl_->stats; }
 
+void Renderer::releaseUnused() {
+  // The cache's own reference is the last one: no scene can draw it again. The GPU may still be
+  // reading it for a frame in flight, so wait first.
+  vkDeviceWaitIdle(impl_->ctx.device());
+  std::erase_if(impl_->meshes, [](const auto& entry) { return entry.second.first.use_count() == 1; });
+  std::erase_if(impl_->textures, [](const auto& entry) { return entry.second.source.use_count() == 1; });
+}
+
 }  // namespace motorka::render

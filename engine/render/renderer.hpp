@@ -43,9 +43,13 @@ class Renderer {
   // Renders `scene` at width x height (the camera's aspect is taken as given) and reads it back.
   Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options = {});
   const FrameStats& lastFrame() const;
+  // Drops cached meshes and textures that no scene holds any more (after rebuilding a scene).
+  void releaseUnused();
+
+  struct Impl;
 
  private:
-  struct Impl;
+  friend class Presenter;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -3,7 +3,6 @@
 #include "geometry/surfaces.hpp"
 #include "scene/gallery_scene.hpp"
 #include "support/gpu_fixture.hpp"
-#include "support/image_compare.hpp"
 
 namespace motorka::test {
 namespace {

@@ -5,7 +5,6 @@
 #include "reference/ray_caster.hpp"
 #include "scene/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
-#include "support/image_compare.hpp"
 
 #include <cmath>
 #include <cstdio>

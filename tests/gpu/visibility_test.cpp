@@ -4,7 +4,6 @@
 #include "scene/luxo_scene.hpp"
 #include "reference/ray_caster.hpp"
 #include "support/gpu_fixture.hpp"
-#include "support/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 #include "support/gpu_fixture.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 namespace motorka::test {
@@ -36,6 +37,13 @@ std::string testOutputPath(const std::string& fileName) {
   std::filesystem::path dir = std::filesystem::current_path() / "test-output";
   std::filesystem::create_directories(dir);
   return (dir / fileName).string();
+}
+
+std::string referencePath(const std::string& fileName) { return std::string(MOTORKA_REFERENCE_DIR) + "/" + fileName; }
+
+bool updatingReferences() {
+  const char* v = std::getenv("MOTORKA_UPDATE_REFERENCES");
+  return v && *v && std::strcmp(v, "0") != 0;
 }
 
 }  // namespace motorka::test

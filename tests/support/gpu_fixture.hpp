@@ -2,6 +2,7 @@
 // A device test: lavapipe (or MOTORKA_TEST_DEVICE), the validation layer on, and a check after
 // every test that the layer said nothing.
 #include "gpu/context.hpp"
+#include "image/compare.hpp"
 #include "image/image.hpp"
 #include "render/renderer.hpp"
 
@@ -28,5 +29,11 @@ class GpuTest : public ::testing::Test {
 
 // Where tests write images worth looking at after a failure (the build tree's test output).
 std::string testOutputPath(const std::string& fileName);
+
+// The reference folder in the source tree (tests/references).
+std::string referencePath(const std::string& fileName);
+
+// MOTORKA_UPDATE_REFERENCES=1: tests write their references instead of checking them.
+bool updatingReferences();
 
 }  // namespace motorka::test

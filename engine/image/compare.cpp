@@ -1,11 +1,11 @@
-#include "support/image_compare.hpp"
+#include "image/compare.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-namespace motorka::test {
+namespace motorka {
 
 std::string Comparison::describe() const {
   if (!sameSize) return "sizes differ";
@@ -57,11 +57,4 @@ Image8 diffImage(const Image8& actual, const Image8& expected, const Tolerance& 
   return diff;
 }
 
-std::string referencePath(const std::string& fileName) { return std::string(MOTORKA_REFERENCE_DIR) + "/" + fileName; }
-
-bool updatingReferences() {
-  const char* v = std::getenv("MOTORKA_UPDATE_REFERENCES");
-  return v && *v && std::strcmp(v, "0") != 0;
-}
-
-}  // namespace motorka::test
+}  // namespace motorka

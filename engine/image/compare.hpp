@@ -1,11 +1,11 @@
 #pragma once
-// Image comparison with a stated tolerance, for reference-image tests. On failure the actual image
-// and a diff image are written to the test output folder.
+// Image comparison with a stated tolerance: reference-image tests, the demo's screenshot against
+// the headless frame, and tools/imgdiff.
 #include "image/image.hpp"
 
 #include <string>
 
-namespace motorka::test {
+namespace motorka {
 
 struct Tolerance {
   int perChannel = 2;             // a pixel is "off" when any channel differs by more than this
@@ -29,10 +29,4 @@ Comparison compareImages(const Image8& actual, const Image8& expected, const Tol
 // |actual - expected| per channel, amplified 8x, on black; red where a pixel is off.
 Image8 diffImage(const Image8& actual, const Image8& expected, const Tolerance& tolerance);
 
-// The reference folder in the source tree (tests/references).
-std::string referencePath(const std::string& fileName);
-
-// MOTORKA_UPDATE_REFERENCES=1: tests write their references instead of checking them.
-bool updatingReferences();
-
-}  // namespace motorka::test
+}  // namespace motorka

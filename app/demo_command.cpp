@@ -1,0 +1,298 @@
+#include "demo_command.hpp"
+
+#include "gpu/context.hpp"
+#include "gpu/glfw_surface.hpp"
+#include "render/presenter.hpp"
+#include "render/renderer.hpp"
+#include "scene/gallery_scene.hpp"
+#include "scene/luxo_scene.hpp"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+
+namespace motorka::app {
+
+const char* const kDemoControls =
+    "drag: orbit, scroll: zoom, 1/2/3: Gouraud/Phong/NPR, +/-: tessellation, S: shadows, P: pause, "
+    "F12: screenshot, Esc: quit";
+
+namespace {
+
+constexpr double kScriptStep = 1.0 / 30.0;  // --frames and --script advance time by fixed steps
+
+std::string glfwError() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description ? description : "unknown GLFW error";
+}
+
+// GLFW is initialized once per run and terminated on the way out.
+struct Glfw {
+  Glfw() {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!x11 || !*x11) && (!wayland || !*wayland)) {
+      throw std::runtime_error("no display (DISPLAY and WAYLAND_DISPLAY are unset); 'motorka render' draws frames headless");
+    }
+    if (!glfwInit()) throw std::runtime_error("cannot open a window (" + glfwError() + "); 'motorka render' draws frames headless");
+    if (!glfwVulkanSupported()) {
+      glfwTerminate();
+      throw std::runtime_error("GLFW finds no Vulkan loader for windows; 'motorka render' draws frames headless");
+    }
+  }
+  ~Glfw() { glfwTerminate(); }
+};
+
+struct Window {
+  GLFWwindow* handle;
+  Window(uint32_t w, uint32_t h) {
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    handle = glfwCreateWindow(int(w), int(h), "motorka", nullptr, nullptr);
+    if (!handle) throw std::runtime_error("cannot create a window (" + glfwError() + ")");
+  }
+  ~Window() { glfwDestroyWindow(handle); }
+};
+
+// What the user changes while the demo runs.
+struct DemoState {
+  ShadingMode shading = ShadingMode::Phong;
+  int tessellation = 32;
+  ShadowTechnique shadows = ShadowTechnique::Map;
+  bool paused = false, rebuild = true, screenshot = false;
+  double yaw = 0.0, pitch = 0.0, zoom = 1.0;
+  bool dragging = false;
+  double lastX = 0.0, lastY = 0.0;
+};
+
+const char* shadingName(ShadingMode m) {
+  return m == ShadingMode::Gouraud ? "Gouraud" : m == ShadingMode::Npr ? "NPR" : "Phong";
+}
+const char* shadowName(ShadowTechnique t) {
+  return t == ShadowTechnique::None ? "no shadows" : t == ShadowTechnique::Planar ? "planar shadows" : "shadow maps";
+}
+
+void onKey(GLFWwindow* window, int key, int, int action, int) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
+  switch (key) {
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case GLFW_KEY_1: s.shading = ShadingMode::Gouraud; break;
+    case GLFW_KEY_2: s.shading = ShadingMode::Phong; break;
+    case GLFW_KEY_3: s.shading = ShadingMode::Npr; break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+      s.tessellation = std::min(512, s.tessellation * 2);
+      s.rebuild = true;
+      break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      s.tessellation = std::max(2, s.tessellation / 2);
+      s.rebuild = true;
+      break;
+    case GLFW_KEY_S:
+      s.shadows = s.shadows == ShadowTechnique::None     ? ShadowTechnique::Planar
+                  : s.shadows == ShadowTechnique::Planar ? ShadowTechnique::Map
+                                                         : ShadowTechnique::None;
+      s.rebuild = true;
+      break;
+    case GLFW_KEY_P: s.paused = !s.paused; break;
+    case GLFW_KEY_F12: s.screenshot = true; break;
+    default: break;
+  }
+}
+
+void onMouseButton(GLFWwindow* window, int button, int action, int) {
+  auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  s.dragging = action == GLFW_PRESS;
+  glfwGetCursorPos(window, &s.lastX, &s.lastY);
+}
+
+void onCursor(GLFWwindow* window, double x, double y) {
+  auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
+  if (!s.dragging) return;
+  s.yaw += (x - s.lastX) * 0.01;
+  s.pitch = std::clamp(s.pitch - (y - s.lastY) * 0.01, -1.2, 1.2);
+  s.lastX = x;
+  s.lastY = y;
+}
+
+void onScroll(GLFWwindow* window, double, double dy) {
+  auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
+  s.zoom = std::clamp(s.zoom * std::pow(0.9, dy), 0.2, 5.0);
+}
+
+Scene buildScene(const std::string& name, const DemoState& s) {
+  if (name == "gallery") return makeGalleryScene({s.tessellation, 0.0, ""});
+  if (name == "slice") return makeSliceScene(s.tessellation);
+  LuxoOptions luxo;
+  luxo.tessellation = s.tessellation;
+  luxo.shadows = s.shadows;
+  return makeLuxoScene(luxo);
+}
+
+// The scene at time t seen through the user's orbit changes.
+void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState& s, double t) {
+  if (base) {
+    CameraOrbit orbit = *base;
+    orbit.phase += float(s.yaw);
+    orbit.radius *= float(s.zoom);
+    orbit.height = base->height * float(s.zoom) + orbit.radius * std::sin(float(s.pitch));
+    scene.orbit = orbit;
+  }
+  scene.animate(0.0, t);
+  scene.setShading(s.shading);
+}
+
+// The scripted session (--script): frame k -> what happens before it is drawn.
+void scriptStep(GLFWwindow* window, DemoState& s, int64_t frame) {
+  switch (frame) {
+    case 6: glfwSetWindowSize(window, 333, 211); break;
+    case 12: glfwSetWindowSize(window, 500, 376); break;
+    case 18: glfwIconifyWindow(window); break;
+    case 19: glfwRestoreWindow(window); break;
+    case 24: s.shading = ShadingMode::Gouraud; break;
+    case 28: glfwSetWindowSize(window, 401, 299); break;
+    default: break;
+  }
+}
+
+std::string timestampedName() {
+  std::time_t now = std::time(nullptr);
+  char name[64];
+  std::strftime(name, sizeof name, "motorka_%Y%m%d_%H%M%S.png", std::localtime(&now));
+  return name;
+}
+
+}  // namespace
+
+void addDemoCommand(CLI::App& app, DemoOptions& options) {
+  CLI::App* demo = app.add_subcommand("demo", "Show a scene in a window");
+  demo->footer(std::string("Controls: ") + kDemoControls +
+               "\nWithout a display it says so and exits non-zero: use 'motorka render' then.");
+  demo->add_option("--scene", options.scene, "luxo, gallery or slice")
+      ->check(CLI::IsMember({"luxo", "gallery", "slice"}))
+      ->capture_default_str();
+  demo->add_option("--size", options.size, "Window size WxH")->capture_default_str();
+  demo->add_option("--vsync", options.vsync, "on: FIFO; off: MAILBOX or IMMEDIATE")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  demo->add_option("--shading", options.shading, "gouraud, phong or npr to start with")
+      ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+      ->capture_default_str();
+  demo->add_option("--tess", options.tessellation, "Tessellation N to start with")
+      ->check(CLI::Range(2, 512))
+      ->capture_default_str();
+  demo->add_option("--frames", options.frames, "Quit after N frames (time then advances 1/30 s per frame)")
+      ->check(CLI::Range(1, 100000000));
+  demo->add_option("--screenshot", options.screenshot, "Write the last frame to this PNG");
+  demo->add_flag("--script", options.script,
+                 "Run a scripted session: three resizes, a minimize and restore, a shading switch (32 frames unless --frames)");
+}
+
+int runDemo(const GlobalOptions& global, const DemoOptions& options) {
+  Size size = parseSize(options.size);
+  DemoState state;
+  state.shading = parseShading(options.shading);
+  state.tessellation = options.tessellation;
+  const int64_t frameLimit = options.frames > 0 ? options.frames : options.script ? 32 : 0;
+  const bool fixedStep = frameLimit > 0;
+
+  Glfw glfw;
+  Window window(size.width, size.height);
+  glfwSetWindowUserPointer(window.handle, &state);
+  glfwSetKeyCallback(window.handle, onKey);
+  glfwSetMouseButtonCallback(window.handle, onMouseButton);
+  glfwSetCursorPosCallback(window.handle, onCursor);
+  glfwSetScrollCallback(window.handle, onScroll);
+
+  gpu::ContextOptions contextOptions = gpu::optionsFromEnvironment();
+  contextOptions.verbose = global.verbose;
+  contextOptions.validation = contextOptions.validation || global.validation;
+  if (!global.device.empty()) contextOptions.device = global.device;
+  contextOptions.surface = gpu::glfwSurfaceSource(window.handle);
+  gpu::Context ctx(contextOptions);
+  render::Renderer renderer(ctx);
+  int fbw = 0, fbh = 0;
+  glfwGetFramebufferSize(window.handle, &fbw, &fbh);
+  render::Presenter presenter(ctx, renderer, uint32_t(std::max(fbw, 1)), uint32_t(std::max(fbh, 1)),
+                              options.vsync == "on");
+  if (global.verbose) std::fprintf(stderr, "motorka: swapchain %s\n", presenter.describe().c_str());
+
+  Scene scene;
+  std::optional<CameraOrbit> baseOrbit;
+  int64_t drawn = 0, minimizedWaits = 0;
+  double t = 0.0, averageMs = 0.0, lastT = 0.0;
+  auto last = std::chrono::steady_clock::now(), lastTitle = last;
+  while (!glfwWindowShouldClose(window.handle)) {
+    if (options.script) scriptStep(window.handle, state, drawn);
+    glfwPollEvents();
+    glfwGetFramebufferSize(window.handle, &fbw, &fbh);
+    if (fbw == 0 || fbh == 0 || glfwGetWindowAttrib(window.handle, GLFW_ICONIFIED)) {
+      // Minimized: wait for events without spinning (a script restores the window itself).
+      ++minimizedWaits;
+      if (options.script && minimizedWaits % 3 == 0) glfwRestoreWindow(window.handle);
+      glfwWaitEventsTimeout(0.1);
+      continue;
+    }
+    if (state.rebuild) {
+      scene = buildScene(options.scene, state);
+      baseOrbit = scene.orbit;
+      renderer.releaseUnused();
+      state.rebuild = false;
+    }
+    pose(scene, baseOrbit, state, t);
+    scene.camera.aspect = float(fbw) / float(fbh);
+    const bool lastFrame = frameLimit > 0 && drawn + 1 >= frameLimit;
+    const bool capture = state.screenshot || (lastFrame && !options.screenshot.empty());
+    if (!presenter.drawFrame(scene, uint32_t(fbw), uint32_t(fbh), {}, capture)) continue;
+    lastT = t;
+    ++drawn;
+    if (state.screenshot) {
+      std::string path = timestampedName();
+      writePng(path, presenter.capture());
+      std::printf("screenshot %s\n", std::filesystem::absolute(path).c_str());
+      state.screenshot = false;
+    }
+
+    auto now = std::chrono::steady_clock::now();
+    double ms = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+    averageMs = averageMs == 0.0 ? ms : 0.9 * averageMs + 0.1 * ms;
+    if (!state.paused) t += fixedStep ? kScriptStep : ms / 1000.0;
+    if (now - lastTitle > std::chrono::milliseconds(500)) {
+      char title[512];
+      std::snprintf(title, sizeof title, "motorka: %.1f ms, %.0f fps, %s, N = %d, %zu triangles, %s%s | %s", averageMs,
+                    1000.0 / averageMs, shadingName(state.shading), state.tessellation,
+                    renderer.lastFrame().triangles, shadowName(state.shadows), state.paused ? ", paused" : "",
+                    kDemoControls);
+      glfwSetWindowTitle(window.handle, title);
+      lastTitle = now;
+    }
+    if (lastFrame) break;
+  }
+  presenter.waitIdle();
+  if (!options.screenshot.empty()) {
+    if (presenter.capture().width == 0) throw std::runtime_error("no frame was drawn, so there is no screenshot");
+    writePng(options.screenshot, presenter.capture());
+  }
+  std::printf("demo: %lld frames, last at t = %.6f s, %ux%u, %s, %u swapchain recreations%s%s\n",
+              static_cast<long long>(drawn), lastT, presenter.capture().width ? presenter.capture().width : uint32_t(fbw),
+              presenter.capture().height ? presenter.capture().height : uint32_t(fbh), shadingName(state.shading),
+              presenter.recreations(), options.screenshot.empty() ? "" : ", screenshot ",
+              options.screenshot.empty() ? "" : std::filesystem::absolute(options.screenshot).c_str());
+  if (ctx.validationMessageCount() > 0) {
+    std::fprintf(stderr, "motorka: error: %zu validation message(s)\n", ctx.validationMessageCount());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace motorka::app

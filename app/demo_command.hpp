@@ -1,0 +1,27 @@
+#pragma once
+// `motorka demo`: the scene in a window (GLFW and a Vulkan swapchain).
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace motorka::app {
+
+struct DemoOptions {
+  std::string scene = "luxo";
+  std::string size = "800x600";
+  std::string vsync = "on";
+  std::string shading = "phong";
+  int tessellation = 32;
+  int frames = 0;          // > 0: quit after this many frames (fixed 1/30 s steps)
+  std::string screenshot;  // write the last frame here
+  bool script = false;     // a scripted session: resizes, a minimize, a shading switch
+};
+
+// The controls, for --help and the window's title bar.
+extern const char* const kDemoControls;
+
+void addDemoCommand(CLI::App& app, DemoOptions& options);
+int runDemo(const GlobalOptions& global, const DemoOptions& options);
+
+}  // namespace motorka::app

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The windowed demo under Xvfb: a scripted session (resizes to odd sizes, a minimize and restore,
+# a shading switch) with the validation layer on, whose last frame must equal the headless render
+# of the same scene, time, size and settings; and the one-line refusal without a display.
+set -u
+motorka=$1
+imgdiff=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Without a display: one line pointing to `motorka render`, a non-zero exit.
+env -u DISPLAY -u WAYLAND_DISPLAY "$motorka" demo >"$dir/out" 2>"$dir/err" && fail "demo without a display exited 0"
+[ "$(wc -l <"$dir/err")" -eq 1 ] || { cat "$dir/err"; fail "not one line on stderr"; }
+grep -q "motorka render" "$dir/err" || fail "the message does not point to motorka render"
+
+command -v xvfb-run >/dev/null || fail "xvfb-run is missing (tools/setup.sh installs xvfb)"
+xvfb() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
+
+xvfb "$motorka" --validation demo --script --screenshot "$dir/demo.png" >"$dir/out" 2>"$dir/err" \
+  || { cat "$dir/out" "$dir/err"; fail "the scripted demo failed"; }
+[ -s "$dir/err" ] && { cat "$dir/err"; fail "the scripted demo printed on stderr (validation messages?)"; }
+cat "$dir/out"
+line=$(grep '^demo: ' "$dir/out") || fail "no summary line"
+frames=$(sed -E 's/^demo: ([0-9]+) frames.*/\1/' <<<"$line")
+time=$(sed -E 's/.*last at t = ([0-9.]+) s.*/\1/' <<<"$line")
+size=$(sed -E 's/.* s, ([0-9]+x[0-9]+), .*/\1/' <<<"$line")
+recreations=$(sed -E 's/.* ([0-9]+) swapchain recreations.*/\1/' <<<"$line")
+[ "$frames" -eq 32 ] || fail "expected 32 frames, got $frames"
+[ "$recreations" -ge 3 ] || fail "three resizes should remake the swapchain at least three times ($recreations)"
+[ "$size" = "401x299" ] || fail "the last frame should be 401x299 after the last resize, got $size"
+
+"$motorka" render --scene luxo --time "$time" --size "$size" --shading gouraud --out "$dir/render.png" >/dev/null \
+  || fail "headless render"
+"$imgdiff" "$dir/demo.png" "$dir/render.png" --per-channel 2 --max-off 0.001 --max-mean 0.1 \
+  || fail "the demo's last frame differs from motorka render"
+
+# vsync off (MAILBOX or IMMEDIATE) and another scene, briefly.
+xvfb "$motorka" --validation demo --scene gallery --vsync off --frames 5 --size 320x240 >"$dir/out" 2>"$dir/err" \
+  || { cat "$dir/err"; fail "demo --vsync off"; }
+[ -s "$dir/err" ] && { cat "$dir/err"; fail "demo --vsync off printed on stderr"; }
+echo "demo: all checks passed"
