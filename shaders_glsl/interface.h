@@ -60,7 +60,8 @@ struct FrameData {
 // One per drawn object, indexed by the push constant.
 struct ObjectData {
   mat4 M;          // model matrix
-  mat4 Minv;       // its inverse, composed from the inverse factors
+  mat4 normalMatrix;  // upper 3x3: sign(det) * cofactor(M): the inverse transpose up to a positive
+                      // factor, and defined for a zero scale too (a flattened solid keeps its normals)
   vec4 ka;         // rgb
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess

@@ -33,8 +33,8 @@ void main() {
   if (obj.flags.z == MOTORKA_DEFORM_FLAG) flag(obj, inTexcoord, position, normal);
   vec4 world = obj.M * vec4(position, 1.0);
   wPos = world.xyz / world.w;
-  // Normals transform with the inverse transpose: (Minv^T n) = n * Minv in GLSL.
-  wNormal = (vec4(normal, 0.0) * obj.Minv).xyz;
+  // Normals transform with the inverse transpose; the cofactor form survives zero scales.
+  wNormal = mat3(obj.normalMatrix) * normal;
   texcoord = inTexcoord;
   gouraudModulated = vec3(0.0);
   gouraudSpecular = vec3(0.0);

@@ -57,7 +57,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   // Tessellation winds front faces counter-clockwise in world space; the projection's y flip
   // keeps them counter-clockwise in Vulkan's framebuffer coordinates.
   desc.cullMode = key.cullBack ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
-  desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  desc.frontFace = key.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
   desc.depthCompare = key.depthGreater ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
   desc.depthWrite = !key.blend && key.pass != Pass::PlanarShadow;
   desc.alphaBlend = key.blend || key.pass == Pass::PlanarShadow;

@@ -20,6 +20,7 @@ struct PipelineKey {
   ShadingMode shading = ShadingMode::Phong;
   bool textured = false;
   bool cullBack = false;
+  bool mirrored = false;  // the object's transform mirrors: its front faces wind clockwise
   Topology topology = Topology::TriangleStrips;
   bool depthGreater = true;  // reversed-Z
   bool blend = false;        // transparent: alpha blended, no depth writes

@@ -15,6 +15,8 @@
 #include "scene/shadow_views.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
@@ -36,11 +38,24 @@ gpu::SamplerDesc samplerFor(TextureFilter filter) {
   return {};
 }
 
-gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt) {
+bool finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+// Camera-relative rendering: the GPU sees the world translated so the eye is at the origin. The
+// translation is applied in double precision here, so an object 1e5 from the world's origin next
+// to a camera that is too keeps its float precision (one float ulp at 1e5 is about 8e-3).
+glm::dmat4 towardEye(const glm::dvec3& eye) { return glm::translate(glm::dmat4(1.0), -eye); }
+
+gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt, const glm::dvec3& eye) {
+  if (!finite(item.M)) throw std::invalid_argument("object '" + item.name + "' has a transform that is not finite");
   if (!(item.material.shininess > 0.0f)) throw std::invalid_argument("material shininess must be positive (" + item.name + ")");
   gi::ObjectData o{};
-  o.M = glm::mat4(item.M);
-  o.Minv = glm::mat4(item.Minv);
+  o.M = glm::mat4(towardEye(eye) * item.M);
+  o.normalMatrix = glm::mat4(normalMatrix(item.M));
   o.ka = glm::vec4(item.material.ka, 1.0f);
   o.kd = glm::vec4(item.material.kd, item.material.alpha);
   o.ks = glm::vec4(item.material.ks, item.material.shininess);
@@ -60,7 +75,7 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
   for (const Light& light : lights) {
     glm::uvec4 info(0);
     if (light.shadow == ShadowTechnique::Map) {
-      std::vector<glm::mat4> views = shadowViews(light);
+      std::vector<glm::dmat4> views = shadowViews(light);
       info = glm::uvec4(uint32_t(plan.views.size()), uint32_t(views.size()), light.hasCone() ? 1u : 0u, 0u);
       plan.views.insert(plan.views.end(), views.begin(), views.end());
     } else if (light.shadow == ShadowTechnique::Planar) {
@@ -77,18 +92,22 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
 }
 
 gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float mapSize) {
+  const glm::dvec3 eye(scene.camera.eye);
+  const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), eye);  // eye-relative back to world
   if (lights.size() > MOTORKA_MAX_LIGHTS) throw std::invalid_argument("a scene has at most 8 lights");
   gi::FrameData f{};
-  f.viewProj = scene.camera.projection() * scene.camera.view();
-  f.eye = glm::vec4(scene.camera.eye, 1.0f);
+  f.viewProj = glm::mat4(glm::dmat4(scene.camera.projection()) * glm::dmat4(scene.camera.viewRotation()));
+  f.eye = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   f.counts = glm::uvec4(uint32_t(lights.size()), 0, 0, 0);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& l = lights[i];
-    f.lights[i] = {glm::vec4(l.La, 0.0f), glm::vec4(l.Le, 0.0f), l.position,
+    glm::dvec4 p(l.position);
+    glm::vec4 relative(glm::dvec3(p) - eye * p.w, p.w);  // a direction (w = 0) stays as it is
+    f.lights[i] = {glm::vec4(l.La, 0.0f), glm::vec4(l.Le, 0.0f), relative,
                    glm::vec4(l.coneAxis, l.testsCone() ? l.coneCos : -2.0f), plan.perLight[i]};
   }
-  for (size_t i = 0; i < plan.views.size(); ++i) f.shadowViewProj[i] = plan.views[i];
-  f.planarShadow = plan.planar.value_or(glm::mat4(1.0f));
+  for (size_t i = 0; i < plan.views.size(); ++i) f.shadowViewProj[i] = glm::mat4(plan.views[i] * fromEye);
+  f.planarShadow = glm::mat4(towardEye(eye) * glm::dmat4(plan.planar.value_or(glm::mat4(1.0f))) * fromEye);
   f.shadowParams = glm::vec4(1.0f / mapSize, scene.planarShadowOpacity, 0.0f, 0.0f);
   return f;
 }
@@ -293,7 +312,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   gpu::flush(ctx, slot.frameBuffer);
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
   for (size_t i = 0; i < frame.items.size(); ++i) {
-    objects[i] = objectData(frame.items[i], scene.coneExemptMask(frame.items[i].object));
+    objects[i] = objectData(frame.items[i], scene.coneExemptMask(frame.items[i].object), glm::dvec3(scene.camera.eye));
   }
   gpu::flush(ctx, slot.objectBuffer);
 
@@ -321,6 +340,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.shading = d.item->shading;
   key.textured = d.item->texture != nullptr;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
+  key.mirrored = key.cullBack && mirrors(d.item->M);
   key.topology = d.mesh->topology;
   key.depthGreater = frame.depthGreater;
   key.depthFormat = frame.depthFormat;

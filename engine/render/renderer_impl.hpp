@@ -33,7 +33,7 @@ struct TextureBinding {
 // What the frame needs from its lights: the shadow views of map-shadowed lights and the planar
 // shadow, if any.
 struct ShadowPlan {
-  std::vector<glm::mat4> views;
+  std::vector<glm::dmat4> views;
   std::vector<glm::uvec4> perLight;  // LightData.shadow
   std::optional<glm::mat4> planar;
 };

@@ -6,24 +6,32 @@
 
 namespace motorka {
 
-glm::mat4 Camera::view() const { return lookAtView(eye, lookat, up); }
+glm::mat4 Camera::view() const { return glm::mat4(viewDouble()); }
+
+glm::dmat4 Camera::viewDouble() const { return lookAtView(eye, lookat, glm::dvec3(up)); }
+
+glm::mat4 Camera::viewRotation() const {
+  glm::dmat4 V = viewDouble();
+  V[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+  return glm::mat4(V);
+}
 
 glm::mat4 Camera::projection() const { return perspectiveVulkan(fov, aspect, nearPlane, farPlane, depth); }
 
-glm::mat4 lookAtView(const glm::vec3& eye, const glm::vec3& lookat, const glm::vec3& up) {
-  glm::vec3 toEye = eye - lookat;
-  if (glm::length(toEye) == 0.0f) throw std::invalid_argument("camera eye and lookat coincide");
-  glm::vec3 w = glm::normalize(toEye);
-  glm::vec3 side = glm::cross(up, w);
-  if (glm::length(side) < 1e-6f * glm::length(up) || glm::length(up) == 0.0f) {
+glm::dmat4 lookAtView(const glm::dvec3& eye, const glm::dvec3& lookat, const glm::dvec3& up) {
+  glm::dvec3 toEye = eye - lookat;
+  if (!(glm::length(toEye) > 0.0)) throw std::invalid_argument("camera eye and lookat coincide (or are not finite)");
+  glm::dvec3 w = glm::normalize(toEye);
+  glm::dvec3 side = glm::cross(up, w);
+  if (!(glm::length(side) >= 1e-9 * glm::length(up)) || glm::length(up) == 0.0) {
     // Up is parallel to the view direction: take the coordinate axis least aligned with w.
-    glm::vec3 a = glm::abs(w);
-    glm::vec3 fallback = (a.x <= a.y && a.x <= a.z) ? glm::vec3(1, 0, 0) : (a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+    glm::dvec3 a = glm::abs(w);
+    glm::dvec3 fallback = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
     side = glm::cross(fallback, w);
   }
-  glm::vec3 u = glm::normalize(side);
-  glm::vec3 v = glm::cross(w, u);
-  glm::mat4 V(1.0f);  // GLM is column-major: V[column][row]
+  glm::dvec3 u = glm::normalize(side);
+  glm::dvec3 v = glm::cross(w, u);
+  glm::dmat4 V(1.0);  // GLM is column-major: V[column][row]
   for (int c = 0; c < 3; ++c) {
     V[c][0] = u[c];
     V[c][1] = v[c];

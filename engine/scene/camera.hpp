@@ -11,8 +11,9 @@ namespace motorka {
 enum class DepthMode { Standard, Reversed };
 
 struct Camera {
-  glm::vec3 eye{0.0f, 0.0f, 5.0f};
-  glm::vec3 lookat{0.0f};
+  // Positions in double: a camera far from the origin (1e5) still sits exactly where it is put.
+  glm::dvec3 eye{0.0, 0.0, 5.0};
+  glm::dvec3 lookat{0.0};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov = 0.785398163f;  // vertical field of view, radians
   float aspect = 1.0f;       // width / height
@@ -21,6 +22,9 @@ struct Camera {
   DepthMode depth = DepthMode::Reversed;
 
   glm::mat4 view() const;
+  // The view's rotation alone (the eye at the origin), for camera-relative rendering.
+  glm::mat4 viewRotation() const;
+  glm::dmat4 viewDouble() const;
   glm::mat4 projection() const;
   // The depth test that goes with `depth`: GREATER_OR_EQUAL for reversed, LESS_OR_EQUAL for standard.
   bool depthGreater() const { return depth == DepthMode::Reversed; }
@@ -31,7 +35,7 @@ struct Camera {
 // V = R * T(-eye), rows of R = (u, v, w), w = normalize(eye - lookat), u = normalize(cross(up, w)),
 // v = cross(w, u) (the seed's V = Translate(-eye) * [u v w], transposed for column vectors). When
 // up is parallel to the view direction, another up (the axis least aligned with w) is used.
-glm::mat4 lookAtView(const glm::vec3& eye, const glm::vec3& lookat, const glm::vec3& up);
+glm::dmat4 lookAtView(const glm::dvec3& eye, const glm::dvec3& lookat, const glm::dvec3& up);
 
 // Perspective for Vulkan clip space: x right, y down, depth in [0, 1]. sy = 1 / tan(fov / 2).
 glm::mat4 perspectiveVulkan(float fov, float aspect, float nearPlane, float farPlane, DepthMode depth);

@@ -9,21 +9,21 @@
 
 namespace motorka {
 
-std::vector<glm::mat4> shadowViews(const Light& light, const ShadowMapSettings& s) {
+std::vector<glm::dmat4> shadowViews(const Light& light, const ShadowMapSettings& s) {
   if (light.position.w == 0.0f) throw std::invalid_argument("shadow maps need a point or cone light, not a directional one");
-  glm::vec3 eye = glm::vec3(light.position) / light.position.w;
+  glm::dvec3 eye = glm::dvec3(light.position) / double(light.position.w);
   if (light.hasCone()) {
     float half = std::acos(std::clamp(light.coneCos, -1.0f, 1.0f)) + s.coneMargin;
     if (half >= 1.5f) throw std::invalid_argument("a cone light's shadow map needs a cone narrower than 76 degrees");
-    glm::vec3 up = std::abs(light.coneAxis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    return {perspectiveVulkan(2 * half, 1.0f, s.nearPlane, s.farPlane, DepthMode::Reversed) *
-            lookAtView(eye, eye + light.coneAxis, up)};
+    glm::dvec3 up = std::abs(light.coneAxis.y) < 0.9f ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    return {glm::dmat4(perspectiveVulkan(2 * half, 1.0f, s.nearPlane, s.farPlane, DepthMode::Reversed)) *
+            lookAtView(eye, eye + glm::dvec3(light.coneAxis), up)};
   }
-  const glm::mat4 P = perspectiveVulkan(2 * std::atan(s.faceSlack), 1.0f, s.nearPlane, s.farPlane, DepthMode::Reversed);
-  const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::vector<glm::mat4> views;
-  for (const glm::vec3& axis : axes) {
-    glm::vec3 up = std::abs(axis.y) > 0.5f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  const glm::dmat4 P(perspectiveVulkan(2 * std::atan(s.faceSlack), 1.0f, s.nearPlane, s.farPlane, DepthMode::Reversed));
+  const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<glm::dmat4> views;
+  for (const glm::dvec3& axis : axes) {
+    glm::dvec3 up = std::abs(axis.y) > 0.5 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
     views.push_back(P * lookAtView(eye, eye + axis, up));
   }
   return views;

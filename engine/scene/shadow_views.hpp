@@ -20,7 +20,8 @@ struct ShadowMapSettings {
 // Light clip-space matrices (Vulkan conventions, reversed-Z): one for a cone light, along its axis;
 // six for a point light, the cube faces +X, -X, +Y, -Y, +Z, -Z in the order the shaders pick them.
 // Throws std::invalid_argument for a directional light (not supported by shadow maps).
-std::vector<glm::mat4> shadowViews(const Light& worldLight, const ShadowMapSettings& settings = {});
+// Built in double precision: the renderer makes them camera-relative before rounding to float.
+std::vector<glm::dmat4> shadowViews(const Light& worldLight, const ShadowMapSettings& settings = {});
 
 // The seed's planar shadow: S = (P.L) I - L P^T projects every point onto the plane P (n.x + d = 0)
 // along the line from the homogeneous light position L (a point or a direction).

@@ -1,6 +1,7 @@
 #include "scene/transform.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace motorka {
@@ -16,7 +17,7 @@ glm::dmat4 rotation(const glm::vec3& axis, float angle) {
 
 glm::dmat4 Transform::matrix() const {
   const glm::dmat4 I(1.0);
-  return glm::translate(I, glm::dvec3(translation)) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale));
+  return glm::translate(I, translation) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale));
 }
 
 glm::dmat4 Transform::inverse() const {
@@ -24,7 +25,15 @@ glm::dmat4 Transform::inverse() const {
   // which the caller must not ask for (the scene refuses zero scales until the cofactor path).
   const glm::dmat4 I(1.0);
   return glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
-         glm::translate(I, -glm::dvec3(translation));
+         glm::translate(I, -translation);
 }
+
+glm::dmat3 normalMatrix(const glm::dmat4& M) {
+  glm::dvec3 c0(M[0]), c1(M[1]), c2(M[2]);
+  glm::dmat3 cofactor(glm::cross(c1, c2), glm::cross(c2, c0), glm::cross(c0, c1));
+  return mirrors(M) ? -cofactor : cofactor;
+}
+
+bool mirrors(const glm::dmat4& M) { return glm::determinant(glm::dmat3(M)) < 0.0; }
 
 }  // namespace motorka
