@@ -130,7 +130,7 @@ void onScroll(GLFWwindow* window, double, double dy) {
 }
 
 Scene buildScene(const std::string& name, const DemoState& s) {
-  if (name == "gallery") return makeGalleryScene({s.tessellation, 0.0, ""});
+  if (name == "gallery") return makeGalleryScene({s.tessellation, 0.0, "", ""});
   if (name == "slice") return makeSliceScene(s.tessellation);
   LuxoOptions luxo;
   luxo.tessellation = s.tessellation;

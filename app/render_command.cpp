@@ -28,7 +28,7 @@ Scene buildScene(const RenderOptions& options, double time) {
                      options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone, options.glass};
     return makeLuxoScene(luxo);
   }
-  if (options.scene == "gallery") return makeGalleryScene({options.tessellation, time, options.mesh});
+  if (options.scene == "gallery") return makeGalleryScene({options.tessellation, time, options.mesh, options.texture});
   if (options.scene == "slice") {
     Scene scene = makeSliceScene(options.tessellation);
     scene.animate(0.0, time);
@@ -64,6 +64,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->capture_default_str();
   render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
   render->add_option("--mesh", options.mesh, "An OBJ file to show in the gallery scene");
+  render->add_option("--texture", options.texture, "A PNG or JPEG image for the gallery's sphere");
   render->add_option("--shadows", options.shadows, "luxo: how the lamp shadows the second light: none, planar or map")
       ->check(CLI::IsMember({"none", "planar", "map"}))
       ->capture_default_str();
@@ -91,8 +92,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
   const bool luxoOnly = options.glass || options.shadows != "map" || options.lampShadow != "cone";
   if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--shadows, --lamp-shadow and --glass are for --scene luxo");
-  if (!options.mesh.empty() && options.scene != "gallery") {
-    throw std::invalid_argument("--mesh is shown by --scene gallery");
+  if ((!options.mesh.empty() || !options.texture.empty()) && options.scene != "gallery") {
+    throw std::invalid_argument("--mesh and --texture are shown by --scene gallery");
   }
   std::string out = options.out.empty() ? options.scene + (sequence ? "_%04d.png" : ".png") : options.out;
   if (sequence) checkFramePattern(out);

@@ -14,6 +14,7 @@ struct RenderOptions {
   std::string shading = "phong";
   std::string frames;            // "A:B": frames A to B-1
   std::string mesh;              // an OBJ for the gallery
+  std::string texture;           // an image for the gallery's sphere
   std::string shadows = "map";   // luxo: none, planar or map
   std::string lampShadow = "cone";
   std::string depth = "reversed";

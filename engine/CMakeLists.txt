@@ -27,6 +27,7 @@ target_link_libraries(motorka_image PUBLIC PkgConfig::STB PRIVATE motorka_warnin
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp
+  gpu/unique.cpp
   gpu/context.cpp
   gpu/memory.cpp
   gpu/barriers.cpp

@@ -32,8 +32,10 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
   for (uint i = 0u; i < frame.counts.x; ++i) {
     LightData light = frame.lights[i];
     r.modulated += obj.ka.rgb * light.La.rgb;
-    if (!lightReaches(i, worldPos, N, obj.flags.x)) continue;
-    vec3 L = normalize(lightVector(light.position, worldPos));
+    vec3 toLight = lightVector(light.position, worldPos);
+    // A point light lying on the surface has no direction there: it adds no Le (not NaN).
+    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
+    vec3 L = normalize(toLight);
     vec3 halfway = L + V;
     vec3 H = halfway / max(length(halfway), 1e-30);
     float cost = max(dot(N, L), 0.0);
@@ -52,8 +54,9 @@ vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
   float y = 0.5;
   for (uint i = 0u; i < frame.counts.x; ++i) {
-    if (!lightReaches(i, worldPos, N, obj.flags.x)) continue;
-    vec3 L = normalize(lightVector(frame.lights[i].position, worldPos));
+    vec3 toLight = lightVector(frame.lights[i].position, worldPos);
+    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
+    vec3 L = normalize(toLight);
     if (dot(N, L) > 0.5 && shadowFactor(frame.lights[i], worldPos) > 0.5) y = 1.0;
   }
   return y * obj.kd.rgb * texColor;

@@ -28,6 +28,16 @@ MeshData CompositeGeometry::mesh() const {
   return merged;
 }
 
+MeshSize CompositeGeometry::size() const {
+  MeshSize total;
+  for (const Part& part : parts_) {
+    MeshSize s = tessellatedSize(part.N, part.M);
+    total.vertices += s.vertices;
+    total.indices += s.indices + (total.indices > 0 ? 1 : 0);
+  }
+  return total;
+}
+
 std::shared_ptr<CompositeGeometry> makeClosedCylinder(int around, int along) {
   constexpr float quarter = std::numbers::pi_v<float> / 2;
   const glm::mat4 I(1.0f);

@@ -9,10 +9,16 @@
 
 namespace motorka {
 
+// How big a mesh will be, known before it is built (so a renderer can refuse one that does not fit).
+struct MeshSize {
+  uint64_t vertices = 0, indices = 0;
+};
+
 class Geometry {
  public:
   virtual ~Geometry() = default;
   virtual MeshData mesh() const = 0;
+  virtual MeshSize size() const = 0;
   // A closed solid shows only its outside, so back faces can be culled; an open surface is seen
   // from both sides and is shaded two-sided.
   virtual bool closed() const = 0;
@@ -25,6 +31,7 @@ class SurfaceGeometry final : public Geometry {
       : surface_(std::move(surface)), n_(N), m_(M), closed_(closed) {}
 
   MeshData mesh() const override { return surface_->tessellate(n_, m_); }
+  MeshSize size() const override { return tessellatedSize(n_, m_); }
   bool closed() const override { return closed_; }
   const ParamSurface& surface() const { return *surface_; }
   std::shared_ptr<const ParamSurface> surfacePtr() const { return surface_; }
@@ -49,6 +56,7 @@ class CompositeGeometry final : public Geometry {
   CompositeGeometry(std::vector<Part> parts, bool closed) : parts_(std::move(parts)), closed_(closed) {}
 
   MeshData mesh() const override;
+  MeshSize size() const override;
   bool closed() const override { return closed_; }
   const std::vector<Part>& parts() const { return parts_; }
 

@@ -1,5 +1,9 @@
 #include "geometry/param_surface.hpp"
 
+#include "geometry/geometry.hpp"
+
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 #include <stdexcept>
 #include <string>
@@ -50,10 +54,19 @@ SurfacePoint ParamSurface::point(double u, double v) const {
   return {d.position, glm::normalize(n) * orientation()};
 }
 
+MeshSize tessellatedSize(int N, int M) {
+  uint64_t n = uint64_t(std::max(N, 0)), m = uint64_t(std::max(M, 0));
+  return {(n + 1) * (m + 1), n * 2 * (m + 1) + (n > 0 ? n - 1 : 0)};
+}
+
 MeshData ParamSurface::tessellate(int N, int M) const {
   if (N < 1 || M < 1) {
     throw std::invalid_argument("tessellation needs N, M >= 1 (got N=" + std::to_string(N) +
                                 ", M=" + std::to_string(M) + ")");
+  }
+  if (tessellatedSize(N, M).vertices >= MeshData::kPrimitiveRestart) {
+    throw std::invalid_argument("tessellation " + std::to_string(N) + "x" + std::to_string(M) +
+                                " has more vertices than 32-bit indices can number");
   }
   MeshData mesh;
   const size_t columns = static_cast<size_t>(M) + 1;

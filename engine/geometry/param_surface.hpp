@@ -13,6 +13,11 @@ struct SurfacePoint {
   glm::dvec3 normal;  // unit length, outward for closed surfaces
 };
 
+// The vertex and index counts of tessellate(N, M): (N+1)(M+1) vertices, N strips of 2(M+1)
+// indices and N-1 restarts.
+struct MeshSize;
+MeshSize tessellatedSize(int N, int M);
+
 class ParamSurface {
  public:
   struct Xyz {
@@ -36,7 +41,8 @@ class ParamSurface {
   // The seed's Create(N, M): N strips of (M+1)*2 vertices, strip i running along u = j/M between
   // v = i/N and v = (i+1)/N. Vertices are shared between neighbouring strips (a (N+1)*(M+1) grid)
   // and the strips are joined by primitive restart. Triangles are wound counter-clockwise seen from
-  // the side the normal points to. Throws std::invalid_argument unless N, M >= 1.
+  // the side the normal points to. Throws std::invalid_argument unless N, M >= 1 and the vertices
+  // can be numbered by 32-bit indices (the last value is the restart marker).
   MeshData tessellate(int N, int M) const;
 };
 

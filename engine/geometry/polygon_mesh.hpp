@@ -19,6 +19,7 @@ class PolygonMesh final : public Geometry {
   static std::shared_ptr<PolygonMesh> parse(const std::string& objText, const std::string& name, bool closed = false);
 
   MeshData mesh() const override { return mesh_; }
+  MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size()}; }
   bool closed() const override { return closed_; }
   const MeshData& data() const { return mesh_; }
 

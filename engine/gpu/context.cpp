@@ -254,9 +254,11 @@ void Context::choosePhysicalDevice(const ContextOptions& options) {
   queueFamily_ = uint32_t(chosen->queueFamily);
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
-  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &maintenance3};
   VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
   vkGetPhysicalDeviceProperties2(physical_, &props2);
+  maxAllocation_ = maintenance3.maxMemoryAllocationSize;
   driverName_ = driver.driverName;
   driverInfo_ = driver.driverInfo;
   if (options.verbose) {

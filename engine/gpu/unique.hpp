@@ -1,16 +1,25 @@
 #pragma once
 // Move-only owners for device-level Vulkan objects: copy deleted, move by exchange, destroyed
 // with the function the API pairs with their creation.
+#include <cstdint>
 #include <utility>
 #include <vulkan/vulkan.h>
 
 namespace motorka::gpu {
 
+// Vulkan objects alive through Unique owners right now (a soak test watches it for leaks).
+int64_t liveObjects();
+namespace detail {
+void countObject(int delta);
+}
+
 template <class Handle, void (*Destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
 class Unique {
  public:
   Unique() = default;
-  Unique(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+  Unique(VkDevice device, Handle handle) : device_(device), handle_(handle) {
+    if (handle_ != VK_NULL_HANDLE) detail::countObject(+1);
+  }
   Unique(const Unique&) = delete;
   Unique& operator=(const Unique&) = delete;
   Unique(Unique&& other) noexcept
@@ -26,7 +35,10 @@ class Unique {
   ~Unique() { reset(); }
 
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE) {
+      Destroy(device_, handle_, nullptr);
+      detail::countObject(-1);
+    }
     handle_ = VK_NULL_HANDLE;
   }
   Handle get() const { return handle_; }

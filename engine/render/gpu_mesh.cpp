@@ -1,7 +1,10 @@
 #include "render/gpu_mesh.hpp"
 
 #include <cstddef>
+#include <algorithm>
 #include <stdexcept>
+
+#include "gpu/context.hpp"
 
 namespace motorka::render {
 
@@ -16,6 +19,25 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
   return gpuMesh;
+}
+
+MeshLimits meshLimits(const gpu::Context& ctx) {
+  return {ctx.maxAllocationSize(), ctx.properties().limits.maxDrawIndexedIndexValue};
+}
+
+void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::string& name) {
+  const uint64_t vertexBytes = size.vertices * sizeof(Vertex), indexBytes = size.indices * sizeof(uint32_t);
+  auto mib = [](uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; };
+  if (vertexBytes > limits.maxAllocation || indexBytes > limits.maxAllocation) {
+    throw std::invalid_argument("'" + name + "' needs " + mib(std::max(vertexBytes, indexBytes)) +
+                                " in one buffer, more than the device allows (" + mib(limits.maxAllocation) +
+                                "): lower its tessellation");
+  }
+  // The largest index is vertices - 1; it must stay below the restart value and the device's limit.
+  if (size.vertices > 0 && (size.vertices - 1 >= MeshData::kPrimitiveRestart || size.vertices - 1 > limits.maxIndexValue)) {
+    throw std::invalid_argument("'" + name + "' has " + std::to_string(size.vertices) +
+                                " vertices, more than 32-bit indices can number: lower its tessellation");
+  }
 }
 
 VkVertexInputBindingDescription vertexBinding() { return {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}; }

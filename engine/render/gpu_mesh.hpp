@@ -1,6 +1,9 @@
 #pragma once
 // A geometry's vertex and index buffers on the device.
+#include "geometry/geometry.hpp"
 #include "geometry/mesh_data.hpp"
+
+#include <string>
 #include "gpu/memory.hpp"
 
 namespace motorka::render {
@@ -14,6 +17,17 @@ struct GpuMesh {
 };
 
 GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh);
+
+// What the device allows one mesh.
+struct MeshLimits {
+  uint64_t maxAllocation;     // bytes in one allocation (maxMemoryAllocationSize)
+  uint64_t maxIndexValue;     // maxDrawIndexedIndexValue
+};
+MeshLimits meshLimits(const gpu::Context& ctx);
+
+// Throws std::invalid_argument, naming the object, when a mesh of `size` would not fit: checked
+// before it is built, so nothing is allocated for it.
+void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::string& name);
 
 // The vertex layout of motorka::Vertex, binding 0.
 VkVertexInputBindingDescription vertexBinding();

@@ -91,6 +91,29 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
   return plan;
 }
 
+bool finite(const glm::vec4& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
+
+// NaN or infinity anywhere in what the user gave is refused with one clear error.
+void checkFinite(const Scene& scene, const std::vector<Light>& lights, const std::vector<DrawItem>& items) {
+  const Camera& c = scene.camera;
+  if (!finite(glm::vec4(glm::vec3(c.eye), 1)) || !finite(glm::vec4(glm::vec3(c.lookat), 1)) || !finite(glm::vec4(c.up, 1))) {
+    throw std::invalid_argument("the camera's eye, lookat or up is not finite");
+  }
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    if (!finite(l.position) || !finite(glm::vec4(l.La, 1)) || !finite(glm::vec4(l.Le, 1)) || !finite(glm::vec4(l.coneAxis, 1))) {
+      throw std::invalid_argument("light " + std::to_string(i) + " has a value that is not finite");
+    }
+    if (l.position == glm::vec4(0.0f)) throw std::invalid_argument("light " + std::to_string(i) + " has position (0, 0, 0, 0)");
+  }
+  for (const DrawItem& d : items) {
+    const Material& m = d.material;
+    if (!finite(glm::vec4(m.ka, m.alpha)) || !finite(glm::vec4(m.kd, m.shininess)) || !finite(glm::vec4(m.ks, 1))) {
+      throw std::invalid_argument("object '" + d.name + "' has a material value that is not finite");
+    }
+  }
+}
+
 gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float mapSize) {
   const glm::dvec3 eye(scene.camera.eye);
   const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), eye);  // eye-relative back to world
@@ -175,9 +198,10 @@ VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>&
   return it->second.set;
 }
 
-const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geometry) {
+const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name) {
   auto it = meshes.find(geometry.get());
   if (it == meshes.end()) {
+    checkMeshFits(geometry->size(), meshLimits(ctx), name);
     it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadMesh(ctx, geometry->mesh()))).first;
   }
   return it->second.second;
@@ -286,6 +310,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   frame.slot = slotIndex;
   frame.items = scene.collectDraws();
   std::vector<Light> lights = scene.resolveLights();
+  checkFinite(scene, lights, frame.items);
   ShadowPlan plan = planShadows(scene, lights);
   frame.planar = plan.planar.has_value();
   frame.shadowViews = uint32_t(plan.views.size());
@@ -319,7 +344,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
   for (uint32_t i = 0; i < frame.items.size(); ++i) {
     const DrawItem& item = frame.items[i];
-    Draw d{i, &mesh(item.geometry), textureSet(item.texture), &item};
+    Draw d{i, &mesh(item.geometry, item.name), textureSet(item.texture), &item};
     (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
   }

@@ -85,7 +85,7 @@ struct Renderer::Impl {
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
                              TextureFilter filter);
   VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture);
-  const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry);
+  const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name);
   void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);

@@ -64,8 +64,10 @@ Scene makeGalleryScene(const GalleryOptions& options) {
   const Material green{glm::vec3(0.02f, 0.1f, 0.03f), glm::vec3(0.15f, 0.6f, 0.2f), glm::vec3(0.4f), 30.0f};
   const Material gold{glm::vec3(0.1f, 0.08f, 0.02f), glm::vec3(0.8f, 0.6f, 0.15f), glm::vec3(0.6f), 60.0f};
   const Material white{glm::vec3(0.1f), glm::vec3(0.8f), glm::vec3(0.3f), 20.0f};
-  scene.add(item("sphere", std::make_shared<SurfaceGeometry>(std::make_shared<Sphere>(), N, N, true), red,
-                 {-2.5f, 0.8f, -1.5f}, 0.8f));
+  auto ball = item("sphere", std::make_shared<SurfaceGeometry>(std::make_shared<Sphere>(), N, N, true), red,
+                   {-2.5f, 0.8f, -1.5f}, 0.8f);
+  if (!options.texturePath.empty()) ball->texture = loadTexture(options.texturePath);
+  scene.add(std::move(ball));
   auto torus = item("torus", std::make_shared<SurfaceGeometry>(std::make_shared<Torus>(), N, 2 * N, true), gold,
                     {0.0f, 0.5f, -2.0f}, 0.7f);
   torus->transform.axis = {1, 0, 0};

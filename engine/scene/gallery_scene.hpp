@@ -10,7 +10,8 @@ namespace motorka {
 struct GalleryOptions {
   int tessellation = 32;
   double time = 0.0;
-  std::string meshPath;  // optional OBJ, scaled to fit a unit sphere
+  std::string meshPath;     // optional OBJ, scaled to fit a unit sphere
+  std::string texturePath;  // optional PNG/JPEG for the sphere (trilinear, mipmapped)
 };
 
 Scene makeGalleryScene(const GalleryOptions& options = {});

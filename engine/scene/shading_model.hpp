@@ -45,8 +45,10 @@ inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
     radiance += glm::dvec3(m.ka) * texColor * glm::dvec3(light.La);
-    if (!lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0)) continue;
-    glm::dvec3 L = glm::normalize(lightVector(light, worldPos));
+    glm::dvec3 toLight = lightVector(light, worldPos);
+    // A point light lying on the surface has no direction there: it adds no Le (not NaN).
+    if (glm::dot(toLight, toLight) == 0.0 || !lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0)) continue;
+    glm::dvec3 L = glm::normalize(toLight);
     glm::dvec3 halfway = L + V;
     double length = glm::length(halfway);
     glm::dvec3 H = length > 0 ? halfway / length : glm::dvec3(0.0);
