@@ -22,11 +22,13 @@ gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cp
 # Device tests: lavapipe with the validation layer on; any validation message fails the test.
 add_executable(motorka_gpu_tests
   support/gpu_fixture.cpp
+  support/reference_check.cpp
   gpu/slice_render_test.cpp
   gpu/luxo_render_test.cpp
   gpu/flag_test.cpp
   gpu/visibility_test.cpp
   gpu/shadow_test.cpp
+  gpu/numerics_test.cpp
   gpu/backend_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")

@@ -2,6 +2,7 @@
 #include "reference/ray_caster.hpp"
 #include "scene/shading_model.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/reference_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -144,40 +145,10 @@ TEST_F(SliceRender, EveryPixelAgreesWithTheRayCastReference) {
   const uint32_t w = 333, h = 199;
   Scene scene = sliceScene(w, h, 128);
   Image8 image = renderer().render(scene, w, h);
-  reference::ReferenceImage ref = reference::render(scene, w, h);
-  std::vector<DrawItem> draws = scene.collectDraws();
-
-  std::map<int, size_t> checked, wrong;
-  std::map<int, int> worst;
-  Image8 diff(w, h);
-  for (uint32_t y = 1; y + 1 < h; ++y) {
-    for (uint32_t x = 1; x + 1 < w; ++x) {
-      int item = ref.item[size_t(y) * w + x];
-      bool interior = true;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) interior &= ref.item[size_t(int(y) + dy) * w + size_t(int(x) + dx)] == item;
-      if (!interior) continue;
-      int error = channelError(image.at(x, y), ref.radiance[size_t(y) * w + x]);
-      ++checked[item];
-      worst[item] = std::max(worst[item], error);
-      if (error > 2) {
-        ++wrong[item];
-        diff.set(x, y, {255, 0, 0, 255});
-      }
-    }
-  }
-  ASSERT_GT(checked[-1], 1000u);
-  ASSERT_GT(checked[0], 1000u);  // the ground: index 0 in the slice scene
-  ASSERT_GT(checked[1], 1000u);  // the sphere
-  EXPECT_EQ(draws[0].name, "ground");
-  for (int item : {-1, 0, 1}) {
-    EXPECT_EQ(wrong[item], 0u) << "item " << item << ": " << wrong[item] << " of " << checked[item]
-                               << " pixels off by more than 2/255 (worst " << worst[item] << ")";
-  }
-  if (::testing::Test::HasFailure()) {
-    writePng(testOutputPath("slice_actual.png"), image);
-    writePng(testOutputPath("slice_diff.png"), diff);
-  }
+  ReferenceAgreement agreement = compareWithReference(image, scene, 2, "slice");
+  EXPECT_EQ(scene.collectDraws()[0].name, "ground");
+  for (int item : {-1, 0, 1}) EXPECT_GT(agreement.checked[item], 1000u) << "item " << item << " should be in view";
+  EXPECT_EQ(agreement.totalWrong(), 0u) << agreement.describe();
 }
 
 }  // namespace
