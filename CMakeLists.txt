@@ -29,13 +29,26 @@ target_compile_options(motorka_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 
 include(MotorkaShaders)
 
+# An AddressSanitizer + UndefinedBehaviorSanitizer build of everything (tools/test.sh runs the
+# whole suite in one), and the libFuzzer targets (clang).
+option(MOTORKA_SANITIZE "Build with ASan and UBSan" OFF)
+option(MOTORKA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(MOTORKA_SANITIZE OR MOTORKA_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(shaders_glsl)
 add_subdirectory(engine)
 add_subdirectory(app)
 add_subdirectory(tools)
 
+if(MOTORKA_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 option(MOTORKA_BUILD_TESTS "Build the test suite" ON)
-if(MOTORKA_BUILD_TESTS)
+if(MOTORKA_BUILD_TESTS AND NOT MOTORKA_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -56,6 +56,7 @@ ShadingMode parseShading(const std::string& text) {
 }
 
 void checkFramePattern(const std::string& pattern) {
+  if (pattern.find('\0') != std::string::npos) throw std::invalid_argument("output pattern holds a NUL character");
   int conversions = 0;
   for (size_t i = 0; i < pattern.size(); ++i) {
     if (pattern[i] != '%') continue;

@@ -48,3 +48,11 @@ set_tests_properties(cli PROPERTIES LABELS gpu)
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
 set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300)
+
+# The soak test runs on its own (it takes about a minute).
+add_executable(motorka_soak_test support/gpu_fixture.cpp gpu/soak_test.cpp)
+target_include_directories(motorka_soak_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motorka_soak_test PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
+target_link_libraries(motorka_soak_test PRIVATE motorka_render GTest::gtest_main motorka_warnings)
+add_test(NAME soak_10000_frames COMMAND motorka_soak_test)
+set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900)

@@ -10,6 +10,7 @@ packages=(
   libglm-dev libglfw3-dev libstb-dev libcli11-dev
   libtinyobjloader-dev nlohmann-json3-dev
   libgtest-dev
+  clang libclang-rt-14-dev
   xvfb xauth
 )
 

@@ -71,6 +71,13 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
       if (faceSize != 3) throw std::runtime_error(name + ": a face could not be triangulated");
       for (size_t k = 0; k < 3; ++k) {
         const tinyobj::index_t& idx = indices[offset + k];
+        // tinyobjloader passes some out-of-range (e.g. relative) indices through: refuse them here.
+        const int positions = int(attrib.vertices.size() / 3), normals = int(attrib.normals.size() / 3),
+                  texcoords = int(attrib.texcoords.size() / 2);
+        if (idx.vertex_index < 0 || idx.vertex_index >= positions || idx.normal_index < -1 ||
+            idx.normal_index >= normals || idx.texcoord_index < -1 || idx.texcoord_index >= texcoords) {
+          throw std::runtime_error(name + ": a face refers to a vertex, normal or texture coordinate that does not exist");
+        }
         int normal = hasNormals ? idx.normal_index : -1;
         auto key = std::make_tuple(idx.vertex_index, normal, idx.texcoord_index);
         auto [it, inserted] = shared.emplace(key, uint32_t(mesh.vertices.size()));

@@ -42,6 +42,7 @@ TEST(FramePattern, FillsInTheFrameNumber) {
   for (const char* bad : {"frame.png", "%s.png", "%d_%d.png", "%x.png", "%n.png", "%.png"}) {
     EXPECT_THROW(checkFramePattern(bad), std::invalid_argument) << bad;
   }
+  EXPECT_THROW(checkFramePattern(std::string("\0\0me_%04d.png", 14)), std::invalid_argument);  // found by fuzz_text
 }
 
 TEST(ParseShading, KnowsTheThreeModes) {

@@ -85,7 +85,8 @@ TEST(PolygonMesh, MissingFileNamesTheFile) {
 
 TEST(PolygonMesh, MalformedFilesGiveOneClearError) {
   for (const char* bad : {"", "# nothing but a comment\n", "v 0 0 0\nv 1 0 0\n", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
-                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}) {
+                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                          "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -14\n" /* found by fuzz_obj */}) {
     std::string error = errorOf(bad);
     EXPECT_FALSE(error.empty()) << "accepted: " << bad;
     EXPECT_NE(error.find("bad.obj"), std::string::npos) << error;

@@ -1,0 +1,10 @@
+# libFuzzer targets (clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON).
+foreach(target fuzz_obj fuzz_text)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_obj PRIVATE motorka_geometry)
+target_sources(fuzz_text PRIVATE ${PROJECT_SOURCE_DIR}/app/options.cpp)
+target_include_directories(fuzz_text PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(fuzz_text PRIVATE glm::glm)

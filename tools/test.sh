@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it (after tools/setup.sh):
+#   1. the Release build and every ctest (CPU, lavapipe with validation, spirv-val, CLI, demo
+#      under Xvfb, the 10,000-frame soak);
+#   2. the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer;
+#   3. the libFuzzer targets (clang), each for a bounded time from the seed corpus.
+# MOTORKA_FUZZ_SECONDS (default 60) sets the fuzzing time per target; MOTORKA_SKIP_SANITIZERS=1
+# and MOTORKA_SKIP_FUZZ=1 leave steps 2 and 3 out for a quick local run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+step() { echo; echo "== $*"; }
+
+step "build and test (Release)"
+cmake -S . -B build >/dev/null
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "${MOTORKA_SKIP_SANITIZERS:-0}" != 1 ]; then
+  step "build and test with ASan + UBSan"
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOTORKA_SANITIZE=ON >/dev/null
+  cmake --build build-sanitize -j"$jobs"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+fi
+
+if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then
+  step "fuzz (libFuzzer, ${MOTORKA_FUZZ_SECONDS:-60} s per target)"
+  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON >/dev/null
+  cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text
+  for target in obj text; do
+    corpus=$(mktemp -d)
+    cp tests/fuzz/corpus/$target/* "$corpus"/
+    (cd "$corpus" && "$OLDPWD/build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
+       -rss_limit_mb=2048 -print_final_stats=1 . 2>&1 | tail -n 4) || { echo "fuzz_$target found a crash"; exit 1; }
+    rm -rf "$corpus"
+  done
+fi
+echo
+echo "all tests passed"
