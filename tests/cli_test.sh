@@ -76,4 +76,13 @@ for f in 002 003 004; do [ -s "$dir/seq_$f.png" ] || fail "frame $f missing"; do
 "$motorka" render --scene luxo --tess 8 --size 64x48 --time 0.3 --out "$dir/t03.png" >/dev/null || fail "--time"
 cmp -s "$dir/seq_003.png" "$dir/t03.png" || fail "frame 3 at 10 fps differs from --time 0.3"
 cmp -s "$dir/seq_002.png" "$dir/seq_003.png" && fail "consecutive frames are identical: nothing moves"
+# Faults: no Vulkan driver, bad images, non-finite numbers.
+VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json expect_error "no driver" render --size 8x8 --out "$dir/a.png"
+grep -qi "driver\|device" "$dir/err" || fail "the no-driver error does not say so"
+expect_error "missing image" render --scene gallery --texture "$dir/none.png" --size 8x8 --out "$dir/a.png"
+printf 'not a png' >"$dir/bad.png"
+expect_error "malformed image" render --scene gallery --texture "$dir/bad.png" --size 8x8 --out "$dir/a.png"
+expect_error "infinite time" render --time inf --out "$dir/a.png"
+expect_error "nan fps" render --frames 0:2 --fps nan --out "$dir/f_%d.png"
+[ -e "$dir/a.png" ] && fail "a failed render left an output file"
 echo "cli: all checks passed"

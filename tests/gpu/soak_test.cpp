@@ -47,7 +47,9 @@ TEST_F(Soak, TenThousandFramesLeakNothing) {
   int64_t objectGrowth = gpu::liveObjects() - objectsAfterWarmUp;
   std::printf("%d frames: resident memory grew by %ld KiB after warm-up; live Vulkan objects %lld -> %lld\n", kFrames,
               rssGrowth, static_cast<long long>(objectsAfterWarmUp), static_cast<long long>(gpu::liveObjects()));
+#ifndef __SANITIZE_ADDRESS__  // ASan's quarantine holds freed memory: resident size says nothing there
   EXPECT_LT(rssGrowth, 4096) << "resident memory grows";
+#endif
   EXPECT_EQ(objectGrowth, 0) << "live Vulkan objects grow";
   EXPECT_GT(objectsAfterWarmUp, 10);
 }
