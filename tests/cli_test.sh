@@ -79,7 +79,7 @@ cmp -s "$dir/seq_002.png" "$dir/seq_003.png" && fail "consecutive frames are ide
 # Faults: no Vulkan driver, bad images, non-finite numbers.
 VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json expect_error "no driver" render --size 8x8 --out "$dir/a.png"
 grep -qi "driver\|device" "$dir/err" || fail "the no-driver error does not say so"
-expect_error "missing image" render --scene gallery --texture "$dir/none.png" --size 8x8 --out "$dir/a.png"
+expect_error "missing image" render --scene gallery --texture "$dir/missing.png" --size 8x8 --out "$dir/a.png"
 printf 'not a png' >"$dir/bad.png"
 expect_error "malformed image" render --scene gallery --texture "$dir/bad.png" --size 8x8 --out "$dir/a.png"
 expect_error "infinite time" render --time inf --out "$dir/a.png"
