@@ -1,5 +1,6 @@
 #include "demo_command.hpp"
 
+#include "context_options.hpp"
 #include "gpu/context.hpp"
 #include "gpu/glfw_surface.hpp"
 #include "render/presenter.hpp"
@@ -213,12 +214,9 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   glfwSetCursorPosCallback(window.handle, onCursor);
   glfwSetScrollCallback(window.handle, onScroll);
 
-  gpu::ContextOptions contextOptions = gpu::optionsFromEnvironment();
-  contextOptions.verbose = global.verbose;
-  contextOptions.validation = contextOptions.validation || global.validation;
-  if (!global.device.empty()) contextOptions.device = global.device;
-  contextOptions.surface = gpu::glfwSurfaceSource(window.handle);
-  gpu::Context ctx(contextOptions);
+  gpu::ContextOptions windowed = contextOptions(global);
+  windowed.surface = gpu::glfwSurfaceSource(window.handle);
+  gpu::Context ctx(windowed);
   render::Renderer renderer(ctx);
   int fbw = 0, fbh = 0;
   glfwGetFramebufferSize(window.handle, &fbw, &fbh);

@@ -1,5 +1,6 @@
 #include "render_command.hpp"
 
+#include "context_options.hpp"
 #include "gpu/context.hpp"
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
@@ -35,14 +36,6 @@ Scene buildScene(const RenderOptions& options, double time) {
     return scene;
   }
   throw std::invalid_argument("unknown scene '" + options.scene + "' (luxo, gallery or slice)");
-}
-
-gpu::ContextOptions contextOptions(const GlobalOptions& global) {
-  gpu::ContextOptions options = gpu::optionsFromEnvironment();
-  options.verbose = global.verbose;
-  options.validation = options.validation || global.validation;
-  if (!global.device.empty()) options.device = global.device;
-  return options;
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ struct ImageTransition {
   VkAccessFlags2 dstAccess;
   VkImageLayout oldLayout;
   VkImageLayout newLayout;
+  uint32_t baseMip = 0;                        // the mip levels it applies to
+  uint32_t mipCount = VK_REMAINING_MIP_LEVELS;
 };
 
 void transition(VkCommandBuffer cmd, const ImageTransition& t);

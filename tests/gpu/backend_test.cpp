@@ -1,4 +1,5 @@
 // The Vulkan backend's own pieces: memory type choice, device choice, validation counting.
+#include "gpu/barriers.hpp"
 #include "gpu/context.hpp"
 #include "gpu/embedded_shaders.hpp"
 #include "gpu/memory.hpp"
@@ -85,15 +86,8 @@ TEST_F(Upload, StagedBufferRoundTrips) {
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
     VkBufferCopy copy{0, 0, data.size() * 4};
     vkCmdCopyBuffer(cmd, device.get(), host.get(), 1, &copy);
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                       VK_ACCESS_2_HOST_READ_BIT);
   });
   gpu::invalidate(ctx, host);
   EXPECT_EQ(std::memcmp(host.mapped, data.data(), data.size() * 4), 0);
