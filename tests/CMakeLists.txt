@@ -29,6 +29,7 @@ add_executable(motorka_gpu_tests
   gpu/visibility_test.cpp
   gpu/shadow_test.cpp
   gpu/numerics_test.cpp
+  gpu/convergence_test.cpp
   gpu/backend_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")

@@ -23,10 +23,12 @@ struct Hit {
   glm::dvec3 position;  // world space
   glm::dvec3 normal;    // world space, unit, on the side the surface's normal points to
   int item;             // index into the draw list
+  glm::dvec2 uv;        // the surface's parameters there (texture coordinates)
 };
 
 // The nearest hit of `ray` against the draw list's exact surfaces, if any. Supports the surfaces
-// with a closed-form intersection (Sphere, Plane); throws std::invalid_argument for others.
+// with a closed-form intersection (sphere, plane, disc, cylinder, paraboloid, and composites of
+// them such as the closed cylinder); throws std::invalid_argument for others (torus, flag, meshes).
 std::optional<Hit> intersect(const std::vector<DrawItem>& draws, const Ray& ray);
 
 // A reference frame: per pixel, which draw item its centre ray sees and the radiance there.
@@ -35,6 +37,12 @@ struct ReferenceImage {
   std::vector<int> item;             // per pixel: draw index, -1 for background
   std::vector<glm::dvec3> radiance;  // per pixel: unclamped Blinn-Phong (the clear colour on background)
 };
+
+// The shaders' Blinn-Phong at a hit: the same lights (mounted ones placed, the lamp's angle test and
+// housing rule), two-sided open surfaces, the texture sampled nearest, and exact shadows (a shadow
+// ray) for every light that casts shadows by any technique.
+glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const std::vector<Light>& lights,
+                 const Ray& ray, const Hit& hit);
 
 ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height);
 

@@ -22,6 +22,9 @@ struct ReferenceCase {
   double time;
 };
 
+// Test names and failure messages show the case, not its bytes.
+void PrintTo(const ReferenceCase& c, std::ostream* os) { *os << c.mode << " at t = " << c.time; }
+
 std::string referenceName(const ReferenceCase& c) {
   char name[64];
   std::snprintf(name, sizeof name, "luxo_%s_t%.1f.png", c.mode, c.time);
