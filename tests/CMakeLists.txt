@@ -14,9 +14,10 @@ add_executable(motorka_cpu_tests
   cpu/luxo_test.cpp
   cpu/polygon_mesh_test.cpp
   cpu/texture_test.cpp
+  cpu/flip_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference GTest::gtest_main motorka_warnings)
+target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image GTest::gtest_main motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # Device tests: lavapipe with the validation layer on; any validation message fails the test.

@@ -1,0 +1,226 @@
+#include "image/flip.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace motorka {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Vec3 = std::array<double, 3>;
+
+// A three-channel float image.
+struct Planes {
+  uint32_t w = 0, h = 0;
+  std::vector<Vec3> px;
+  Vec3& at(uint32_t x, uint32_t y) { return px[size_t(y) * w + x]; }
+};
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+Vec3 linearToXyz(const Vec3& c) {
+  return {0.4124564 * c[0] + 0.3575761 * c[1] + 0.1804375 * c[2],
+          0.2126729 * c[0] + 0.7151522 * c[1] + 0.0721750 * c[2],
+          0.0193339 * c[0] + 0.1191920 * c[1] + 0.9503041 * c[2]};
+}
+
+Vec3 xyzToLinear(const Vec3& c) {
+  return {3.2404542 * c[0] - 1.5371385 * c[1] - 0.4985314 * c[2],
+          -0.9692660 * c[0] + 1.8760108 * c[1] + 0.0415560 * c[2],
+          0.0556434 * c[0] - 0.2040259 * c[1] + 1.0572252 * c[2]};
+}
+
+const Vec3 kWhite = linearToXyz({1.0, 1.0, 1.0});  // D65, the reference white
+
+Vec3 xyzToYcxcz(const Vec3& c) {
+  double x = c[0] / kWhite[0], y = c[1] / kWhite[1], z = c[2] / kWhite[2];
+  return {116.0 * y - 16.0, 500.0 * (x - y), 200.0 * (y - z)};
+}
+
+Vec3 ycxczToXyz(const Vec3& c) {
+  double y = (c[0] + 16.0) / 116.0;
+  return {(y + c[1] / 500.0) * kWhite[0], y * kWhite[1], (y - c[2] / 200.0) * kWhite[2]};
+}
+
+Vec3 xyzToLab(const Vec3& c) {
+  auto f = [](double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : t * (24389.0 / 27.0) / 116.0 + 16.0 / 116.0; };
+  double fx = f(c[0] / kWhite[0]), fy = f(c[1] / kWhite[1]), fz = f(c[2] / kWhite[2]);
+  return {116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)};
+}
+
+// Hunt-adjusted L*a*b* of a linear RGB colour (clamped to the displayable range).
+Vec3 huntLab(Vec3 linear) {
+  for (double& v : linear) v = std::clamp(v, 0.0, 1.0);
+  Vec3 lab = xyzToLab(linearToXyz(linear));
+  return {lab[0], 0.01 * lab[0] * lab[1], 0.01 * lab[0] * lab[2]};
+}
+
+double hyab(const Vec3& a, const Vec3& b) {
+  return std::abs(a[0] - b[0]) + std::hypot(a[1] - b[1], a[2] - b[2]);
+}
+
+// Separable convolution with a 1D kernel (centred, odd length), clamping at the borders.
+void convolveSeparable(const std::vector<double>& kernel, const std::vector<double>& in, std::vector<double>& out,
+                       uint32_t w, uint32_t h) {
+  const int r = int(kernel.size() / 2);
+  std::vector<double> tmp(in.size());
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      double s = 0;
+      for (int k = -r; k <= r; ++k) s += kernel[size_t(k + r)] * in[size_t(y) * w + uint32_t(std::clamp(int(x) + k, 0, int(w) - 1))];
+      tmp[size_t(y) * w + x] = s;
+    }
+  out.assign(in.size(), 0.0);
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      double s = 0;
+      for (int k = -r; k <= r; ++k) s += kernel[size_t(k + r)] * tmp[size_t(std::clamp(int(y) + k, 0, int(h) - 1)) * w + x];
+      out[size_t(y) * w + x] = s;
+    }
+}
+
+// The contrast sensitivity function of one channel as a sum of two Gaussians (the paper's
+// a1, b1, a2, b2, x in degrees), applied as separable Gaussians and normalized to sum to one.
+std::vector<double> csfFilter(const std::vector<double>& channel, uint32_t w, uint32_t h, double a1, double b1, double a2,
+                              double b2, double ppd) {
+  const int radius = int(std::ceil(3.0 * std::sqrt(std::max(b1, b2) / (2.0 * kPi * kPi)) * ppd));
+  std::vector<double> result(channel.size(), 0.0), part;
+  double total = 0;
+  std::vector<std::pair<double, std::vector<double>>> terms;
+  for (auto [a, b] : {std::pair{a1, b1}, std::pair{a2, b2}}) {
+    if (a == 0) continue;
+    std::vector<double> g(size_t(2 * radius + 1));
+    double sum = 0;
+    for (int i = -radius; i <= radius; ++i) {
+      double x = i / ppd;
+      g[size_t(i + radius)] = std::exp(-kPi * kPi * x * x / b);
+      sum += g[size_t(i + radius)];
+    }
+    double weight = a * std::sqrt(kPi / b);
+    total += weight * sum * sum;  // the 2D kernel's sum
+    terms.push_back({weight, g});
+  }
+  for (auto& [weight, g] : terms) {
+    convolveSeparable(g, channel, part, w, h);
+    for (size_t i = 0; i < result.size(); ++i) result[i] += weight * part[i];
+  }
+  for (double& v : result) v /= total;
+  return result;
+}
+
+// Edge (first derivative) and point (second derivative) magnitudes of the achromatic channel.
+struct Features {
+  std::vector<double> edges, points;
+};
+
+Features detectFeatures(const std::vector<double>& y, uint32_t w, uint32_t h, double ppd) {
+  const double sigma = 0.5 * 0.082 * ppd;  // the paper's feature width of 0.082 degrees
+  const int radius = int(std::ceil(3.0 * sigma));
+  const size_t n = size_t(2 * radius + 1);
+  std::vector<double> g(n), d1(n), d2(n);
+  double gsum = 0;
+  for (int i = -radius; i <= radius; ++i) {
+    double x = i, e = std::exp(-x * x / (2 * sigma * sigma));
+    g[size_t(i + radius)] = e;
+    d1[size_t(i + radius)] = -x * e;
+    d2[size_t(i + radius)] = (x * x / (sigma * sigma) - 1.0) * e;
+    gsum += e;
+  }
+  for (double& v : g) v /= gsum;
+  // Derivative kernels: positive weights sum to 1, negative ones to -1.
+  auto balance = [](std::vector<double>& k) {
+    double pos = 0, neg = 0;
+    for (double v : k) (v > 0 ? pos : neg) += v;
+    for (double& v : k) v = v > 0 ? v / pos : (v < 0 ? v / -neg : 0.0);
+  };
+  balance(d1);
+  balance(d2);
+  auto convolve2 = [&](const std::vector<double>& kx, const std::vector<double>& ky) {
+    std::vector<double> tmp(y.size()), out(y.size());
+    const int r = radius;
+    for (uint32_t j = 0; j < h; ++j)
+      for (uint32_t i = 0; i < w; ++i) {
+        double s = 0;
+        for (int k = -r; k <= r; ++k) s += kx[size_t(k + r)] * y[size_t(j) * w + uint32_t(std::clamp(int(i) + k, 0, int(w) - 1))];
+        tmp[size_t(j) * w + i] = s;
+      }
+    for (uint32_t j = 0; j < h; ++j)
+      for (uint32_t i = 0; i < w; ++i) {
+        double s = 0;
+        for (int k = -r; k <= r; ++k) s += ky[size_t(k + r)] * tmp[size_t(std::clamp(int(j) + k, 0, int(h) - 1)) * w + i];
+        out[size_t(j) * w + i] = s;
+      }
+    return out;
+  };
+  std::vector<double> ex = convolve2(d1, g), ey = convolve2(g, d1), px = convolve2(d2, g), py = convolve2(g, d2);
+  Features f{std::vector<double>(y.size()), std::vector<double>(y.size())};
+  for (size_t i = 0; i < y.size(); ++i) {
+    f.edges[i] = std::hypot(ex[i], ey[i]);
+    f.points[i] = std::hypot(px[i], py[i]);
+  }
+  return f;
+}
+
+struct Prepared {
+  std::vector<Vec3> lab;      // Hunt-adjusted L*a*b* after the CSF filtering
+  std::vector<double> achro;  // normalized achromatic channel, for the features
+};
+
+Prepared prepare(const Image8& image, double ppd) {
+  const uint32_t w = image.width, h = image.height;
+  const size_t n = size_t(w) * h;
+  std::vector<double> ch[3];
+  for (auto& c : ch) c.resize(n);
+  Prepared p;
+  p.achro.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 linear{srgbToLinear(image.rgba[i * 4] / 255.0), srgbToLinear(image.rgba[i * 4 + 1] / 255.0),
+                srgbToLinear(image.rgba[i * 4 + 2] / 255.0)};
+    Vec3 ycc = xyzToYcxcz(linearToXyz(linear));
+    for (int k = 0; k < 3; ++k) ch[k][i] = ycc[size_t(k)];
+    p.achro[i] = (ycc[0] + 16.0) / 116.0;
+  }
+  // The paper's CSF parameters (a1, b1, a2, b2) for the achromatic, red-green and blue-yellow channels.
+  std::vector<double> yy = csfFilter(ch[0], w, h, 1.0, 0.0047, 0.0, 1e-5, ppd);
+  std::vector<double> cx = csfFilter(ch[1], w, h, 1.0, 0.0053, 0.0, 1e-5, ppd);
+  std::vector<double> cz = csfFilter(ch[2], w, h, 34.1, 0.04, 13.5, 0.025, ppd);
+  p.lab.resize(n);
+  for (size_t i = 0; i < n; ++i) p.lab[i] = huntLab(xyzToLinear(ycxczToXyz({yy[i], cx[i], cz[i]})));
+  return p;
+}
+
+}  // namespace
+
+FlipResult flip(const Image8& reference, const Image8& test, double ppd) {
+  if (reference.width != test.width || reference.height != test.height || reference.width == 0) {
+    throw std::invalid_argument("FLIP needs two images of the same, non-zero size");
+  }
+  const uint32_t w = reference.width, h = reference.height;
+  const size_t n = size_t(w) * h;
+  Prepared r = prepare(reference, ppd), t = prepare(test, ppd);
+  Features fr = detectFeatures(r.achro, w, h, ppd), ft = detectFeatures(t.achro, w, h, ppd);
+
+  constexpr double qc = 0.7, pc = 0.4, pt = 0.95, qf = 0.5;
+  const double cmax = std::pow(hyab(huntLab({0, 1, 0}), huntLab({0, 0, 1})), qc);
+  FlipResult result;
+  result.perPixel.resize(n);
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) {
+    double dc = std::pow(hyab(r.lab[i], t.lab[i]), qc);
+    // Compress: differences up to pc * cmax map to [0, pt], the rest to [pt, 1].
+    double colour = dc < pc * cmax ? dc * pt / (pc * cmax) : pt + (dc - pc * cmax) / (cmax - pc * cmax) * (1.0 - pt);
+    colour = std::min(colour, 1.0);
+    double feature = std::pow(std::max(std::abs(fr.edges[i] - ft.edges[i]), std::abs(fr.points[i] - ft.points[i])) /
+                                  std::sqrt(2.0),
+                              qf);
+    double e = std::pow(colour, 1.0 - feature);
+    result.perPixel[i] = float(e);
+    sum += e;
+  }
+  result.mean = sum / double(n);
+  return result;
+}
+
+}  // namespace motorka

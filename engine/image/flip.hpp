@@ -1,0 +1,23 @@
+#pragma once
+// LDR-FLIP, the perceptual difference of Andersson, Nilsson, Akenine-Moller, Oskarsson, Astrom and
+// Fairchild, "FLIP: A Difference Evaluator for Alternating Images" (HPG 2020), written from the
+// paper: both images filtered by contrast sensitivity functions in the YyCxCz opponent space,
+// a Hunt-adjusted HyAB colour difference, compressed, raised by a feature (edge and point)
+// difference. 0 means no visible difference, 1 the largest.
+#include "image/image.hpp"
+
+#include <vector>
+
+namespace motorka {
+
+struct FlipResult {
+  double mean = 0.0;
+  std::vector<float> perPixel;  // row-major, width * height
+};
+
+// `ppd`: pixels per degree of visual angle (the paper's default: 67, a 0.7 m viewing distance
+// from a 24" 4K monitor). Images are read as sRGB-encoded 8-bit values, as a viewer shows them.
+// Throws std::invalid_argument when the sizes differ.
+FlipResult flip(const Image8& reference, const Image8& test, double ppd = 67.0);
+
+}  // namespace motorka
