@@ -252,6 +252,11 @@ void Context::choosePhysicalDevice(const ContextOptions& options) {
   physical_ = chosen->device;
   properties_ = chosen->properties;
   queueFamily_ = uint32_t(chosen->queueFamily);
+  uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(chosen->device, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(chosen->device, &familyCount, families.data());
+  timestampBits_ = families[queueFamily_].timestampValidBits;
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 
   VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};

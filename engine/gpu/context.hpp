@@ -71,6 +71,7 @@ class Context {
   bool fragmentCounting() const { return fragmentCounting_; }  // fragmentStoresAndAtomics is enabled
   VkSurfaceKHR surface() const { return surface_; }  // VK_NULL_HANDLE for a headless context
   uint64_t maxAllocationSize() const { return maxAllocation_; }  // maxMemoryAllocationSize
+  uint32_t timestampBits() const { return timestampBits_; }       // of the queue; 0: no timestamps
 
   // Validation warnings and errors seen so far (0 when validation is off).
   size_t validationMessageCount() const { return log_->count(); }
@@ -99,6 +100,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_{};
   std::string driverName_, driverInfo_;
   uint64_t maxAllocation_ = 0;
+  uint32_t timestampBits_ = 0;
   VkDevice device_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
   VkQueue queue_ = VK_NULL_HANDLE;

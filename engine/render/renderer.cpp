@@ -322,6 +322,16 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   frame.depthGreater = scene.camera.depthGreater();
   frame.cullBackFaces = options.cullBackFaces;
   frame.count = options.countFragments && ctx.fragmentCounting();
+  frame.timed = options.measureGpuTime && ctx.timestampBits() > 0;
+  if (frame.timed && !timestamps) {
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = 2 * kFramesInFlight;
+    VkQueryPool queries;
+    MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &queries));
+    timestamps = gpu::UniqueQueryPool(ctx.device(), queries);
+    timestampPeriodNs = ctx.properties().limits.timestampPeriod;
+  }
   ensureTarget(width, height, frame.depthFormat);
   ensureShadowMaps(frame.shadowViews, options.shadowMapSize);
   reserveObjects(slot, frame.items.size());
@@ -375,6 +385,11 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
 
 void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
   Slot& slot = frames[frame.slot];
+  const uint32_t firstQuery = 2 * frame.slot;
+  if (frame.timed) {
+    vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
+  }
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
   if (frame.shadowViews > 0) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
@@ -436,6 +451,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
   }
   vkCmdEndRendering(cmd);
   if (readback) target->recordReadback(cmd);
+  if (frame.timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 1);
   if (frame.count) {
     gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
@@ -444,6 +460,14 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
 }
 
 void Renderer::Impl::finish() {
+  if (frame.timed) {
+    uint64_t ticks[2] = {};
+    MOTORKA_VK(vkGetQueryPoolResults(ctx.device(), timestamps.get(), 2 * frame.slot, 2, sizeof ticks, ticks,
+                                     sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    const uint32_t bits = ctx.timestampBits();
+    const uint64_t mask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
+    stats.gpuMilliseconds = double((ticks[1] - ticks[0]) & mask) * timestampPeriodNs * 1e-6;
+  }
   if (frame.count) {
     gpu::invalidate(ctx, counterBuffer);
     stats.fragmentInvocations = *static_cast<const uint32_t*>(counterBuffer.mapped);

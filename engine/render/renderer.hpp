@@ -21,6 +21,7 @@ struct RenderOptions {
   bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
   bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
   uint32_t shadowMapSize = 2048;  // texels per side of each shadow view
+  bool measureGpuTime = false;   // timestamp queries around the frame's commands
 };
 
 struct FrameStats {
@@ -31,6 +32,7 @@ struct FrameStats {
   size_t planarShadows = 0;     // casters flattened onto the shadow plane
   size_t transparentDraws = 0;  // objects in the blended pass
   uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count
+  double gpuMilliseconds = -1.0;     // with measureGpuTime, where the queue has timestamps; else < 0
 };
 
 class Renderer {

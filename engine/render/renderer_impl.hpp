@@ -62,7 +62,7 @@ struct Renderer::Impl {
     uint32_t slot = 0;
     std::vector<DrawItem> items;
     std::vector<Draw> opaque, transparent, casters;
-    bool planar = false, depthGreater = true, cullBackFaces = true, count = false;
+    bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
     uint32_t shadowViews = 0;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;
@@ -101,6 +101,8 @@ struct Renderer::Impl {
   std::array<Slot, kFramesInFlight> frames;
   VkDescriptorSet standInSet = VK_NULL_HANDLE;  // set 2 while drawing shadow maps: their vertex stage declares it too
   gpu::Buffer counterBuffer;
+  gpu::UniqueQueryPool timestamps;  // two per frame slot, made on first use
+  double timestampPeriodNs = 0.0;   // 0: the queue has no timestamps
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
   std::unordered_map<const Texture*, TextureBinding> textures;
