@@ -3,7 +3,10 @@ add_executable(motorka
   render_command.cpp
   demo_command.cpp
   context_options.cpp
+  bench_command.cpp
   options.cpp)
-target_link_libraries(motorka PRIVATE motorka_render CLI11::CLI11 glfw motorka_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(motorka PRIVATE motorka_render motorka_reference motorka_bench CLI11::CLI11 glfw
+                      nlohmann_json::nlohmann_json motorka_warnings)
 target_compile_definitions(motorka PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
 set_target_properties(motorka PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

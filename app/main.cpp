@@ -1,4 +1,5 @@
 // motorka: one executable, one subcommand per job.
+#include "bench_command.hpp"
 #include "demo_command.hpp"
 #include "options.hpp"
 #include "render_command.hpp"
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
   addRenderCommand(app, render);
   DemoOptions demo;
   addDemoCommand(app, demo);
+  BenchOptions bench;
+  addBenchCommand(app, bench);
 
   try {
     app.parse(argc, argv);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return runRender(global, render);
     if (app.got_subcommand("demo")) return runDemo(global, demo);
+    if (app.got_subcommand("bench")) return runBench(global, bench);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "motorka: error: %s\n", e.what());
     return 1;

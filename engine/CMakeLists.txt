@@ -52,3 +52,7 @@ target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE mo
 
 add_library(motorka_reference STATIC reference/ray_caster.cpp)
 target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE motorka_warnings)
+
+add_library(motorka_bench STATIC bench/statistics.cpp bench/plot.cpp)
+target_include_directories(motorka_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::STB motorka_warnings)

@@ -15,6 +15,7 @@
 #include "scene/shadow_views.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <cstring>
@@ -475,10 +476,16 @@ void Renderer::Impl::finish() {
 }
 
 Image8 Renderer::Impl::render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {
+  auto start = std::chrono::steady_clock::now();
   prepare(scene, width, height, options, 0);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, true); });
+  double recording = 0.0;
+  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+    record(cmd, options.readBack);
+    recording = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  });
   finish();
-  return target->read(ctx);
+  stats.cpuMilliseconds = recording;
+  return options.readBack ? target->read(ctx) : Image8();
 }
 
 Renderer::Renderer(gpu::Context& ctx) : impl_(std::make_unique<Impl>(ctx)) {}

@@ -22,6 +22,7 @@ struct RenderOptions {
   bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
   uint32_t shadowMapSize = 2048;  // texels per side of each shadow view
   bool measureGpuTime = false;   // timestamp queries around the frame's commands
+  bool readBack = true;          // false: render() returns an empty image (for timing the rendering alone)
 };
 
 struct FrameStats {
@@ -33,6 +34,7 @@ struct FrameStats {
   size_t transparentDraws = 0;  // objects in the blended pass
   uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count
   double gpuMilliseconds = -1.0;     // with measureGpuTime, where the queue has timestamps; else < 0
+  double cpuMilliseconds = 0.0;      // motorka's own work for the frame: preparing and recording it
 };
 
 class Renderer {

@@ -47,4 +47,7 @@ struct Scene {
 // ambient light, seen from above and in front.
 Scene makeSliceScene(int tessellation = 64);
 
+// One glossy sphere (shininess 60) under one point light: the benchmark's highlight scene.
+Scene makeHighlightSphereScene(int tessellation = 64);
+
 }  // namespace motorka

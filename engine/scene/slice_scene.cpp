@@ -34,4 +34,22 @@ Scene makeSliceScene(int tessellation) {
   return scene;
 }
 
+Scene makeHighlightSphereScene(int tessellation) {
+  Scene scene;
+  scene.clearColor = {0.02f, 0.02f, 0.03f, 1.0f};
+  scene.camera.eye = {0.0f, 0.4f, 3.2f};
+  scene.camera.lookat = {0.0f, 0.0f, 0.0f};
+  scene.camera.fov = 40.0f * std::numbers::pi_v<float> / 180.0f;
+  scene.camera.nearPlane = 0.1f;
+  scene.camera.farPlane = 20.0f;
+  scene.lights.push_back({glm::vec3(0.1f), glm::vec3(0.9f), glm::vec4(2.0f, 3.0f, 4.0f, 1.0f)});
+  auto ball = std::make_unique<Object>();
+  ball->name = "sphere";
+  ball->geometry = std::make_shared<SurfaceGeometry>(std::make_shared<Sphere>(), tessellation, tessellation, true);
+  // Mostly specular, so the highlight's peak (ks Le = 0.63 over a diffuse 0.2) shows what Gouraud loses.
+  ball->material = {glm::vec3(0.05f), glm::vec3(0.22f, 0.2f, 0.18f), glm::vec3(0.7f), 60.0f};
+  scene.add(std::move(ball));
+  return scene;
+}
+
 }  // namespace motorka

@@ -1,0 +1,27 @@
+#pragma once
+// `motorka bench`: what accuracy costs. A sweep of shading mode x tessellation x resolution (and
+// shadow technique) timing every configuration and measuring its image error against the CPU
+// ray-cast reference; and the peer workload (--mesh) of the vkmark and glmark2 shading scenes.
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace motorka::app {
+
+struct BenchOptions {
+  std::string out;       // default: a new folder motorka-bench-YYYYmmdd-HHMMSS
+  bool quick = false;    // a one-minute smoke run
+  int frames = 100;      // measured frames per configuration
+  int warmUp = 10;
+  // Peer workload.
+  std::string mesh;
+  std::string size = "800x600";
+  std::string shading = "phong";
+  double seconds = 10.0;
+};
+
+void addBenchCommand(CLI::App& app, BenchOptions& options);
+int runBench(const GlobalOptions& global, const BenchOptions& options);
+
+}  // namespace motorka::app
