@@ -7,6 +7,7 @@
 #include "gpu/context.hpp"
 #include "reference/ray_caster.hpp"
 #include "render/renderer.hpp"
+#include "scene/adaptive_tessellation.hpp"
 #include "scene/luxo_scene.hpp"
 
 #include <chrono>
@@ -34,8 +35,11 @@ struct Config {
   ShadingMode mode;
   int n;
   Size size;
-  ShadowTechnique shadows = ShadowTechnique::Map;
+  // The main sweep draws LuxoGrandpa without the second light's shadows (a shadow map would
+  // multiply the geometry work by its seven views at every N); the shadow sweep compares them.
+  ShadowTechnique shadows = ShadowTechnique::None;
   LampShadow lamp = LampShadow::Cone;
+  double targetError = 0.0;  // > 0: tessellated per object for this error (n is then 0)
 };
 
 struct Row {
@@ -44,6 +48,7 @@ struct Row {
   bench::Summary gpu, cpu, wall;
   bench::ImageError error;
   double peakLoss = -1, predictedLoss = -1;  // the sphere scene only
+  std::string choice;                         // the adaptive tessellation's N per object
 };
 
 const char* modeName(ShadingMode m) { return m == ShadingMode::Gouraud ? "gouraud" : m == ShadingMode::Npr ? "npr" : "phong"; }
@@ -53,23 +58,31 @@ const char* shadowName(ShadowTechnique t) {
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
 std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
-Scene buildScene(const Config& c) {
+Scene buildScene(const Config& c, std::string* choice) {
   Scene scene;
+  const int n = c.targetError > 0 ? 16 : c.n;
   if (c.scene == "sphere") {
-    scene = makeHighlightSphereScene(c.n);
+    scene = makeHighlightSphereScene(n);
   } else {
     LuxoOptions luxo;
-    luxo.tessellation = c.n;
+    luxo.tessellation = n;
     luxo.shadows = c.shadows;
     luxo.lampShadow = c.lamp;
     scene = makeLuxoScene(luxo);
   }
   scene.setShading(c.mode);
   scene.camera.aspect = float(c.size.width) / float(c.size.height);
+  if (c.targetError > 0) {
+    // Chosen for the frame whose error is measured; the choice is kept for the timed frames.
+    scene.animate(0.0, 2.5);
+    for (const AdaptiveChoice& a : tessellateForError(scene, c.size.width, c.size.height, c.targetError)) {
+      *choice += (choice->empty() ? "" : " ") + a.object + "=" + std::to_string(a.n);
+    }
+  }
   return scene;
 }
 
-std::vector<Config> plan(bool quick) {
+std::vector<Config> plan(bool quick, double targetError) {
   const std::vector<ShadingMode> modes{ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr};
   const std::vector<int> tessellations = quick ? std::vector<int>{4, 16, 64} : std::vector<int>{4, 8, 16, 32, 64, 128, 256, 512};
   const std::vector<Size> sizes = quick ? std::vector<Size>{{320, 240}} : std::vector<Size>{{640, 480}, {1280, 720}};
@@ -82,9 +95,16 @@ std::vector<Config> plan(bool quick) {
   for (ShadingMode mode : modes)
     for (ShadowTechnique shadows : {ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map})
       for (LampShadow lamp : {LampShadow::Cone, LampShadow::Map}) {
-        if (shadows == ShadowTechnique::Map && lamp == LampShadow::Cone) continue;  // in the main sweep
+        if (shadows == ShadowTechnique::None && lamp == LampShadow::Cone) continue;  // in the main sweep
         configs.push_back({"luxo", mode, quick ? 16 : 32, sizes.front(), shadows, lamp});
       }
+  // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
+  for (const char* scene : {"sphere", "luxo"})
+    for (ShadingMode mode : modes) {
+      Config c{scene, mode, 0, sizes.front()};
+      c.targetError = targetError;
+      configs.push_back(c);
+    }
   return configs;
 }
 
@@ -125,21 +145,24 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                   const std::string& threads) {
   const std::string device = ctx.deviceName(), driver = ctx.driverDescription();
   std::ofstream csv(dir / "results.csv");
-  csv << "device,driver,lp_num_threads,scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
+  // The device and driver (which hold commas) come last, quoted.
+  csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
          "cpu_ms_median,cpu_ms_p95,cpu_ms_p99,wall_ms_median,wall_ms_p95,wall_ms_p99,frames,flip,psnr_db,mae,off_5,"
-         "peak_loss,predicted_peak_loss\n";
+         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice\n";
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
     const Config& c = r.config;
-    csv << '"' << device << "\",\"" << driver << "\"," << threads << ',' << c.scene << ',' << modeName(c.mode) << ','
+    csv << c.scene << ',' << modeName(c.mode) << ','
         << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ',' << lampName(c.lamp) << ',' << r.triangles
         << ',' << r.gpu.median << ',' << r.gpu.p95 << ',' << r.gpu.p99 << ',' << r.cpu.median << ',' << r.cpu.p95 << ','
         << r.cpu.p99 << ',' << r.wall.median << ',' << r.wall.p95 << ',' << r.wall.p99 << ',' << r.wall.count << ','
         << r.error.flip << ',' << r.error.psnr << ',' << r.error.mae << ',' << r.error.offFraction << ',' << r.peakLoss << ','
-        << r.predictedLoss << '\n';
+        << r.predictedLoss << ',' << c.targetError << ',' << threads << ",\"" << device << "\",\"" << driver << "\",\""
+        << r.choice << "\"\n";
     json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", c.scene},
                     {"shading", modeName(c.mode)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
-                    {"lamp", lampName(c.lamp)}, {"triangles", r.triangles},
+                    {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
+                    {"adaptive_choice", r.choice},
                     {"gpu_ms", {{"median", r.gpu.median}, {"p95", r.gpu.p95}, {"p99", r.gpu.p99}}},
                     {"cpu_ms", {{"median", r.cpu.median}, {"p95", r.cpu.p95}, {"p99", r.cpu.p99}}},
                     {"wall_ms", {{"median", r.wall.median}, {"p95", r.wall.p95}, {"p99", r.wall.p99}}},
@@ -153,6 +176,8 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
 
   std::ofstream md(dir / "results.md");
   md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n"
+     << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
+        "highlight loss), chosen per object.\n\n"
      << "| scene | shading | N | size | shadows | lamp | triangles | GPU ms (median / p95 / p99) | CPU ms (median) | "
         "wall ms (median) | FLIP | PSNR dB | off > 5/255 | peak loss (predicted) |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -160,8 +185,9 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   for (const Row& r : rows) {
     const Config& c = r.config;
     std::string loss = r.peakLoss >= 0 ? (std::to_string(r.peakLoss).substr(0, 5) + " (" + std::to_string(r.predictedLoss).substr(0, 5) + ")") : "";
-    std::snprintf(line, sizeof line, "| %s | %s | %d | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
-                  c.scene.c_str(), modeName(c.mode), c.n, sizeName(c.size).c_str(), shadowName(c.shadows), lampName(c.lamp),
+    std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
+                  c.scene.c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadowName(c.shadows), lampName(c.lamp),
                   r.triangles, r.gpu.median, r.gpu.p95, r.gpu.p99, r.cpu.median, r.wall.median, r.error.flip,
                   std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
     md << line;
@@ -178,8 +204,8 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
       bench::Series s{modeName(mode), colours.at(mode), {}};
       for (const Row& r : rows) {
         const Config& c = r.config;
-        if (c.scene == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::Map &&
-            c.lamp == LampShadow::Cone) {
+        if (c.scene == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::None &&
+            c.lamp == LampShadow::Cone && c.targetError == 0) {
           s.points.push_back({r.gpu.median > 0 ? r.gpu.median : r.wall.median, r.error.flip});
         }
       }
@@ -250,6 +276,9 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_flag("--quick", options.quick, "A short smoke run: three tessellations, one small size, few frames");
   bench->add_option("--frames", options.frames, "Measured frames per configuration")->check(CLI::Range(1, 100000))->capture_default_str();
   bench->add_option("--warm-up", options.warmUp, "Frames before measuring")->check(CLI::Range(0, 10000))->capture_default_str();
+  bench->add_option("--target-error", options.targetError,
+                    "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
+      ->capture_default_str();
   bench->add_option("--mesh", options.mesh, "Peer workload: spin this OBJ at 36 degrees/s and print ms per frame");
   bench->add_option("--size", options.size, "Peer workload: size WxH")->capture_default_str();
   bench->add_option("--shading", options.shading, "Peer workload: gouraud or phong")
@@ -260,7 +289,8 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
 
 int runBench(const GlobalOptions& global, const BenchOptions& options) {
   if (!options.mesh.empty()) return runPeer(global, options);
-  const std::vector<Config> configs = plan(options.quick);
+  if (!(options.targetError > 0 && options.targetError < 100)) throw std::invalid_argument("--target-error must be in (0, 100)");
+  const std::vector<Config> configs = plan(options.quick, options.targetError);
   const int frames = options.quick ? std::min(options.frames, 10) : options.frames;
   const int warmUp = options.quick ? std::min(options.warmUp, 2) : options.warmUp;
   std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;
@@ -275,10 +305,11 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   auto start = Clock::now();
   for (size_t i = 0; i < configs.size(); ++i) {
     const Config& c = configs[i];
-    std::string what = c.scene + " " + modeName(c.mode) + " N=" + std::to_string(c.n) + " " + sizeName(c.size);
+    std::string what = c.scene + " " + modeName(c.mode) + " N=" + (c.targetError > 0 ? "adaptive" : std::to_string(c.n)) +
+                       " " + sizeName(c.size);
     progress(i, configs.size(), what, std::chrono::duration<double>(Clock::now() - start).count());
-    Scene scene = buildScene(c);
     Row row{c};
+    Scene scene = buildScene(c, &row.choice);
 
     // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
     scene.animate(0.0, kErrorTime);
@@ -296,7 +327,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
       std::vector<bool> mask(ref->second.first.item.size());
       for (size_t p = 0; p < mask.size(); ++p) mask[p] = ref->second.first.item[p] == 0;
       row.peakLoss = bench::peakLoss(ref->second.second, frame, mask);
-      row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
+      if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
     }
 
     // Timing: warm-up, then frames on a fixed 1/30 s step, no readback.

@@ -14,6 +14,7 @@ struct BenchOptions {
   bool quick = false;    // a one-minute smoke run
   int frames = 100;      // measured frames per configuration
   int warmUp = 10;
+  double targetError = 0.5;  // the adaptive rows' target
   // Peer workload.
   std::string mesh;
   std::string size = "800x600";

@@ -15,6 +15,7 @@ add_executable(motorka_cpu_tests
   cpu/polygon_mesh_test.cpp
   cpu/texture_test.cpp
   cpu/flip_test.cpp
+  cpu/adaptive_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image GTest::gtest_main motorka_warnings)
@@ -58,3 +59,7 @@ target_compile_definitions(motorka_soak_test PRIVATE MOTORKA_REFERENCE_DIR="${CM
 target_link_libraries(motorka_soak_test PRIVATE motorka_render GTest::gtest_main motorka_warnings)
 add_test(NAME soak_10000_frames COMMAND motorka_soak_test)
 set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900)
+
+# The benchmark's quick smoke run and the peer workload.
+add_test(NAME bench_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:motorka>)
+set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300)

@@ -1,0 +1,91 @@
+#include "scene/adaptive_tessellation.hpp"
+
+#include "geometry/surfaces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace motorka {
+
+using std::numbers::pi;
+
+int chordTessellation(double radiusPixels, double maxPixels) {
+  if (!(radiusPixels > 0) || maxPixels >= radiusPixels) return kMinAdaptiveN;
+  double n = pi / std::acos(1.0 - maxPixels / radiusPixels);
+  return std::clamp(int(std::ceil(n - 1e-9)), kMinAdaptiveN, kMaxAdaptiveN);
+}
+
+int highlightTessellation(double shininess, double maxLoss) {
+  if (maxLoss >= 1.0) return kMinAdaptiveN;
+  double n = pi / std::acos(std::pow(1.0 - maxLoss, 1.0 / shininess));
+  return std::clamp(int(std::ceil(n - 1e-9)), kMinAdaptiveN, kMaxAdaptiveN);
+}
+
+namespace {
+
+// The geometry again at tessellation n (composites keep their parts' proportions).
+std::shared_ptr<const Geometry> retessellate(const Geometry& g, int n, int reference) {
+  if (auto* s = dynamic_cast<const SurfaceGeometry*>(&g)) {
+    auto scaled = [&](int k) { return std::max(1, int(std::lround(double(k) * n / reference))); };
+    return std::make_shared<SurfaceGeometry>(s->surfacePtr(), scaled(s->n()), scaled(s->m()), s->closed());
+  }
+  if (auto* c = dynamic_cast<const CompositeGeometry*>(&g)) {
+    std::vector<CompositeGeometry::Part> parts = c->parts();
+    for (auto& part : parts) {
+      part.N = std::max(1, int(std::lround(double(part.N) * n / reference)));
+      part.M = std::max(1, int(std::lround(double(part.M) * n / reference)));
+    }
+    return std::make_shared<CompositeGeometry>(parts, c->closed());
+  }
+  return nullptr;  // meshes keep their triangles
+}
+
+// The tessellation a geometry was built with (the larger of its N and M, or of its parts').
+int currentTessellation(const Geometry& g) {
+  if (auto* s = dynamic_cast<const SurfaceGeometry*>(&g)) return std::max(s->n(), s->m());
+  if (auto* c = dynamic_cast<const CompositeGeometry*>(&g)) {
+    int n = 1;
+    for (const auto& part : c->parts()) n = std::max({n, part.N, part.M});
+    return n;
+  }
+  return 0;
+}
+
+// The radius of the geometry's bounding sphere around its own origin, from a coarse mesh.
+double boundingRadius(const Geometry& g) {
+  double r = 0;
+  std::shared_ptr<const Geometry> coarse = retessellate(g, 8, std::max(1, currentTessellation(g)));
+  for (const Vertex& v : (coarse ? coarse->mesh() : g.mesh()).vertices) r = std::max(r, double(glm::length(v.position)));
+  return r;
+}
+
+}  // namespace
+
+std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uint32_t height, double target) {
+  std::vector<AdaptiveChoice> choices;
+  const double focalPixels = double(height) / 2.0 / std::tan(double(scene.camera.fov) / 2.0);
+  (void)width;
+  std::vector<DrawItem> draws = scene.collectDraws();
+  for (const DrawItem& d : draws) {
+    auto* object = const_cast<Object*>(d.object);  // the scene is ours to change; draws only point into it
+    int reference = currentTessellation(*d.geometry);
+    if (reference == 0) continue;
+    glm::dvec3 centre(d.M[3]);
+    double scale = std::max({glm::length(glm::dvec3(d.M[0])), glm::length(glm::dvec3(d.M[1])), glm::length(glm::dvec3(d.M[2]))});
+    double radius = boundingRadius(*d.geometry) * scale;
+    double distance = std::max(glm::length(centre - scene.camera.eye) - radius, double(scene.camera.nearPlane));
+    double radiusPixels = radius / distance * focalPixels;
+    // A flat surface has no chord error; only per-vertex lighting asks it for vertices.
+    const auto* surface = dynamic_cast<const SurfaceGeometry*>(d.geometry.get());
+    const bool flat = surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
+    int n = flat ? kMinAdaptiveN : chordTessellation(radiusPixels, target);
+    if (d.shading == ShadingMode::Gouraud) n = std::max(n, highlightTessellation(d.material.shininess, target));
+    object->geometry = retessellate(*d.geometry, n, reference);
+    choices.push_back({d.name, radiusPixels, n});
+  }
+  return choices;
+}
+
+}  // namespace motorka

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# `motorka bench --quick` as a smoke test: every file is written and the values are sane (Phong's
+# error falls as N grows, Gouraud loses more of the highlight than Phong at low N); and the peer
+# workload runs on a mesh.
+set -u
+motorka=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$motorka" bench --quick --out "$dir/bench" >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "bench --quick failed"; }
+for f in results.csv results.json results.md pareto_sphere.png pareto_luxo.png; do
+  [ -s "$dir/bench/$f" ] || fail "$f is missing"
+done
+grep -q "ETA" "$dir/err" || fail "no progress with an ETA on stderr"
+csv="$dir/bench/results.csv"
+head -1 "$csv" | grep -q "gpu_ms_median" || fail "the CSV has no header"
+[ "$(($(wc -l <"$csv") - 1))" -eq 39 ] || fail "expected 39 configurations"
+grep -q "E=0.5" "$dir/bench/results.md" || fail "no adaptive (target error) rows in the report"
+
+# value SCENE SHADING N COLUMN: one number from the main sweep (no second-light shadows, lamp cone)
+value() {
+  awk -F, -v scene="$1" -v mode="$2" -v n="$3" -v col="$4" '
+    NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; next }
+    $1 == scene && $2 == mode && $3 == n && $5 == "none" && $6 == "cone" { print $c; exit }' "$csv"
+}
+less() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 < b + 0) }'; }
+for scene in sphere luxo; do
+  f4=$(value $scene phong 4 flip) f16=$(value $scene phong 16 flip) f64=$(value $scene phong 64 flip)
+  [ -n "$f4" ] && [ -n "$f64" ] || fail "no Phong rows for $scene"
+  less "$f16" "$f4" && less "$f64" "$f16" || fail "$scene: Phong's FLIP does not fall with N ($f4, $f16, $f64)"
+  g=$(value $scene phong 64 gpu_ms_median)
+  less 0 "$g" || fail "$scene: no GPU time ($g)"
+done
+gl=$(value sphere gouraud 4 peak_loss) pl=$(value sphere phong 4 peak_loss)
+less "$pl" "$gl" || fail "Gouraud's highlight loss ($gl) does not exceed Phong's ($pl) at N = 4"
+grep -q '"lp_num_threads"' "$dir/bench/results.json" || fail "the JSON rows lack LP_NUM_THREADS"
+grep -q "llvmpipe\|Mesa" "$dir/bench/results.md" || fail "the report does not name the device and driver"
+
+printf 'v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 1 4 3 2\n' >"$dir/pyramid.obj"
+"$motorka" bench --mesh "$dir/pyramid.obj" --size 320x240 --shading gouraud --seconds 1 >"$dir/peer" \
+  || fail "the peer workload failed"
+grep -qE "ms per frame median" "$dir/peer" || fail "the peer workload does not print ms per frame"
+cat "$dir/peer"
+echo "bench: all checks passed"
