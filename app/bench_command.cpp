@@ -5,6 +5,7 @@
 #include "context_options.hpp"
 #include "geometry/polygon_mesh.hpp"
 #include "gpu/context.hpp"
+#include "image/png_queue.hpp"
 #include "reference/ray_caster.hpp"
 #include "render/renderer.hpp"
 #include "scene/adaptive_tessellation.hpp"
@@ -141,8 +142,84 @@ Image8 toImage(const reference::ReferenceImage& ref) {
   return image;
 }
 
+// What motorka itself costs, measured in the same run.
+struct EngineCosts {
+  double cpuShare = -1;          // motorka's CPU time per frame as a share of the frame (LuxoGrandpa, Phong)
+  std::string cpuShareAt;
+  double coldFirstFrameMs = 0, warmFirstFrameMs = 0;  // a new renderer's first frame, without and with the cache file
+  uintmax_t cacheBytes = 0;
+  double renderOnlyFps = 0, captureFps = 0, inlineCaptureFps = 0;  // headless sequence throughput
+  std::string captureAt;
+};
+
+EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows) {
+  EngineCosts costs;
+  // The CPU share, from the sweep: LuxoGrandpa with Phong at the largest size and N = 64 (or the largest N there).
+  const Row* chosen = nullptr;
+  for (const Row& r : rows) {
+    const Config& c = r.config;
+    if (c.scene != "luxo" || c.mode != ShadingMode::Phong || c.targetError > 0 || c.shadows != ShadowTechnique::None) continue;
+    if (!chosen || c.size.width > chosen->config.size.width ||
+        (c.size.width == chosen->config.size.width && std::abs(c.n - 64) < std::abs(chosen->config.n - 64))) {
+      chosen = &r;
+    }
+  }
+  if (chosen) {
+    costs.cpuShare = chosen->cpu.median / chosen->wall.median;
+    costs.cpuShareAt = "LuxoGrandpa, Phong, N = " + std::to_string(chosen->config.n) + ", " + sizeName(chosen->config.size);
+  }
+
+  // Time to first frame with a cold pipeline cache (no file) and a warm one (the file the first left).
+  const Config first{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 240} : Size{640, 480}};
+  std::filesystem::path cacheFile = dir / "pipeline_cache.bin";
+  std::filesystem::remove(cacheFile);
+  for (double* ms : {&costs.coldFirstFrameMs, &costs.warmFirstFrameMs}) {
+    std::string unused;
+    Scene scene = buildScene(first, &unused);
+    auto t0 = Clock::now();
+    {
+      render::Renderer fresh(ctx, cacheFile.string());
+      fresh.render(scene, first.size.width, first.size.height);
+      *ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }  // saves the cache
+  }
+  std::error_code ec;
+  costs.cacheBytes = std::filesystem::file_size(cacheFile, ec);
+
+  // A headless sequence: rendering alone, then captured with readback and PNG encoding overlapped
+  // (the worker encodes frame k while frame k + 1 renders), then with encoding inline.
+  const int frames = quick ? 10 : 60;
+  std::string unused;
+  Scene scene = buildScene(first, &unused);
+  render::Renderer renderer(ctx);
+  render::RenderOptions renderOnly;
+  renderOnly.readBack = false;
+  renderer.render(scene, first.size.width, first.size.height);  // warm up
+  auto throughput = [&](auto&& frame) {
+    auto t0 = Clock::now();
+    for (int f = 0; f < frames; ++f) {
+      scene.animate(0.0, f / 30.0);
+      frame(f);
+    }
+    return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  std::filesystem::create_directories(dir / "capture");
+  auto path = [&](int f) { return (dir / "capture" / ("frame_" + std::to_string(f) + ".png")).string(); };
+  costs.renderOnlyFps = throughput([&](int) { renderer.render(scene, first.size.width, first.size.height, renderOnly); });
+  {
+    PngQueue files;
+    costs.captureFps = throughput([&](int f) { files.push(path(f), renderer.render(scene, first.size.width, first.size.height)); });
+    files.finish();
+  }
+  costs.inlineCaptureFps = throughput([&](int f) { writePng(path(f), renderer.render(scene, first.size.width, first.size.height)); });
+  costs.captureAt = "LuxoGrandpa, Phong, N = " + std::to_string(first.n) + ", " + sizeName(first.size) + ", " +
+                    std::to_string(frames) + " frames";
+  std::filesystem::remove_all(dir / "capture");
+  return costs;
+}
+
 void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const gpu::Context& ctx,
-                  const std::string& threads) {
+                  const std::string& threads, const EngineCosts& costs) {
   const std::string device = ctx.deviceName(), driver = ctx.driverDescription();
   std::ofstream csv(dir / "results.csv");
   // The device and driver (which hold commas) come last, quoted.
@@ -174,8 +251,29 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   }
   std::ofstream(dir / "results.json") << json.dump(2) << '\n';
 
+  std::ofstream(dir / "engine_costs.json")
+      << nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
+                        {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
+                        {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
+                        {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
+                        {"pipeline_cache_bytes", costs.cacheBytes}, {"render_only_fps", costs.renderOnlyFps},
+                        {"capture_fps_overlapped", costs.captureFps}, {"capture_fps_inline", costs.inlineCaptureFps},
+                        {"capture_at", costs.captureAt}}
+             .dump(2)
+      << '\n';
   std::ofstream md(dir / "results.md");
-  md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n"
+  char costLine[1024];
+  std::snprintf(costLine, sizeof costLine,
+                "## Engine costs\n\n"
+                "- motorka's own CPU time per frame (preparing and recording it): %.3f%% of the frame (%s; target 2%%)\n"
+                "- headless sequence capture (%s): %.1f frames/s rendering only, %.1f frames/s captured with readback and "
+                "PNG encoding overlapped (%.0f%% of render-only; target 90%%), %.1f frames/s with encoding inline\n"
+                "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache, %.0f ms with a warm one "
+                "(the cache file holds %ju bytes)\n\n",
+                100 * costs.cpuShare, costs.cpuShareAt.c_str(), costs.captureAt.c_str(), costs.renderOnlyFps, costs.captureFps,
+                100 * costs.captureFps / costs.renderOnlyFps, costs.inlineCaptureFps, costs.coldFirstFrameMs,
+                costs.warmFirstFrameMs, costs.cacheBytes);
+  md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costLine << "## Sweep\n\n"
      << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
         "highlight loss), chosen per object.\n\n"
      << "| scene | shading | N | size | shadows | lamp | triangles | GPU ms (median / p95 / p99) | CPU ms (median) | "
@@ -352,11 +450,12 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
     rows.push_back(row);
     renderer.releaseUnused();
   }
-  progress(configs.size(), configs.size(), "done", std::chrono::duration<double>(Clock::now() - start).count());
+  progress(configs.size(), configs.size(), "engine costs", std::chrono::duration<double>(Clock::now() - start).count());
+  EngineCosts costs = measureEngineCosts(ctx, dir, options.quick, rows);
   std::fprintf(stderr, "\n");
-  writeReports(dir, rows, ctx, threads);
+  writeReports(dir, rows, ctx, threads, costs);
   std::printf("wrote %zu configurations (%d measured frames each) to %s: results.csv, results.json, results.md, "
-              "pareto_sphere.png, pareto_luxo.png (%s)\n",
+              "engine_costs.json, pareto_sphere.png, pareto_luxo.png (%s)\n",
               rows.size(), frames, std::filesystem::absolute(dir).c_str(),
               duration(std::chrono::duration<double>(Clock::now() - start).count()).c_str());
   return ctx.validationMessageCount() > 0 ? 3 : 0;

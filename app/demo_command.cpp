@@ -217,7 +217,7 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   gpu::ContextOptions windowed = contextOptions(global);
   windowed.surface = gpu::glfwSurfaceSource(window.handle);
   gpu::Context ctx(windowed);
-  render::Renderer renderer(ctx);
+  render::Renderer renderer(ctx, pipelineCachePath(ctx));
   int fbw = 0, fbh = 0;
   glfwGetFramebufferSize(window.handle, &fbw, &fbh);
   render::Presenter presenter(ctx, renderer, uint32_t(std::max(fbw, 1)), uint32_t(std::max(fbh, 1)),

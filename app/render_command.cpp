@@ -2,6 +2,7 @@
 
 #include "context_options.hpp"
 #include "gpu/context.hpp"
+#include "image/png_queue.hpp"
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
@@ -93,7 +94,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
 
   auto start = std::chrono::steady_clock::now();
   gpu::Context ctx(contextOptions(global));
-  render::Renderer renderer(ctx);
+  render::Renderer renderer(ctx, pipelineCachePath(ctx));
+  PngQueue files;  // encodes frame k while frame k + 1 renders
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
   // independent and deterministic.
@@ -106,8 +108,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     scene.animate(0.0, time);
     Image8 image = renderer.render(scene, size.width, size.height);
     std::string path = sequence ? formatFrame(out, frame) : out;
-    writePng(path, image);
+    files.push(path, std::move(image));
     if (!sequence) {
+      files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       std::printf("wrote %s (%s, t = %g s, %ux%u, %s, N = %d, %zu triangles, %s, %.0f ms)\n",
                   std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
@@ -118,6 +121,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
                    static_cast<long long>(range.first), static_cast<long long>(range.end - 1));
     }
   }
+  files.finish();
   if (sequence) {
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "\n");

@@ -22,9 +22,10 @@ add_library(motorka_scene STATIC
   scene/texture.cpp)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
 
-add_library(motorka_image STATIC image/image.cpp image/compare.cpp image/flip.cpp)
+add_library(motorka_image STATIC image/image.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_image PUBLIC PkgConfig::STB PRIVATE motorka_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(motorka_image PUBLIC PkgConfig::STB Threads::Threads PRIVATE motorka_warnings)
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp

@@ -9,7 +9,7 @@ trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$motorka" bench --quick --out "$dir/bench" >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "bench --quick failed"; }
-for f in results.csv results.json results.md pareto_sphere.png pareto_luxo.png; do
+for f in results.csv results.json results.md engine_costs.json pareto_sphere.png pareto_luxo.png; do
   [ -s "$dir/bench/$f" ] || fail "$f is missing"
 done
 grep -q "ETA" "$dir/err" || fail "no progress with an ETA on stderr"

@@ -5,6 +5,12 @@
 #include "gpu/error.hpp"
 
 #include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +30,7 @@ UniqueShaderModule createShaderModule(const Context& ctx, std::string_view embed
   return UniqueShaderModule(ctx.device(), handle);
 }
 
-UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipelineDesc& desc) {
+UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipelineDesc& desc, VkPipelineCache cache) {
   std::vector<VkSpecializationMapEntry> entries;
   for (uint32_t i = 0; i < desc.specialization.values.size(); ++i) {
     entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
@@ -119,9 +125,58 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipeline
   info.pDynamicState = &dynamic;
   info.layout = desc.layout;
   VkPipeline handle;
-  MOTORKA_VK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &handle));
+  MOTORKA_VK(vkCreateGraphicsPipelines(ctx.device(), cache, 1, &info, nullptr, &handle));
   ctx.name(VK_OBJECT_TYPE_PIPELINE, uint64_t(handle), desc.name);
   return UniquePipeline(ctx.device(), handle);
+}
+
+PersistentPipelineCache::PersistentPipelineCache(const Context& ctx, std::string path) : ctx_(ctx), path_(std::move(path)) {
+  std::vector<char> data;
+  if (!path_.empty()) {
+    std::ifstream file(path_, std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(file), {});
+    // The header (Vulkan spec, VkPipelineCacheHeaderVersionOne) must name this device and driver.
+    const auto& p = ctx.properties();
+    VkPipelineCacheHeaderVersionOne header{};
+    if (data.size() >= sizeof header) std::memcpy(&header, data.data(), sizeof header);
+    bool matches = data.size() >= sizeof header && header.headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE &&
+                   header.vendorID == p.vendorID && header.deviceID == p.deviceID &&
+                   std::memcmp(header.pipelineCacheUUID, p.pipelineCacheUUID, VK_UUID_SIZE) == 0;
+    if (!matches) data.clear();
+  }
+  VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  info.initialDataSize = data.size();
+  info.pInitialData = data.empty() ? nullptr : data.data();
+  MOTORKA_VK(vkCreatePipelineCache(ctx.device(), &info, nullptr, &cache_));
+  loaded_ = !data.empty();
+}
+
+PersistentPipelineCache::~PersistentPipelineCache() {
+  if (!path_.empty()) {
+    size_t size = 0;
+    if (vkGetPipelineCacheData(ctx_.device(), cache_, &size, nullptr) == VK_SUCCESS && size > 0) {
+      std::vector<char> data(size);
+      if (vkGetPipelineCacheData(ctx_.device(), cache_, &size, data.data()) == VK_SUCCESS) {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ec);
+        std::string temp = path_ + ".tmp" + std::to_string(::getpid());
+        std::ofstream(temp, std::ios::binary).write(data.data(), std::streamsize(size));
+        std::filesystem::rename(temp, path_, ec);  // a cache that cannot be saved is only slower next time
+        if (ec) std::filesystem::remove(temp, ec);
+      }
+    }
+  }
+  vkDestroyPipelineCache(ctx_.device(), cache_, nullptr);
+}
+
+std::string defaultPipelineCachePath(const Context& ctx) {
+  std::filesystem::path dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) dir = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home) dir = std::filesystem::path(home) / ".cache";
+  else return "";
+  char id[64];
+  std::snprintf(id, sizeof id, "pipelines-%04x-%04x.bin", ctx.properties().vendorID, ctx.properties().deviceID);
+  return (dir / "motorka" / id).string();
 }
 
 }  // namespace motorka::gpu

@@ -3,6 +3,7 @@
 // for dynamic rendering (no render pass objects).
 #include "gpu/unique.hpp"
 
+#include <string>
 #include <string_view>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -49,6 +50,30 @@ struct GraphicsPipelineDesc {
 };
 
 // Viewport and scissor are dynamic state.
-UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipelineDesc& desc);
+UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipelineDesc& desc,
+                                      VkPipelineCache cache = VK_NULL_HANDLE);
+
+// A VkPipelineCache kept in a file between runs: loaded when the file was written by the same
+// device and driver (its header says so), saved back on destruction through a temporary file.
+// An empty path keeps the cache in memory only.
+class PersistentPipelineCache {
+ public:
+  PersistentPipelineCache(const Context& ctx, std::string path);
+  ~PersistentPipelineCache();
+  PersistentPipelineCache(const PersistentPipelineCache&) = delete;
+  PersistentPipelineCache& operator=(const PersistentPipelineCache&) = delete;
+  VkPipelineCache get() const { return cache_; }
+  bool loaded() const { return loaded_; }  // the file existed and matched this device
+
+ private:
+  const Context& ctx_;
+  std::string path_;
+  VkPipelineCache cache_ = VK_NULL_HANDLE;
+  bool loaded_ = false;
+};
+
+// Where the CLI keeps its pipeline cache: $XDG_CACHE_HOME/motorka (or ~/.cache/motorka), one file
+// per device; empty when neither is set.
+std::string defaultPipelineCachePath(const Context& ctx);
 
 }  // namespace motorka::gpu

@@ -12,6 +12,13 @@
 namespace motorka {
 
 void writePng(const std::string& path, const Image8& image) {
+  // zlib level 2 instead of stb's 8: files about a fifth larger, encoding several times faster,
+  // which is what keeps a captured sequence close to the renderer's own throughput.
+  static const bool fastCompression = [] {
+    stbi_write_png_compression_level = 2;
+    return true;
+  }();
+  (void)fastCompression;
   if (image.width == 0 || image.height == 0) throw std::runtime_error("cannot write an empty image to " + path);
   namespace fs = std::filesystem;
   fs::path target(path);

@@ -33,11 +33,12 @@ constexpr float kPlanarBiasConstant = 4.0f, kPlanarBiasSlope = 1.0f;
 
 }  // namespace
 
-PipelineCache::PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout)
+PipelineCache::PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout, const std::string& cachePath)
     : ctx_(ctx),
       layout_(layout),
       vertex_(gpu::createShaderModule(ctx, "surface.vert")),
-      fragment_(gpu::createShaderModule(ctx, "surface.frag")) {}
+      fragment_(gpu::createShaderModule(ctx, "surface.frag")),
+      driverCache_(ctx, cachePath) {}
 
 VkPipeline PipelineCache::get(const PipelineKey& key) {
   auto it = pipelines_.find(key);
@@ -87,7 +88,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
       s.passOp = VK_STENCIL_OP_INCREMENT_AND_CLAMP;
     }
   }
-  return pipelines_.emplace(key, gpu::createGraphicsPipeline(ctx_, desc)).first->second.get();
+  return pipelines_.emplace(key, gpu::createGraphicsPipeline(ctx_, desc, driverCache_.get())).first->second.get();
 }
 
 }  // namespace motorka::render

@@ -32,14 +32,17 @@ struct PipelineKey {
 
 class PipelineCache {
  public:
-  PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout);
+  // cachePath: the file the driver's pipeline cache persists in (empty: in memory only).
+  PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout, const std::string& cachePath);
   VkPipeline get(const PipelineKey& key);
   size_t size() const { return pipelines_.size(); }
+  bool loadedFromDisk() const { return driverCache_.loaded(); }
 
  private:
   const gpu::Context& ctx_;
   VkPipelineLayout layout_;
   gpu::UniqueShaderModule vertex_, fragment_;
+  gpu::PersistentPipelineCache driverCache_;
   std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
 };
 

@@ -140,7 +140,7 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
 }  // namespace
 
 
-Renderer::Impl::Impl(gpu::Context& context) : ctx(context) {
+Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath) : ctx(context) {
   setLayout = gpu::createDescriptorSetLayout(
       ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
@@ -164,7 +164,7 @@ Renderer::Impl::Impl(gpu::Context& context) : ctx(context) {
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
   }
   standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
-  pipelines.emplace(ctx, pipelineLayout.get());
+  pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
   Image8 texel(1, 1);
   texel.set(0, 0, {255, 255, 255, 255});
   white.emplace(makeBinding(nullptr, texel, false, TextureFilter::Nearest));
@@ -488,7 +488,10 @@ Image8 Renderer::Impl::render(const Scene& scene, uint32_t width, uint32_t heigh
   return options.readBack ? target->read(ctx) : Image8();
 }
 
-Renderer::Renderer(gpu::Context& ctx) : impl_(std::make_unique<Impl>(ctx)) {}
+Renderer::Renderer(gpu::Context& ctx, const std::string& pipelineCachePath)
+    : impl_(std::make_unique<Impl>(ctx, pipelineCachePath)) {}
+
+bool Renderer::pipelineCacheLoaded() const { return impl_->pipelines->loadedFromDisk(); }
 Renderer::~Renderer() = default;
 
 Image8 Renderer::render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {

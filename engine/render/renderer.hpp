@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 namespace motorka::gpu {
 class Context;
@@ -39,7 +40,8 @@ struct FrameStats {
 
 class Renderer {
  public:
-  explicit Renderer(gpu::Context& ctx);
+  // pipelineCachePath: a file to keep compiled pipelines in between runs (empty: none).
+  explicit Renderer(gpu::Context& ctx, const std::string& pipelineCachePath = "");
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -49,6 +51,7 @@ class Renderer {
   const FrameStats& lastFrame() const;
   // Drops cached meshes and textures that no scene holds any more (after rebuilding a scene).
   void releaseUnused();
+  bool pipelineCacheLoaded() const;  // the pipeline cache file existed and matched this device
 
   struct Impl;
 

@@ -70,7 +70,7 @@ struct Renderer::Impl {
     float clearDepth = 0.0f;
   };
 
-  explicit Impl(gpu::Context& context);
+  Impl(gpu::Context& context, const std::string& pipelineCachePath);
   ~Impl();
 
   // Host work for a frame: draw lists, uploads on first use, the slot's buffers. The slot's

@@ -1,0 +1,61 @@
+#include "image/png_queue.hpp"
+
+namespace motorka {
+
+PngQueue::PngQueue(size_t depth) : depth_(depth < 1 ? 1 : depth), worker_([this] { run(); }) {}
+
+PngQueue::~PngQueue() {
+  try {
+    finish();
+  } catch (...) {
+  }
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
+void PngQueue::push(std::string path, Image8 image) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return pending_.size() < depth_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  pending_.emplace_back(std::move(path), std::move(image));
+  changed_.notify_all();
+}
+
+void PngQueue::finish() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return (pending_.empty() && !busy_) || error_; });
+  if (error_) {
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    pending_.clear();
+    std::rethrow_exception(e);
+  }
+}
+
+void PngQueue::run() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return stopping_ || !pending_.empty(); });
+    if (pending_.empty()) return;  // stopping, nothing left
+    auto [path, image] = std::move(pending_.front());
+    pending_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    std::exception_ptr failure;
+    try {
+      writePng(path, image);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    lock.lock();
+    busy_ = false;
+    if (failure && !error_) error_ = failure;
+    changed_.notify_all();
+  }
+}
+
+}  // namespace motorka
