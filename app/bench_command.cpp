@@ -311,7 +311,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
     }
     bench::PlotSpec spec;
     spec.title = std::string(scene == std::string("luxo") ? "LuxoGrandpa" : "Highlight sphere") + ", " + sizeName(first) +
-                 ": error against GPU time per frame (N from 4 up)";
+                 ": error against GPU time per frame, N = 4 (left) and up";
     spec.xLabel = "GPU time per frame, ms (" + device + ")";
     spec.yLabel = "mean FLIP against the ray-cast reference";
     writePng((dir / (std::string("pareto_") + scene + ".png")).string(), bench::plot(series, spec));

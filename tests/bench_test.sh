@@ -6,6 +6,7 @@ set -u
 motorka=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+export XDG_CACHE_HOME="$dir/cache"  # the pipeline cache file goes here, not into the user's home
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$motorka" bench --quick --out "$dir/bench" >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "bench --quick failed"; }

@@ -4,6 +4,7 @@ set -u
 motorka=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+export XDG_CACHE_HOME="$dir/cache"  # the pipeline cache file goes here, not into the user's home
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$motorka" --help | grep -q 'render' || fail "--help does not list render"

@@ -7,6 +7,7 @@ motorka=$1
 imgdiff=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+export XDG_CACHE_HOME="$dir/cache"  # the pipeline cache file goes here, not into the user's home
 fail() { echo "FAIL: $*"; exit 1; }
 
 # Without a display: one line pointing to `motorka render`, a non-zero exit.

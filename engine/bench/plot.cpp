@@ -87,7 +87,7 @@ Image8 plot(const std::vector<Series>& series, const PlotSpec& spec) {
   Image8 image(spec.width, spec.height);
   std::fill(image.rgba.begin(), image.rgba.end(), uint8_t(255));
   Canvas canvas{image};
-  const int left = 110, right = int(spec.width) - 220, top = 60, bottom = int(spec.height) - 80;
+  const int left = 110, right = int(spec.width) - 220, top = 80, bottom = int(spec.height) - 80;
 
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   std::vector<std::pair<double, double>> all;
@@ -135,9 +135,9 @@ Image8 plot(const std::vector<Series>& series, const PlotSpec& spec) {
   }
   canvas.line(left, bottom, right, bottom, black);
   canvas.line(left, top, left, bottom, black);
-  canvas.text(left, 20, spec.title, black, 3);
+  canvas.text(10, 12, spec.title, black, 2);
   canvas.text((left + right) / 2 - Canvas::textWidth(spec.xLabel) / 2, bottom + 40, spec.xLabel, black);
-  canvas.text(10, top - 30, spec.yLabel, black);
+  canvas.text(10, top - 34, spec.yLabel, black);
 
   for (const Series& s : series) {
     std::vector<std::pair<double, double>> pts;
