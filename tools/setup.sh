@@ -12,6 +12,7 @@ packages=(
   libgtest-dev
   clang libclang-rt-14-dev
   xvfb xauth
+  libxrandr2 libxinerama1 libxcursor1 libxi6 libx11-xcb1  # GLFW loads these at run time
 )
 
 missing=()
