@@ -4,6 +4,10 @@ add_executable(motorka
   demo_command.cpp
   context_options.cpp
   bench_command.cpp
+  bench_sweep.cpp
+  bench_engine_costs.cpp
+  bench_reports.cpp
+  bench_peer.cpp
   options.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(motorka PRIVATE motorka_render motorka_reference motorka_bench CLI11::CLI11 glfw

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace motorka::app {
 
@@ -13,7 +14,10 @@ struct BenchOptions {
   std::string out;       // default: a new folder motorka-bench-YYYYmmdd-HHMMSS
   bool quick = false;    // a one-minute smoke run
   int frames = 100;      // measured frames per configuration
-  int warmUp = 10;
+  int warmUp = 5;
+  // The sweep's selection (empty: the default set).
+  std::vector<std::string> scenes, modes, sizes;
+  std::vector<int> tessellations;
   double targetError = 0.5;  // the adaptive rows' target
   // Peer workload.
   std::string mesh;

@@ -25,7 +25,8 @@ target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVAT
 add_library(motorka_image STATIC image/image.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(motorka_image PUBLIC PkgConfig::STB Threads::Threads PRIVATE motorka_warnings)
+find_package(PNG REQUIRED)
+target_link_libraries(motorka_image PUBLIC PkgConfig::STB Threads::Threads PRIVATE PNG::PNG motorka_warnings)
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp

@@ -1,0 +1,91 @@
+#include "bench_engine_costs.hpp"
+
+#include "gpu/context.hpp"
+#include "image/png_queue.hpp"
+#include "render/renderer.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace motorka::app {
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows) {
+  EngineCosts costs;
+  // The CPU share, from the sweep: LuxoGrandpa with Phong at the largest size and N = 64 (or the largest N there).
+  const Row* chosen = nullptr;
+  for (const Row& r : rows) {
+    const Config& c = r.config;
+    if (c.scene != "luxo" || c.mode != ShadingMode::Phong || c.targetError > 0 || c.shadows != ShadowTechnique::None) continue;
+    if (!chosen || c.size.width > chosen->config.size.width ||
+        (c.size.width == chosen->config.size.width && std::abs(c.n - 64) < std::abs(chosen->config.n - 64))) {
+      chosen = &r;
+    }
+  }
+  if (chosen) {
+    costs.cpuShare = chosen->cpu.median / chosen->wall.median;
+    costs.cpuShareAt = "LuxoGrandpa, Phong, N = " + std::to_string(chosen->config.n) + ", " + sizeName(chosen->config.size);
+  }
+
+  // Time to first frame with a cold pipeline cache (no file) and a warm one (the file the first left).
+  const Config first{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 240} : Size{640, 480}};
+  std::filesystem::path cacheFile = dir / "pipeline_cache.bin";
+  std::filesystem::remove(cacheFile);
+  for (double* ms : {&costs.coldFirstFrameMs, &costs.warmFirstFrameMs}) {
+    std::string unused;
+    Scene scene = buildScene(first, &unused);
+    auto t0 = Clock::now();
+    {
+      render::Renderer fresh(ctx, cacheFile.string());
+      fresh.render(scene, first.size.width, first.size.height);
+      *ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }  // saves the cache
+  }
+  std::error_code ec;
+  costs.cacheBytes = std::filesystem::file_size(cacheFile, ec);
+
+  // A headless sequence: rendering alone, then captured with readback and PNG encoding overlapped
+  // (the worker encodes frame k while frame k + 1 renders), then with encoding inline. The three
+  // alternate in rounds and each is the median over rounds, so that a slow spell of a shared
+  // machine does not land on one of them only; the capture share is the median of the rounds' ratios.
+  const int rounds = quick ? 2 : 7, frames = quick ? 10 : 30;
+  std::string unused;
+  Scene scene = buildScene(first, &unused);
+  render::Renderer renderer(ctx);
+  render::RenderOptions renderOnly;
+  renderOnly.readBack = false;
+  renderer.render(scene, first.size.width, first.size.height);  // warm up
+  auto throughput = [&](auto&& frame) {
+    auto t0 = Clock::now();
+    for (int f = 0; f < frames; ++f) {
+      scene.animate(0.0, f / 30.0);
+      frame(f);
+    }
+    return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  std::filesystem::create_directories(dir / "capture");
+  auto path = [&](int f) { return (dir / "capture" / ("frame_" + std::to_string(f) + ".png")).string(); };
+  std::vector<double> renderOnlyFps, captureFps, inlineFps, shares;
+  for (int round = 0; round < rounds; ++round) {
+    renderOnlyFps.push_back(throughput([&](int) { renderer.render(scene, first.size.width, first.size.height, renderOnly); }));
+    {
+      PngQueue files;
+      captureFps.push_back(throughput([&](int f) { files.push(path(f), renderer.render(scene, first.size.width, first.size.height)); }));
+      files.finish();
+    }
+    inlineFps.push_back(throughput([&](int f) { writePng(path(f), renderer.render(scene, first.size.width, first.size.height)); }));
+    shares.push_back(captureFps.back() / renderOnlyFps.back());
+  }
+  costs.renderOnlyFps = bench::summarize(renderOnlyFps).median;
+  costs.captureFps = bench::summarize(captureFps).median;
+  costs.inlineCaptureFps = bench::summarize(inlineFps).median;
+  costs.captureShare = bench::summarize(shares).median;
+  costs.captureAt = "LuxoGrandpa, Phong, N = " + std::to_string(first.n) + ", " + sizeName(first.size) + ", " +
+                    std::to_string(rounds) + " rounds of " + std::to_string(frames) + " frames";
+  std::filesystem::remove_all(dir / "capture");
+  return costs;
+}
+
+}  // namespace motorka::app

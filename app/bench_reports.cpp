@@ -1,0 +1,116 @@
+#include "bench_reports.hpp"
+
+#include "bench/plot.hpp"
+#include "gpu/context.hpp"
+#include "image/image.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace motorka::app {
+
+void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const gpu::Context& ctx,
+                  const std::string& threads, const EngineCosts& costs) {
+  const std::string device = ctx.deviceName(), driver = ctx.driverDescription();
+  std::ofstream csv(dir / "results.csv");
+  // The device and driver (which hold commas) come last, quoted.
+  csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
+         "cpu_ms_median,cpu_ms_p95,cpu_ms_p99,wall_ms_median,wall_ms_p95,wall_ms_p99,frames,flip,psnr_db,mae,off_5,"
+         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice\n";
+  nlohmann::json json = nlohmann::json::array();
+  for (const Row& r : rows) {
+    const Config& c = r.config;
+    csv << c.scene << ',' << modeName(c.mode) << ','
+        << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ',' << lampName(c.lamp) << ',' << r.triangles
+        << ',' << r.gpu.median << ',' << r.gpu.p95 << ',' << r.gpu.p99 << ',' << r.cpu.median << ',' << r.cpu.p95 << ','
+        << r.cpu.p99 << ',' << r.wall.median << ',' << r.wall.p95 << ',' << r.wall.p99 << ',' << r.wall.count << ','
+        << r.error.flip << ',' << r.error.psnr << ',' << r.error.mae << ',' << r.error.offFraction << ',' << r.peakLoss << ','
+        << r.predictedLoss << ',' << c.targetError << ',' << threads << ",\"" << device << "\",\"" << driver << "\",\""
+        << r.choice << "\"\n";
+    json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", c.scene},
+                    {"shading", modeName(c.mode)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
+                    {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
+                    {"adaptive_choice", r.choice},
+                    {"gpu_ms", {{"median", r.gpu.median}, {"p95", r.gpu.p95}, {"p99", r.gpu.p99}}},
+                    {"cpu_ms", {{"median", r.cpu.median}, {"p95", r.cpu.p95}, {"p99", r.cpu.p99}}},
+                    {"wall_ms", {{"median", r.wall.median}, {"p95", r.wall.p95}, {"p99", r.wall.p99}}},
+                    {"frames", r.wall.count}, {"flip", r.error.flip},
+                    {"psnr_db", std::isfinite(r.error.psnr) ? nlohmann::json(r.error.psnr) : nlohmann::json(nullptr)},
+                    {"mae", r.error.mae}, {"off_5", r.error.offFraction},
+                    {"peak_loss", r.peakLoss >= 0 ? nlohmann::json(r.peakLoss) : nlohmann::json(nullptr)},
+                    {"predicted_peak_loss", r.predictedLoss >= 0 ? nlohmann::json(r.predictedLoss) : nlohmann::json(nullptr)}});
+  }
+  std::ofstream(dir / "results.json") << json.dump(2) << '\n';
+
+  std::ofstream(dir / "engine_costs.json")
+      << nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
+                        {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
+                        {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
+                        {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
+                        {"pipeline_cache_bytes", costs.cacheBytes}, {"render_only_fps", costs.renderOnlyFps},
+                        {"capture_fps_overlapped", costs.captureFps}, {"capture_fps_inline", costs.inlineCaptureFps}, {"capture_share_of_render_only", costs.captureShare},
+                        {"capture_at", costs.captureAt}}
+             .dump(2)
+      << '\n';
+  std::ofstream md(dir / "results.md");
+  char costLine[1024];
+  std::snprintf(costLine, sizeof costLine,
+                "## Engine costs\n\n"
+                "- motorka's own CPU time per frame (preparing and recording it): %.3f%% of the frame (%s; target 2%%)\n"
+                "- headless sequence capture (%s): %.1f frames/s rendering only, %.1f frames/s captured with readback and "
+                "PNG encoding overlapped (%.0f%% of render-only; target 90%%), %.1f frames/s with encoding inline\n"
+                "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache, %.0f ms with a warm one "
+                "(the cache file holds %ju bytes)\n\n",
+                100 * costs.cpuShare, costs.cpuShareAt.c_str(), costs.captureAt.c_str(), costs.renderOnlyFps, costs.captureFps,
+                100 * costs.captureShare, costs.inlineCaptureFps, costs.coldFirstFrameMs,
+                costs.warmFirstFrameMs, costs.cacheBytes);
+  md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costLine << "## Sweep\n\n"
+     << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
+        "highlight loss), chosen per object.\n\n"
+     << "| scene | shading | N | size | shadows | lamp | triangles | GPU ms (median / p95 / p99) | CPU ms (median) | "
+        "wall ms (median) | FLIP | PSNR dB | off > 5/255 | peak loss (predicted) |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  char line[512];
+  for (const Row& r : rows) {
+    const Config& c = r.config;
+    std::string loss = r.peakLoss >= 0 ? (std::to_string(r.peakLoss).substr(0, 5) + " (" + std::to_string(r.predictedLoss).substr(0, 5) + ")") : "";
+    std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
+                  c.scene.c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadowName(c.shadows), lampName(c.lamp),
+                  r.triangles, r.gpu.median, r.gpu.p95, r.gpu.p99, r.cpu.median, r.wall.median, r.error.flip,
+                  std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
+    md << line;
+  }
+
+  // One plot per scene at the first size: error against GPU time, a curve per shading mode.
+  const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},
+                                                               {ShadingMode::Phong, {40, 90, 220}},
+                                                               {ShadingMode::Npr, {40, 160, 70}}};
+  for (const char* scene : {"sphere", "luxo"}) {
+    std::vector<bench::Series> series;
+    Size first = rows.front().config.size;
+    for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr}) {
+      bench::Series s{modeName(mode), colours.at(mode), {}};
+      for (const Row& r : rows) {
+        const Config& c = r.config;
+        if (c.scene == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::None &&
+            c.lamp == LampShadow::Cone && c.targetError == 0) {
+          s.points.push_back({r.gpu.median > 0 ? r.gpu.median : r.wall.median, r.error.flip});
+        }
+      }
+      series.push_back(s);
+    }
+    bench::PlotSpec spec;
+    spec.title = std::string(scene == std::string("luxo") ? "LuxoGrandpa" : "Highlight sphere") + ", " + sizeName(first) +
+                 ": error against GPU time per frame, N = 4 (left) and up";
+    spec.xLabel = "GPU time per frame, ms (" + device + ")";
+    spec.yLabel = "mean FLIP against the ray-cast reference";
+    writePng((dir / (std::string("pareto_") + scene + ".png")).string(), bench::plot(series, spec));
+  }
+}
+
+}  // namespace motorka::app

@@ -1,0 +1,188 @@
+#include "bench_sweep.hpp"
+
+#include "gpu/context.hpp"
+#include "image/image.hpp"
+#include "reference/ray_caster.hpp"
+#include "render/renderer.hpp"
+#include "scene/adaptive_tessellation.hpp"
+#include "scene/luxo_scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+namespace motorka::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kErrorTime = 2.5;  // the frame whose error is measured
+constexpr double kSphereShininess = 60.0;
+constexpr double kTimeStep = 1.0 / 30.0;
+
+void progress(size_t done, size_t total, const std::string& what, double elapsed) {
+  const int width = 30;
+  int filled = int(double(done) / double(total) * width);
+  double eta = done > 0 ? elapsed / double(done) * double(total - done) : 0.0;
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu  %-40s elapsed %s  ETA %s ", std::string(size_t(filled), '#').c_str(),
+               std::string(size_t(width - filled), '.').c_str(), done, total, what.c_str(), duration(elapsed).c_str(),
+               done > 0 ? duration(eta).c_str() : "?");
+  std::fflush(stderr);
+}
+
+Image8 toImage(const reference::ReferenceImage& ref) {
+  Image8 image(ref.width, ref.height);
+  for (size_t i = 0; i < ref.radiance.size(); ++i) {
+    for (int k = 0; k < 3; ++k) image.rgba[i * 4 + size_t(k)] = uint8_t(std::lround(std::clamp(ref.radiance[i][k], 0.0, 1.0) * 255.0));
+    image.rgba[i * 4 + 3] = 255;
+  }
+  return image;
+}
+
+template <typename T>
+bool selected(const std::vector<T>& chosen, const T& value) {
+  return std::find(chosen.begin(), chosen.end(), value) != chosen.end();
+}
+
+}  // namespace
+
+const char* modeName(ShadingMode m) { return m == ShadingMode::Gouraud ? "gouraud" : m == ShadingMode::Npr ? "npr" : "phong"; }
+const char* shadowName(ShadowTechnique t) {
+  return t == ShadowTechnique::None ? "none" : t == ShadowTechnique::Planar ? "planar" : "map";
+}
+const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
+std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
+
+std::string duration(double seconds) {
+  char text[32];
+  int s = int(std::lround(seconds));
+  std::snprintf(text, sizeof text, s >= 60 ? "%dm%02ds" : "%ds", s >= 60 ? s / 60 : s, s % 60);
+  return text;
+}
+
+Scene buildScene(const Config& c, std::string* choice) {
+  Scene scene;
+  const int n = c.targetError > 0 ? 16 : c.n;
+  if (c.scene == "sphere") {
+    scene = makeHighlightSphereScene(n);
+  } else {
+    LuxoOptions luxo;
+    luxo.tessellation = n;
+    luxo.shadows = c.shadows;
+    luxo.lampShadow = c.lamp;
+    scene = makeLuxoScene(luxo);
+  }
+  scene.setShading(c.mode);
+  scene.camera.aspect = float(c.size.width) / float(c.size.height);
+  if (c.targetError > 0) {
+    // Chosen for the frame whose error is measured; the choice is kept for the timed frames.
+    scene.animate(0.0, kErrorTime);
+    for (const AdaptiveChoice& a : tessellateForError(scene, c.size.width, c.size.height, c.targetError)) {
+      *choice += (choice->empty() ? "" : " ") + a.object + "=" + std::to_string(a.n);
+    }
+  }
+  return scene;
+}
+
+std::vector<Config> plan(const SweepSelection& s) {
+  const bool q = s.quick;
+  const std::vector<std::string> scenes = s.scenes.empty() ? std::vector<std::string>{"sphere", "luxo"} : s.scenes;
+  const std::vector<ShadingMode> modes =
+      s.modes.empty() ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr} : s.modes;
+  const std::vector<int> tessellations = !s.tessellations.empty() ? s.tessellations
+                                         : q ? std::vector<int>{4, 16, 64}
+                                             : std::vector<int>{4, 8, 16, 32, 64, 128, 256, 512};
+  const std::vector<Size> sizes = !s.sizes.empty() ? s.sizes
+                                  : q ? std::vector<Size>{{320, 240}}
+                                      : std::vector<Size>{{640, 480}, {1280, 720}};
+  std::vector<Config> configs;
+  for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
+    if (!selected(scenes, scene)) continue;
+    for (Size size : sizes)
+      for (ShadingMode mode : modes)
+        for (int n : tessellations) configs.push_back({scene, mode, n, size});
+  }
+  if (selected(scenes, std::string("luxo"))) {
+    // The shadow techniques and the lamp's cone against its map, at one tessellation and size.
+    const int n = s.tessellations.empty() ? (q ? 16 : 32) : s.tessellations[s.tessellations.size() / 2];
+    for (ShadingMode mode : modes)
+      for (ShadowTechnique shadows : {ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map})
+        for (LampShadow lamp : {LampShadow::Cone, LampShadow::Map}) {
+          if (shadows == ShadowTechnique::None && lamp == LampShadow::Cone) continue;  // in the main sweep
+          configs.push_back({"luxo", mode, n, sizes.front(), shadows, lamp});
+        }
+  }
+  // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
+  for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
+    if (!selected(scenes, scene)) continue;
+    for (ShadingMode mode : modes) {
+      Config c{scene, mode, 0, sizes.front()};
+      c.targetError = s.targetError;
+      configs.push_back(c);
+    }
+  }
+  return configs;
+}
+
+std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs, const SweepTiming& timing,
+                          const std::filesystem::path& dir) {
+  render::Renderer renderer(ctx);
+  std::map<std::string, std::pair<reference::ReferenceImage, Image8>> references;
+  std::vector<Row> rows;
+  auto start = Clock::now();
+  for (size_t i = 0; i < configs.size(); ++i) {
+    const Config& c = configs[i];
+    std::string what = c.scene + " " + modeName(c.mode) + " N=" + (c.targetError > 0 ? "adaptive" : std::to_string(c.n)) +
+                       " " + sizeName(c.size);
+    progress(i, configs.size(), what, std::chrono::duration<double>(Clock::now() - start).count());
+    Row row{c};
+    Scene scene = buildScene(c, &row.choice);
+
+    // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
+    scene.animate(0.0, kErrorTime);
+    std::string key = c.scene + sizeName(c.size) + shadowName(c.shadows) + lampName(c.lamp);
+    auto ref = references.find(key);
+    if (ref == references.end()) {
+      reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
+      Image8 image = toImage(exact);
+      writePng((dir / ("reference_" + key + ".png")).string(), image);
+      ref = references.emplace(key, std::make_pair(std::move(exact), std::move(image))).first;
+    }
+    Image8 frame = renderer.render(scene, c.size.width, c.size.height);
+    row.error = bench::measureError(ref->second.second, frame);
+    if (c.scene == "sphere") {
+      std::vector<bool> mask(ref->second.first.item.size());
+      for (size_t p = 0; p < mask.size(); ++p) mask[p] = ref->second.first.item[p] == 0;
+      row.peakLoss = bench::peakLoss(ref->second.second, frame, mask);
+      if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
+    }
+
+    // Timing: warm-up, then frames on a fixed time step, no readback.
+    render::RenderOptions options;
+    options.measureGpuTime = true;
+    options.readBack = false;
+    std::vector<double> gpuMs, cpuMs, wallMs;
+    for (int f = -timing.warmUp; f < timing.frames; ++f) {
+      scene.animate(0.0, (f + timing.warmUp) * kTimeStep);
+      auto f0 = Clock::now();
+      renderer.render(scene, c.size.width, c.size.height, options);
+      double wall = std::chrono::duration<double, std::milli>(Clock::now() - f0).count();
+      if (f < 0) continue;
+      wallMs.push_back(wall);
+      cpuMs.push_back(renderer.lastFrame().cpuMilliseconds);
+      if (renderer.lastFrame().gpuMilliseconds >= 0) gpuMs.push_back(renderer.lastFrame().gpuMilliseconds);
+    }
+    row.triangles = renderer.lastFrame().triangles;
+    row.gpu = bench::summarize(gpuMs);
+    row.cpu = bench::summarize(cpuMs);
+    row.wall = bench::summarize(wallMs);
+    rows.push_back(row);
+    renderer.releaseUnused();
+  }
+  progress(configs.size(), configs.size(), "engine costs", std::chrono::duration<double>(Clock::now() - start).count());
+  return rows;
+}
+
+}  // namespace motorka::app

@@ -1,0 +1,71 @@
+#pragma once
+// The benchmark's sweep: which configurations it runs, and running them. Each configuration is
+// timed (warm-up, then frames on a fixed time step) and its frame at kErrorTime is compared with
+// the CPU ray-cast reference of the same frame.
+#include "bench/statistics.hpp"
+#include "options.hpp"
+#include "scene/luxo_scene.hpp"
+#include "scene/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace motorka::gpu {
+class Context;
+}
+
+namespace motorka::app {
+
+struct Config {
+  std::string scene;  // "luxo" or "sphere"
+  ShadingMode mode;
+  int n;
+  Size size;
+  // The main sweep draws LuxoGrandpa without the second light's shadows (a shadow map would
+  // multiply the geometry work by its seven views at every N); the shadow sweep compares them.
+  ShadowTechnique shadows = ShadowTechnique::None;
+  LampShadow lamp = LampShadow::Cone;
+  double targetError = 0.0;  // > 0: tessellated per object for this error (n is then 0)
+};
+
+struct Row {
+  Config config;
+  size_t triangles = 0;
+  bench::Summary gpu, cpu, wall;
+  bench::ImageError error;
+  double peakLoss = -1, predictedLoss = -1;  // the sphere scene only
+  std::string choice;                         // the adaptive tessellation's N per object
+};
+
+// What to sweep; empty lists mean the defaults (or --quick's).
+struct SweepSelection {
+  bool quick = false;
+  std::vector<std::string> scenes;  // "sphere", "luxo"
+  std::vector<ShadingMode> modes;
+  std::vector<int> tessellations;
+  std::vector<Size> sizes;
+  double targetError = 0.5;
+};
+
+std::vector<Config> plan(const SweepSelection& selection);
+
+struct SweepTiming {
+  int frames = 100;  // measured frames per configuration
+  int warmUp = 5;
+};
+
+// Runs every configuration, writing the reference images into `dir`, with a progress bar on stderr.
+std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs, const SweepTiming& timing,
+                          const std::filesystem::path& dir);
+
+// The scene a configuration draws; `choice` receives the adaptive tessellation's N per object.
+Scene buildScene(const Config& c, std::string* choice);
+
+const char* modeName(ShadingMode m);
+const char* shadowName(ShadowTechnique t);
+const char* lampName(LampShadow l);
+std::string sizeName(Size s);
+std::string duration(double seconds);  // "42s", "3m07s"
+
+}  // namespace motorka::app
