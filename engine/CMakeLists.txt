@@ -5,9 +5,11 @@ add_library(motorka_geometry STATIC
   geometry/param_surface.cpp
   geometry/surfaces.cpp
   geometry/geometry.cpp
-  geometry/polygon_mesh.cpp)
+  geometry/polygon_mesh.cpp
+  geometry/vertex_reuse.cpp)
 target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOBJ motorka_warnings)
+find_package(meshoptimizer REQUIRED)
+target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOBJ meshoptimizer::meshoptimizer motorka_warnings)
 
 add_library(motorka_scene STATIC
   scene/camera.cpp

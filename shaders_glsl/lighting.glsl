@@ -40,7 +40,7 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
     vec3 H = halfway / max(length(halfway), 1e-30);
     float cost = max(dot(N, L), 0.0);
     float cosd = max(dot(N, H), 0.0);
-    vec3 Le = light.Le.rgb * shadowFactor(light, worldPos);
+    vec3 Le = light.Le.rgb * shadowFactor(light, worldPos, N);
     r.modulated += obj.kd.rgb * cost * Le;
     r.specular += obj.ks.rgb * pow(cosd, obj.ks.w) * Le;
   }
@@ -57,7 +57,7 @@ vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
     vec3 toLight = lightVector(frame.lights[i].position, worldPos);
     if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
     vec3 L = normalize(toLight);
-    if (dot(N, L) > 0.5 && shadowFactor(frame.lights[i], worldPos) > 0.5) y = 1.0;
+    if (dot(N, L) > 0.5 && shadowFactor(frame.lights[i], worldPos, N) > 0.5) y = 1.0;
   }
   return y * obj.kd.rgb * texColor;
 }

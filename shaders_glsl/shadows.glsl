@@ -15,11 +15,21 @@ uint shadowLayer(LightData light, vec3 worldPos) {
   return light.shadow.x + face;
 }
 
-// 1: lit, 0: in shadow, between: the edge.
-float shadowFactor(LightData light, vec3 worldPos) {
+// 1: lit, 0: in shadow, between: the edge. N: the surface's unit normal at worldPos.
+float shadowFactor(LightData light, vec3 worldPos, vec3 N) {
   if (light.shadow.y == 0u) return 1.0;
   uint layer = shadowLayer(light, worldPos);
-  vec4 clip = frame.shadowViewProj[layer] * vec4(worldPos, 1.0);
+  mat4 viewProj = frame.shadowViewProj[layer];
+  // Normal offset: the point is looked up one map texel (its world size at the point's distance)
+  // off the surface, toward the light. The rasterizer's depth bias alone leaves a surface that
+  // faces the light squarely with no slope term and a bias of a few float steps, which the
+  // rounding of interpolated positions exceeds (acne). Row 0 of P * V has length 1 / tan(half fov).
+  float w = (viewProj * vec4(worldPos, 1.0)).w;
+  float tanHalf = 1.0 / length(vec3(viewProj[0][0], viewProj[1][0], viewProj[2][0]));
+  float texel = 2.0 * abs(w) * tanHalf * frame.shadowParams.x;
+  vec3 toLight = light.position.xyz - worldPos;
+  vec3 offsetN = dot(N, toLight) >= 0.0 ? N : -N;
+  vec4 clip = viewProj * vec4(worldPos + offsetN * texel, 1.0);
   float outside = light.shadow.z != 0u ? 0.0 : 1.0;
   if (clip.w <= 0.0) return outside;
   vec3 ndc = clip.xyz / clip.w;

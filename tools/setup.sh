@@ -8,7 +8,7 @@ packages=(
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   glslang-tools spirv-tools
   libglm-dev libglfw3-dev libstb-dev libpng-dev libcli11-dev
-  libtinyobjloader-dev nlohmann-json3-dev
+  libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev
   libgtest-dev
   clang libclang-rt-14-dev
   xvfb xauth

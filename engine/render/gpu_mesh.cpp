@@ -26,7 +26,9 @@ MeshLimits meshLimits(const gpu::Context& ctx) {
 }
 
 void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::string& name) {
-  const uint64_t vertexBytes = size.vertices * sizeof(Vertex), indexBytes = size.indices * sizeof(uint32_t);
+  // Strips are uploaded as a triangle list (see geometry/vertex_reuse.hpp): each strip index
+  // becomes at most one triangle of three indices.
+  const uint64_t vertexBytes = size.vertices * sizeof(Vertex), indexBytes = 3 * size.indices * sizeof(uint32_t);
   auto mib = [](uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; };
   if (vertexBytes > limits.maxAllocation || indexBytes > limits.maxAllocation) {
     throw std::invalid_argument("'" + name + "' needs " + mib(std::max(vertexBytes, indexBytes)) +

@@ -9,6 +9,7 @@
 #include "gpu/offscreen_target.hpp"
 #include "gpu/texture.hpp"
 #include "interface.h"
+#include "geometry/vertex_reuse.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
 #include "render/shadow_maps.hpp"
@@ -203,7 +204,7 @@ const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geome
   auto it = meshes.find(geometry.get());
   if (it == meshes.end()) {
     checkMeshFits(geometry->size(), meshLimits(ctx), name);
-    it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadMesh(ctx, geometry->mesh()))).first;
+    it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadMesh(ctx, orderForVertexReuse(geometry->mesh())))).first;
   }
   return it->second.second;
 }

@@ -1,0 +1,51 @@
+#include "geometry/vertex_reuse.hpp"
+
+#include <meshoptimizer.h>
+#include <stdexcept>
+
+namespace motorka {
+namespace {
+
+std::vector<uint32_t> triangleList(const MeshData& mesh) {
+  if (mesh.topology == Topology::Triangles) return mesh.indices;
+  // Odd triangles of a strip are re-wound so that every triangle keeps the strip's orientation;
+  // index-degenerate triangles (none in a tessellated grid) are dropped.
+  std::vector<uint32_t> list(meshopt_unstripifyBound(mesh.indices.size()));
+  list.resize(meshopt_unstripify(list.data(), mesh.indices.data(), mesh.indices.size(), MeshData::kPrimitiveRestart));
+  return list;
+}
+
+}  // namespace
+
+MeshData orderForVertexReuse(const MeshData& mesh) {
+  if (mesh.topology == Topology::Triangles && mesh.indices.size() % 3 != 0) {
+    throw std::invalid_argument("a triangle list needs a multiple of 3 indices");
+  }
+  for (uint32_t index : mesh.indices) {
+    if (index != MeshData::kPrimitiveRestart && index >= mesh.vertices.size()) {
+      throw std::invalid_argument("an index names no vertex");
+    }
+  }
+  std::vector<uint32_t> list = triangleList(mesh);
+  MeshData out;
+  out.topology = Topology::Triangles;
+  out.indices.resize(list.size());
+  meshopt_optimizeVertexCache(out.indices.data(), list.data(), list.size(), mesh.vertices.size());
+  // Vertices renumbered in first use: consecutive indices for neighbours, which is what caches
+  // keyed by index value (lavapipe's is) and the vertex fetch's memory locality want.
+  std::vector<uint32_t> remap(mesh.vertices.size());
+  size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), out.indices.data(), out.indices.size(), mesh.vertices.size());
+  meshopt_remapIndexBuffer(out.indices.data(), out.indices.data(), out.indices.size(), remap.data());
+  out.vertices.resize(mesh.vertices.size());
+  meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex), remap.data());
+  out.vertices.resize(used);  // vertices no triangle uses are dropped
+  return out;
+}
+
+double averageCacheMissRatio(const MeshData& mesh, unsigned cacheSize) {
+  std::vector<uint32_t> list = triangleList(mesh);
+  if (list.empty()) return 0.0;
+  return meshopt_analyzeVertexCache(list.data(), list.size(), mesh.vertices.size(), cacheSize, 0, 0).acmr;
+}
+
+}  // namespace motorka
