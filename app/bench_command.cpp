@@ -7,6 +7,7 @@
 #include "context_options.hpp"
 #include "gpu/context.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +33,11 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_flag("--quick", options.quick, "A short smoke run: three tessellations, one small size, few frames");
   bench->add_option("--frames", options.frames, "Measured frames per configuration")->check(CLI::Range(1, 100000))->capture_default_str();
   bench->add_option("--warm-up", options.warmUp, "Frames before measuring (after the error frame, which compiles and uploads)")->check(CLI::Range(0, 10000))->capture_default_str();
+  bench->add_option("--rounds", options.rounds,
+                    "Run the sweep this many times, each measuring a share of every configuration's frames (robust to "
+                    "slow spells of a shared machine)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   bench->add_option("--target-error", options.targetError,
                     "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
       ->capture_default_str();
@@ -69,6 +75,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   SweepTiming timing;
   timing.frames = options.quick ? std::min(options.frames, 10) : options.frames;
   timing.warmUp = options.quick ? std::min(options.warmUp, 2) : options.warmUp;
+  timing.rounds = std::min(options.quick ? 1 : options.rounds, timing.frames);
   std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;
   std::filesystem::create_directories(dir);
   const char* lp = std::getenv("LP_NUM_THREADS");

@@ -15,6 +15,7 @@ struct BenchOptions {
   bool quick = false;    // a one-minute smoke run
   int frames = 100;      // measured frames per configuration
   int warmUp = 5;
+  int rounds = 4;
   // The sweep's selection (empty: the default set).
   std::vector<std::string> scenes, modes, sizes;
   std::vector<int> tessellations;

@@ -33,14 +33,15 @@ EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& d
   const Config first{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 240} : Size{640, 480}};
   std::filesystem::path cacheFile = dir / "pipeline_cache.bin";
   std::filesystem::remove(cacheFile);
-  for (double* ms : {&costs.coldFirstFrameMs, &costs.warmFirstFrameMs}) {
+  for (int warm = 0; warm < 2; ++warm) {
     std::string unused;
     Scene scene = buildScene(first, &unused);
     auto t0 = Clock::now();
     {
       render::Renderer fresh(ctx, cacheFile.string());
       fresh.render(scene, first.size.width, first.size.height);
-      *ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      (warm ? costs.warmFirstFrameMs : costs.coldFirstFrameMs) = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      (warm ? costs.warmPipelineMs : costs.coldPipelineMs) = fresh.lastFrame().pipelineMilliseconds;
     }  // saves the cache
   }
   std::error_code ec;

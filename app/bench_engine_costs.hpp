@@ -15,6 +15,7 @@ struct EngineCosts {
   double cpuShare = -1;  // motorka's CPU time per frame as a share of the frame (LuxoGrandpa, Phong)
   std::string cpuShareAt;
   double coldFirstFrameMs = 0, warmFirstFrameMs = 0;  // a new renderer's first frame, without and with the cache file
+  double coldPipelineMs = 0, warmPipelineMs = 0;      // of which creating its pipelines
   uintmax_t cacheBytes = 0;
   double renderOnlyFps = 0, captureFps = 0, inlineCaptureFps = 0;  // headless sequence throughput
   double captureShare = 0;  // overlapped capture's throughput over rendering alone's

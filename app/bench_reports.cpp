@@ -51,6 +51,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                         {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
                         {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
                         {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
+                        {"pipeline_creation_ms_cold", costs.coldPipelineMs}, {"pipeline_creation_ms_warm", costs.warmPipelineMs},
                         {"pipeline_cache_bytes", costs.cacheBytes}, {"render_only_fps", costs.renderOnlyFps},
                         {"capture_fps_overlapped", costs.captureFps}, {"capture_fps_inline", costs.inlineCaptureFps}, {"capture_share_of_render_only", costs.captureShare},
                         {"capture_at", costs.captureAt}}
@@ -63,11 +64,11 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                 "- motorka's own CPU time per frame (preparing and recording it): %.3f%% of the frame (%s; target 2%%)\n"
                 "- headless sequence capture (%s): %.1f frames/s rendering only, %.1f frames/s captured with readback and "
                 "PNG encoding overlapped (%.0f%% of render-only; target 90%%), %.1f frames/s with encoding inline\n"
-                "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache, %.0f ms with a warm one "
-                "(the cache file holds %ju bytes)\n\n",
+                "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache (%.0f ms of it creating "
+                "pipelines), %.0f ms with a warm one (%.0f ms creating pipelines; the cache file holds %ju bytes)\n\n",
                 100 * costs.cpuShare, costs.cpuShareAt.c_str(), costs.captureAt.c_str(), costs.renderOnlyFps, costs.captureFps,
                 100 * costs.captureShare, costs.inlineCaptureFps, costs.coldFirstFrameMs,
-                costs.warmFirstFrameMs, costs.cacheBytes);
+                costs.coldPipelineMs, costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes);
   md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costLine << "## Sweep\n\n"
      << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
         "highlight loss), chosen per object.\n\n"

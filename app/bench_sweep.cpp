@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 
 namespace motorka::app {
 namespace {
@@ -126,62 +127,104 @@ std::vector<Config> plan(const SweepSelection& s) {
   return configs;
 }
 
+namespace {
+
+// Configurations that draw the same geometry (they differ in shading mode or size) share one
+// scene, tessellated and uploaded once per round.
+std::string groupKey(const Config& c) {
+  std::string key = c.scene + "/" + std::to_string(c.n) + "/" + shadowName(c.shadows) + "/" + lampName(c.lamp);
+  // The adaptive choice depends on the size and, for Gouraud, on the shading mode.
+  if (c.targetError > 0) key += "/" + std::to_string(c.targetError) + "/" + sizeName(c.size) + "/" + modeName(c.mode);
+  return key;
+}
+
+}  // namespace
+
 std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs, const SweepTiming& timing,
                           const std::filesystem::path& dir) {
+  if (timing.rounds < 1 || timing.frames < timing.rounds) throw std::invalid_argument("need at least one frame per round");
+  std::vector<std::vector<size_t>> groups;  // indices into configs, in the plan's order
+  std::map<std::string, size_t> groupOf;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    auto [it, added] = groupOf.emplace(groupKey(configs[i]), groups.size());
+    if (added) groups.emplace_back();
+    groups[it->second].push_back(i);
+  }
+
   render::Renderer renderer(ctx);
   std::map<std::string, std::pair<reference::ReferenceImage, Image8>> references;
-  std::vector<Row> rows;
+  std::vector<Row> rows(configs.size());
+  std::vector<std::vector<double>> gpuMs(configs.size()), cpuMs(configs.size()), wallMs(configs.size());
+  std::vector<int> framesDone(configs.size(), 0);  // each configuration's animation runs on across rounds
+  const size_t total = configs.size() * size_t(timing.rounds);
+  size_t done = 0;
   auto start = Clock::now();
-  for (size_t i = 0; i < configs.size(); ++i) {
-    const Config& c = configs[i];
-    std::string what = c.scene + " " + modeName(c.mode) + " N=" + (c.targetError > 0 ? "adaptive" : std::to_string(c.n)) +
-                       " " + sizeName(c.size);
-    progress(i, configs.size(), what, std::chrono::duration<double>(Clock::now() - start).count());
-    Row row{c};
-    Scene scene = buildScene(c, &row.choice);
+  // Every configuration's frames are spread over the rounds, so that a slow spell of the machine
+  // (a shared one has them) touches a part of each configuration's frames instead of all of a few.
+  for (int round = 0; round < timing.rounds; ++round) {
+    const int measured = timing.frames / timing.rounds + (round < timing.frames % timing.rounds ? 1 : 0);
+    for (const std::vector<size_t>& group : groups) {
+      std::string choice;
+      Scene scene = buildScene(configs[group.front()], &choice);
+      for (size_t i : group) {
+        const Config& c = configs[i];
+        std::string what = c.scene + " " + modeName(c.mode) + " N=" + (c.targetError > 0 ? "adaptive" : std::to_string(c.n)) +
+                           " " + sizeName(c.size) + (timing.rounds > 1 ? " round " + std::to_string(round + 1) : "");
+        progress(done, total, what, std::chrono::duration<double>(Clock::now() - start).count());
+        scene.setShading(c.mode);
+        scene.camera.aspect = float(c.size.width) / float(c.size.height);
+        Row& row = rows[i];
+        if (round == 0) {
+          row.config = c;
+          row.choice = choice;
+          // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
+          scene.animate(0.0, kErrorTime);
+          std::string key = c.scene + sizeName(c.size) + shadowName(c.shadows) + lampName(c.lamp);
+          auto ref = references.find(key);
+          if (ref == references.end()) {
+            reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
+            Image8 image = toImage(exact);
+            writePng((dir / ("reference_" + key + ".png")).string(), image);
+            ref = references.emplace(key, std::make_pair(std::move(exact), std::move(image))).first;
+          }
+          Image8 frame = renderer.render(scene, c.size.width, c.size.height);
+          row.error = bench::measureError(ref->second.second, frame);
+          if (c.scene == "sphere") {
+            std::vector<bool> mask(ref->second.first.item.size());
+            for (size_t p = 0; p < mask.size(); ++p) mask[p] = ref->second.first.item[p] == 0;
+            row.peakLoss = bench::peakLoss(ref->second.second, frame, mask);
+            if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
+          }
+        }
 
-    // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
-    scene.animate(0.0, kErrorTime);
-    std::string key = c.scene + sizeName(c.size) + shadowName(c.shadows) + lampName(c.lamp);
-    auto ref = references.find(key);
-    if (ref == references.end()) {
-      reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
-      Image8 image = toImage(exact);
-      writePng((dir / ("reference_" + key + ".png")).string(), image);
-      ref = references.emplace(key, std::make_pair(std::move(exact), std::move(image))).first;
+        // Timing: warm-up (the full count in the first round; one frame after each switch later),
+        // then frames on a fixed time step, no readback.
+        render::RenderOptions options;
+        options.measureGpuTime = true;
+        options.readBack = false;
+        const int warmUp = round == 0 ? timing.warmUp : std::min(timing.warmUp, 1);
+        for (int f = -warmUp; f < measured; ++f) {
+          scene.animate(0.0, framesDone[i]++ * kTimeStep);
+          auto f0 = Clock::now();
+          renderer.render(scene, c.size.width, c.size.height, options);
+          double wall = std::chrono::duration<double, std::milli>(Clock::now() - f0).count();
+          if (f < 0) continue;
+          wallMs[i].push_back(wall);
+          cpuMs[i].push_back(renderer.lastFrame().cpuMilliseconds);
+          if (renderer.lastFrame().gpuMilliseconds >= 0) gpuMs[i].push_back(renderer.lastFrame().gpuMilliseconds);
+        }
+        row.triangles = renderer.lastFrame().triangles;
+        ++done;
+      }
+      renderer.releaseUnused();
     }
-    Image8 frame = renderer.render(scene, c.size.width, c.size.height);
-    row.error = bench::measureError(ref->second.second, frame);
-    if (c.scene == "sphere") {
-      std::vector<bool> mask(ref->second.first.item.size());
-      for (size_t p = 0; p < mask.size(); ++p) mask[p] = ref->second.first.item[p] == 0;
-      row.peakLoss = bench::peakLoss(ref->second.second, frame, mask);
-      if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
-    }
-
-    // Timing: warm-up, then frames on a fixed time step, no readback.
-    render::RenderOptions options;
-    options.measureGpuTime = true;
-    options.readBack = false;
-    std::vector<double> gpuMs, cpuMs, wallMs;
-    for (int f = -timing.warmUp; f < timing.frames; ++f) {
-      scene.animate(0.0, (f + timing.warmUp) * kTimeStep);
-      auto f0 = Clock::now();
-      renderer.render(scene, c.size.width, c.size.height, options);
-      double wall = std::chrono::duration<double, std::milli>(Clock::now() - f0).count();
-      if (f < 0) continue;
-      wallMs.push_back(wall);
-      cpuMs.push_back(renderer.lastFrame().cpuMilliseconds);
-      if (renderer.lastFrame().gpuMilliseconds >= 0) gpuMs.push_back(renderer.lastFrame().gpuMilliseconds);
-    }
-    row.triangles = renderer.lastFrame().triangles;
-    row.gpu = bench::summarize(gpuMs);
-    row.cpu = bench::summarize(cpuMs);
-    row.wall = bench::summarize(wallMs);
-    rows.push_back(row);
-    renderer.releaseUnused();
   }
-  progress(configs.size(), configs.size(), "engine costs", std::chrono::duration<double>(Clock::now() - start).count());
+  for (size_t i = 0; i < configs.size(); ++i) {
+    rows[i].gpu = bench::summarize(gpuMs[i]);
+    rows[i].cpu = bench::summarize(cpuMs[i]);
+    rows[i].wall = bench::summarize(wallMs[i]);
+  }
+  progress(total, total, "engine costs", std::chrono::duration<double>(Clock::now() - start).count());
   return rows;
 }
 

@@ -51,8 +51,9 @@ struct SweepSelection {
 std::vector<Config> plan(const SweepSelection& selection);
 
 struct SweepTiming {
-  int frames = 100;  // measured frames per configuration
-  int warmUp = 5;
+  int frames = 100;  // measured frames per configuration, over all rounds
+  int warmUp = 5;    // frames before measuring, in the first round
+  int rounds = 4;    // the sweep is run this many times, each taking a share of every configuration's frames
 };
 
 // Runs every configuration, writing the reference images into `dir`, with a progress bar on stderr.

@@ -20,16 +20,18 @@ struct Planes {
 
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
+// Linear sRGB to CIE XYZ (D65) as FLIP's authors define it: the matrix in exact fractions, and
+// its inverse. The reference white is the image of (1, 1, 1): (0.950428545, 1, 1.088900371).
 Vec3 linearToXyz(const Vec3& c) {
-  return {0.4124564 * c[0] + 0.3575761 * c[1] + 0.1804375 * c[2],
-          0.2126729 * c[0] + 0.7151522 * c[1] + 0.0721750 * c[2],
-          0.0193339 * c[0] + 0.1191920 * c[1] + 0.9503041 * c[2]};
+  return {(10135552.0 * c[0] + 8788810.0 * c[1] + 4435075.0 * c[2]) / 24577794.0,
+          (2613072.0 * c[0] + 8788810.0 * c[1] + 887015.0 * c[2]) / 12288897.0,
+          (1425312.0 * c[0] + 8788810.0 * c[1] + 70074185.0 * c[2]) / 73733382.0};
 }
 
 Vec3 xyzToLinear(const Vec3& c) {
-  return {3.2404542 * c[0] - 1.5371385 * c[1] - 0.4985314 * c[2],
-          -0.9692660 * c[0] + 1.8760108 * c[1] + 0.0415560 * c[2],
-          0.0556434 * c[0] - 0.2040259 * c[1] + 1.0572252 * c[2]};
+  return {3.241003275 * c[0] - 1.537398934 * c[1] - 0.498615861 * c[2],
+          -0.969224334 * c[0] + 1.875930071 * c[1] + 0.041554224 * c[2],
+          0.055639423 * c[0] - 0.204011202 * c[1] + 1.057148933 * c[2]};
 }
 
 const Vec3 kWhite = linearToXyz({1.0, 1.0, 1.0});  // D65, the reference white
@@ -81,11 +83,15 @@ void convolveSeparable(const std::vector<double>& kernel, const std::vector<doub
     }
 }
 
+// The largest of the CSFs' b parameters sets one kernel radius for all three channels, as in the
+// authors' implementation: three standard deviations of the widest Gaussian.
+constexpr double kWidestB = 0.04;
+
 // The contrast sensitivity function of one channel as a sum of two Gaussians (the paper's
 // a1, b1, a2, b2, x in degrees), applied as separable Gaussians and normalized to sum to one.
 std::vector<double> csfFilter(const std::vector<double>& channel, uint32_t w, uint32_t h, double a1, double b1, double a2,
                               double b2, double ppd) {
-  const int radius = int(std::ceil(3.0 * std::sqrt(std::max(b1, b2) / (2.0 * kPi * kPi)) * ppd));
+  const int radius = int(std::ceil(3.0 * std::sqrt(kWidestB / (2.0 * kPi * kPi)) * ppd));
   std::vector<double> result(channel.size(), 0.0), part;
   double total = 0;
   std::vector<std::pair<double, std::vector<double>>> terms;

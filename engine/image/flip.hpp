@@ -15,9 +15,12 @@ struct FlipResult {
   std::vector<float> perPixel;  // row-major, width * height
 };
 
-// `ppd`: pixels per degree of visual angle (the paper's default: 67, a 0.7 m viewing distance
-// from a 24" 4K monitor). Images are read as sRGB-encoded 8-bit values, as a viewer shows them.
-// Throws std::invalid_argument when the sizes differ.
-FlipResult flip(const Image8& reference, const Image8& test, double ppd = 67.0);
+// The paper's observer: a 0.7 m wide 4K monitor seen from 0.7 m, 3840 pi / 180 = 67.02 pixels
+// per degree of visual angle.
+constexpr double kFlipDefaultPpd = 3840.0 * 3.14159265358979323846 / 180.0;
+
+// `ppd`: pixels per degree of visual angle. Images are read as sRGB-encoded 8-bit values, as a
+// viewer shows them. Throws std::invalid_argument when the sizes differ.
+FlipResult flip(const Image8& reference, const Image8& test, double ppd = kFlipDefaultPpd);
 
 }  // namespace motorka

@@ -16,7 +16,7 @@ namespace {
 
 // Encodes with libpng into an open file; returns an error text, empty on success. libpng reports
 // errors by longjmp, so nothing with a destructor lives in this frame.
-std::string encodePng(std::FILE* file, const Image8& image) {
+std::string encodePng(std::FILE* file, const Image8& image, bool opaque) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
@@ -28,8 +28,8 @@ std::string encodePng(std::FILE* file, const Image8& image) {
     return std::strerror(errno ? errno : EIO);
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, image.width, image.height, 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Rendered frames are flat runs and smooth ramps: the Sub filter with zlib's run-length strategy
   // at level 1 makes files as small as stb's default encoder at about a fifth of its time (3 ms
   // against 16 ms for a 640x480 LuxoGrandpa frame), which is what lets capture keep up with rendering.
@@ -37,6 +37,7 @@ std::string encodePng(std::FILE* file, const Image8& image) {
   png_set_compression_level(png, 1);
   png_set_compression_strategy(png, Z_RLE);
   png_write_info(png, info);
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drop the alpha byte of each RGBA pixel
   const size_t stride = size_t(image.width) * 4;
   for (uint32_t y = 0; y < image.height; ++y) png_write_row(png, image.rgba.data() + y * stride);
   png_write_end(png, info);
@@ -56,7 +57,11 @@ void writePng(const std::string& path, const Image8& image) {
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   errno = 0;
-  std::string error = encodePng(file, image);
+  // A frame with alpha 255 everywhere (every rendered frame) is written as RGB: a quarter fewer
+  // bytes to filter, compress and check.
+  bool opaque = true;
+  for (size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
+  std::string error = encodePng(file, image, opaque);
   if (std::fclose(file) != 0 && error.empty()) error = std::strerror(errno ? errno : EIO);
   std::error_code ec;
   if (error.empty()) fs::rename(temp, target, ec);

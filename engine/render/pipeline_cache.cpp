@@ -1,5 +1,7 @@
 #include "render/pipeline_cache.hpp"
 
+#include <chrono>
+
 #include "gpu/offscreen_target.hpp"
 #include "interface.h"
 #include "render/gpu_mesh.hpp"
@@ -88,7 +90,10 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
       s.passOp = VK_STENCIL_OP_INCREMENT_AND_CLAMP;
     }
   }
-  return pipelines_.emplace(key, gpu::createGraphicsPipeline(ctx_, desc, driverCache_.get())).first->second.get();
+  auto start = std::chrono::steady_clock::now();
+  gpu::UniquePipeline pipeline = gpu::createGraphicsPipeline(ctx_, desc, driverCache_.get());
+  creationMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return pipelines_.emplace(key, std::move(pipeline)).first->second.get();
 }
 
 }  // namespace motorka::render

@@ -37,6 +37,8 @@ class PipelineCache {
   VkPipeline get(const PipelineKey& key);
   size_t size() const { return pipelines_.size(); }
   bool loadedFromDisk() const { return driverCache_.loaded(); }
+  // Wall time spent in vkCreateGraphicsPipelines so far: what a warm cache could save at most.
+  double creationMilliseconds() const { return creationMs_; }
 
  private:
   const gpu::Context& ctx_;
@@ -44,6 +46,7 @@ class PipelineCache {
   gpu::UniqueShaderModule vertex_, fragment_;
   gpu::PersistentPipelineCache driverCache_;
   std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
+  double creationMs_ = 0.0;
 };
 
 }  // namespace motorka::render

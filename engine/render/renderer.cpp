@@ -459,6 +459,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   }
   stats.pipelines = pipelines->size();
+  stats.pipelineMilliseconds = pipelines->creationMilliseconds();
 }
 
 void Renderer::Impl::finish() {

@@ -30,6 +30,7 @@ struct FrameStats {
   size_t drawCalls = 0;
   size_t triangles = 0;
   size_t pipelines = 0;         // pipelines created so far (one per key the scenes used)
+  double pipelineMilliseconds = 0.0;  // time spent creating them so far
   size_t shadowViews = 0;       // depth passes rendered from lights
   size_t planarShadows = 0;     // casters flattened onto the shadow plane
   size_t transparentDraws = 0;  // objects in the blended pass
