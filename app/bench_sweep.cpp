@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 namespace motorka::app {
@@ -132,10 +133,11 @@ namespace {
 // Configurations that draw the same geometry (they differ in shading mode or size) share one
 // scene, tessellated and uploaded once per round.
 std::string groupKey(const Config& c) {
-  std::string key = c.scene + "/" + std::to_string(c.n) + "/" + shadowName(c.shadows) + "/" + lampName(c.lamp);
+  std::ostringstream key;
+  key << c.scene << '/' << c.n << '/' << shadowName(c.shadows) << '/' << lampName(c.lamp);
   // The adaptive choice depends on the size and, for Gouraud, on the shading mode.
-  if (c.targetError > 0) key += "/" + std::to_string(c.targetError) + "/" + sizeName(c.size) + "/" + modeName(c.mode);
-  return key;
+  if (c.targetError > 0) key << '/' << c.targetError << '/' << sizeName(c.size) << '/' << modeName(c.mode);
+  return key.str();
 }
 
 }  // namespace
@@ -152,7 +154,12 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
   }
 
   render::Renderer renderer(ctx);
-  std::map<std::string, std::pair<reference::ReferenceImage, Image8>> references;
+  struct Reference {
+    reference::ReferenceImage exact;
+    Image8 image;
+    FlipReference flip;
+  };
+  std::map<std::string, Reference> references;
   std::vector<Row> rows(configs.size());
   std::vector<std::vector<double>> gpuMs(configs.size()), cpuMs(configs.size()), wallMs(configs.size());
   std::vector<int> framesDone(configs.size(), 0);  // each configuration's animation runs on across rounds
@@ -185,14 +192,16 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
             reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
             Image8 image = toImage(exact);
             writePng((dir / ("reference_" + key + ".png")).string(), image);
-            ref = references.emplace(key, std::make_pair(std::move(exact), std::move(image))).first;
+            FlipReference prepared(image);
+            ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
           }
+          const Reference& truth = ref->second;
           Image8 frame = renderer.render(scene, c.size.width, c.size.height);
-          row.error = bench::measureError(ref->second.second, frame);
+          row.error = bench::measureError(truth.image, truth.flip, frame);
           if (c.scene == "sphere") {
-            std::vector<bool> mask(ref->second.first.item.size());
-            for (size_t p = 0; p < mask.size(); ++p) mask[p] = ref->second.first.item[p] == 0;
-            row.peakLoss = bench::peakLoss(ref->second.second, frame, mask);
+            std::vector<bool> mask(truth.exact.item.size());
+            for (size_t p = 0; p < mask.size(); ++p) mask[p] = truth.exact.item[p] == 0;
+            row.peakLoss = bench::peakLoss(truth.image, frame, mask);
             if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
           }
         }

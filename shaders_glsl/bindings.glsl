@@ -26,3 +26,7 @@ layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_
 layout(constant_id = MOTORKA_SPEC_TEXTURED) const bool kTextured = false;
 layout(constant_id = MOTORKA_SPEC_PASS) const int kPass = MOTORKA_PASS_COLOR;
 layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
+// lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
+// maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
+// took 38 ms instead of 14).
+layout(constant_id = MOTORKA_SPEC_SHADOW_MAPS) const bool kShadowMaps = true;

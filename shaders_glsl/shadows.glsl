@@ -17,7 +17,7 @@ uint shadowLayer(LightData light, vec3 worldPos) {
 
 // 1: lit, 0: in shadow, between: the edge. N: the surface's unit normal at worldPos.
 float shadowFactor(LightData light, vec3 worldPos, vec3 N) {
-  if (light.shadow.y == 0u) return 1.0;
+  if (!kShadowMaps || light.shadow.y == 0u) return 1.0;
   uint layer = shadowLayer(light, worldPos);
   mat4 viewProj = frame.shadowViewProj[layer];
   // Normal offset: the point is looked up one map texel (its world size at the point's distance)

@@ -1,5 +1,6 @@
 #pragma once
 // Summaries of per-frame times, and image error metrics against a reference.
+#include "image/flip.hpp"
 #include "image/image.hpp"
 
 #include <vector>
@@ -22,6 +23,8 @@ struct ImageError {
 };
 
 ImageError measureError(const Image8& reference, const Image8& test);
+// The same, with the reference prepared for FLIP once (`flipReference` must be of `reference`).
+ImageError measureError(const Image8& reference, const FlipReference& flipReference, const Image8& test);
 
 // The peak luminance that `test` loses against `reference` where `mask` is set (the pixels of the
 // highlighted object): 1 - peak(test) / peak(reference), 0 when nothing is lost.

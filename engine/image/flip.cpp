@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 namespace motorka {
 namespace {
@@ -19,6 +20,16 @@ struct Planes {
 };
 
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+// The 256 values an 8-bit channel decodes to, computed once.
+const std::array<double, 256>& srgbTable() {
+  static const std::array<double, 256> table = [] {
+    std::array<double, 256> t{};
+    for (int i = 0; i < 256; ++i) t[size_t(i)] = srgbToLinear(i / 255.0);
+    return t;
+  }();
+  return table;
+}
 
 // Linear sRGB to CIE XYZ (D65) as FLIP's authors define it: the matrix in exact fractions, and
 // its inverse. The reference white is the image of (1, 1, 1): (0.950428545, 1, 1.088900371).
@@ -63,24 +74,50 @@ double hyab(const Vec3& a, const Vec3& b) {
   return std::abs(a[0] - b[0]) + std::hypot(a[1] - b[1], a[2] - b[2]);
 }
 
-// Separable convolution with a 1D kernel (centred, odd length), clamping at the borders.
-void convolveSeparable(const std::vector<double>& kernel, const std::vector<double>& in, std::vector<double>& out,
-                       uint32_t w, uint32_t h) {
-  const int r = int(kernel.size() / 2);
-  std::vector<double> tmp(in.size());
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x) {
-      double s = 0;
-      for (int k = -r; k <= r; ++k) s += kernel[size_t(k + r)] * in[size_t(y) * w + uint32_t(std::clamp(int(x) + k, 0, int(w) - 1))];
-      tmp[size_t(y) * w + x] = s;
-    }
-  out.assign(in.size(), 0.0);
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x) {
-      double s = 0;
-      for (int k = -r; k <= r; ++k) s += kernel[size_t(k + r)] * tmp[size_t(std::clamp(int(y) + k, 0, int(h) - 1)) * w + x];
-      out[size_t(y) * w + x] = s;
-    }
+// Runs fn(first, end) over [0, rows) split across the machine's threads: the metric runs while
+// the device is idle, so the benchmark's error frames need not wait on one core.
+template <typename Fn>
+void parallelRows(uint32_t rows, Fn fn) {
+  const uint32_t threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  if (threads == 1 || rows < 64) return fn(0u, rows);
+  std::vector<std::thread> pool;
+  const uint32_t step = (rows + threads - 1) / threads;
+  for (uint32_t first = step; first < rows; first += step) pool.emplace_back(fn, first, std::min(rows, first + step));
+  fn(0u, std::min(rows, step));
+  for (std::thread& t : pool) t.join();
+}
+
+// One 1D pass of a centred, odd-length kernel along x (stride 1) or y (stride w), borders
+// replicated; the interior skips the clamping.
+void convolvePass(const std::vector<double>& kernel, const std::vector<double>& in, std::vector<double>& out, uint32_t w,
+                  uint32_t h, bool alongX) {
+  const int r = int(kernel.size() / 2), n = int(alongX ? w : h);
+  const size_t stride = alongX ? 1 : w;
+  out.resize(in.size());
+  parallelRows(h, [&](uint32_t y0, uint32_t y1) {
+    for (uint32_t y = y0; y < y1; ++y)
+      for (uint32_t x = 0; x < w; ++x) {
+        const int i = int(alongX ? x : y);
+        const size_t line = alongX ? size_t(y) * w : x;  // the first sample of this row or column
+        double sum = 0;
+        if (i >= r && i + r < n) {
+          const double* p = &in[line + size_t(i - r) * stride];
+          for (int k = 0; k <= 2 * r; ++k) sum += kernel[size_t(k)] * p[size_t(k) * stride];
+        } else {
+          for (int k = -r; k <= r; ++k) sum += kernel[size_t(k + r)] * in[line + size_t(std::clamp(i + k, 0, n - 1)) * stride];
+        }
+        out[size_t(y) * w + x] = sum;
+      }
+  });
+}
+
+// Separable convolution: kx along x, then ky along y.
+std::vector<double> convolve(const std::vector<double>& kx, const std::vector<double>& ky, const std::vector<double>& in,
+                             uint32_t w, uint32_t h) {
+  std::vector<double> tmp, out;
+  convolvePass(kx, in, tmp, w, h, true);
+  convolvePass(ky, tmp, out, w, h, false);
+  return out;
 }
 
 // The largest of the CSFs' b parameters sets one kernel radius for all three channels, as in the
@@ -109,7 +146,7 @@ std::vector<double> csfFilter(const std::vector<double>& channel, uint32_t w, ui
     terms.push_back({weight, g});
   }
   for (auto& [weight, g] : terms) {
-    convolveSeparable(g, channel, part, w, h);
+    part = convolve(g, g, channel, w, h);
     for (size_t i = 0; i < result.size(); ++i) result[i] += weight * part[i];
   }
   for (double& v : result) v /= total;
@@ -143,24 +180,8 @@ Features detectFeatures(const std::vector<double>& y, uint32_t w, uint32_t h, do
   };
   balance(d1);
   balance(d2);
-  auto convolve2 = [&](const std::vector<double>& kx, const std::vector<double>& ky) {
-    std::vector<double> tmp(y.size()), out(y.size());
-    const int r = radius;
-    for (uint32_t j = 0; j < h; ++j)
-      for (uint32_t i = 0; i < w; ++i) {
-        double s = 0;
-        for (int k = -r; k <= r; ++k) s += kx[size_t(k + r)] * y[size_t(j) * w + uint32_t(std::clamp(int(i) + k, 0, int(w) - 1))];
-        tmp[size_t(j) * w + i] = s;
-      }
-    for (uint32_t j = 0; j < h; ++j)
-      for (uint32_t i = 0; i < w; ++i) {
-        double s = 0;
-        for (int k = -r; k <= r; ++k) s += ky[size_t(k + r)] * tmp[size_t(std::clamp(int(j) + k, 0, int(h) - 1)) * w + i];
-        out[size_t(j) * w + i] = s;
-      }
-    return out;
-  };
-  std::vector<double> ex = convolve2(d1, g), ey = convolve2(g, d1), px = convolve2(d2, g), py = convolve2(g, d2);
+  std::vector<double> ex = convolve(d1, g, y, w, h), ey = convolve(g, d1, y, w, h), px = convolve(d2, g, y, w, h),
+                      py = convolve(g, d2, y, w, h);
   Features f{std::vector<double>(y.size()), std::vector<double>(y.size())};
   for (size_t i = 0; i < y.size(); ++i) {
     f.edges[i] = std::hypot(ex[i], ey[i]);
@@ -169,64 +190,75 @@ Features detectFeatures(const std::vector<double>& y, uint32_t w, uint32_t h, do
   return f;
 }
 
-struct Prepared {
-  std::vector<Vec3> lab;      // Hunt-adjusted L*a*b* after the CSF filtering
-  std::vector<double> achro;  // normalized achromatic channel, for the features
-};
-
-Prepared prepare(const Image8& image, double ppd) {
+// Hunt-adjusted L*a*b* after the CSF filtering, and the edge and point magnitudes.
+FlipReference::Data prepare(const Image8& image, double ppd) {
   const uint32_t w = image.width, h = image.height;
   const size_t n = size_t(w) * h;
   std::vector<double> ch[3];
   for (auto& c : ch) c.resize(n);
-  Prepared p;
-  p.achro.resize(n);
+  FlipReference::Data p;
+  std::vector<double> achro(n);  // normalized achromatic channel, for the features
   for (size_t i = 0; i < n; ++i) {
-    Vec3 linear{srgbToLinear(image.rgba[i * 4] / 255.0), srgbToLinear(image.rgba[i * 4 + 1] / 255.0),
-                srgbToLinear(image.rgba[i * 4 + 2] / 255.0)};
+    const std::array<double, 256>& decode = srgbTable();
+    Vec3 linear{decode[image.rgba[i * 4]], decode[image.rgba[i * 4 + 1]], decode[image.rgba[i * 4 + 2]]};
     Vec3 ycc = xyzToYcxcz(linearToXyz(linear));
     for (int k = 0; k < 3; ++k) ch[k][i] = ycc[size_t(k)];
-    p.achro[i] = (ycc[0] + 16.0) / 116.0;
+    achro[i] = (ycc[0] + 16.0) / 116.0;
   }
   // The paper's CSF parameters (a1, b1, a2, b2) for the achromatic, red-green and blue-yellow channels.
   std::vector<double> yy = csfFilter(ch[0], w, h, 1.0, 0.0047, 0.0, 1e-5, ppd);
   std::vector<double> cx = csfFilter(ch[1], w, h, 1.0, 0.0053, 0.0, 1e-5, ppd);
   std::vector<double> cz = csfFilter(ch[2], w, h, 34.1, 0.04, 13.5, 0.025, ppd);
   p.lab.resize(n);
-  for (size_t i = 0; i < n; ++i) p.lab[i] = huntLab(xyzToLinear(ycxczToXyz({yy[i], cx[i], cz[i]})));
+  parallelRows(h, [&](uint32_t y0, uint32_t y1) {
+    for (size_t i = size_t(y0) * w; i < size_t(y1) * w; ++i) p.lab[i] = huntLab(xyzToLinear(ycxczToXyz({yy[i], cx[i], cz[i]})));
+  });
+  Features f = detectFeatures(achro, w, h, ppd);
+  p.edges = std::move(f.edges);
+  p.points = std::move(f.points);
   return p;
 }
 
 }  // namespace
 
-FlipResult flip(const Image8& reference, const Image8& test, double ppd) {
-  if (reference.width != test.width || reference.height != test.height || reference.width == 0) {
+FlipReference::FlipReference(const Image8& reference, double ppd)
+    : width_(reference.width), height_(reference.height), ppd_(ppd), data_(prepare(reference, ppd)) {}
+
+FlipResult FlipReference::compare(const Image8& test) const {
+  if (test.width != width_ || test.height != height_ || width_ == 0) {
     throw std::invalid_argument("FLIP needs two images of the same, non-zero size");
   }
-  const uint32_t w = reference.width, h = reference.height;
-  const size_t n = size_t(w) * h;
-  Prepared r = prepare(reference, ppd), t = prepare(test, ppd);
-  Features fr = detectFeatures(r.achro, w, h, ppd), ft = detectFeatures(t.achro, w, h, ppd);
+  const size_t n = size_t(width_) * height_;
+  const Data& r = data_;
+  const Data t = prepare(test, ppd_);
 
   constexpr double qc = 0.7, pc = 0.4, pt = 0.95, qf = 0.5;
   const double cmax = std::pow(hyab(huntLab({0, 1, 0}), huntLab({0, 0, 1})), qc);
   FlipResult result;
   result.perPixel.resize(n);
+  parallelRows(height_, [&](uint32_t y0, uint32_t y1) {
+    for (size_t i = size_t(y0) * width_; i < size_t(y1) * width_; ++i) {
+      double dc = std::pow(hyab(r.lab[i], t.lab[i]), qc);
+      // Compress: differences up to pc * cmax map to [0, pt], the rest to [pt, 1].
+      double colour = dc < pc * cmax ? dc * pt / (pc * cmax) : pt + (dc - pc * cmax) / (cmax - pc * cmax) * (1.0 - pt);
+      colour = std::min(colour, 1.0);
+      double feature = std::pow(std::max(std::abs(r.edges[i] - t.edges[i]), std::abs(r.points[i] - t.points[i])) /
+                                    std::sqrt(2.0),
+                                qf);
+      result.perPixel[i] = float(std::pow(colour, 1.0 - feature));
+    }
+  });
   double sum = 0;
-  for (size_t i = 0; i < n; ++i) {
-    double dc = std::pow(hyab(r.lab[i], t.lab[i]), qc);
-    // Compress: differences up to pc * cmax map to [0, pt], the rest to [pt, 1].
-    double colour = dc < pc * cmax ? dc * pt / (pc * cmax) : pt + (dc - pc * cmax) / (cmax - pc * cmax) * (1.0 - pt);
-    colour = std::min(colour, 1.0);
-    double feature = std::pow(std::max(std::abs(fr.edges[i] - ft.edges[i]), std::abs(fr.points[i] - ft.points[i])) /
-                                  std::sqrt(2.0),
-                              qf);
-    double e = std::pow(colour, 1.0 - feature);
-    result.perPixel[i] = float(e);
-    sum += e;
-  }
+  for (float e : result.perPixel) sum += e;
   result.mean = sum / double(n);
   return result;
+}
+
+FlipResult flip(const Image8& reference, const Image8& test, double ppd) {
+  if (reference.width != test.width || reference.height != test.height || reference.width == 0) {
+    throw std::invalid_argument("FLIP needs two images of the same, non-zero size");
+  }
+  return FlipReference(reference, ppd).compare(test);
 }
 
 }  // namespace motorka

@@ -26,6 +26,7 @@ struct PipelineKey {
   bool blend = false;        // transparent: alpha blended, no depth writes
   Stencil stencil = Stencil::None;
   bool countFragments = false;
+  bool shadowMaps = false;  // the frame has shadow maps to look up (else the lookups are compiled out)
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   auto operator<=>(const PipelineKey&) const = default;
 };

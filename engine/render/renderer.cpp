@@ -382,6 +382,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.depthGreater = frame.depthGreater;
   key.depthFormat = frame.depthFormat;
   key.countFragments = frame.count;
+  key.shadowMaps = frame.shadowViews > 0;
   return key;
 }
 
