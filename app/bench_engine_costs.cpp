@@ -9,8 +9,55 @@
 
 namespace motorka::app {
 namespace {
+
 using Clock = std::chrono::steady_clock;
+
+// A headless sequence: rendering alone, then captured with readback and PNG encoding overlapped
+// (the worker encodes frame k while frame k + 1 renders), then with encoding inline. The three
+// alternate in rounds and each is the median over rounds, so that a slow spell of a shared
+// machine does not land on one of them only; the capture share is the median of the rounds' ratios.
+CaptureCost measureCapture(gpu::Context& ctx, const std::filesystem::path& dir, const Config& config, bool quick) {
+  const int rounds = quick ? 2 : 7, frames = quick ? 10 : 30;
+  std::string unused;
+  Scene scene = buildScene(config, &unused);
+  const uint32_t w = config.size.width, h = config.size.height;
+  render::Renderer renderer(ctx);
+  render::RenderOptions renderOnly;
+  renderOnly.readBack = false;
+  renderer.render(scene, w, h);  // warm up
+  auto throughput = [&](auto&& frame) {
+    auto t0 = Clock::now();
+    for (int f = 0; f < frames; ++f) {
+      scene.animate(0.0, f / 30.0);
+      frame(f);
+    }
+    return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  std::filesystem::create_directories(dir / "capture");
+  auto path = [&](int f) { return (dir / "capture" / ("frame_" + std::to_string(f) + ".png")).string(); };
+  std::vector<double> renderOnlyFps, captureFps, inlineFps, shares;
+  for (int round = 0; round < rounds; ++round) {
+    renderOnlyFps.push_back(throughput([&](int) { renderer.render(scene, w, h, renderOnly); }));
+    {
+      PngQueue files;
+      captureFps.push_back(throughput([&](int f) { files.push(path(f), renderer.render(scene, w, h)); }));
+      files.finish();
+    }
+    inlineFps.push_back(throughput([&](int f) { writePng(path(f), renderer.render(scene, w, h)); }));
+    shares.push_back(captureFps.back() / renderOnlyFps.back());
+  }
+  std::filesystem::remove_all(dir / "capture");
+  CaptureCost c;
+  c.renderOnlyFps = bench::summarize(renderOnlyFps).median;
+  c.captureFps = bench::summarize(captureFps).median;
+  c.inlineFps = bench::summarize(inlineFps).median;
+  c.share = bench::summarize(shares).median;
+  c.at = "LuxoGrandpa, Phong, N = " + std::to_string(config.n) + ", " + sizeName(config.size) + ", second light's shadows " +
+         shadowName(config.shadows) + ", " + std::to_string(rounds) + " rounds of " + std::to_string(frames) + " frames";
+  return c;
 }
+
+}  // namespace
 
 EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows) {
   EngineCosts costs;
@@ -47,46 +94,16 @@ EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& d
   std::error_code ec;
   costs.cacheBytes = std::filesystem::file_size(cacheFile, ec);
 
-  // A headless sequence: rendering alone, then captured with readback and PNG encoding overlapped
-  // (the worker encodes frame k while frame k + 1 renders), then with encoding inline. The three
-  // alternate in rounds and each is the median over rounds, so that a slow spell of a shared
-  // machine does not land on one of them only; the capture share is the median of the rounds' ratios.
-  const int rounds = quick ? 2 : 7, frames = quick ? 10 : 30;
-  std::string unused;
-  Scene scene = buildScene(first, &unused);
-  render::Renderer renderer(ctx);
-  render::RenderOptions renderOnly;
-  renderOnly.readBack = false;
-  renderer.render(scene, first.size.width, first.size.height);  // warm up
-  auto throughput = [&](auto&& frame) {
-    auto t0 = Clock::now();
-    for (int f = 0; f < frames; ++f) {
-      scene.animate(0.0, f / 30.0);
-      frame(f);
-    }
-    return frames / std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  std::filesystem::create_directories(dir / "capture");
-  auto path = [&](int f) { return (dir / "capture" / ("frame_" + std::to_string(f) + ".png")).string(); };
-  std::vector<double> renderOnlyFps, captureFps, inlineFps, shares;
-  for (int round = 0; round < rounds; ++round) {
-    renderOnlyFps.push_back(throughput([&](int) { renderer.render(scene, first.size.width, first.size.height, renderOnly); }));
-    {
-      PngQueue files;
-      captureFps.push_back(throughput([&](int f) { files.push(path(f), renderer.render(scene, first.size.width, first.size.height)); }));
-      files.finish();
-    }
-    inlineFps.push_back(throughput([&](int f) { writePng(path(f), renderer.render(scene, first.size.width, first.size.height)); }));
-    shares.push_back(captureFps.back() / renderOnlyFps.back());
-  }
-  costs.renderOnlyFps = bench::summarize(renderOnlyFps).median;
-  costs.captureFps = bench::summarize(captureFps).median;
-  costs.inlineCaptureFps = bench::summarize(inlineFps).median;
-  costs.captureShare = bench::summarize(shares).median;
-  costs.captureAt = "LuxoGrandpa, Phong, N = " + std::to_string(first.n) + ", " + sizeName(first.size) + ", " +
-                    std::to_string(rounds) + " rounds of " + std::to_string(frames) + " frames";
-  std::filesystem::remove_all(dir / "capture");
+  // The sequence `motorka render --frames` captures by default (LuxoGrandpa with both lights'
+  // shadows, 600x600), and a light frame (no second-light shadows, 640x480) where the encoder's
+  // fixed cost weighs most.
+  Config defaults{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 320} : Size{600, 600},
+                  ShadowTechnique::Map, LampShadow::Cone};
+  costs.capture = measureCapture(ctx, dir, defaults, quick);
+  costs.lightCapture = measureCapture(ctx, dir, first, quick);
   return costs;
 }
+
+
 
 }  // namespace motorka::app

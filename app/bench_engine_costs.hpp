@@ -11,15 +11,22 @@
 
 namespace motorka::app {
 
+// Headless sequence throughput: rendering alone, captured (readback and PNG encoding overlapped on
+// a worker) and with encoding inline.
+struct CaptureCost {
+  double renderOnlyFps = 0, captureFps = 0, inlineFps = 0;
+  double share = 0;  // overlapped capture's throughput over rendering alone's
+  std::string at;
+};
+
 struct EngineCosts {
   double cpuShare = -1;  // motorka's CPU time per frame as a share of the frame (LuxoGrandpa, Phong)
   std::string cpuShareAt;
   double coldFirstFrameMs = 0, warmFirstFrameMs = 0;  // a new renderer's first frame, without and with the cache file
   double coldPipelineMs = 0, warmPipelineMs = 0;      // of which creating its pipelines
   uintmax_t cacheBytes = 0;
-  double renderOnlyFps = 0, captureFps = 0, inlineCaptureFps = 0;  // headless sequence throughput
-  double captureShare = 0;  // overlapped capture's throughput over rendering alone's
-  std::string captureAt;
+  CaptureCost capture;       // the sequence `motorka render --frames` captures by default
+  CaptureCost lightCapture;  // a light frame, where encoding weighs most
 };
 
 EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows);

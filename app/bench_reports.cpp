@@ -46,29 +46,45 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   }
   std::ofstream(dir / "results.json") << json.dump(2) << '\n';
 
+  auto captureJson = [](const CaptureCost& c) {
+    return nlohmann::json{{"render_only_fps", c.renderOnlyFps}, {"capture_fps_overlapped", c.captureFps},
+                          {"capture_fps_inline", c.inlineFps}, {"capture_share_of_render_only", c.share}, {"at", c.at}};
+  };
   std::ofstream(dir / "engine_costs.json")
       << nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
                         {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
                         {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
                         {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
                         {"pipeline_creation_ms_cold", costs.coldPipelineMs}, {"pipeline_creation_ms_warm", costs.warmPipelineMs},
-                        {"pipeline_cache_bytes", costs.cacheBytes}, {"render_only_fps", costs.renderOnlyFps},
-                        {"capture_fps_overlapped", costs.captureFps}, {"capture_fps_inline", costs.inlineCaptureFps}, {"capture_share_of_render_only", costs.captureShare},
-                        {"capture_at", costs.captureAt}}
+                        {"pipeline_cache_bytes", costs.cacheBytes}, {"capture_default_sequence", captureJson(costs.capture)},
+                        {"capture_light_frame", captureJson(costs.lightCapture)}}
              .dump(2)
       << '\n';
   std::ofstream md(dir / "results.md");
-  char costLine[1024];
+  auto captureLine = [](const CaptureCost& c, const char* what) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "- headless capture of %s (%s): %.1f frames/s rendering only, %.1f frames/s captured with readback and "
+                  "PNG encoding overlapped (%.0f%% of render-only; target 90%%), %.1f frames/s with encoding inline\n",
+                  what, c.at.c_str(), c.renderOnlyFps, c.captureFps, 100 * c.share, c.inlineFps);
+    return std::string(text);
+  };
+  char share[256] = "not measured (the sweep has no LuxoGrandpa Phong row)";
+  if (costs.cpuShare >= 0) {
+    std::snprintf(share, sizeof share, "%.3f%% of the frame (%s; target 2%%)", 100 * costs.cpuShare, costs.cpuShareAt.c_str());
+  }
+  const std::string cpuShare = share;
+  char costLine[2048];
   std::snprintf(costLine, sizeof costLine,
                 "## Engine costs\n\n"
-                "- motorka's own CPU time per frame (preparing and recording it): %.3f%% of the frame (%s; target 2%%)\n"
-                "- headless sequence capture (%s): %.1f frames/s rendering only, %.1f frames/s captured with readback and "
-                "PNG encoding overlapped (%.0f%% of render-only; target 90%%), %.1f frames/s with encoding inline\n"
+                "- motorka's own CPU time per frame (preparing and recording it): %s\n"
+                "%s%s"
                 "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache (%.0f ms of it creating "
                 "pipelines), %.0f ms with a warm one (%.0f ms creating pipelines; the cache file holds %ju bytes)\n\n",
-                100 * costs.cpuShare, costs.cpuShareAt.c_str(), costs.captureAt.c_str(), costs.renderOnlyFps, costs.captureFps,
-                100 * costs.captureShare, costs.inlineCaptureFps, costs.coldFirstFrameMs,
-                costs.coldPipelineMs, costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes);
+                cpuShare.c_str(),
+                captureLine(costs.capture, "the default sequence (`motorka render --frames`)").c_str(),
+                captureLine(costs.lightCapture, "a light frame").c_str(), costs.coldFirstFrameMs, costs.coldPipelineMs,
+                costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes);
   md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costLine << "## Sweep\n\n"
      << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
         "highlight loss), chosen per object.\n\n"
