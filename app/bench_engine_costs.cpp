@@ -76,21 +76,28 @@ EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& d
     costs.cpuShareAt = "LuxoGrandpa, Phong, N = " + std::to_string(chosen->config.n) + ", " + sizeName(chosen->config.size);
   }
 
-  // Time to first frame with a cold pipeline cache (no file) and a warm one (the file the first left).
+  // Time to first frame with a cold pipeline cache (no file) and a warm one (the file the last
+  // renderer left), alternating, each the median of three; a throwaway renderer first, so that
+  // neither pays for the process's own first allocations.
   const Config first{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 240} : Size{640, 480}};
   std::filesystem::path cacheFile = dir / "pipeline_cache.bin";
-  std::filesystem::remove(cacheFile);
-  for (int warm = 0; warm < 2; ++warm) {
+  std::vector<double> coldMs, warmMs, coldPipelineMs, warmPipelineMs;
+  for (int run = -1; run < 6; ++run) {
+    const bool warm = run >= 0 && run % 2 == 1;
+    if (!warm) std::filesystem::remove(cacheFile);
     std::string unused;
     Scene scene = buildScene(first, &unused);
     auto t0 = Clock::now();
-    {
-      render::Renderer fresh(ctx, cacheFile.string());
-      fresh.render(scene, first.size.width, first.size.height);
-      (warm ? costs.warmFirstFrameMs : costs.coldFirstFrameMs) = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      (warm ? costs.warmPipelineMs : costs.coldPipelineMs) = fresh.lastFrame().pipelineMilliseconds;
-    }  // saves the cache
-  }
+    render::Renderer fresh(ctx, cacheFile.string());
+    fresh.render(scene, first.size.width, first.size.height);
+    if (run < 0) continue;
+    (warm ? warmMs : coldMs).push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    (warm ? warmPipelineMs : coldPipelineMs).push_back(fresh.lastFrame().pipelineMilliseconds);
+  }  // each renderer saves the cache as it goes
+  costs.coldFirstFrameMs = bench::summarize(coldMs).median;
+  costs.warmFirstFrameMs = bench::summarize(warmMs).median;
+  costs.coldPipelineMs = bench::summarize(coldPipelineMs).median;
+  costs.warmPipelineMs = bench::summarize(warmPipelineMs).median;
   std::error_code ec;
   costs.cacheBytes = std::filesystem::file_size(cacheFile, ec);
 

@@ -7,12 +7,19 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <malloc.h>
 
 #ifndef MOTORKA_VERSION
 #define MOTORKA_VERSION "0"
 #endif
 
 int main(int argc, char** argv) {
+  // lavapipe allocates and frees scratch memory for every draw on its own threads. With glibc's
+  // default 128 KiB trim threshold each free hands those pages back to the kernel (madvise) and the
+  // next frame faults them in again: a third of a small frame went to page faults (the peer
+  // workload's 14k-triangle cat: 16 ms per frame, 5.7 ms with the pages kept). Up to 256 MiB of
+  // free heap is kept instead.
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   using namespace motorka::app;
   CLI::App app{"motorka: a small, exact Vulkan 3D engine (the course's 3D motorka on Vulkan 1.3)", "motorka"};
   app.set_version_flag("--version", "motorka " MOTORKA_VERSION);
