@@ -30,3 +30,9 @@ layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14).
 layout(constant_id = MOTORKA_SPEC_SHADOW_MAPS) const bool kShadowMaps = true;
+// The lighting loops run to a compile-time count. lavapipe (Mesa 22.3) recompiles a shader, on
+// every bind, with the uniform values that steer its branches and loops inlined, for as long as
+// that halves the shader; with the count and the lights' cone tests read from the frame's uniform
+// buffer, it rebuilt the Gouraud vertex shader on every frame (65 ms a frame without Mesa's disk
+// cache, 1-2 ms with it). So no branch or loop here depends on uniform values alone.
+layout(constant_id = MOTORKA_SPEC_LIGHTS) const uint kLightCount = 1u;

@@ -25,6 +25,7 @@
 #define MOTORKA_PASS_PLANAR_SHADOW 2  //   the seed's planar shadow: geometry flattened onto the plane, dark
 #define MOTORKA_SPEC_COUNT 3  // 1: every fragment shader invocation adds one to counters.fragments
 #define MOTORKA_SPEC_SHADOW_MAPS 4  // 1: some light has shadow maps this frame (0 compiles the lookups out)
+#define MOTORKA_SPEC_LIGHTS 5       // the number of lights the frame has (the lighting loops' bound)
 
 #define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
 #define MOTORKA_DEFORM_FLAG 1u     // ObjectData.flags.z: the vertex stage evaluates the course's flag

@@ -20,16 +20,19 @@ vec3 lightVector(vec4 lightPos, vec3 worldPos) {
 
 bool lightReaches(uint i, vec3 worldPos, vec3 N, uint exemptMask) {
   LightData light = frame.lights[i];
-  if ((exemptMask & (1u << i)) != 0u) return dot(N, lightVector(light.position, worldPos)) > 0.0;
-  if (light.cone.w <= -1.0 || light.position.w == 0.0) return true;
+  // Selects instead of branches on the light's values (see kLightCount in bindings.glsl).
   vec3 toPoint = worldPos - light.position.xyz;
   float len = length(toPoint);
-  return len == 0.0 || dot(toPoint / len, light.cone.xyz) >= light.cone.w;
+  float exempt = float((exemptMask & (1u << i)) != 0u);
+  float facing = float(dot(N, lightVector(light.position, worldPos)) > 0.0);
+  float noCone = max(float(light.cone.w <= -1.0), float(light.position.w == 0.0));
+  float inCone = max(float(len == 0.0), float(dot(toPoint / max(len, 1e-30), light.cone.xyz) >= light.cone.w));
+  return mix(max(noCone, inCone), facing, exempt) > 0.5;
 }
 
 Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
   Radiance r = Radiance(vec3(0.0), vec3(0.0));
-  for (uint i = 0u; i < frame.counts.x; ++i) {
+  for (uint i = 0u; i < kLightCount; ++i) {
     LightData light = frame.lights[i];
     r.modulated += obj.ka.rgb * light.La.rgb;
     vec3 toLight = lightVector(light.position, worldPos);
@@ -53,7 +56,7 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
 vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
   float y = 0.5;
-  for (uint i = 0u; i < frame.counts.x; ++i) {
+  for (uint i = 0u; i < kLightCount; ++i) {
     vec3 toLight = lightVector(frame.lights[i].position, worldPos);
     if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
     vec3 L = normalize(toLight);

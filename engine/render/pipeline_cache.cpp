@@ -51,7 +51,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   desc.fragment = key.pass == Pass::ShadowDepth ? VK_NULL_HANDLE : fragment_.get();
   desc.layout = layout_;
   desc.specialization.values = {shadingConstant(key.shading), key.textured ? 1u : 0u, passConstant(key.pass),
-                                key.countFragments ? 1u : 0u, key.shadowMaps ? 1u : 0u};
+                                key.countFragments ? 1u : 0u, key.shadowMaps ? 1u : 0u, key.lights};
   desc.vertexBindings = {vertexBinding()};
   desc.vertexAttributes = vertexAttributes();
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST

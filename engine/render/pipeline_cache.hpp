@@ -27,6 +27,7 @@ struct PipelineKey {
   Stencil stencil = Stencil::None;
   bool countFragments = false;
   bool shadowMaps = false;  // the frame has shadow maps to look up (else the lookups are compiled out)
+  uint32_t lights = 0;      // the frame's light count, compiled in as the lighting loops' bound
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   auto operator<=>(const PipelineKey&) const = default;
 };

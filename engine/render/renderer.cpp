@@ -316,6 +316,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   ShadowPlan plan = planShadows(scene, lights);
   frame.planar = plan.planar.has_value();
   frame.shadowViews = uint32_t(plan.views.size());
+  frame.lights = uint32_t(lights.size());
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
   frame.height = height;
@@ -383,6 +384,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.depthFormat = frame.depthFormat;
   key.countFragments = frame.count;
   key.shadowMaps = frame.shadowViews > 0;
+  key.lights = frame.lights;
   return key;
 }
 

@@ -64,6 +64,7 @@ struct Renderer::Impl {
     std::vector<Draw> opaque, transparent, casters;
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
     uint32_t shadowViews = 0;
+    uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;
     glm::vec4 clearColor{0.0f};
