@@ -1,5 +1,8 @@
 # motorka_add_shaders(TARGET <name> SOURCES <file.vert|.frag|...>...)
 #
+# An entry may also name a variant built from a source with preprocessor defines:
+#   <variant.vert>=<source.vert>:<DEFINE>[,<DEFINE>...]
+#
 # Compiles each GLSL stage with glslangValidator for Vulkan 1.3 into SPIR-V in the build tree,
 # with a depfile so that editing an included file rebuilds every stage that uses it, then embeds
 # every module into a static library as uint32_t words, so the binary runs from any directory.
@@ -17,15 +20,26 @@ function(motorka_add_shaders)
   set(embedded_sources "")
   set(spv_files "")
   set(symbols "")
-  foreach(src IN LISTS ARG_SOURCES)
+  foreach(entry IN LISTS ARG_SOURCES)
+    set(defines "")
+    if(entry MATCHES "^([^=]+)=([^:]+):(.+)$")
+      set(file_name "${CMAKE_MATCH_1}")
+      set(src "${CMAKE_MATCH_2}")
+      string(REPLACE "," ";" names "${CMAKE_MATCH_3}")
+      foreach(name IN LISTS names)
+        list(APPEND defines "-D${name}")
+      endforeach()
+    else()
+      set(src "${entry}")
+      get_filename_component(file_name "${src}" NAME)
+    endif()
     get_filename_component(abs "${src}" ABSOLUTE)
-    get_filename_component(file_name "${src}" NAME)
     string(MAKE_C_IDENTIFIER "${file_name}" symbol)
     set(spv "${spv_dir}/${file_name}.spv")
     set(cpp "${spv_dir}/${file_name}.cpp")
     add_custom_command(
       OUTPUT "${spv}"
-      COMMAND "${GLSLANG_VALIDATOR}" --target-env vulkan1.3 --quiet
+      COMMAND "${GLSLANG_VALIDATOR}" --target-env vulkan1.3 --quiet ${defines}
               -I${CMAKE_CURRENT_SOURCE_DIR} --depfile "${spv}.d" -o "${spv}" "${abs}"
       DEPENDS "${abs}"
       DEPFILE "${spv}.d"

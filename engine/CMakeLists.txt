@@ -20,6 +20,7 @@ add_library(motorka_scene STATIC
   scene/luxo_scene.cpp
   scene/gallery_scene.cpp
   scene/shadow_views.cpp
+  scene/shadow_resolution.cpp
   scene/adaptive_tessellation.cpp
   scene/texture.cpp)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)

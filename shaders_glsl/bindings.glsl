@@ -18,18 +18,22 @@ layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow 
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
 
 layout(push_constant) uniform Push {
-  uint objectIndex;
-  uint view;  // 0: the camera; k > 0: shadow view k - 1
+  PushData draw;
 } push;
 
+// Shaders read single members of objects[push.draw.object.x], never a copy of the whole record:
+// a copy is a load of every member for every vertex or pixel.
+#define OBJECT objects[push.draw.object.x]
+
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
-layout(constant_id = MOTORKA_SPEC_TEXTURED) const bool kTextured = false;
-layout(constant_id = MOTORKA_SPEC_PASS) const int kPass = MOTORKA_PASS_COLOR;
+layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
 layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
-// took 38 ms instead of 14).
-layout(constant_id = MOTORKA_SPEC_SHADOW_MAPS) const bool kShadowMaps = true;
+// took 38 ms instead of 14). So which lights look up maps, and which test a cone, are bits of
+// specialization constants: a light without them costs nothing for either.
+layout(constant_id = MOTORKA_SPEC_SHADOW_LIGHTS) const uint kShadowLights = 0u;
+layout(constant_id = MOTORKA_SPEC_CONE_LIGHTS) const uint kConeLights = 0u;
 // The lighting loops run to a compile-time count. lavapipe (Mesa 22.3) recompiles a shader, on
 // every bind, with the uniform values that steer its branches and loops inlined, for as long as
 // that halves the shader; with the count and the lights' cone tests read from the frame's uniform

@@ -13,22 +13,23 @@
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
 #define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
 
-// Specialization constants of surface.vert / surface.frag.
-#define MOTORKA_SPEC_SHADING 0   // 0 Gouraud, 1 Phong, 2 NPR
-#define MOTORKA_SPEC_TEXTURED 1  // 0 or 1
+// Shader variants (motorka_add_shaders builds each from one source with its defines): every
+// mode's vertex stage writes only what its fragment stage reads.
+//   depth.vert            position only: shadow maps and planar shadows
+//   gouraud[_tex].vert    per-vertex colours (+ texture coordinates)
+//   per_pixel[_tex].vert  world position and normal (+ texture coordinates): Phong and NPR
+// Specialization constants of every variant (entries a module does not use are ignored).
+#define MOTORKA_SPEC_SHADING 0   // per_pixel: 1 Phong, 2 NPR
 #define MOTORKA_SHADING_GOURAUD 0
 #define MOTORKA_SHADING_PHONG 1
 #define MOTORKA_SHADING_NPR 2
-#define MOTORKA_SPEC_PASS 2  // what the pipeline draws:
-#define MOTORKA_PASS_COLOR 0          //   shaded colour
-#define MOTORKA_PASS_SHADOW_DEPTH 1   //   depth from a light (push.view selects the shadow view)
-#define MOTORKA_PASS_PLANAR_SHADOW 2  //   the seed's planar shadow: geometry flattened onto the plane, dark
-#define MOTORKA_SPEC_COUNT 3  // 1: every fragment shader invocation adds one to counters.fragments
-#define MOTORKA_SPEC_SHADOW_MAPS 4  // 1: some light has shadow maps this frame (0 compiles the lookups out)
-#define MOTORKA_SPEC_LIGHTS 5       // the number of lights the frame has (the lighting loops' bound)
+#define MOTORKA_SPEC_DEFORM 1        // 1: the vertex stage evaluates the course's flag
+#define MOTORKA_SPEC_COUNT 2         // 1: every fragment shader invocation adds one to counters.fragments
+#define MOTORKA_SPEC_LIGHTS 3        // the number of lights the frame has (the lighting loops' bound)
+#define MOTORKA_SPEC_SHADOW_LIGHTS 4 // bit i: light i looks up shadow maps (0 compiles the lookups out)
+#define MOTORKA_SPEC_CONE_LIGHTS 5   // bit i: light i has the angle test (0 compiles it out)
 
 #define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
-#define MOTORKA_DEFORM_FLAG 1u     // ObjectData.flags.z: the vertex stage evaluates the course's flag
 
 #ifdef __cplusplus
 #include <glm/glm.hpp>
@@ -45,21 +46,29 @@ struct LightData {
   vec4 position;
   vec4 cone;  // xyz: unit axis, w: cosine of the half-angle; w <= -1: no cone (the angle test)
   uvec4 shadow;  // x: first shadow view, y: views (0 none, 1 a cone's map, 6 a point light's cube),
-                 // z: 1 if points outside the map are in shadow (a cone light: behind its housing)
+                 // z: 1 if points outside the map are in shadow (a cone light: behind its housing),
+                 // w: bit f set: view x + f saw no caster and was not drawn (all lit)
 };
 
 // Written once per frame.
 struct FrameData {
-  mat4 viewProj;   // P * V, Vulkan clip space (y down, depth 0..1)
   vec4 eye;        // world-space eye position, w = 1
   uvec4 counts;    // x: number of lights in use
   LightData lights[MOTORKA_MAX_LIGHTS];
   mat4 shadowViewProj[MOTORKA_MAX_SHADOW_VIEWS];  // light clip space, reversed-Z like the camera
-  mat4 planarShadow;  // projects world points onto the shadow plane from the planar-shadow light
-  vec4 shadowParams;  // x: 1 / shadow map size (the PCF step), y: planar shadow opacity
+  vec4 shadowParams;  // x: 1 / S, the frame's shadow views' size (the normal offset); y: planar shadow
+                      // opacity; z: S / the maps' allocated size; w: 1 / allocated size (the PCF step)
 };
 
-// One per drawn object, indexed by the push constant.
+// Per draw, in push constants: the object-to-clip matrix, composed on the CPU in double precision
+// (camera-relative: P * V * T(-eye) * M, or a shadow view's matrix times M), and the object's
+// record.
+struct PushData {
+  mat4 clip;
+  uvec4 object;  // x: index into the object records
+};
+
+// One per drawn object, indexed by PushData.object.x.
 struct ObjectData {
   mat4 M;          // model matrix
   mat4 normalMatrix;  // upper 3x3: sign(det) * cofactor(M): the inverse transpose up to a positive
@@ -67,16 +76,16 @@ struct ObjectData {
   vec4 ka;         // rgb
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess
-  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*;
-                   // z: MOTORKA_DEFORM_*
+  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*
   vec4 deform;     // the flag: W, H, D, K
   vec4 deformPhase;  // x: the flag's phase
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 80);
-static_assert(sizeof(FrameData) == 64 + 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS + 64 + 16);
+static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS + 16);
 static_assert(sizeof(ObjectData) == 2 * 64 + 6 * 16);
+static_assert(sizeof(PushData) == 80);
 }  // namespace motorka::gpu_interface
 #endif
 

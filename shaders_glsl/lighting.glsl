@@ -9,6 +9,17 @@
 // split into the part the texture multiplies and the specular part it does not.
 #include "shadows.glsl"
 
+// The material terms lighting reads, loaded member by member from the object's record.
+struct Surface {
+  vec3 ka, kd, ks;
+  float shininess;
+  uint exemptMask;  // bit i: light i replaces its angle test by "faces the light" (its housing)
+};
+
+Surface objectSurface() {
+  return Surface(OBJECT.ka.rgb, OBJECT.kd.rgb, OBJECT.ks.rgb, OBJECT.ks.w, OBJECT.flags.x);
+}
+
 struct Radiance {
   vec3 modulated;  // ka*La + kd*cos*Le: multiplied by the texture colour
   vec3 specular;   // ks*cos^shine*Le
@@ -18,34 +29,42 @@ vec3 lightVector(vec4 lightPos, vec3 worldPos) {
   return lightPos.xyz - worldPos * lightPos.w;
 }
 
+bool hasBit(uint mask, uint i) { return (mask & (1u << i)) != 0u; }
+
 bool lightReaches(uint i, vec3 worldPos, vec3 N, uint exemptMask) {
   LightData light = frame.lights[i];
   // Selects instead of branches on the light's values (see kLightCount in bindings.glsl).
-  vec3 toPoint = worldPos - light.position.xyz;
-  float len = length(toPoint);
-  float exempt = float((exemptMask & (1u << i)) != 0u);
+  float exempt = float(hasBit(exemptMask, i));
   float facing = float(dot(N, lightVector(light.position, worldPos)) > 0.0);
-  float noCone = max(float(light.cone.w <= -1.0), float(light.position.w == 0.0));
-  float inCone = max(float(len == 0.0), float(dot(toPoint / max(len, 1e-30), light.cone.xyz) >= light.cone.w));
-  return mix(max(noCone, inCone), facing, exempt) > 0.5;
+  float inCone = 1.0;
+  if (hasBit(kConeLights, i)) {  // a specialization constant: folded when the loop unrolls
+    vec3 toPoint = worldPos - light.position.xyz;
+    float len = length(toPoint);
+    inCone = max(float(len == 0.0), float(dot(toPoint / max(len, 1e-30), light.cone.xyz) >= light.cone.w));
+  }
+  return mix(inCone, facing, exempt) > 0.5;
 }
 
-Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
+float lightShadow(uint i, vec3 worldPos, vec3 N) {
+  return hasBit(kShadowLights, i) ? shadowFactor(frame.lights[i], worldPos, N) : 1.0;
+}
+
+Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, Surface s) {
   Radiance r = Radiance(vec3(0.0), vec3(0.0));
   for (uint i = 0u; i < kLightCount; ++i) {
     LightData light = frame.lights[i];
-    r.modulated += obj.ka.rgb * light.La.rgb;
+    r.modulated += s.ka * light.La.rgb;
     vec3 toLight = lightVector(light.position, worldPos);
     // A point light lying on the surface has no direction there: it adds no Le (not NaN).
-    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
+    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, s.exemptMask)) continue;
     vec3 L = normalize(toLight);
     vec3 halfway = L + V;
     vec3 H = halfway / max(length(halfway), 1e-30);
     float cost = max(dot(N, L), 0.0);
     float cosd = max(dot(N, H), 0.0);
-    vec3 Le = light.Le.rgb * shadowFactor(light, worldPos, N);
-    r.modulated += obj.kd.rgb * cost * Le;
-    r.specular += obj.ks.rgb * pow(cosd, obj.ks.w) * Le;
+    vec3 Le = light.Le.rgb * lightShadow(i, worldPos, N);
+    r.modulated += s.kd * cost * Le;
+    r.specular += s.ks * pow(cosd, s.shininess) * Le;
   }
   return r;
 }
@@ -53,19 +72,19 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, ObjectData obj) {
 // The course's toon shading: y = 1 where some light that reaches the point (and does not shadow
 // it) has N.L > 0.5, else
 // 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
-vec3 toon(vec3 N, vec3 V, vec3 worldPos, ObjectData obj, vec3 texColor) {
+vec3 toon(vec3 N, vec3 V, vec3 worldPos, Surface s, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
   float y = 0.5;
   for (uint i = 0u; i < kLightCount; ++i) {
     vec3 toLight = lightVector(frame.lights[i].position, worldPos);
-    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, obj.flags.x)) continue;
+    if (dot(toLight, toLight) == 0.0 || !lightReaches(i, worldPos, N, s.exemptMask)) continue;
     vec3 L = normalize(toLight);
-    if (dot(N, L) > 0.5 && shadowFactor(frame.lights[i], worldPos, N) > 0.5) y = 1.0;
+    if (dot(N, L) > 0.5 && lightShadow(i, worldPos, N) > 0.5) y = 1.0;
   }
-  return y * obj.kd.rgb * texColor;
+  return y * s.kd * texColor;
 }
 
 // Open surfaces are seen from both sides: turn the normal toward the viewer.
-vec3 facing(vec3 N, vec3 V, ObjectData obj) {
-  return ((obj.flags.y & MOTORKA_FLAG_TWO_SIDED) != 0u && dot(N, V) < 0.0) ? -N : N;
+vec3 facing(vec3 N, vec3 V) {
+  return ((OBJECT.flags.y & MOTORKA_FLAG_TWO_SIDED) != 0u && dot(N, V) < 0.0) ? -N : N;
 }

@@ -17,30 +17,38 @@ uint shadowLayer(LightData light, vec3 worldPos) {
 
 // 1: lit, 0: in shadow, between: the edge. N: the surface's unit normal at worldPos.
 float shadowFactor(LightData light, vec3 worldPos, vec3 N) {
-  if (!kShadowMaps || light.shadow.y == 0u) return 1.0;
   uint layer = shadowLayer(light, worldPos);
+  // A view that saw no caster was skipped (not cleared): everything it sees is lit.
+  float skipped = float(((light.shadow.w >> (layer - light.shadow.x)) & 1u) != 0u);
   mat4 viewProj = frame.shadowViewProj[layer];
-  // Normal offset: the point is looked up one map texel (its world size at the point's distance)
-  // off the surface, toward the light. The rasterizer's depth bias alone leaves a surface that
-  // faces the light squarely with no slope term and a bias of a few float steps, which the
-  // rounding of interpolated positions exceeds (acne). Row 0 of P * V has length 1 / tan(half fov).
+  // Normal offset: the point is looked up half a map texel (its world size at the point's
+  // distance) off the surface, toward the light. The rasterizer's depth bias alone leaves a surface
+  // that faces the light squarely with no slope term and a bias of a few float steps, which the
+  // rounding of interpolated positions exceeds (acne). A whole texel kept that away too, but
+  // shifted shadow edges by as much: with maps sized to the image, half a texel halved the XOR
+  // against the exact shadow at 320x240. Row 0 of P * V has length 1 / tan(half fov).
   float w = (viewProj * vec4(worldPos, 1.0)).w;
   float tanHalf = 1.0 / length(vec3(viewProj[0][0], viewProj[1][0], viewProj[2][0]));
-  float texel = 2.0 * abs(w) * tanHalf * frame.shadowParams.x;
+  float texel = abs(w) * tanHalf * frame.shadowParams.x;  // half of 2 |w| tan(half fov) / S
   vec3 toLight = light.position.xyz - worldPos;
   vec3 offsetN = dot(N, toLight) >= 0.0 ? N : -N;
   vec4 clip = viewProj * vec4(worldPos + offsetN * texel, 1.0);
-  float outside = light.shadow.z != 0u ? 0.0 : 1.0;
+  float outside = light.shadow.z != 0u ? 0.0 : 1.0;  // a select: light.shadow is uniform
   if (clip.w <= 0.0) return outside;
   vec3 ndc = clip.xyz / clip.w;
   vec2 uv = ndc.xy * 0.5 + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z < 0.0) return outside;
-  float step = frame.shadowParams.x, lit = 0.0;
+  // The frame's views fill the first S x S texels of each layer (the maps grow, never shrink):
+  // uv scales by S / allocated, and the taps stay on the drawn texels.
+  float step = frame.shadowParams.w, lit = 0.0;
+  vec2 at = uv * frame.shadowParams.z;
+  vec2 lo = vec2(0.5 * step), hi = vec2(frame.shadowParams.z - 0.5 * step);
   for (int y = -1; y <= 1; ++y) {
     for (int x = -1; x <= 1; ++x) {
       // textureGrad works in the vertex stage too (Gouraud); the map has one level.
-      lit += textureGrad(shadowMaps, vec4(uv + vec2(x, y) * step, float(layer), ndc.z), vec2(0.0), vec2(0.0));
+      vec2 tap = clamp(at + vec2(x, y) * step, lo, hi);
+      lit += textureGrad(shadowMaps, vec4(tap, float(layer), ndc.z), vec2(0.0), vec2(0.0));
     }
   }
-  return lit / 9.0;
+  return max(lit / 9.0, skipped);
 }

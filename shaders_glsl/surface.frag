@@ -1,14 +1,25 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Every shading mode's fragment stage; the mode and the texture are specialization constants.
+// Every fragment stage, one variant per interface (see surface.vert):
+//   MOTORKA_PLANAR_SHADOW  the seed's ShadowShader: dark, with the planar shadow's opacity;
+//   MOTORKA_GOURAUD        the interpolated colours;
+//   MOTORKA_PER_PIXEL      Phong or NPR (kShading), shaded here;
+//   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd.
 #include "bindings.glsl"
+#if defined(MOTORKA_PER_PIXEL)
 #include "lighting.glsl"
+#endif
 
+#if defined(MOTORKA_GOURAUD)
+layout(location = 0) in vec4 gouraudModulated;
+layout(location = 1) in vec3 gouraudSpecular;
+#elif defined(MOTORKA_PER_PIXEL)
 layout(location = 0) in vec3 wPos;
 layout(location = 1) in vec3 wNormal;
+#endif
+#if defined(MOTORKA_TEXTURED)
 layout(location = 2) in vec2 texcoord;
-layout(location = 3) in vec3 gouraudModulated;
-layout(location = 4) in vec3 gouraudSpecular;
+#endif
 
 layout(location = 0) out vec4 outColor;
 
@@ -16,24 +27,26 @@ void main() {
   // The counter's store makes depth testing happen after shading in counting pipelines, so they
   // count every rasterized fragment: what culling saves, not what early depth tests save.
   if (kCountFragments) atomicAdd(counters.fragments, 1u);
-  if (kPass == MOTORKA_PASS_PLANAR_SHADOW) {
-    outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);  // the seed's ShadowShader: dark
-    return;
-  }
-  ObjectData obj = objects[push.objectIndex];
-  vec3 texColor = kTextured ? texture(diffuseTexture, texcoord).rgb : vec3(1.0);
+#if defined(MOTORKA_TEXTURED)
+  vec3 texColor = texture(diffuseTexture, texcoord).rgb;
+#else
+  vec3 texColor = vec3(1.0);
+#endif
+#if defined(MOTORKA_PLANAR_SHADOW)
+  outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);
+#elif defined(MOTORKA_GOURAUD)
+  outColor = vec4(texColor * gouraudModulated.rgb + gouraudSpecular, gouraudModulated.a);
+#else
+  vec3 V = normalize(frame.eye.xyz - wPos);
+  vec3 N = facing(normalize(wNormal), V);
+  Surface s = objectSurface();
   vec3 color;
-  if (kShading == MOTORKA_SHADING_GOURAUD) {
-    color = texColor * gouraudModulated + gouraudSpecular;
+  if (kShading == MOTORKA_SHADING_NPR) {
+    color = toon(N, V, wPos, s, texColor);
   } else {
-    vec3 V = normalize(frame.eye.xyz - wPos);
-    vec3 N = facing(normalize(wNormal), V, obj);
-    if (kShading == MOTORKA_SHADING_NPR) {
-      color = toon(N, V, wPos, obj, texColor);
-    } else {
-      Radiance r = blinnPhong(N, V, wPos, obj);
-      color = texColor * r.modulated + r.specular;
-    }
+    Radiance r = blinnPhong(N, V, wPos, s);
+    color = texColor * r.modulated + r.specular;
   }
-  outColor = vec4(color, obj.kd.a);
+  outColor = vec4(color, OBJECT.kd.a);
+#endif
 }

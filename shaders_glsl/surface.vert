@@ -1,57 +1,65 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Every shading mode's vertex stage. Gouraud shades here (per vertex) and the rasterizer
-// interpolates colours; Phong and NPR pass world position, normal and texture coordinates on, to
-// be interpolated and shaded per pixel.
+// Every vertex stage, one variant per interface (see interface.h), so that each writes only what
+// its fragment stage reads:
+//   MOTORKA_DEPTH_ONLY  the clip position only (shadow maps, planar shadows);
+//   MOTORKA_GOURAUD     shaded here, per vertex: the lit colours (alpha in modulated.a);
+//   MOTORKA_PER_PIXEL   world position and normal, shaded per pixel (Phong, NPR);
+//   MOTORKA_TEXTURED    with either of the last two: the texture coordinates too.
+// The object-to-clip matrix comes composed from the CPU (push.draw.clip); world positions are
+// camera-relative (the eye at the origin), as the lights in the frame's data are.
 #include "bindings.glsl"
+#if defined(MOTORKA_GOURAUD)
 #include "lighting.glsl"
+#endif
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
 
+#if defined(MOTORKA_GOURAUD)
+layout(location = 0) out vec4 gouraudModulated;  // rgb: what the texture multiplies; a: alpha
+layout(location = 1) out vec3 gouraudSpecular;
+#elif defined(MOTORKA_PER_PIXEL)
 layout(location = 0) out vec3 wPos;
 layout(location = 1) out vec3 wNormal;
+#endif
+#if defined(MOTORKA_TEXTURED)
 layout(location = 2) out vec2 texcoord;
-layout(location = 3) out vec3 gouraudModulated;
-layout(location = 4) out vec3 gouraudSpecular;
+#endif
 
 // The course's flag, evaluated here from (u, v) = the texture coordinates so that its animation
 // costs no re-tessellation or upload per frame: (uW, vH, D sin(uK + phase)), normal
 // (-K D cos(uK + phase), 0, W). The same equation as Flag::eval (geometry/surfaces.cpp); a device
-// test checks that the two agree.
-void flag(ObjectData obj, vec2 uv, out vec3 position, out vec3 normal) {
-  float W = obj.deform.x, H = obj.deform.y, D = obj.deform.z, K = obj.deform.w;
-  float arg = uv.x * K + obj.deformPhase.x;
-  position = vec3(uv.x * W, uv.y * H, D * sin(arg));
-  normal = normalize(vec3(-K * D * cos(arg), 0.0, W));
+// test checks that the two agree. Compiled in only for the flag's pipelines (kDeform).
+void flag(vec2 uv, out vec3 position, out vec3 normal) {
+  vec4 shape = OBJECT.deform;  // W, H, D, K
+  float arg = uv.x * shape.w + OBJECT.deformPhase.x;
+  position = vec3(uv.x * shape.x, uv.y * shape.y, shape.z * sin(arg));
+  normal = normalize(vec3(-shape.w * shape.z * cos(arg), 0.0, shape.x));
 }
 
 void main() {
-  ObjectData obj = objects[push.objectIndex];
   vec3 position = inPosition, normal = inNormal;
-  if (obj.flags.z == MOTORKA_DEFORM_FLAG) flag(obj, inTexcoord, position, normal);
-  vec4 world = obj.M * vec4(position, 1.0);
-  wPos = world.xyz / world.w;
+  if (kDeform) flag(inTexcoord, position, normal);
+  gl_Position = push.draw.clip * vec4(position, 1.0);
+#if !defined(MOTORKA_DEPTH_ONLY)
+  vec4 world = OBJECT.M * vec4(position, 1.0);
+  vec3 worldPos = world.xyz / world.w;
   // Normals transform with the inverse transpose; the cofactor form survives zero scales.
-  wNormal = mat3(obj.normalMatrix) * normal;
+  vec3 worldNormal = mat3(OBJECT.normalMatrix) * normal;
+#endif
+#if defined(MOTORKA_GOURAUD)
+  vec3 V = normalize(frame.eye.xyz - worldPos);
+  vec3 N = facing(normalize(worldNormal), V);
+  Radiance r = blinnPhong(N, V, worldPos, objectSurface());
+  gouraudModulated = vec4(r.modulated, OBJECT.kd.a);
+  gouraudSpecular = r.specular;
+#elif defined(MOTORKA_PER_PIXEL)
+  wPos = worldPos;
+  wNormal = worldNormal;
+#endif
+#if defined(MOTORKA_TEXTURED)
   texcoord = inTexcoord;
-  gouraudModulated = vec3(0.0);
-  gouraudSpecular = vec3(0.0);
-  if (kPass == MOTORKA_PASS_SHADOW_DEPTH) {
-    gl_Position = frame.shadowViewProj[push.view - 1u] * world;
-    return;
-  }
-  if (kPass == MOTORKA_PASS_PLANAR_SHADOW) {
-    gl_Position = frame.viewProj * (frame.planarShadow * world);
-    return;
-  }
-  if (kShading == MOTORKA_SHADING_GOURAUD) {
-    vec3 V = normalize(frame.eye.xyz - wPos);
-    vec3 N = facing(normalize(wNormal), V, obj);
-    Radiance r = blinnPhong(N, V, wPos, obj);
-    gouraudModulated = r.modulated;
-    gouraudSpecular = r.specular;
-  }
-  gl_Position = frame.viewProj * world;
+#endif
 }

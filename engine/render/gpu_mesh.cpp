@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <algorithm>
+#include <glm/common.hpp>
 #include <stdexcept>
 
 #include "gpu/context.hpp"
@@ -18,6 +19,11 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
+  gpuMesh.bounds = {glm::dvec3(mesh.vertices[0].position), glm::dvec3(mesh.vertices[0].position)};
+  for (const Vertex& v : mesh.vertices) {
+    gpuMesh.bounds.lo = glm::min(gpuMesh.bounds.lo, glm::dvec3(v.position));
+    gpuMesh.bounds.hi = glm::max(gpuMesh.bounds.hi, glm::dvec3(v.position));
+  }
   return gpuMesh;
 }
 

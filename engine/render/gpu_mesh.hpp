@@ -2,6 +2,7 @@
 // A geometry's vertex and index buffers on the device.
 #include "geometry/geometry.hpp"
 #include "geometry/mesh_data.hpp"
+#include "scene/shadow_resolution.hpp"
 
 #include <string>
 #include "gpu/memory.hpp"
@@ -14,6 +15,7 @@ struct GpuMesh {
   uint32_t indexCount = 0;
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
+  Box bounds;  // of the vertex positions, for culling and shadow-map sizing
 };
 
 GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh);

@@ -18,13 +18,14 @@ uint32_t shadingConstant(ShadingMode mode) {
   return MOTORKA_SHADING_PHONG;
 }
 
-uint32_t passConstant(Pass pass) {
-  switch (pass) {
-    case Pass::ShadowDepth: return MOTORKA_PASS_SHADOW_DEPTH;
-    case Pass::PlanarShadow: return MOTORKA_PASS_PLANAR_SHADOW;
-    case Pass::Color: break;
-  }
-  return MOTORKA_PASS_COLOR;
+// The shader variants a key draws with (see shaders_glsl/CMakeLists.txt): each mode's vertex
+// stage writes only what its fragment stage reads.
+std::pair<std::string, std::string> variants(const PipelineKey& key) {
+  if (key.pass == Pass::ShadowDepth) return {"depth.vert", ""};
+  if (key.pass == Pass::PlanarShadow) return {"depth.vert", "planar_shadow.frag"};
+  std::string base = key.shading == ShadingMode::Gouraud ? "gouraud" : "per_pixel";
+  if (key.textured) base += "_textured";
+  return {base + ".vert", base + ".frag"};
 }
 
 // Shadow maps: the caster's depth pushed away from the light (reversed-Z: toward 0), by a
@@ -38,20 +39,29 @@ constexpr float kPlanarBiasConstant = 4.0f, kPlanarBiasSlope = 1.0f;
 PipelineCache::PipelineCache(const gpu::Context& ctx, VkPipelineLayout layout, const std::string& cachePath)
     : ctx_(ctx),
       layout_(layout),
-      vertex_(gpu::createShaderModule(ctx, "surface.vert")),
-      fragment_(gpu::createShaderModule(ctx, "surface.frag")),
       driverCache_(ctx, cachePath) {}
+
+VkShaderModule PipelineCache::module(const std::string& name) {
+  if (name.empty()) return VK_NULL_HANDLE;
+  auto it = modules_.find(name);
+  if (it == modules_.end()) it = modules_.emplace(name, gpu::createShaderModule(ctx_, name)).first;
+  return it->second.get();
+}
 
 VkPipeline PipelineCache::get(const PipelineKey& key) {
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return it->second.get();
 
   gpu::GraphicsPipelineDesc desc;
-  desc.vertex = vertex_.get();
-  desc.fragment = key.pass == Pass::ShadowDepth ? VK_NULL_HANDLE : fragment_.get();
+  auto [vertexName, fragmentName] = variants(key);
+  desc.vertex = module(vertexName);
+  desc.fragment = module(fragmentName);
   desc.layout = layout_;
-  desc.specialization.values = {shadingConstant(key.shading), key.textured ? 1u : 0u, passConstant(key.pass),
-                                key.countFragments ? 1u : 0u, key.shadowMaps ? 1u : 0u, key.lights};
+  // In the order of the MOTORKA_SPEC_* ids.
+  static_assert(MOTORKA_SPEC_SHADING == 0 && MOTORKA_SPEC_DEFORM == 1 && MOTORKA_SPEC_COUNT == 2 &&
+                MOTORKA_SPEC_LIGHTS == 3 && MOTORKA_SPEC_SHADOW_LIGHTS == 4 && MOTORKA_SPEC_CONE_LIGHTS == 5);
+  desc.specialization.values = {shadingConstant(key.shading), key.deform ? 1u : 0u, key.countFragments ? 1u : 0u,
+                                key.lights, key.shadowLights, key.coneLights};
   desc.vertexBindings = {vertexBinding()};
   desc.vertexAttributes = vertexAttributes();
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST

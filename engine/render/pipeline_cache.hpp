@@ -25,9 +25,11 @@ struct PipelineKey {
   bool depthGreater = true;  // reversed-Z
   bool blend = false;        // transparent: alpha blended, no depth writes
   Stencil stencil = Stencil::None;
+  bool deform = false;      // the vertex stage evaluates the course's flag
   bool countFragments = false;
-  bool shadowMaps = false;  // the frame has shadow maps to look up (else the lookups are compiled out)
-  uint32_t lights = 0;      // the frame's light count, compiled in as the lighting loops' bound
+  uint32_t shadowLights = 0;  // bit i: light i looks up shadow maps (else its lookups are compiled out)
+  uint32_t coneLights = 0;    // bit i: light i has the angle test (else it is compiled out)
+  uint32_t lights = 0;        // the frame's light count, compiled in as the lighting loops' bound
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   auto operator<=>(const PipelineKey&) const = default;
 };
@@ -45,7 +47,9 @@ class PipelineCache {
  private:
   const gpu::Context& ctx_;
   VkPipelineLayout layout_;
-  gpu::UniqueShaderModule vertex_, fragment_;
+  VkShaderModule module(const std::string& name);
+
+  std::map<std::string, gpu::UniqueShaderModule> modules_;  // the variants in use, loaded on first use
   gpu::PersistentPipelineCache driverCache_;
   std::map<PipelineKey, gpu::UniquePipeline> pipelines_;
   double creationMs_ = 0.0;

@@ -61,8 +61,7 @@ gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt, const glm::
   o.ka = glm::vec4(item.material.ka, 1.0f);
   o.kd = glm::vec4(item.material.kd, item.material.alpha);
   o.ks = glm::vec4(item.material.ks, item.material.shininess);
-  o.flags = glm::uvec4(coneExempt, item.geometry->closed() ? 0u : MOTORKA_FLAG_TWO_SIDED,
-                       item.wave ? MOTORKA_DEFORM_FLAG : 0u, 0u);
+  o.flags = glm::uvec4(coneExempt, item.geometry->closed() ? 0u : MOTORKA_FLAG_TWO_SIDED, 0u, 0u);
   if (item.wave) {
     const FlagShape& f = item.wave->shape;
     o.deform = glm::vec4(float(f.W), float(f.H), float(f.D), float(f.K));
@@ -77,6 +76,7 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
   for (const Light& light : lights) {
     glm::uvec4 info(0);
     if (light.shadow == ShadowTechnique::Map) {
+      plan.shadowLights |= 1u << plan.perLight.size();
       std::vector<glm::dmat4> views = shadowViews(light);
       info = glm::uvec4(uint32_t(plan.views.size()), uint32_t(views.size()), light.hasCone() ? 1u : 0u, 0u);
       plan.views.insert(plan.views.end(), views.begin(), views.end());
@@ -116,12 +116,25 @@ void checkFinite(const Scene& scene, const std::vector<Light>& lights, const std
   }
 }
 
-gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float mapSize) {
+// The camera's clip space from the world, camera-relative in double: P * Vrot * T(-eye).
+glm::dmat4 cameraClipFromWorld(const Camera& camera) {
+  return glm::dmat4(camera.projection()) * glm::dmat4(camera.viewRotation()) * towardEye(glm::dvec3(camera.eye));
+}
+
+// The flag's wave moves its vertices in the vertex stage: its box is the wave's, not the mesh's.
+Box drawBounds(const DrawItem& item, const GpuMesh& mesh) {
+  if (!item.wave) return mesh.bounds;
+  const FlagShape& f = item.wave->shape;
+  glm::dvec3 a(0.0, 0.0, -std::abs(f.D)), b(f.W, f.H, std::abs(f.D));
+  return {glm::min(a, b), glm::max(a, b)};
+}
+
+gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float viewSize,
+                        float allocatedSize) {
   const glm::dvec3 eye(scene.camera.eye);
   const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), eye);  // eye-relative back to world
   if (lights.size() > MOTORKA_MAX_LIGHTS) throw std::invalid_argument("a scene has at most 8 lights");
   gi::FrameData f{};
-  f.viewProj = glm::mat4(glm::dmat4(scene.camera.projection()) * glm::dmat4(scene.camera.viewRotation()));
   f.eye = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   f.counts = glm::uvec4(uint32_t(lights.size()), 0, 0, 0);
   for (size_t i = 0; i < lights.size(); ++i) {
@@ -132,8 +145,7 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
                    glm::vec4(l.coneAxis, l.testsCone() ? l.coneCos : -2.0f), plan.perLight[i]};
   }
   for (size_t i = 0; i < plan.views.size(); ++i) f.shadowViewProj[i] = glm::mat4(plan.views[i] * fromEye);
-  f.planarShadow = glm::mat4(towardEye(eye) * glm::dmat4(plan.planar.value_or(glm::mat4(1.0f))) * fromEye);
-  f.shadowParams = glm::vec4(1.0f / mapSize, scene.planarShadowOpacity, 0.0f, 0.0f);
+  f.shadowParams = glm::vec4(1.0f / viewSize, scene.planarShadowOpacity, viewSize / allocatedSize, 1.0f / allocatedSize);
   return f;
 }
 
@@ -150,7 +162,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   textureLayout = gpu::createDescriptorSetLayout(
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
   pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get(), shadowLayout.get()},
-                                             {{kStages, 0, sizeof(Push)}});
+                                             {{kStages, 0, sizeof(gi::PushData)}});
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
@@ -225,7 +237,10 @@ void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat dept
 }
 
 void Renderer::Impl::ensureShadowMaps(uint32_t views, uint32_t size) {
-  if (views == 0 || (shadowMaps && shadowMaps->layers() == views && shadowMaps->size() == size)) return;
+  // The maps grow and never shrink: a frame draws into the first size x size texels of each layer,
+  // so an animation or a resized window does not reallocate them frame after frame.
+  if (views == 0 || (shadowMaps && shadowMaps->layers() >= views && shadowMaps->size() >= size)) return;
+  if (shadowMaps) views = std::max(views, shadowMaps->layers()), size = std::max(size, shadowMaps->size());
   vkDeviceWaitIdle(ctx.device());  // a frame in flight may still sample the old maps
   shadowMaps.reset();
   shadowMaps.emplace(ctx, size, views);
@@ -241,8 +256,8 @@ void Renderer::Impl::reserveObjects(Slot& slot, size_t count) {
                              slot.objectBuffer.get());
 }
 
-void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, uint32_t view, VkPipeline& bound,
-                          VkDescriptorSet& boundTexture) {
+void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip,
+                          VkPipeline& bound, VkDescriptorSet& boundTexture) {
   if (pipeline != bound) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     bound = pipeline;
@@ -252,7 +267,7 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
                             &d.texture, 0, nullptr);
     boundTexture = d.texture;
   }
-  Push push{d.index, view};
+  gi::PushData push{glm::mat4(clip), glm::uvec4(d.index, 0u, 0u, 0u)};
   vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
   VkDeviceSize offset = 0;
   VkBuffer vb = d.mesh->vertices.get();
@@ -278,7 +293,11 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
   shadowMaps->beginWriting(cmd);
   VkPipeline bound = VK_NULL_HANDLE;
   VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (uint32_t view = 0; view < frame.shadowViews; ++view) {
+  for (uint32_t view = 0; view < frame.shadowViews.size(); ++view) {
+    if (frame.viewCasters[view].empty()) {
+      ++stats.shadowViewsSkipped;  // the lookups treat it as lit
+      continue;
+    }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = shadowMaps->layerView(view);
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -286,17 +305,20 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
     depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: far
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {shadowMaps->size(), shadowMaps->size()}};
+    rendering.renderArea = {{0, 0}, {frame.shadowSize, frame.shadowSize}};
     rendering.layerCount = 1;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
-    setViewport(cmd, shadowMaps->size(), shadowMaps->size());
-    for (const Draw& d : frame.casters) {
+    setViewport(cmd, frame.shadowSize, frame.shadowSize);
+    for (uint32_t c : frame.viewCasters[view]) {
+      const Draw& d = frame.casters[c];
       PipelineKey key;
       key.pass = Pass::ShadowDepth;
       key.topology = d.mesh->topology;
       key.depthFormat = kShadowFormat;
-      draw(cmd, d, pipelines->get(key), view + 1, bound, boundTexture);
+      key.deform = d.item->wave.has_value();
+      draw(cmd, d, pipelines->get(key), frame.shadowViews[view] * d.item->M, bound, boundTexture);
+      ++stats.shadowDraws;
     }
     vkCmdEndRendering(cmd);
     ++stats.shadowViews;
@@ -315,7 +337,9 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   checkFinite(scene, lights, frame.items);
   ShadowPlan plan = planShadows(scene, lights);
   frame.planar = plan.planar.has_value();
-  frame.shadowViews = uint32_t(plan.views.size());
+  frame.shadowViews = plan.views;
+  frame.shadowLights = plan.shadowLights;
+  for (size_t i = 0; i < lights.size(); ++i) frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
   frame.lights = uint32_t(lights.size());
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
@@ -336,16 +360,29 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     timestampPeriodNs = ctx.properties().limits.timestampPeriod;
   }
   ensureTarget(width, height, frame.depthFormat);
-  ensureShadowMaps(frame.shadowViews, options.shadowMapSize);
   reserveObjects(slot, frame.items.size());
-  const ShadowMaps& maps = frame.shadowViews > 0 ? *shadowMaps : *shadowStandIn;
+
+  // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
+  const glm::dmat4 cameraClip = cameraClipFromWorld(scene.camera);
+  for (uint32_t i = 0; i < frame.items.size(); ++i) {
+    const DrawItem& item = frame.items[i];
+    const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
+    Draw d{i, &gpuMesh, textureSet(item.texture), &item, drawBounds(item, gpuMesh), cameraClip * item.M};
+    (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
+    if (item.castsShadow) frame.casters.push_back(d);
+  }
+  if (plan.planar) frame.planarClip = cameraClip * glm::dmat4(*plan.planar);
+  planShadowViews(plan, options);
+  ensureShadowMaps(uint32_t(frame.shadowViews.size()), frame.shadowSize);
+  const ShadowMaps& maps = !frame.shadowViews.empty() ? *shadowMaps : *shadowStandIn;
   if (slot.boundShadows != &maps || slot.shadowGeneration != shadowGeneration) {
     gpu::writeImageDescriptor(ctx, slot.shadowSet, 0, maps.arrayView(), maps.sampler());
     slot.boundShadows = &maps;
     slot.shadowGeneration = shadowGeneration;
   }
 
-  gi::FrameData data = frameData(scene, lights, plan, float(options.shadowMapSize));
+  gi::FrameData data = frameData(scene, lights, plan, float(std::max(frame.shadowSize, 1u)),
+                                 float(frame.shadowViews.empty() ? 1u : shadowMaps->size()));
   std::memcpy(slot.frameBuffer.mapped, &data, sizeof data);
   gpu::flush(ctx, slot.frameBuffer);
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
@@ -354,13 +391,6 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   gpu::flush(ctx, slot.objectBuffer);
 
-  // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
-  for (uint32_t i = 0; i < frame.items.size(); ++i) {
-    const DrawItem& item = frame.items[i];
-    Draw d{i, &mesh(item.geometry, item.name), textureSet(item.texture), &item};
-    (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
-    if (item.castsShadow) frame.casters.push_back(d);
-  }
   const glm::dmat4 V(scene.camera.view());
   auto viewDepth = [&](const Draw& d) { return (V * d.item->M * glm::dvec4(0, 0, 0, 1)).z; };
   std::stable_sort(frame.transparent.begin(), frame.transparent.end(),
@@ -371,6 +401,44 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   stats = {};
   stats.transparentDraws = frame.transparent.size();
+  stats.shadowMapSize = frame.shadowViews.empty() ? 0 : frame.shadowSize;
+}
+
+void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& options) {
+  const size_t views = frame.shadowViews.size();
+  frame.viewCasters.assign(views, {});
+  if (views == 0) return;
+  // The receivers: what the camera sees of every drawn object.
+  std::vector<const Draw*> receivers;
+  NdcRect screen;
+  for (const std::vector<Draw>* list : {&frame.opaque, &frame.transparent}) {
+    for (const Draw& d : *list) {
+      NdcRect r = footprint(d.cameraClip, d.bounds);
+      if (r.empty()) continue;
+      screen.add(r);
+      receivers.push_back(&d);
+    }
+  }
+  const double screenPixels = screen.area() / 4.0 * double(frame.width) * double(frame.height);
+  ShadowResolutionRule rule;
+  rule.density = options.shadowDensity;
+  rule.cap = std::min(kMaxShadowMapSize, ctx.properties().limits.maxImageDimension2D);
+  std::vector<double> sizes;
+  for (size_t v = 0; v < views; ++v) {
+    for (uint32_t c = 0; c < frame.casters.size(); ++c) {
+      const Draw& d = frame.casters[c];
+      if (!outsideView(frame.shadowViews[v] * d.item->M, d.bounds)) frame.viewCasters[v].push_back(c);
+    }
+    if (frame.viewCasters[v].empty()) continue;
+    NdcRect seen;
+    for (const Draw* d : receivers) seen.add(footprint(frame.shadowViews[v] * d->item->M, d->bounds));
+    sizes.push_back(shadowViewSize(screenPixels, seen.area() / 4.0, rule));
+  }
+  frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, rule.cap) : shadowMapSize(sizes, rule);
+  // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
+  for (glm::uvec4& info : plan.perLight) {
+    for (uint32_t f = 0; f < info.y; ++f) info.w |= frame.viewCasters[info.x + f].empty() ? 1u << f : 0u;
+  }
 }
 
 PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
@@ -383,7 +451,9 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.depthGreater = frame.depthGreater;
   key.depthFormat = frame.depthFormat;
   key.countFragments = frame.count;
-  key.shadowMaps = frame.shadowViews > 0;
+  key.deform = d.item->wave.has_value();
+  key.shadowLights = frame.shadowLights;
+  key.coneLights = frame.coneLights;
   key.lights = frame.lights;
   return key;
 }
@@ -396,7 +466,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
   }
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
-  if (frame.shadowViews > 0) {
+  if (!frame.shadowViews.empty()) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
                             &standInSet, 0, nullptr);
     recordShadowPass(cmd);
@@ -432,7 +502,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
   for (const Draw& d : frame.opaque) {
     PipelineKey key = colorKey(d);
     if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
-    draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
+    draw(cmd, d, pipelines->get(key), d.cameraClip, bound, boundTexture);
   }
   if (frame.planar) {
     // The seed's ShadowShader: every caster flattened onto the plane from the light, dark, only
@@ -444,7 +514,8 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
       key.depthGreater = frame.depthGreater;
       key.stencil = Stencil::Once;
       key.depthFormat = frame.depthFormat;
-      draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
+      key.deform = d.item->wave.has_value();
+      draw(cmd, d, pipelines->get(key), frame.planarClip * d.item->M, bound, boundTexture);
       ++stats.planarShadows;
     }
   }
@@ -452,7 +523,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
     PipelineKey key = colorKey(d);
     key.blend = true;
     key.cullBack = false;  // the far side of a transparent solid shows through its near side
-    draw(cmd, d, pipelines->get(key), 0, bound, boundTexture);
+    draw(cmd, d, pipelines->get(key), d.cameraClip, bound, boundTexture);
   }
   vkCmdEndRendering(cmd);
   if (readback) target->recordReadback(cmd);

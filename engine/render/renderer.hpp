@@ -21,7 +21,9 @@ namespace motorka::render {
 struct RenderOptions {
   bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
   bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
-  uint32_t shadowMapSize = 2048;  // texels per side of each shadow view
+  uint32_t shadowMapSize = 0;    // texels per side of each shadow view; 0: sized to the image (below)
+  double shadowDensity = 4.0;    // with shadowMapSize 0: shadow texels per screen pixel, along a line
+                                 // (the rule is in scene/shadow_resolution.hpp)
   bool measureGpuTime = false;   // timestamp queries around the frame's commands
   bool readBack = true;          // false: render() returns an empty image (for timing the rendering alone)
 };
@@ -32,6 +34,9 @@ struct FrameStats {
   size_t pipelines = 0;         // pipelines created so far (one per key the scenes used)
   double pipelineMilliseconds = 0.0;  // time spent creating them so far
   size_t shadowViews = 0;       // depth passes rendered from lights
+  size_t shadowViewsSkipped = 0;  // shadow views that saw no caster: not cleared, not drawn
+  size_t shadowDraws = 0;       // casters drawn into shadow views (after culling against each view)
+  uint32_t shadowMapSize = 0;   // texels per side that this frame's shadow views drew
   size_t planarShadows = 0;     // casters flattened onto the shadow plane
   size_t transparentDraws = 0;  // objects in the blended pass
   uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count

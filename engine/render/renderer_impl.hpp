@@ -9,6 +9,7 @@
 #include "render/pipeline_cache.hpp"
 #include "render/renderer.hpp"
 #include "render/shadow_maps.hpp"
+#include "scene/shadow_resolution.hpp"
 
 #include <array>
 #include <optional>
@@ -19,11 +20,6 @@ namespace motorka::render {
 constexpr uint32_t kFramesInFlight = 2;
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-struct Push {
-  uint32_t objectIndex;
-  uint32_t view;  // 0: the camera; k: shadow view k - 1
-};
-
 struct TextureBinding {
   std::shared_ptr<const Texture> source;  // keeps the address from being reused while cached
   gpu::GpuTexture texture;
@@ -33,9 +29,10 @@ struct TextureBinding {
 // What the frame needs from its lights: the shadow views of map-shadowed lights and the planar
 // shadow, if any.
 struct ShadowPlan {
-  std::vector<glm::dmat4> views;
+  std::vector<glm::dmat4> views;     // world to light clip space
   std::vector<glm::uvec4> perLight;  // LightData.shadow
   std::optional<glm::mat4> planar;
+  uint32_t shadowLights = 0;  // bit i: light i has shadow maps
 };
 
 struct Renderer::Impl {
@@ -55,6 +52,8 @@ struct Renderer::Impl {
     const GpuMesh* mesh;
     VkDescriptorSet texture;
     const DrawItem* item;
+    Box bounds;              // object space, the flag's wave included
+    glm::dmat4 cameraClip;   // object to the camera's clip space, composed in double
   };
 
   // The frame being drawn, from prepare() to record().
@@ -62,8 +61,12 @@ struct Renderer::Impl {
     uint32_t slot = 0;
     std::vector<DrawItem> items;
     std::vector<Draw> opaque, transparent, casters;
+    std::vector<glm::dmat4> shadowViews;            // world to each shadow view's clip space
+    std::vector<std::vector<uint32_t>> viewCasters;  // per view: the casters (into `casters`) it can see
+    uint32_t shadowSize = 0;                        // texels per side that the views draw this frame
+    uint32_t shadowLights = 0, coneLights = 0;      // bit i: light i has maps / the angle test
+    glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
-    uint32_t shadowViews = 0;
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;
@@ -91,8 +94,12 @@ struct Renderer::Impl {
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
   PipelineKey colorKey(const Draw& d) const;
-  void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, uint32_t view, VkPipeline& bound,
+  void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
             VkDescriptorSet& boundTexture);
+  // Sizes the frame's shadow views to the image (scene/shadow_resolution.hpp), culls the casters
+  // against each view and marks the views that see none in plan.perLight[i].w: those are skipped
+  // (no clear, no draw).
+  void planShadowViews(ShadowPlan& plan, const RenderOptions& options);
   void recordShadowPass(VkCommandBuffer cmd);
 
   gpu::Context& ctx;

@@ -33,7 +33,7 @@ TEST(EmbeddedShaders, EveryModuleIsSpirv) {
     ASSERT_GE(m->words.size(), 5u) << m->name;
     EXPECT_EQ(m->words[0], 0x07230203u) << m->name;
   }
-  EXPECT_NO_THROW(shaders::find("surface.frag"));
+  EXPECT_NO_THROW(shaders::find("per_pixel.frag"));
   EXPECT_THROW(shaders::find("nonexistent.frag"), std::runtime_error);
 }
 

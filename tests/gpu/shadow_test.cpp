@@ -14,7 +14,11 @@
 namespace motorka::test {
 namespace {
 
-constexpr uint32_t kW = 480, kH = 360;
+// Every test runs at each of these sizes: the shadow maps are sized to the image, so each size
+// gets maps of its own.
+struct ImageSize {
+  uint32_t w, h;
+};
 const Material kGround{glm::vec3(0.1f), glm::vec3(0.8f), glm::vec3(0.0f), 1.0f};
 const Material kBall{glm::vec3(0.1f), glm::vec3(0.6f, 0.3f, 0.2f), glm::vec3(0.2f), 20.0f};
 
@@ -26,12 +30,12 @@ struct ShadowSetup {
   float coneCos = -2.0f;  // > -1: a cone light aimed at the shadow
 };
 
-Scene shadowScene(const ShadowSetup& s, ShadowTechnique technique) {
+Scene shadowScene(const ShadowSetup& s, ShadowTechnique technique, ImageSize size) {
   Scene scene;
   scene.clearColor = {0, 0, 0, 1};
   scene.camera.eye = s.eye;
   scene.camera.lookat = s.lookat;
-  scene.camera.aspect = float(kW) / float(kH);
+  scene.camera.aspect = float(size.w) / float(size.h);
   scene.camera.nearPlane = 0.1f;
   scene.camera.farPlane = 50.0f;
   Light light{glm::vec3(0.2f), glm::vec3(0.9f), s.light};
@@ -48,7 +52,8 @@ Scene shadowScene(const ShadowSetup& s, ShadowTechnique technique) {
 }
 
 // Per pixel: -1 not a visible ground point (sphere, sky), 0 lit ground, 1 ground in the exact shadow.
-std::vector<int> analyticShadow(const Scene& scene, const ShadowSetup& s) {
+std::vector<int> analyticShadow(const Scene& scene, const ShadowSetup& s, ImageSize size) {
+  const uint32_t kW = size.w, kH = size.h;
   std::vector<int> mask(size_t(kW) * kH, -1);
   std::vector<DrawItem> draws = scene.collectDraws();
   glm::dvec3 L(s.light), c(s.centre);
@@ -67,13 +72,22 @@ std::vector<int> analyticShadow(const Scene& scene, const ShadowSetup& s) {
 
 double luminance(const std::array<uint8_t, 4>& p) { return 0.25 * p[0] + 0.5 * p[1] + 0.25 * p[2]; }
 
-class Shadows : public GpuTest {
+class Shadows : public GpuTest, public ::testing::WithParamInterface<ImageSize> {
  protected:
+  const uint32_t kW = GetParam().w, kH = GetParam().h;
+  Scene shadowScene(const ShadowSetup& s, ShadowTechnique technique) const {
+    return test::shadowScene(s, technique, GetParam());
+  }
+  std::vector<int> analyticShadow(const Scene& scene, const ShadowSetup& s) const {
+    return test::analyticShadow(scene, s, GetParam());
+  }
+
   // The rendered shadow as a mask: a ground pixel is in shadow when it lost more than half of what
   // the shadowed light adds there (lit: the frame without shadows; dark: the full shadow).
   void expectAnalyticShadow(const ShadowSetup& s, ShadowTechnique technique, const char* what) {
     Scene with = shadowScene(s, technique), without = shadowScene(s, ShadowTechnique::None);
     Image8 shadowed = renderer().render(with, kW, kH);
+    const uint32_t shadowMapSize = renderer().lastFrame().shadowMapSize;
     Image8 lit = renderer().render(without, kW, kH);
     Scene unlit = shadowScene(s, ShadowTechnique::None);
     unlit.lights[0].Le = glm::vec3(0.0f);
@@ -99,44 +113,50 @@ class Shadows : public GpuTest {
       }
     }
     double ratio = double(xorCount) / double(std::max<size_t>(area, 1));
-    std::printf("%s: analytic shadow %zu px, XOR %zu px (%.2f%%)\n", what, area, xorCount, 100 * ratio);
-    EXPECT_GT(area, 3000u) << what;
+    std::printf("%ux%u %s: analytic shadow %zu px, XOR %zu px (%.2f%%), maps of %u texels\n", kW, kH, what, area,
+                xorCount, 100 * ratio, shadowMapSize);
+    EXPECT_GT(area, 3000u * kW * kH / (480 * 360)) << what;
     EXPECT_LE(ratio, 0.01) << what;
     if (ratio > 0.01) {
-      writePng(testOutputPath(std::string("shadow_") + what + ".png"), shadowed);
-      writePng(testOutputPath(std::string("shadow_xor_") + what + ".png"), diff);
+      std::string tag = std::string(what) + "_" + std::to_string(kW) + "x" + std::to_string(kH) + ".png";
+      writePng(testOutputPath("shadow_" + tag), shadowed);
+      writePng(testOutputPath("shadow_xor_" + tag), diff);
     }
   }
 };
 
 const ShadowSetup kFloating{{0.0f, 1.3f, 0.0f}, 0.6f, {1.2f, 4.5f, 0.8f, 1.0f}, {0.5f, 4.5f, 5.0f}, {-0.4f, 0.2f, -0.3f}};
 
-TEST_F(Shadows, PointLightCubeMapMatchesTheAnalyticShadow) {
+TEST_P(Shadows, PointLightCubeMapMatchesTheAnalyticShadow) {
   expectAnalyticShadow(kFloating, ShadowTechnique::Map, "cube");
   EXPECT_EQ(renderer().lastFrame().shadowViews, 0u);  // the last frame rendered had no shadows
 }
 
-TEST_F(Shadows, ConeLightMapMatchesTheAnalyticShadow) {
+TEST_P(Shadows, ConeLightMapMatchesTheAnalyticShadow) {
   ShadowSetup cone = kFloating;
   cone.coneCos = std::cos(0.75f);
   expectAnalyticShadow(cone, ShadowTechnique::Map, "cone");
 }
 
-TEST_F(Shadows, PlanarShadowMatchesTheAnalyticShadow) { expectAnalyticShadow(kFloating, ShadowTechnique::Planar, "planar"); }
+TEST_P(Shadows, PlanarShadowMatchesTheAnalyticShadow) { expectAnalyticShadow(kFloating, ShadowTechnique::Planar, "planar"); }
 
-TEST_F(Shadows, PassesExistOnlyWhenALightCastsShadows) {
+TEST_P(Shadows, PassesExistOnlyWhenALightCastsShadows) {
   renderer().render(shadowScene(kFloating, ShadowTechnique::None), 64, 48);
   EXPECT_EQ(renderer().lastFrame().shadowViews, 0u);
   EXPECT_EQ(renderer().lastFrame().planarShadows, 0u);
   renderer().render(shadowScene(kFloating, ShadowTechnique::Map), 64, 48);
-  EXPECT_EQ(renderer().lastFrame().shadowViews, 6u);  // a point light's cube
+  // A point light's cube, of which only the face toward -y sees the sphere (the only caster: the
+  // direction to it is 24 degrees off -y, its angular radius 10): the other five are skipped.
+  EXPECT_EQ(renderer().lastFrame().shadowViews, 1u);
+  EXPECT_EQ(renderer().lastFrame().shadowViewsSkipped, 5u);
+  EXPECT_EQ(renderer().lastFrame().shadowDraws, 1u);
   EXPECT_EQ(renderer().lastFrame().planarShadows, 0u);
   renderer().render(shadowScene(kFloating, ShadowTechnique::Planar), 64, 48);
   EXPECT_EQ(renderer().lastFrame().shadowViews, 0u);
   EXPECT_EQ(renderer().lastFrame().planarShadows, 1u);  // the sphere, flattened
 }
 
-TEST_F(Shadows, NoAcneOnALitPlane) {
+TEST_P(Shadows, NoAcneOnALitPlane) {
   // Only the plane, lit from a low angle: nothing can shadow it, so no pixel may get darker.
   for (float coneCos : {-2.0f, std::cos(0.9f)}) {
     ShadowSetup s{{0, -5, 0}, 0.1f, {3.0f, 1.2f, 1.0f, 1.0f}, {0.0f, 3.0f, 5.0f}, {0.0f, 0.0f, 0.0f}, coneCos};
@@ -154,13 +174,14 @@ TEST_F(Shadows, NoAcneOnALitPlane) {
         darker += luminance(b.at(x, y)) - luminance(a.at(x, y)) > 2.0;
       }
     }
-    std::printf("acne (%s): %zu of %zu plane pixels darker\n", coneCos > -1 ? "cone" : "cube", darker, ground);
-    EXPECT_GT(ground, 50000u);
+    std::printf("%ux%u acne (%s): %zu of %zu plane pixels darker\n", kW, kH, coneCos > -1 ? "cone" : "cube", darker,
+                ground);
+    EXPECT_GT(ground, 50000u * kW * kH / (480 * 360));
     EXPECT_LT(double(darker), 0.001 * double(ground));
   }
 }
 
-TEST_F(Shadows, NoContactGapUnderARestingSphere) {
+TEST_P(Shadows, NoContactGapUnderARestingSphere) {
   // A sphere resting on the plane, lit from the side (+x): its shadow starts at the contact point
   // and runs to -x. Left of the sphere's silhouette, in every row where the exact shadow touches
   // the silhouette, at most one lit pixel may separate the sphere from its shadow.
@@ -190,12 +211,17 @@ TEST_F(Shadows, NoContactGapUnderARestingSphere) {
         break;
       }
     }
-    std::printf("contact (%s): %d rows, widest gap %d px\n", technique == ShadowTechnique::Map ? "map" : "planar", rows,
-                worstGap);
+    std::printf("%ux%u contact (%s): %d rows, widest gap %d px\n", kW, kH, technique == ShadowTechnique::Map ? "map" : "planar",
+                rows, worstGap);
     EXPECT_GT(rows, 5);
     EXPECT_LE(worstGap, 1);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ImageSizes, Shadows, ::testing::Values(ImageSize{320, 240}, ImageSize{640, 480}, ImageSize{1280, 720}),
+                         [](const ::testing::TestParamInfo<ImageSize>& info) {
+                           return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
+                         });
 
 }  // namespace
 }  // namespace motorka::test
