@@ -24,7 +24,7 @@ int runPeer(const GlobalOptions& global, const BenchOptions& options) {
   ShadingMode mode = parseShading(options.shading);
   if (mode == ShadingMode::Npr) throw std::invalid_argument("the peer workload is gouraud or phong");
   if (!(options.seconds > 0 && options.seconds <= 3600)) throw std::invalid_argument("--seconds must be in (0, 3600]");
-  auto mesh = PolygonMesh::load(options.mesh);
+  auto mesh = PolygonMesh::load(options.mesh, /*closed=*/true);
   gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx);
   // The mesh framed to its bounding sphere, spinning at 36 degrees per second about y.

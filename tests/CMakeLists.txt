@@ -17,6 +17,7 @@ add_executable(motorka_cpu_tests
   cpu/flip_test.cpp
   cpu/adaptive_test.cpp
   cpu/vertex_reuse_test.cpp
+  cpu/shadow_resolution_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image GTest::gtest_main motorka_warnings)

@@ -67,7 +67,7 @@ double shadowViewSize(double screenPixels, double viewFraction, const ShadowReso
 
 uint32_t shadowMapSize(const std::vector<double>& viewSizes, const ShadowResolutionRule& rule) {
   double largest = 0.0;
-  for (double s : viewSizes) largest = std::max(largest, s);
+  for (double s : viewSizes) largest = std::isnan(s) ? HUGE_VAL : std::max(largest, s);
   const uint32_t cap = std::max(rule.cap, kMinShadowMapSize);
   if (!(largest < double(cap))) return cap;
   uint32_t size = uint32_t(std::ceil(largest / 32.0)) * 32;

@@ -1,0 +1,70 @@
+// The shadow-map sizing rule and the culling it relies on, without a device.
+#include "scene/camera.hpp"
+#include "scene/shadow_resolution.hpp"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace motorka {
+namespace {
+
+// A 90-degree view from the origin down -z (Vulkan clip space, reversed-Z, near 0.1, far 100).
+glm::dmat4 viewDownZ() {
+  return glm::dmat4(perspectiveVulkan(float(M_PI / 2), 1.0f, 0.1f, 100.0f, DepthMode::Reversed));
+}
+
+Box cube(glm::dvec3 centre, double half) { return {centre - half, centre + half}; }
+
+TEST(ShadowResolution, BoxesOutsideAnyPlaneAreCulledAndOthersKept) {
+  const glm::dmat4 P = viewDownZ();
+  EXPECT_FALSE(outsideView(P, cube({0, 0, -5}, 1)));   // in front
+  EXPECT_TRUE(outsideView(P, cube({0, 0, 5}, 1)));     // behind the eye
+  EXPECT_TRUE(outsideView(P, cube({20, 0, -5}, 1)));   // right of the 45-degree plane
+  EXPECT_TRUE(outsideView(P, cube({0, -20, -5}, 1)));  // below
+  EXPECT_TRUE(outsideView(P, cube({0, 0, -500}, 1)));  // past the far plane
+  EXPECT_FALSE(outsideView(P, cube({5.5, 0, -5}, 1))); // straddles the right plane
+  EXPECT_FALSE(outsideView(P, cube({0, 0, 0}, 1)));    // around the eye
+}
+
+TEST(ShadowResolution, FootprintIsTheClippedBoundingRectangle) {
+  const glm::dmat4 P = viewDownZ();
+  // A cube of side 2 from 5 to 7 in front: its near face (z = -5) spans x, y in [-1/5, 1/5].
+  NdcRect r = footprint(P, cube({0, 0, -6}, 1));
+  EXPECT_NEAR(r.x0, -1.0 / 5.0, 1e-12);
+  EXPECT_NEAR(r.x1, 1.0 / 5.0, 1e-12);
+  EXPECT_NEAR(r.area(), 0.16, 1e-12);
+  // Clipped to the view: a box reaching out to the right.
+  NdcRect clipped = footprint(P, {{0, -1, -6}, {100, 1, -5}});
+  EXPECT_DOUBLE_EQ(clipped.x1, 1.0);
+  EXPECT_NEAR(clipped.x0, 0.0, 1e-12);
+  // Reaching behind the eye: the whole view.
+  EXPECT_DOUBLE_EQ(footprint(P, cube({0, 0, 0}, 1)).area(), 4.0);
+  EXPECT_TRUE(footprint(P, cube({0, 0, 5}, 1)).empty());
+}
+
+TEST(ShadowResolution, SizeGivesTheDensityOfTexelsPerPixel) {
+  ShadowResolutionRule rule;
+  rule.density = 2.0;
+  // Receivers on 640x480 pixels that fill a quarter of the view: S^2 / 4 texels on 307,200
+  // pixels at 2 texels per pixel along a line, S = 2 * sqrt(4 * 307200).
+  double s = shadowViewSize(640.0 * 480.0, 0.25, rule);
+  EXPECT_NEAR(s, 2.0 * std::sqrt(4.0 * 640 * 480), 1e-9);
+  EXPECT_NEAR(std::sqrt(0.25 * s * s / (640.0 * 480.0)), 2.0, 1e-12);
+  EXPECT_EQ(shadowViewSize(0.0, 0.5, rule), 0.0);  // nothing on screen
+  EXPECT_EQ(shadowViewSize(100.0, 0.0, rule), 0.0);  // nothing in the view
+}
+
+TEST(ShadowResolution, FrameSizeIsTheLargestRoundedUpAndClamped) {
+  ShadowResolutionRule rule;
+  EXPECT_EQ(shadowMapSize({100.0, 257.0, 30.0}, rule), 288u);
+  EXPECT_EQ(shadowMapSize({1.0}, rule), kMinShadowMapSize);
+  EXPECT_EQ(shadowMapSize({}, rule), kMinShadowMapSize);
+  EXPECT_EQ(shadowMapSize({1e9}, rule), kMaxShadowMapSize);
+  rule.cap = 512;
+  EXPECT_EQ(shadowMapSize({700.0}, rule), 512u);
+  EXPECT_EQ(shadowMapSize({std::nan("")}, rule), 512u);  // a NaN never makes a map larger than the cap
+}
+
+}  // namespace
+}  // namespace motorka
