@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   GlobalOptions global;
-  app.add_flag("--verbose,-v", global.verbose, "Print the Vulkan devices found and the one chosen");
+  app.add_flag("--verbose,-v", global.verbose,
+               "Print the Vulkan devices found and the one chosen (render: and each frame's statistics)");
   app.add_flag("--validation", global.validation, "Enable the Khronos validation layer (or MOTORKA_VALIDATION=1)");
   app.add_option("--device", global.device, "Use the device whose name contains NAME (or MOTORKA_DEVICE)");
   app.footer("Environment: MOTORKA_DEVICE=NAME forces a device, MOTORKA_VALIDATION=1 enables validation.\n"

@@ -107,6 +107,14 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
     Image8 image = renderer.render(scene, size.width, size.height);
+    if (global.verbose) {
+      const render::FrameStats& f = renderer.lastFrame();
+      std::fprintf(stderr,
+                   "motorka: frame %lld: %zu draws, %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters), "
+                   "%zu skipped; %zu pipelines so far (%.0f ms creating them)\n",
+                   static_cast<long long>(frame), f.drawCalls, f.triangles, f.shadowViews, f.shadowMapSize,
+                   f.shadowMapSize, f.shadowDraws, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
+    }
     std::string path = sequence ? formatFrame(out, frame) : out;
     files.push(path, std::move(image));
     if (!sequence) {

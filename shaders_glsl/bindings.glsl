@@ -27,6 +27,7 @@ layout(push_constant) uniform Push {
 
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
 layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
+layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
 layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
@@ -34,6 +35,8 @@ layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // specialization constants: a light without them costs nothing for either.
 layout(constant_id = MOTORKA_SPEC_SHADOW_LIGHTS) const uint kShadowLights = 0u;
 layout(constant_id = MOTORKA_SPEC_CONE_LIGHTS) const uint kConeLights = 0u;
+layout(constant_id = MOTORKA_SPEC_EXEMPT_LIGHTS) const uint kExemptLights = 0u;
+layout(constant_id = MOTORKA_SPEC_DIRECTIONAL_LIGHTS) const uint kDirectionalLights = 0u;
 // The lighting loops run to a compile-time count. lavapipe (Mesa 22.3) recompiles a shader, on
 // every bind, with the uniform values that steer its branches and loops inlined, for as long as
 // that halves the shader; with the count and the lights' cone tests read from the frame's uniform

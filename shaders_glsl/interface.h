@@ -8,7 +8,7 @@
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
 #define MOTORKA_BINDING_COUNTERS 2  // uint counters, written by counting pipelines only
-#define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per shadow view
+#define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
 #define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
@@ -28,8 +28,11 @@
 #define MOTORKA_SPEC_LIGHTS 3        // the number of lights the frame has (the lighting loops' bound)
 #define MOTORKA_SPEC_SHADOW_LIGHTS 4 // bit i: light i looks up shadow maps (0 compiles the lookups out)
 #define MOTORKA_SPEC_CONE_LIGHTS 5   // bit i: light i has the angle test (0 compiles it out)
+#define MOTORKA_SPEC_EXEMPT_LIGHTS 6 // bit i: light i replaces its angle test here by "faces the
+                                     // light" (the object is its housing)
+#define MOTORKA_SPEC_TWO_SIDED 7     // 1: an open surface, shaded on both sides
+#define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 8  // bit i: light i is directional (w = 0; its xyz is unit)
 
-#define MOTORKA_FLAG_TWO_SIDED 1u  // ObjectData.flags.y: an open surface, shaded on both sides
 
 #ifdef __cplusplus
 #include <glm/glm.hpp>
@@ -43,7 +46,7 @@ using mat4 = glm::mat4;
 struct LightData {
   vec4 La;
   vec4 Le;
-  vec4 position;
+  vec4 position;  // camera-relative; a directional light's xyz (w = 0) normalized
   vec4 cone;  // xyz: unit axis, w: cosine of the half-angle; w <= -1: no cone (the angle test)
   uvec4 shadow;  // x: first shadow view, y: views (0 none, 1 a cone's map, 6 a point light's cube),
                  // z: 1 if points outside the map are in shadow (a cone light: behind its housing),
@@ -56,36 +59,39 @@ struct FrameData {
   uvec4 counts;    // x: number of lights in use
   LightData lights[MOTORKA_MAX_LIGHTS];
   mat4 shadowViewProj[MOTORKA_MAX_SHADOW_VIEWS];  // light clip space, reversed-Z like the camera
+  uvec4 shadowLayers[MOTORKA_MAX_SHADOW_VIEWS / 4];  // view v's layer of the maps: component v % 4 of
+                                                     // entry v / 4 (only drawn views have layers)
   vec4 shadowParams;  // x: 1 / S, the frame's shadow views' size (the normal offset); y: planar shadow
                       // opacity; z: S / the maps' allocated size; w: 1 / allocated size (the PCF step)
 };
 
-// Per draw, in push constants: the object-to-clip matrix, composed on the CPU in double precision
-// (camera-relative: P * V * T(-eye) * M, or a shadow view's matrix times M), and the object's
-// record.
+// Per draw, in push constants (128 bytes, the least every device has): the object-to-clip
+// matrix, composed on the CPU in double precision (camera-relative: P * V * T(-eye) * M, or a
+// shadow view's matrix times M), and the material. Push constants are uniform to the driver, so
+// lavapipe reads them once per draw instead of gathering a storage buffer record per lane.
 struct PushData {
   mat4 clip;
-  uvec4 object;  // x: index into the object records
-};
-
-// One per drawn object, indexed by PushData.object.x.
-struct ObjectData {
-  mat4 M;          // model matrix
-  mat4 normalMatrix;  // upper 3x3: sign(det) * cofactor(M): the inverse transpose up to a positive
-                      // factor, and defined for a zero scale too (a flattened solid keeps its normals)
-  vec4 ka;         // rgb
+  vec4 ambient;    // rgb: ka * the sum of the lights' La
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess
-  uvec4 flags;     // x: bit i = light i skips its angle test here (its housing); y: MOTORKA_FLAG_*
+  uvec4 object;    // x: index into the object records
+};
+
+// One per drawn object, indexed by PushData.object.x: what the vertex stage needs per vertex.
+struct ObjectData {
+  mat4 M;          // model matrix, camera-relative
+  mat4 normalMatrix;  // upper 3x3: sign(det) * cofactor(M): the inverse transpose up to a positive
+                      // factor, and defined for a zero scale too (a flattened solid keeps its normals)
   vec4 deform;     // the flag: W, H, D, K
   vec4 deformPhase;  // x: the flag's phase
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 80);
-static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS + 16);
-static_assert(sizeof(ObjectData) == 2 * 64 + 6 * 16);
-static_assert(sizeof(PushData) == 80);
+static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS +
+                                       4 * MOTORKA_MAX_SHADOW_VIEWS + 16);
+static_assert(sizeof(ObjectData) == 2 * 64 + 2 * 16);
+static_assert(sizeof(PushData) == 128);
 }  // namespace motorka::gpu_interface
 #endif
 

@@ -4,8 +4,8 @@
 // reversed-Z like the camera's, so a point is lit when its depth is >= the stored one. 3x3 taps
 // of the comparison sampler (PCF) soften the edge by about a texel.
 
-// The layer and clip position of `worldPos` in light i's shadow views.
-uint shadowLayer(LightData light, vec3 worldPos) {
+// Which of light i's shadow views `worldPos` falls in.
+uint shadowView(LightData light, vec3 worldPos) {
   if (light.shadow.y == 1u) return light.shadow.x;
   vec3 d = worldPos - light.position.xyz;
   vec3 a = abs(d);
@@ -17,19 +17,20 @@ uint shadowLayer(LightData light, vec3 worldPos) {
 
 // 1: lit, 0: in shadow, between: the edge. N: the surface's unit normal at worldPos.
 float shadowFactor(LightData light, vec3 worldPos, vec3 N) {
-  uint layer = shadowLayer(light, worldPos);
-  // A view that saw no caster was skipped (not cleared): everything it sees is lit.
-  float skipped = float(((light.shadow.w >> (layer - light.shadow.x)) & 1u) != 0u);
-  mat4 viewProj = frame.shadowViewProj[layer];
-  // Normal offset: the point is looked up half a map texel (its world size at the point's
-  // distance) off the surface, toward the light. The rasterizer's depth bias alone leaves a surface
-  // that faces the light squarely with no slope term and a bias of a few float steps, which the
-  // rounding of interpolated positions exceeds (acne). A whole texel kept that away too, but
-  // shifted shadow edges by as much: with maps sized to the image, half a texel halved the XOR
-  // against the exact shadow at 320x240. Row 0 of P * V has length 1 / tan(half fov).
+  uint view = shadowView(light, worldPos);
+  // A view that saw no caster was skipped (no layer, no clear, no draw): everything it sees is lit.
+  float skipped = float(((light.shadow.w >> (view - light.shadow.x)) & 1u) != 0u);
+  uint layer = frame.shadowLayers[view / 4u][view % 4u];
+  mat4 viewProj = frame.shadowViewProj[view];
+  // Normal offset: the point is looked up one map texel (its world size at the point's distance)
+  // off the surface, toward the light. The rasterizer's depth bias alone leaves a surface that
+  // faces the light squarely with no slope term and a bias of a few float steps, which the
+  // rounding of interpolated positions exceeds (acne). (Half a texel halves the XOR against the
+  // exact shadow, but lets the lamp's shade shadow its own Gouraud vertices.) Row 0 of P * V has
+  // length 1 / tan(half fov).
   float w = (viewProj * vec4(worldPos, 1.0)).w;
   float tanHalf = 1.0 / length(vec3(viewProj[0][0], viewProj[1][0], viewProj[2][0]));
-  float texel = abs(w) * tanHalf * frame.shadowParams.x;  // half of 2 |w| tan(half fov) / S
+  float texel = 2.0 * abs(w) * tanHalf * frame.shadowParams.x;
   vec3 toLight = light.position.xyz - worldPos;
   vec3 offsetN = dot(N, toLight) >= 0.0 ? N : -N;
   vec4 clip = viewProj * vec4(worldPos + offsetN * texel, 1.0);

@@ -10,9 +10,11 @@
 #include "lighting.glsl"
 #endif
 
-#if defined(MOTORKA_GOURAUD)
+#if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) in vec4 gouraudModulated;
 layout(location = 1) in vec3 gouraudSpecular;
+#elif defined(MOTORKA_GOURAUD)
+layout(location = 0) in vec4 gouraudColor;
 #elif defined(MOTORKA_PER_PIXEL)
 layout(location = 0) in vec3 wPos;
 layout(location = 1) in vec3 wNormal;
@@ -34,8 +36,10 @@ void main() {
 #endif
 #if defined(MOTORKA_PLANAR_SHADOW)
   outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);
-#elif defined(MOTORKA_GOURAUD)
+#elif defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
   outColor = vec4(texColor * gouraudModulated.rgb + gouraudSpecular, gouraudModulated.a);
+#elif defined(MOTORKA_GOURAUD)
+  outColor = gouraudColor;
 #else
   vec3 V = normalize(frame.eye.xyz - wPos);
   vec3 N = facing(normalize(wNormal), V);
@@ -47,6 +51,6 @@ void main() {
     Radiance r = blinnPhong(N, V, wPos, s);
     color = texColor * r.modulated + r.specular;
   }
-  outColor = vec4(color, OBJECT.kd.a);
+  outColor = vec4(color, push.draw.kd.a);
 #endif
 }

@@ -3,7 +3,8 @@
 // Every vertex stage, one variant per interface (see interface.h), so that each writes only what
 // its fragment stage reads:
 //   MOTORKA_DEPTH_ONLY  the clip position only (shadow maps, planar shadows);
-//   MOTORKA_GOURAUD     shaded here, per vertex: the lit colours (alpha in modulated.a);
+//   MOTORKA_GOURAUD     shaded here, per vertex: the lit colour (with a texture, the part it
+//                       multiplies and the specular part apart);
 //   MOTORKA_PER_PIXEL   world position and normal, shaded per pixel (Phong, NPR);
 //   MOTORKA_TEXTURED    with either of the last two: the texture coordinates too.
 // The object-to-clip matrix comes composed from the CPU (push.draw.clip); world positions are
@@ -17,9 +18,11 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
 
-#if defined(MOTORKA_GOURAUD)
+#if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) out vec4 gouraudModulated;  // rgb: what the texture multiplies; a: alpha
 layout(location = 1) out vec3 gouraudSpecular;
+#elif defined(MOTORKA_GOURAUD)
+layout(location = 0) out vec4 gouraudColor;  // untextured: the whole colour, one varying; a: alpha
 #elif defined(MOTORKA_PER_PIXEL)
 layout(location = 0) out vec3 wPos;
 layout(location = 1) out vec3 wNormal;
@@ -53,8 +56,12 @@ void main() {
   vec3 V = normalize(frame.eye.xyz - worldPos);
   vec3 N = facing(normalize(worldNormal), V);
   Radiance r = blinnPhong(N, V, worldPos, objectSurface());
-  gouraudModulated = vec4(r.modulated, OBJECT.kd.a);
+#if defined(MOTORKA_TEXTURED)
+  gouraudModulated = vec4(r.modulated, push.draw.kd.a);
   gouraudSpecular = r.specular;
+#else
+  gouraudColor = vec4(r.modulated + r.specular, push.draw.kd.a);
+#endif
 #elif defined(MOTORKA_PER_PIXEL)
   wPos = worldPos;
   wNormal = worldNormal;

@@ -52,16 +52,12 @@ bool finite(const glm::dmat4& m) {
 // to a camera that is too keeps its float precision (one float ulp at 1e5 is about 8e-3).
 glm::dmat4 towardEye(const glm::dvec3& eye) { return glm::translate(glm::dmat4(1.0), -eye); }
 
-gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt, const glm::dvec3& eye) {
+gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
   if (!finite(item.M)) throw std::invalid_argument("object '" + item.name + "' has a transform that is not finite");
   if (!(item.material.shininess > 0.0f)) throw std::invalid_argument("material shininess must be positive (" + item.name + ")");
   gi::ObjectData o{};
   o.M = glm::mat4(towardEye(eye) * item.M);
   o.normalMatrix = glm::mat4(normalMatrix(item.M));
-  o.ka = glm::vec4(item.material.ka, 1.0f);
-  o.kd = glm::vec4(item.material.kd, item.material.alpha);
-  o.ks = glm::vec4(item.material.ks, item.material.shininess);
-  o.flags = glm::uvec4(coneExempt, item.geometry->closed() ? 0u : MOTORKA_FLAG_TWO_SIDED, 0u, 0u);
   if (item.wave) {
     const FlagShape& f = item.wave->shape;
     o.deform = glm::vec4(float(f.W), float(f.H), float(f.D), float(f.K));
@@ -70,6 +66,15 @@ gi::ObjectData objectData(const DrawItem& item, unsigned coneExempt, const glm::
   return o;
 }
 
+// The per-draw push constants but for the clip matrix, which depends on the view.
+gi::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight) {
+  gi::PushData p{};
+  p.ambient = glm::vec4(item.material.ka * ambientLight, 1.0f);
+  p.kd = glm::vec4(item.material.kd, item.material.alpha);
+  p.ks = glm::vec4(item.material.ks, item.material.shininess);
+  p.object = glm::uvec4(index, 0u, 0u, 0u);
+  return p;
+}
 
 ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
   ShadowPlan plan;
@@ -129,8 +134,8 @@ Box drawBounds(const DrawItem& item, const GpuMesh& mesh) {
   return {glm::min(a, b), glm::max(a, b)};
 }
 
-gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan, float viewSize,
-                        float allocatedSize) {
+gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, const ShadowPlan& plan,
+                        const std::vector<uint32_t>& layers, float viewSize, float allocatedSize) {
   const glm::dvec3 eye(scene.camera.eye);
   const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), eye);  // eye-relative back to world
   if (lights.size() > MOTORKA_MAX_LIGHTS) throw std::invalid_argument("a scene has at most 8 lights");
@@ -141,10 +146,14 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
     const Light& l = lights[i];
     glm::dvec4 p(l.position);
     glm::vec4 relative(glm::dvec3(p) - eye * p.w, p.w);  // a direction (w = 0) stays as it is
+    if (p.w == 0.0) relative = glm::vec4(glm::normalize(glm::dvec3(p)), 0.0);  // the shaders take it as unit
     f.lights[i] = {glm::vec4(l.La, 0.0f), glm::vec4(l.Le, 0.0f), relative,
                    glm::vec4(l.coneAxis, l.testsCone() ? l.coneCos : -2.0f), plan.perLight[i]};
   }
-  for (size_t i = 0; i < plan.views.size(); ++i) f.shadowViewProj[i] = glm::mat4(plan.views[i] * fromEye);
+  for (size_t i = 0; i < plan.views.size(); ++i) {
+    f.shadowViewProj[i] = glm::mat4(plan.views[i] * fromEye);
+    f.shadowLayers[i / 4][int(i % 4)] = layers[i];
+  }
   f.shadowParams = glm::vec4(1.0f / viewSize, scene.planarShadowOpacity, viewSize / allocatedSize, 1.0f / allocatedSize);
   return f;
 }
@@ -267,7 +276,8 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
                             &d.texture, 0, nullptr);
     boundTexture = d.texture;
   }
-  gi::PushData push{glm::mat4(clip), glm::uvec4(d.index, 0u, 0u, 0u)};
+  gi::PushData push = d.push;
+  push.clip = glm::mat4(clip);
   vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
   VkDeviceSize offset = 0;
   VkBuffer vb = d.mesh->vertices.get();
@@ -294,12 +304,9 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
   VkPipeline bound = VK_NULL_HANDLE;
   VkDescriptorSet boundTexture = VK_NULL_HANDLE;
   for (uint32_t view = 0; view < frame.shadowViews.size(); ++view) {
-    if (frame.viewCasters[view].empty()) {
-      ++stats.shadowViewsSkipped;  // the lookups treat it as lit
-      continue;
-    }
+    if (frame.viewCasters[view].empty()) continue;  // skipped: the lookups take it as lit
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadowMaps->layerView(view);
+    depth.imageView = shadowMaps->layerView(frame.viewLayer[view]);
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -339,7 +346,10 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   frame.planar = plan.planar.has_value();
   frame.shadowViews = plan.views;
   frame.shadowLights = plan.shadowLights;
-  for (size_t i = 0; i < lights.size(); ++i) frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
+  for (size_t i = 0; i < lights.size(); ++i) {
+    frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
+    frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
+  }
   frame.lights = uint32_t(lights.size());
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
@@ -364,30 +374,34 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
 
   // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
   const glm::dmat4 cameraClip = cameraClipFromWorld(scene.camera);
+  glm::vec3 ambientLight(0.0f);  // the ambient term is the same at every point: summed once here
+  for (const Light& l : lights) ambientLight += l.La;
   for (uint32_t i = 0; i < frame.items.size(); ++i) {
     const DrawItem& item = frame.items[i];
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
-    Draw d{i, &gpuMesh, textureSet(item.texture), &item, drawBounds(item, gpuMesh), cameraClip * item.M};
+    Draw d{i, &gpuMesh, textureSet(item.texture), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
+           materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
     (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
   }
   if (plan.planar) frame.planarClip = cameraClip * glm::dmat4(*plan.planar);
   planShadowViews(plan, options);
-  ensureShadowMaps(uint32_t(frame.shadowViews.size()), frame.shadowSize);
-  const ShadowMaps& maps = !frame.shadowViews.empty() ? *shadowMaps : *shadowStandIn;
+  ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
+  const bool mapped = frame.shadowLayers > 0;
+  const ShadowMaps& maps = mapped ? *shadowMaps : *shadowStandIn;
   if (slot.boundShadows != &maps || slot.shadowGeneration != shadowGeneration) {
     gpu::writeImageDescriptor(ctx, slot.shadowSet, 0, maps.arrayView(), maps.sampler());
     slot.boundShadows = &maps;
     slot.shadowGeneration = shadowGeneration;
   }
 
-  gi::FrameData data = frameData(scene, lights, plan, float(std::max(frame.shadowSize, 1u)),
-                                 float(frame.shadowViews.empty() ? 1u : shadowMaps->size()));
+  gi::FrameData data = frameData(scene, lights, plan, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
+                                 float(mapped ? shadowMaps->size() : 1u));
   std::memcpy(slot.frameBuffer.mapped, &data, sizeof data);
   gpu::flush(ctx, slot.frameBuffer);
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
   for (size_t i = 0; i < frame.items.size(); ++i) {
-    objects[i] = objectData(frame.items[i], scene.coneExemptMask(frame.items[i].object), glm::dvec3(scene.camera.eye));
+    objects[i] = objectData(frame.items[i], glm::dvec3(scene.camera.eye));
   }
   gpu::flush(ctx, slot.objectBuffer);
 
@@ -401,43 +415,88 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   stats = {};
   stats.transparentDraws = frame.transparent.size();
-  stats.shadowMapSize = frame.shadowViews.empty() ? 0 : frame.shadowSize;
+  stats.shadowMapSize = frame.shadowLayers > 0 ? frame.shadowSize : 0;
+  stats.shadowViewsSkipped = frame.shadowViews.size() - frame.shadowLayers;
 }
 
 void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& options) {
   const size_t views = frame.shadowViews.size();
   frame.viewCasters.assign(views, {});
   if (views == 0) return;
-  // The receivers: what the camera sees of every drawn object.
-  std::vector<const Draw*> receivers;
-  NdcRect screen;
+  // The receivers: the drawn objects whose box reaches into the camera's view volume.
+  struct Receiver {
+    const Draw* draw;
+    std::vector<glm::dvec4> planes;  // the camera's view volume in the object's space
+  };
+  std::vector<Receiver> receivers;
   for (const std::vector<Draw>* list : {&frame.opaque, &frame.transparent}) {
     for (const Draw& d : *list) {
-      NdcRect r = footprint(d.cameraClip, d.bounds);
-      if (r.empty()) continue;
-      screen.add(r);
-      receivers.push_back(&d);
+      if (!outsideView(d.cameraClip, d.bounds)) receivers.push_back({&d, viewVolume(d.cameraClip)});
     }
   }
-  const double screenPixels = screen.area() / 4.0 * double(frame.width) * double(frame.height);
+  const double pixelsPerNdcArea = double(frame.width) * double(frame.height) / 4.0;
   ShadowResolutionRule rule;
   rule.density = options.shadowDensity;
   rule.cap = std::min(kMaxShadowMapSize, ctx.properties().limits.maxImageDimension2D);
-  std::vector<double> sizes;
-  for (size_t v = 0; v < views; ++v) {
+  std::vector<bool> croppable(views, false);  // a point light's cube faces
+  for (const glm::uvec4& info : plan.perLight) {
+    for (uint32_t f = 0; f < info.y; ++f) croppable[info.x + f] = info.z == 0;
+  }
+  auto cull = [&](size_t v) {
+    frame.viewCasters[v].clear();
     for (uint32_t c = 0; c < frame.casters.size(); ++c) {
       const Draw& d = frame.casters[c];
       if (!outsideView(frame.shadowViews[v] * d.item->M, d.bounds)) frame.viewCasters[v].push_back(c);
     }
+  };
+  std::vector<double> sizes;
+  for (size_t v = 0; v < views; ++v) {
+    cull(v);
     if (frame.viewCasters[v].empty()) continue;
-    NdcRect seen;
-    for (const Draw* d : receivers) seen.add(footprint(frame.shadowViews[v] * d->item->M, d->bounds));
-    sizes.push_back(shadowViewSize(screenPixels, seen.area() / 4.0, rule));
+    NdcRect casters;
+    for (uint32_t c : frame.viewCasters[v]) {
+      const Draw& d = frame.casters[c];
+      casters.add(footprint(frame.shadowViews[v] * d.item->M, d.bounds));
+    }
+    // The part of each receiver that the camera and this view both see (and, in a cube face, that
+    // lies where the casters are): its rectangle on screen against its rectangle in the view.
+    NdcRect inView, onScreen;
+    for (const Receiver& r : receivers) {
+      const glm::dmat4 lightClip = frame.shadowViews[v] * r.draw->item->M;
+      std::vector<glm::dvec4> planes = r.planes;
+      for (const glm::dvec4& p : viewVolume(lightClip)) planes.push_back(p);
+      if (croppable[v]) {
+        for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
+      }
+      std::vector<glm::dvec3> both = clipBox(r.draw->bounds, planes);
+      if (both.empty()) continue;
+      inView.add(footprint(lightClip, both));
+      onScreen.add(footprint(r.draw->cameraClip, both));
+    }
+    double viewArea = 4.0;
+    if (croppable[v]) {
+      if (inView.empty()) {  // its casters shadow nothing that the camera sees
+        frame.viewCasters[v].clear();
+        continue;
+      }
+      // A margin of 3% keeps the PCF taps and the normal offset at the square's rim on the map.
+      NdcRect square = squareAround(inView, 0.03);
+      viewArea = square.area();
+      frame.shadowViews[v] = plan.views[v] = cropTo(square) * frame.shadowViews[v];
+      cull(v);
+    }
+    sizes.push_back(shadowViewSize(onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, rule));
+    if (getenv("DBG")) fprintf(stderr, "view %zu (%zu casters): A %g f %g S %g\n", v, frame.viewCasters[v].size(), onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, sizes.back());
   }
   frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, rule.cap) : shadowMapSize(sizes, rule);
   // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
   for (glm::uvec4& info : plan.perLight) {
     for (uint32_t f = 0; f < info.y; ++f) info.w |= frame.viewCasters[info.x + f].empty() ? 1u << f : 0u;
+  }
+  // Only the drawn views get layers of the maps.
+  frame.viewLayer.assign(views, 0);
+  for (size_t v = 0; v < views; ++v) {
+    if (!frame.viewCasters[v].empty()) frame.viewLayer[v] = frame.shadowLayers++;
   }
 }
 
@@ -454,6 +513,9 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.deform = d.item->wave.has_value();
   key.shadowLights = frame.shadowLights;
   key.coneLights = frame.coneLights;
+  key.exemptLights = d.exemptLights;
+  key.twoSided = !d.item->geometry->closed();
+  key.directionalLights = frame.directionalLights;
   key.lights = frame.lights;
   return key;
 }
@@ -466,7 +528,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
   }
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
-  if (!frame.shadowViews.empty()) {
+  if (frame.shadowLayers > 0) {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
                             &standInSet, 0, nullptr);
     recordShadowPass(cmd);

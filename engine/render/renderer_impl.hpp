@@ -10,6 +10,7 @@
 #include "render/renderer.hpp"
 #include "render/shadow_maps.hpp"
 #include "scene/shadow_resolution.hpp"
+#include "interface.h"
 
 #include <array>
 #include <optional>
@@ -54,6 +55,8 @@ struct Renderer::Impl {
     const DrawItem* item;
     Box bounds;              // object space, the flag's wave included
     glm::dmat4 cameraClip;   // object to the camera's clip space, composed in double
+    gpu_interface::PushData push;  // the material and the object's index (clip set per view)
+    uint32_t exemptLights;         // bit i: light i's angle test is "faces the light" here (its housing)
   };
 
   // The frame being drawn, from prepare() to record().
@@ -64,7 +67,10 @@ struct Renderer::Impl {
     std::vector<glm::dmat4> shadowViews;            // world to each shadow view's clip space
     std::vector<std::vector<uint32_t>> viewCasters;  // per view: the casters (into `casters`) it can see
     uint32_t shadowSize = 0;                        // texels per side that the views draw this frame
+    std::vector<uint32_t> viewLayer;                // per view: its layer of the maps (drawn views only)
+    uint32_t shadowLayers = 0;                      // layers in use: the views drawn
     uint32_t shadowLights = 0, coneLights = 0;      // bit i: light i has maps / the angle test
+    uint32_t directionalLights = 0;                 // bit i: light i is directional
     glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
+#include <glm/vector_relational.hpp>
 
 namespace motorka {
 namespace {
@@ -58,6 +62,127 @@ NdcRect footprint(const glm::dmat4& clipFromObject, const Box& box) {
   if (behind) return {-1, -1, 1, 1};  // it reaches behind the eye: it can cover any part of the view
   r.x0 = std::max(r.x0, -1.0), r.y0 = std::max(r.y0, -1.0), r.x1 = std::min(r.x1, 1.0), r.y1 = std::min(r.y1, 1.0);
   return r;
+}
+
+std::vector<glm::dvec4> viewVolume(const glm::dmat4& m) {
+  // w + x, w - x, w + y, w - y, z, w - z >= 0, each a linear function of (x, y, z, 1).
+  auto row = [&](int i) { return glm::dvec4(m[0][i], m[1][i], m[2][i], m[3][i]); };
+  return {row(3) + row(0), row(3) - row(0), row(3) + row(1), row(3) - row(1), row(2), row(3) - row(2)};
+}
+
+namespace {
+
+using Polygon = std::vector<glm::dvec3>;
+
+double side(const glm::dvec4& plane, const glm::dvec3& p) { return glm::dot(plane, glm::dvec4(p, 1.0)); }
+
+// Sutherland-Hodgman: the part of a convex polygon on the inner side of a plane; the points where
+// its edges cross the plane are appended to `cut`.
+Polygon clipPolygon(const Polygon& polygon, const glm::dvec4& plane, std::vector<glm::dvec3>& cut) {
+  Polygon out;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const glm::dvec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    double da = side(plane, a), db = side(plane, b);
+    if (da >= 0.0) out.push_back(a);
+    if ((da >= 0.0) != (db >= 0.0)) {
+      out.push_back(a + (b - a) * (da / (da - db)));
+      cut.push_back(out.back());
+    }
+  }
+  return out;
+}
+
+// The cap a plane cuts into a convex solid: its crossing points, ordered around their centre.
+Polygon capPolygon(std::vector<glm::dvec3> points, const glm::dvec4& plane) {
+  if (points.size() < 3) return {};
+  glm::dvec3 n = glm::normalize(glm::dvec3(plane)), centre(0.0);
+  for (const glm::dvec3& p : points) centre += p / double(points.size());
+  glm::dvec3 u = glm::normalize(std::abs(n.x) < 0.9 ? glm::cross(n, glm::dvec3(1, 0, 0)) : glm::cross(n, glm::dvec3(0, 1, 0)));
+  glm::dvec3 w = glm::cross(n, u);
+  std::sort(points.begin(), points.end(), [&](const glm::dvec3& a, const glm::dvec3& b) {
+    return std::atan2(glm::dot(a - centre, w), glm::dot(a - centre, u)) < std::atan2(glm::dot(b - centre, w), glm::dot(b - centre, u));
+  });
+  return points;
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> clipBox(const Box& box, const std::vector<glm::dvec4>& planes) {
+  auto corner = [&](int i) {
+    return glm::dvec3((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y, (i & 4) ? box.hi.z : box.lo.z);
+  };
+  constexpr int kFaces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  std::vector<Polygon> faces;
+  for (const auto& f : kFaces) faces.push_back({corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3])});
+  // Each plane clips every face and closes the solid with the cap it cuts.
+  for (const glm::dvec4& plane : planes) {
+    if (!(glm::length(glm::dvec3(plane)) > 0.0)) {
+      if (plane.w < 0.0) return {};  // 0 x + w >= 0 fails everywhere
+      continue;                      // or holds everywhere
+    }
+    std::vector<glm::dvec3> cut;
+    std::vector<Polygon> clipped;
+    for (const Polygon& face : faces) {
+      Polygon p = clipPolygon(face, plane, cut);
+      if (!p.empty()) clipped.push_back(std::move(p));
+    }
+    Polygon cap = capPolygon(std::move(cut), plane);
+    if (!cap.empty()) clipped.push_back(std::move(cap));
+    faces = std::move(clipped);
+    if (faces.empty()) return {};
+  }
+  std::vector<glm::dvec3> points;
+  for (const Polygon& face : faces) points.insert(points.end(), face.begin(), face.end());
+  return points;
+}
+
+std::vector<glm::dvec3> clipToView(const glm::dmat4& clipFromObject, const Box& box) {
+  return clipBox(box, viewVolume(clipFromObject));
+}
+
+NdcRect footprint(const glm::dmat4& clipFromObject, const std::vector<glm::dvec3>& points) {
+  constexpr double kNear = 1e-9;  // w below this counts as behind the eye
+  std::vector<glm::dvec4> clip;
+  for (const glm::dvec3& p : points) clip.push_back(clipFromObject * glm::dvec4(p, 1.0));
+  NdcRect r{1e300, 1e300, -1e300, -1e300};
+  auto add = [&](const glm::dvec4& c) {
+    r.x0 = std::min(r.x0, c.x / c.w), r.x1 = std::max(r.x1, c.x / c.w);
+    r.y0 = std::min(r.y0, c.y / c.w), r.y1 = std::max(r.y1, c.y / c.w);
+  };
+  for (size_t i = 0; i < clip.size(); ++i) {
+    if (clip[i].w > kNear) add(clip[i]);
+    // Where the hull crosses the eye plane: every pair's segment holds the hull's edges.
+    for (size_t j = i + 1; j < clip.size(); ++j) {
+      if ((clip[i].w > kNear) == (clip[j].w > kNear)) continue;
+      double t = (kNear - clip[i].w) / (clip[j].w - clip[i].w);
+      glm::dvec4 c = clip[i] + (clip[j] - clip[i]) * t;
+      c.w = kNear;
+      add(c);
+    }
+  }
+  r.x0 = std::max(r.x0, -1.0), r.y0 = std::max(r.y0, -1.0), r.x1 = std::min(r.x1, 1.0), r.y1 = std::min(r.y1, 1.0);
+  return r.empty() ? NdcRect{} : r;
+}
+
+std::vector<glm::dvec4> rectPlanes(const glm::dmat4& m, const NdcRect& r) {
+  auto row = [&](int i) { return glm::dvec4(m[0][i], m[1][i], m[2][i], m[3][i]); };
+  return {row(0) - r.x0 * row(3), r.x1 * row(3) - row(0), row(1) - r.y0 * row(3), r.y1 * row(3) - row(1)};
+}
+
+NdcRect squareAround(const NdcRect& r, double margin) {
+  const double cx = (r.x0 + r.x1) / 2, cy = (r.y0 + r.y1) / 2;
+  const double half = std::max({r.x1 - r.x0, r.y1 - r.y0, 1e-6}) * (1.0 + margin) / 2;
+  return {cx - half, cy - half, cx + half, cy + half};
+}
+
+glm::dmat4 cropTo(const NdcRect& square) {
+  // x' = (x - cx w) / h, y' = (y - cy w) / h; z and w as they were.
+  const double h = (square.x1 - square.x0) / 2, cx = (square.x0 + square.x1) / 2, cy = (square.y0 + square.y1) / 2;
+  glm::dmat4 k(1.0);
+  k[0][0] = k[1][1] = 1.0 / h;
+  k[3][0] = -cx / h;
+  k[3][1] = -cy / h;
+  return k;
 }
 
 double shadowViewSize(double screenPixels, double viewFraction, const ShadowResolutionRule& rule) {

@@ -2,12 +2,18 @@
 // How fine each frame's shadow views are, and which casters each one draws. Plain GLM: the
 // renderer feeds it boxes and matrices, the CPU tests check the rule.
 //
-// The rule: the receivers (every drawn object that the camera sees) cover A pixels of the image
-// (their bounding rectangle on screen) and a fraction f of a shadow view (their bounding rectangle
-// in that view's NDC, clipped to it). A square map of S x S texels spread evenly gives them f S^2
+// The rule: for each shadow view, the receivers it lights (the part of every drawn object's box
+// that lies in both the camera's view volume and the shadow view's) cover A pixels of the image
+// (their bounding rectangle on screen) and a fraction f of the shadow view (their bounding
+// rectangle in its NDC). A square map of S x S texels spread evenly gives them f S^2
 // texels, so S = density * sqrt(A / f) texels per side puts `density` texels on a screen pixel's
 // width. The frame's maps share the largest S over its views, rounded up to a multiple of 32, at
 // least kMinShadowMapSize and at most the cap.
+//
+// A point light's cube faces are first cropped to the square around the receivers' part where the
+// face's casters are (their rectangle in the face): texels elsewhere would only ever be lit, and
+// a face whose casters fall on no receiver that the camera sees is skipped like one with no
+// caster. (A cone light's view keeps its frame: outside it lies the light's housing.)
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -37,11 +43,33 @@ bool outsideView(const glm::dmat4& clipFromObject, const Box& box);
 // lies behind the view's eye plane; empty when it is outside the view.
 NdcRect footprint(const glm::dmat4& clipFromObject, const Box& box);
 
+// The view volume of clipFromObject as six planes in object space: p . (x, y, z, 1) >= 0 inside.
+std::vector<glm::dvec4> viewVolume(const glm::dmat4& clipFromObject);
+
+// The corners of the part of `box` on the inner side of every plane (empty when there is none):
+// the box's faces are clipped plane by plane, each plane closing the solid with its cap.
+std::vector<glm::dvec3> clipBox(const Box& box, const std::vector<glm::dvec4>& planes);
+
+// The corners of the part of `box` (object space) inside the view volume of clipFromObject.
+std::vector<glm::dvec3> clipToView(const glm::dmat4& clipFromObject, const Box& box);
+
+// The bounding rectangle of the convex hull of `points` in the view, clipped to it (the part of
+// the hull behind the view's eye plane is left out; what comes near it reaches the view's edge).
+NdcRect footprint(const glm::dmat4& clipFromObject, const std::vector<glm::dvec3>& points);
+
+// The four planes (object space) that bound clip-space points to `rect` in NDC.
+std::vector<glm::dvec4> rectPlanes(const glm::dmat4& clipFromObject, const NdcRect& rect);
+
+// The square around `rect` (grown by `margin` of its side), and the clip-space matrix that maps it
+// onto the whole view: a point light's view cropped to where its casters meet what the camera sees.
+NdcRect squareAround(const NdcRect& rect, double margin);
+glm::dmat4 cropTo(const NdcRect& square);
+
 constexpr uint32_t kMinShadowMapSize = 32;
 constexpr uint32_t kMaxShadowMapSize = 2048;
 
 struct ShadowResolutionRule {
-  double density = 4.0;  // shadow texels per screen pixel, along a line
+  double density = 6.0;  // shadow texels per screen pixel, along a line
   uint32_t cap = kMaxShadowMapSize;
 };
 

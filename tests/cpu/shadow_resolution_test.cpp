@@ -35,12 +35,36 @@ TEST(ShadowResolution, FootprintIsTheClippedBoundingRectangle) {
   EXPECT_NEAR(r.x1, 1.0 / 5.0, 1e-12);
   EXPECT_NEAR(r.area(), 0.16, 1e-12);
   // Clipped to the view: a box reaching out to the right.
-  NdcRect clipped = footprint(P, {{0, -1, -6}, {100, 1, -5}});
+  NdcRect clipped = footprint(P, Box{{0, -1, -6}, {100, 1, -5}});
   EXPECT_DOUBLE_EQ(clipped.x1, 1.0);
   EXPECT_NEAR(clipped.x0, 0.0, 1e-12);
   // Reaching behind the eye: the whole view.
   EXPECT_DOUBLE_EQ(footprint(P, cube({0, 0, 0}, 1)).area(), 4.0);
   EXPECT_TRUE(footprint(P, cube({0, 0, 5}, 1)).empty());
+}
+
+TEST(ShadowResolution, ClippingKeepsThePartInsideTheView) {
+  const glm::dmat4 P = viewDownZ();
+  // A slab under the eye, y in [-1.1, -1], reaching from 50 behind to 200 in front: the view
+  // (90 degrees, far at 100) holds the part with z in [-100, -1].
+  std::vector<glm::dvec3> seen = clipToView(P, {{-300, -1.1, -200}, {300, -1, 50}});
+  ASSERT_FALSE(seen.empty());
+  double zmin = 0, zmax = -1e9;
+  for (const glm::dvec3& p : seen) {
+    glm::dvec4 c = P * glm::dvec4(p, 1.0);  // every corner lies in the view, up to rounding
+    const double eps = 1e-9 * c.w;
+    EXPECT_TRUE(std::abs(c.x) <= c.w + eps && std::abs(c.y) <= c.w + eps && c.z >= -eps && c.z <= c.w + eps);
+    zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
+  }
+  EXPECT_NEAR(zmin, -100.0, 1e-4);  // the projection is made in float
+  EXPECT_NEAR(zmax, -1.0, 1e-4);  // the near side starts where the 45-degree plane meets y = -1
+  // Its footprint in a view looking straight down on it from (0, 50, -50) covers less than the slab's.
+  glm::dmat4 down = viewDownZ() * glm::dmat4(glm::rotate(glm::dmat4(1.0), M_PI / 2, glm::dvec3(1, 0, 0))) *
+                    glm::translate(glm::dmat4(1.0), glm::dvec3(0, -50, 50));
+  EXPECT_LT(footprint(down, seen).area(), footprint(down, Box{{-300, -1.1, -200}, {300, -1, 50}}).area());
+  // A box outside the view has no part inside; one around the whole view volume keeps its corners.
+  EXPECT_TRUE(clipToView(P, cube({0, 0, 50}, 1)).empty());
+  EXPECT_GE(clipToView(P, cube({0, 0, 0}, 500)).size(), 4u);
 }
 
 TEST(ShadowResolution, SizeGivesTheDensityOfTexelsPerPixel) {
