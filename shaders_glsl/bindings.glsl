@@ -31,15 +31,18 @@ layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
 layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
-// took 38 ms instead of 14). So which lights look up maps, and which test a cone, are bits of
-// specialization constants: a light without them costs nothing for either.
-layout(constant_id = MOTORKA_SPEC_SHADOW_LIGHTS) const uint kShadowLights = 0u;
+// took 38 ms instead of 14). So how many lights look up maps (they come first, see
+// MOTORKA_FOR_EACH_LIGHT), and which test a cone, are specialization constants.
+layout(constant_id = MOTORKA_SPEC_SHADOW_LIGHTS) const uint kShadowLights = 0u;  // lights 0 .. n-1
 layout(constant_id = MOTORKA_SPEC_CONE_LIGHTS) const uint kConeLights = 0u;
 layout(constant_id = MOTORKA_SPEC_EXEMPT_LIGHTS) const uint kExemptLights = 0u;
 layout(constant_id = MOTORKA_SPEC_DIRECTIONAL_LIGHTS) const uint kDirectionalLights = 0u;
+layout(constant_id = MOTORKA_SPEC_CUBE_LIGHTS) const uint kCubeShadowLights = 0u;  // of those, 0 .. n-1
 // The lighting loops run to a compile-time count. lavapipe (Mesa 22.3) recompiles a shader, on
 // every bind, with the uniform values that steer its branches and loops inlined, for as long as
 // that halves the shader; with the count and the lights' cone tests read from the frame's uniform
 // buffer, it rebuilt the Gouraud vertex shader on every frame (65 ms a frame without Mesa's disk
 // cache, 1-2 ms with it). So no branch or loop here depends on uniform values alone.
 layout(constant_id = MOTORKA_SPEC_LIGHTS) const uint kLightCount = 1u;
+
+bool hasBit(uint mask, uint i) { return (mask & (1u << i)) != 0u; }

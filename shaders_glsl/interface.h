@@ -26,12 +26,13 @@
 #define MOTORKA_SPEC_DEFORM 1        // 1: the vertex stage evaluates the course's flag
 #define MOTORKA_SPEC_COUNT 2         // 1: every fragment shader invocation adds one to counters.fragments
 #define MOTORKA_SPEC_LIGHTS 3        // the number of lights the frame has (the lighting loops' bound)
-#define MOTORKA_SPEC_SHADOW_LIGHTS 4 // bit i: light i looks up shadow maps (0 compiles the lookups out)
+#define MOTORKA_SPEC_SHADOW_LIGHTS 4 // lights 0 .. n-1 look up shadow maps (the renderer orders them so)
 #define MOTORKA_SPEC_CONE_LIGHTS 5   // bit i: light i has the angle test (0 compiles it out)
 #define MOTORKA_SPEC_EXEMPT_LIGHTS 6 // bit i: light i replaces its angle test here by "faces the
                                      // light" (the object is its housing)
 #define MOTORKA_SPEC_TWO_SIDED 7     // 1: an open surface, shaded on both sides
 #define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 8  // bit i: light i is directional (w = 0; its xyz is unit)
+#define MOTORKA_SPEC_CUBE_LIGHTS 9         // of those, lights 0 .. n-1 have a cube (six views)
 
 
 #ifdef __cplusplus
@@ -59,10 +60,13 @@ struct FrameData {
   uvec4 counts;    // x: number of lights in use
   LightData lights[MOTORKA_MAX_LIGHTS];
   mat4 shadowViewProj[MOTORKA_MAX_SHADOW_VIEWS];  // light clip space, reversed-Z like the camera
-  uvec4 shadowLayers[MOTORKA_MAX_SHADOW_VIEWS / 4];  // view v's layer of the maps: component v % 4 of
-                                                     // entry v / 4 (only drawn views have layers)
-  vec4 shadowParams;  // x: 1 / S, the frame's shadow views' size (the normal offset); y: planar shadow
-                      // opacity; z: S / the maps' allocated size; w: 1 / allocated size (the PCF step)
+  vec4 shadowViewInfo[MOTORKA_MAX_SHADOW_VIEWS];  // per view: x: its layer of the maps (only drawn
+                                                  // views have one); y: a map texel's world size per
+                                                  // unit of clip w (2 tan(half fov) / S, cropped)
+  vec4 shadowViewCrop[MOTORKA_MAX_SHADOW_VIEWS];  // per view: xy: the centre of its map's square in
+                                                  // the light's whole view (NDC), z: its half side
+  vec4 shadowParams;  // x: unused; y: planar shadow opacity; z: S / the maps' allocated size, where S
+                      // is the frame's shadow views' size; w: 1 / allocated size (the PCF step)
 };
 
 // Per draw, in push constants (128 bytes, the least every device has): the object-to-clip
@@ -89,7 +93,7 @@ struct ObjectData {
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 80);
 static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS +
-                                       4 * MOTORKA_MAX_SHADOW_VIEWS + 16);
+                                       2 * 16 * MOTORKA_MAX_SHADOW_VIEWS + 16);
 static_assert(sizeof(ObjectData) == 2 * 64 + 2 * 16);
 static_assert(sizeof(PushData) == 128);
 }  // namespace motorka::gpu_interface

@@ -29,7 +29,6 @@ vec3 lightVector(vec4 lightPos, vec3 worldPos) {
   return lightPos.xyz - worldPos * lightPos.w;
 }
 
-bool hasBit(uint mask, uint i) { return (mask & (1u << i)) != 0u; }
 
 // 1 where light i reaches the point by the angle test, else 0. On the light's housing the test is
 // "faces the light" instead. Which lights test a cone and which are exempt here are
@@ -44,9 +43,6 @@ float lightReaches(uint i, vec3 worldPos, vec3 N) {
   return max(float(len == 0.0), float(dot(toPoint / max(len, 1e-30), light.cone.xyz) >= light.cone.w));
 }
 
-float lightShadow(uint i, vec3 worldPos, vec3 N) {
-  return hasBit(kShadowLights, i) ? shadowFactor(frame.lights[i], worldPos, N) : 1.0;
-}
 
 // v / |v|, and 0 for v = 0 (not NaN), without a select: 0 * inversesqrt(tiny) = 0.
 vec3 unitOrZero(vec3 v) {
@@ -61,36 +57,52 @@ vec3 towardLight(uint i, vec3 worldPos) {
   return hasBit(kDirectionalLights, i) ? p.xyz : unitOrZero(lightVector(p, worldPos));
 }
 
-// The lights' terms are weighted by 0 or 1 instead of skipped: lavapipe runs a skipped branch
-// under a mask anyway, and pays for the mask as well.
+// Every light, with its shadow factor, in three loops: the renderer orders the lights so that
+// those with a cube of shadow maps come first, then those with one view, then the rest, and the
+// loops' bounds are specialization constants. So a light without maps pays nothing for them (one
+// loop with a per-light test ran every light's lookups under a mask, lavapipe running a skipped
+// branch all the same), and a single view's data are read at a constant offset. Writing the
+// loops out per light instead made pipeline creation six times slower.
+#define MOTORKA_FOR_EACH_LIGHT(STEP)                                                          \
+  for (uint i = 0u; i < kCubeShadowLights; ++i) STEP(i, shadowFactor(i, 6u * i, true, worldPos, N)); \
+  for (uint i = kCubeShadowLights; i < kShadowLights; ++i)                                  \
+    STEP(i, shadowFactor(i, 6u * kCubeShadowLights + (i - kCubeShadowLights), false, worldPos, N)); \
+  for (uint i = kShadowLights; i < kLightCount; ++i) STEP(i, 1.0)
+
+// One light's Blinn-Phong terms, added to r. They are weighted by 0 or 1 instead of skipped:
+// lavapipe runs a skipped branch under a mask anyway, and pays for the mask as well.
+void addBlinnPhong(uint i, float shadow, vec3 N, vec3 V, vec3 worldPos, Surface s, inout Radiance r) {
+  // A point light lying on the surface has no direction there: L = 0 and it adds no Le (not NaN).
+  vec3 L = towardLight(i, worldPos);
+  vec3 H = unitOrZero(L + V);
+  float cost = max(dot(N, L), 0.0);
+  float cosd = max(dot(N, H), 0.0);
+  if (!hasBit(kDirectionalLights, i)) cosd *= float(dot(L, L) > 0.0);  // no highlight from L = 0
+  vec3 Le = frame.lights[i].Le.rgb * (lightReaches(i, worldPos, N) * shadow);
+  r.modulated += s.kd * cost * Le;
+  r.specular += s.ks * pow(cosd, s.shininess) * Le;
+}
+
 Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, Surface s) {
   Radiance r = Radiance(s.ambient, vec3(0.0));
-  for (uint i = 0u; i < kLightCount; ++i) {
-    LightData light = frame.lights[i];
-    // A point light lying on the surface has no direction there: L = 0 and it adds no Le (not NaN).
-    vec3 L = towardLight(i, worldPos);
-    vec3 H = unitOrZero(L + V);
-    float cost = max(dot(N, L), 0.0);
-    float cosd = max(dot(N, H), 0.0);
-    if (!hasBit(kDirectionalLights, i)) cosd *= float(dot(L, L) > 0.0);  // no highlight from L = 0
-    vec3 Le = light.Le.rgb * (lightReaches(i, worldPos, N) * lightShadow(i, worldPos, N));
-    r.modulated += s.kd * cost * Le;
-    r.specular += s.ks * pow(cosd, s.shininess) * Le;
-  }
+#define MOTORKA_BLINN_PHONG_STEP(i, shadow) addBlinnPhong(i, shadow, N, V, worldPos, s, r)
+  MOTORKA_FOR_EACH_LIGHT(MOTORKA_BLINN_PHONG_STEP);
   return r;
 }
 
 // The course's toon shading: y = 1 where some light that reaches the point (and does not shadow
-// it) has N.L > 0.5, else
-// 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
+// it) has N.L > 0.5, else 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
+float toonLit(uint i, float shadow, vec3 N, vec3 worldPos) {
+  vec3 L = towardLight(i, worldPos);
+  return float(dot(N, L) > 0.5 && lightReaches(i, worldPos, N) > 0.5 && shadow > 0.5);
+}
+
 vec3 toon(vec3 N, vec3 V, vec3 worldPos, Surface s, vec3 texColor) {
   if (abs(dot(N, V)) < 0.2) return vec3(0.0);
-  float y = 0.5;
-  for (uint i = 0u; i < kLightCount; ++i) {
-    vec3 L = towardLight(i, worldPos);
-    if (dot(N, L) > 0.5 && lightReaches(i, worldPos, N) > 0.5 && lightShadow(i, worldPos, N) > 0.5) y = 1.0;
-  }
-  return y * s.kd * texColor;
+  float lit = 0.0;
+#define MOTORKA_TOON_STEP(i, shadow) lit = max(lit, toonLit(i, shadow, N, worldPos))
+  MOTORKA_FOR_EACH_LIGHT(MOTORKA_TOON_STEP);
+  return mix(0.5, 1.0, lit) * s.kd * texColor;
 }
 
 // Open surfaces are seen from both sides: turn the normal toward the viewer (compiled in only

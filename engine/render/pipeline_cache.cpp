@@ -61,10 +61,10 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   static_assert(MOTORKA_SPEC_SHADING == 0 && MOTORKA_SPEC_DEFORM == 1 && MOTORKA_SPEC_COUNT == 2 &&
                 MOTORKA_SPEC_LIGHTS == 3 && MOTORKA_SPEC_SHADOW_LIGHTS == 4 && MOTORKA_SPEC_CONE_LIGHTS == 5 &&
                 MOTORKA_SPEC_EXEMPT_LIGHTS == 6 && MOTORKA_SPEC_TWO_SIDED == 7 &&
-                MOTORKA_SPEC_DIRECTIONAL_LIGHTS == 8);
+                MOTORKA_SPEC_DIRECTIONAL_LIGHTS == 8 && MOTORKA_SPEC_CUBE_LIGHTS == 9);
   desc.specialization.values = {shadingConstant(key.shading), key.deform ? 1u : 0u, key.countFragments ? 1u : 0u,
                                 key.lights, key.shadowLights, key.coneLights, key.exemptLights,
-                                key.twoSided ? 1u : 0u, key.directionalLights};
+                                key.twoSided ? 1u : 0u, key.directionalLights, key.cubeLights};
   desc.vertexBindings = {vertexBinding()};
   desc.vertexAttributes = vertexAttributes();
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST

@@ -16,6 +16,7 @@
 #include "scene/shadow_views.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -82,7 +83,10 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
     glm::uvec4 info(0);
     if (light.shadow == ShadowTechnique::Map) {
       plan.shadowLights |= 1u << plan.perLight.size();
+      if (!light.hasCone()) plan.cubeLights |= 1u << plan.perLight.size();
       std::vector<glm::dmat4> views = shadowViews(light);
+      // Row 0 of P * V has length 1 / tan(half fov).
+      for (const glm::dmat4& m : views) plan.tanHalf.push_back(1.0 / glm::length(glm::dvec3(m[0][0], m[1][0], m[2][0])));
       info = glm::uvec4(uint32_t(plan.views.size()), uint32_t(views.size()), light.hasCone() ? 1u : 0u, 0u);
       plan.views.insert(plan.views.end(), views.begin(), views.end());
     } else if (light.shadow == ShadowTechnique::Planar) {
@@ -96,6 +100,72 @@ ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
                                 std::to_string(MOTORKA_MAX_SHADOW_VIEWS) + ": a point light takes 6, a cone light 1)");
   }
   return plan;
+}
+
+// A point light whose casters fit in one view gets that view instead of its cube (see
+// enclosingView): each caster is drawn once, and its lookups need no face.
+void encloseCasters(ShadowPlan& plan, const std::vector<Light>& lights, const std::vector<glm::dvec3>& casterCorners) {
+  ShadowPlan out;
+  out.planar = plan.planar;
+  out.shadowLights = plan.shadowLights;
+  for (size_t i = 0; i < plan.perLight.size(); ++i) {
+    glm::uvec4 info = plan.perLight[i];
+    const uint32_t first = info.x, count = info.y;
+    std::optional<EnclosingView> one;
+    if ((plan.cubeLights >> i) & 1u) {
+      one = enclosingView(glm::dvec3(lights[i].position) / double(lights[i].position.w), casterCorners);
+    }
+    info.x = uint32_t(out.views.size());
+    if (one) {
+      info.y = 1;
+      out.views.push_back(one->viewProj);
+      out.tanHalf.push_back(one->tanHalf);
+    } else {
+      out.cubeLights |= plan.cubeLights & (1u << i);
+      for (uint32_t v = first; v < first + count; ++v) {
+        out.views.push_back(plan.views[v]);
+        out.tanHalf.push_back(plan.tanHalf[v]);
+      }
+    }
+    out.perLight.push_back(info);
+  }
+  plan = std::move(out);
+}
+
+// The order the shaders want (see MOTORKA_FOR_EACH_LIGHT): lights with a cube of shadow maps
+// first, then those with one view, then the rest; `order[k]` is the scene's index of light k.
+std::vector<uint32_t> shaderLightOrder(const ShadowPlan& plan) {
+  std::vector<uint32_t> order(plan.perLight.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto rank = [&](uint32_t i) { return plan.perLight[i].y == 6 ? 0 : plan.perLight[i].y > 0 ? 1 : 2; };
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return rank(a) < rank(b); });
+  return order;
+}
+
+// The plan with its lights in `order`, their views laid out in that order.
+ShadowPlan reorder(const ShadowPlan& plan, const std::vector<uint32_t>& order) {
+  ShadowPlan out;
+  out.planar = plan.planar;
+  for (uint32_t k = 0; k < order.size(); ++k) {
+    glm::uvec4 info = plan.perLight[order[k]];
+    const uint32_t first = info.x;
+    info.x = uint32_t(out.views.size());
+    for (uint32_t v = first; v < first + info.y; ++v) {
+      out.views.push_back(plan.views[v]);
+      out.tanHalf.push_back(plan.tanHalf[v]);
+    }
+    if (info.y > 0) out.shadowLights |= 1u << k;
+    if (info.y == 6) out.cubeLights |= 1u << k;
+    out.perLight.push_back(info);
+  }
+  return out;
+}
+
+// A mask over the scene's lights as a mask over the shaders' order.
+uint32_t reorderMask(uint32_t mask, const std::vector<uint32_t>& order) {
+  uint32_t out = 0;
+  for (uint32_t k = 0; k < order.size(); ++k) out |= ((mask >> order[k]) & 1u) << k;
+  return out;
 }
 
 bool finite(const glm::vec4& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
@@ -152,9 +222,10 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
   }
   for (size_t i = 0; i < plan.views.size(); ++i) {
     f.shadowViewProj[i] = glm::mat4(plan.views[i] * fromEye);
-    f.shadowLayers[i / 4][int(i % 4)] = layers[i];
+    f.shadowViewInfo[i] = glm::vec4(float(layers[i]), float(2.0 * plan.tanHalf[i] / viewSize), 0.0f, 0.0f);
+    f.shadowViewCrop[i] = plan.crop[i];
   }
-  f.shadowParams = glm::vec4(1.0f / viewSize, scene.planarShadowOpacity, viewSize / allocatedSize, 1.0f / allocatedSize);
+  f.shadowParams = glm::vec4(0.0f, scene.planarShadowOpacity, viewSize / allocatedSize, 1.0f / allocatedSize);
   return f;
 }
 
@@ -344,12 +415,6 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   checkFinite(scene, lights, frame.items);
   ShadowPlan plan = planShadows(scene, lights);
   frame.planar = plan.planar.has_value();
-  frame.shadowViews = plan.views;
-  frame.shadowLights = plan.shadowLights;
-  for (size_t i = 0; i < lights.size(); ++i) {
-    frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
-    frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
-  }
   frame.lights = uint32_t(lights.size());
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
@@ -385,6 +450,35 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     if (item.castsShadow) frame.casters.push_back(d);
   }
   if (plan.planar) frame.planarClip = cameraClip * glm::dmat4(*plan.planar);
+  if (plan.cubeLights != 0) {
+    std::vector<glm::dvec3> corners;
+    for (const Draw& d : frame.casters) {
+      for (int k = 0; k < 8; ++k) {
+        glm::dvec3 p((k & 1) ? d.bounds.hi.x : d.bounds.lo.x, (k & 2) ? d.bounds.hi.y : d.bounds.lo.y,
+                     (k & 4) ? d.bounds.hi.z : d.bounds.lo.z);
+        corners.push_back(glm::dvec3(d.item->M * glm::dvec4(p, 1.0)));
+      }
+    }
+    encloseCasters(plan, lights, corners);
+  }
+  // The lights in the shaders' order, and the masks that name them by index with them.
+  const std::vector<uint32_t> order = shaderLightOrder(plan);
+  plan = reorder(plan, order);
+  {
+    std::vector<Light> ordered;
+    for (uint32_t i : order) ordered.push_back(lights[i]);
+    lights = std::move(ordered);
+  }
+  for (std::vector<Draw>* list : {&frame.opaque, &frame.transparent, &frame.casters}) {
+    for (Draw& d : *list) d.exemptLights = reorderMask(d.exemptLights, order);
+  }
+  for (size_t i = 0; i < lights.size(); ++i) {
+    frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
+    frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
+  }
+  frame.shadowViews = plan.views;
+  frame.shadowLights = uint32_t(std::popcount(plan.shadowLights));  // lights 0 .. n-1 in this order
+  frame.cubeLights = uint32_t(std::popcount(plan.cubeLights));
   planShadowViews(plan, options);
   ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
   const bool mapped = frame.shadowLayers > 0;
@@ -438,10 +532,7 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
   ShadowResolutionRule rule;
   rule.density = options.shadowDensity;
   rule.cap = std::min(kMaxShadowMapSize, ctx.properties().limits.maxImageDimension2D);
-  std::vector<bool> croppable(views, false);  // a point light's cube faces
-  for (const glm::uvec4& info : plan.perLight) {
-    for (uint32_t f = 0; f < info.y; ++f) croppable[info.x + f] = info.z == 0;
-  }
+  plan.crop.assign(views, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
   auto cull = [&](size_t v) {
     frame.viewCasters[v].clear();
     for (uint32_t c = 0; c < frame.casters.size(); ++c) {
@@ -465,28 +556,24 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
       const glm::dmat4 lightClip = frame.shadowViews[v] * r.draw->item->M;
       std::vector<glm::dvec4> planes = r.planes;
       for (const glm::dvec4& p : viewVolume(lightClip)) planes.push_back(p);
-      if (croppable[v]) {
-        for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
-      }
+      for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
       std::vector<glm::dvec3> both = clipBox(r.draw->bounds, planes);
       if (both.empty()) continue;
       inView.add(footprint(lightClip, both));
       onScreen.add(footprint(r.draw->cameraClip, both));
     }
-    double viewArea = 4.0;
-    if (croppable[v]) {
-      if (inView.empty()) {  // its casters shadow nothing that the camera sees
-        frame.viewCasters[v].clear();
-        continue;
-      }
-      // A margin of 3% keeps the PCF taps and the normal offset at the square's rim on the map.
-      NdcRect square = squareAround(inView, 0.03);
-      viewArea = square.area();
-      frame.shadowViews[v] = plan.views[v] = cropTo(square) * frame.shadowViews[v];
-      cull(v);
+    if (inView.empty()) {  // its casters shadow nothing that the camera sees
+      frame.viewCasters[v].clear();
+      continue;
     }
+    // A margin of 3% keeps the PCF taps and the normal offset at the square's rim on the map.
+    NdcRect square = squareAround(inView, 0.03);
+    const double viewArea = square.area(), half = (square.x1 - square.x0) / 2;
+    frame.shadowViews[v] = plan.views[v] = cropTo(square) * frame.shadowViews[v];
+    plan.tanHalf[v] *= half;
+    plan.crop[v] = glm::vec4(float((square.x0 + square.x1) / 2), float((square.y0 + square.y1) / 2), float(half), 0.0f);
+    cull(v);
     sizes.push_back(shadowViewSize(onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, rule));
-    if (getenv("DBG")) fprintf(stderr, "view %zu (%zu casters): A %g f %g S %g\n", v, frame.viewCasters[v].size(), onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, sizes.back());
   }
   frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, rule.cap) : shadowMapSize(sizes, rule);
   // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
@@ -516,6 +603,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.exemptLights = d.exemptLights;
   key.twoSided = !d.item->geometry->closed();
   key.directionalLights = frame.directionalLights;
+  key.cubeLights = frame.cubeLights;
   key.lights = frame.lights;
   return key;
 }

@@ -31,9 +31,12 @@ struct TextureBinding {
 // shadow, if any.
 struct ShadowPlan {
   std::vector<glm::dmat4> views;     // world to light clip space
+  std::vector<double> tanHalf;       // per view: tan of half its field of view (narrowed by a crop)
+  std::vector<glm::vec4> crop;       // per view: its crop's centre (xy) and half side (z) in the whole view
   std::vector<glm::uvec4> perLight;  // LightData.shadow
   std::optional<glm::mat4> planar;
   uint32_t shadowLights = 0;  // bit i: light i has shadow maps
+  uint32_t cubeLights = 0;    // bit i: they are a cube (six views)
 };
 
 struct Renderer::Impl {
@@ -69,8 +72,9 @@ struct Renderer::Impl {
     uint32_t shadowSize = 0;                        // texels per side that the views draw this frame
     std::vector<uint32_t> viewLayer;                // per view: its layer of the maps (drawn views only)
     uint32_t shadowLayers = 0;                      // layers in use: the views drawn
-    uint32_t shadowLights = 0, coneLights = 0;      // bit i: light i has maps / the angle test
-    uint32_t directionalLights = 0;                 // bit i: light i is directional
+    // The lights are in the shaders' order (cube-mapped, single-view mapped, the rest):
+    uint32_t shadowLights = 0, cubeLights = 0;      // lights 0 .. n-1 have maps / a cube of them
+    uint32_t coneLights = 0, directionalLights = 0; // bit i: light i has the angle test / is directional
     glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)

@@ -66,7 +66,7 @@ NdcRect squareAround(const NdcRect& rect, double margin);
 glm::dmat4 cropTo(const NdcRect& square);
 
 constexpr uint32_t kMinShadowMapSize = 32;
-constexpr uint32_t kMaxShadowMapSize = 2048;
+constexpr uint32_t kMaxShadowMapSize = 1024;
 
 struct ShadowResolutionRule {
   double density = 6.0;  // shadow texels per screen pixel, along a line

@@ -29,6 +29,26 @@ std::vector<glm::dmat4> shadowViews(const Light& light, const ShadowMapSettings&
   return views;
 }
 
+std::optional<EnclosingView> enclosingView(const glm::dvec3& light, const std::vector<glm::dvec3>& points,
+                                           const ShadowMapSettings& s, double maxHalfAngle) {
+  if (points.empty()) return std::nullopt;
+  glm::dvec3 axis(0.0);
+  for (const glm::dvec3& p : points) {
+    double d = glm::length(p - light);
+    if (!(d > 1e-9)) return std::nullopt;
+    axis += (p - light) / d;
+  }
+  if (!(glm::length(axis) > 1e-9)) return std::nullopt;  // points all around the light
+  axis = glm::normalize(axis);
+  double half = 0.0;
+  for (const glm::dvec3& p : points) half = std::max(half, std::acos(std::clamp(glm::dot(glm::normalize(p - light), axis), -1.0, 1.0)));
+  half += 0.02;  // a margin: the PCF taps at the rim stay on the map
+  if (!(half <= maxHalfAngle)) return std::nullopt;
+  glm::dvec3 up = std::abs(axis.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  glm::dmat4 P(perspectiveVulkan(float(2 * half), 1.0f, s.nearPlane, s.farPlane, DepthMode::Reversed));
+  return EnclosingView{P * lookAtView(light, light + axis, up), 1.0 / double(P[0][0])};
+}
+
 glm::mat4 planarShadowMatrix(const glm::vec4& plane, const glm::vec4& L) {
   float dot = glm::dot(plane, L);
   glm::mat4 S(0.0f);

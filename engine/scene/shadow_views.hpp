@@ -5,6 +5,7 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 #include <vector>
 
 namespace motorka {
@@ -22,6 +23,17 @@ struct ShadowMapSettings {
 // Throws std::invalid_argument for a directional light (not supported by shadow maps).
 // Built in double precision: the renderer makes them camera-relative before rounding to float.
 std::vector<glm::dmat4> shadowViews(const Light& worldLight, const ShadowMapSettings& settings = {});
+
+// A point light whose casters all lie within a cone of half-angle `maxHalfAngle` around some axis
+// needs no cube: one perspective view along that axis, just wide enough to hold every point
+// (world space), renders each caster once where the cube would render it into every face it
+// crosses. std::nullopt where the points do not fit (or one lies on the light).
+struct EnclosingView {
+  glm::dmat4 viewProj;  // light clip space, reversed-Z
+  double tanHalf;       // tan of half its field of view
+};
+std::optional<EnclosingView> enclosingView(const glm::dvec3& light, const std::vector<glm::dvec3>& points,
+                                           const ShadowMapSettings& settings = {}, double maxHalfAngle = 1.0);
 
 // The seed's planar shadow: S = (P.L) I - L P^T projects every point onto the plane P (n.x + d = 0)
 // along the line from the homogeneous light position L (a point or a direction).

@@ -5,6 +5,7 @@
 #include "gpu/scene_builders.hpp"
 #include "reference/ray_caster.hpp"
 #include "scene/shading_model.hpp"
+#include "scene/shadow_resolution.hpp"
 #include "support/gpu_fixture.hpp"
 
 #include <cmath>
@@ -145,15 +146,49 @@ TEST_P(Shadows, PassesExistOnlyWhenALightCastsShadows) {
   EXPECT_EQ(renderer().lastFrame().shadowViews, 0u);
   EXPECT_EQ(renderer().lastFrame().planarShadows, 0u);
   renderer().render(shadowScene(kFloating, ShadowTechnique::Map), 64, 48);
-  // A point light's cube, of which only the face toward -y sees the sphere (the only caster: the
-  // direction to it is 24 degrees off -y, its angular radius 10): the other five are skipped.
+  // A point light whose only caster (the sphere) lies on one side of it: one view holds it, drawn
+  // once, instead of a cube.
   EXPECT_EQ(renderer().lastFrame().shadowViews, 1u);
-  EXPECT_EQ(renderer().lastFrame().shadowViewsSkipped, 5u);
+  EXPECT_EQ(renderer().lastFrame().shadowViewsSkipped, 0u);
   EXPECT_EQ(renderer().lastFrame().shadowDraws, 1u);
-  EXPECT_EQ(renderer().lastFrame().planarShadows, 0u);
+  EXPECT_GE(renderer().lastFrame().shadowMapSize, kMinShadowMapSize);
   renderer().render(shadowScene(kFloating, ShadowTechnique::Planar), 64, 48);
   EXPECT_EQ(renderer().lastFrame().shadowViews, 0u);
   EXPECT_EQ(renderer().lastFrame().planarShadows, 1u);  // the sphere, flattened
+}
+
+TEST_P(Shadows, CasterOnEverySideGetsACubeWithOnlyTheFacesThatSeeCasters) {
+  // Spheres left and right of a point light: one view cannot hold them, so the light gets a cube.
+  // Casters are culled by their boxes, which reach from each side face into the face toward -y:
+  // faces +x, -x and -y are drawn (four caster draws), +y, +z and -z are skipped (the ground does
+  // not cast). Each sphere's
+  // shadow falls on the ground away from the light: the pixel under it is darker than the lit
+  // frame's, and a pixel where no caster is stays as lit as without shadows.
+  ShadowSetup s{{0, 1.3f, 0}, 0.4f, {0.0f, 2.0f, 0.0f, 1.0f}, {0.0f, 4.0f, 7.0f}, {0.0f, 0.0f, 0.0f}};
+  Scene with = shadowScene(s, ShadowTechnique::Map), without = shadowScene(s, ShadowTechnique::None);
+  for (Scene* scene : {&with, &without}) {
+    scene->objects.pop_back();
+    scene->add(sphereAt({-1.5f, 1.2f, 0.0f}, 0.4f, kBall));
+    scene->add(sphereAt({1.5f, 1.2f, 0.0f}, 0.4f, kBall));
+  }
+  Image8 a = renderer().render(with, kW, kH);
+  const render::FrameStats stats = renderer().lastFrame();
+  Image8 b = renderer().render(without, kW, kH);
+  EXPECT_EQ(stats.shadowViews, 3u);
+  EXPECT_EQ(stats.shadowViewsSkipped, 3u);
+  EXPECT_EQ(stats.shadowDraws, 4u);
+  // The ground point under the sphere at x = 1.5 along the ray from the light: the light at
+  // (0, 2, 0) through the sphere's centre (1.5, 1.2, 0) meets y = 0 at x = 3.75.
+  auto pixelOf = [&](glm::dvec3 p) {
+    glm::dvec4 c = glm::dmat4(with.camera.projection()) * glm::dmat4(with.camera.view()) * glm::dvec4(p, 1.0);
+    return glm::uvec2(uint32_t((c.x / c.w * 0.5 + 0.5) * kW), uint32_t((c.y / c.w * 0.5 + 0.5) * kH));
+  };
+  for (double x : {-3.75, 3.75}) {
+    glm::uvec2 p = pixelOf({x, 0.0, 0.0});
+    EXPECT_LT(luminance(a.at(p.x, p.y)), luminance(b.at(p.x, p.y)) - 20) << "no shadow at x = " << x;
+  }
+  glm::uvec2 q = pixelOf({0.0, 0.0, 2.5});  // in front of the light: nothing casts there
+  EXPECT_NEAR(luminance(a.at(q.x, q.y)), luminance(b.at(q.x, q.y)), 2.0);
 }
 
 TEST_P(Shadows, NoAcneOnALitPlane) {
