@@ -24,6 +24,7 @@ int runPeer(const GlobalOptions& global, const BenchOptions& options) {
   ShadingMode mode = parseShading(options.shading);
   if (mode == ShadingMode::Npr) throw std::invalid_argument("the peer workload is gouraud or phong");
   if (!(options.seconds > 0 && options.seconds <= 3600)) throw std::invalid_argument("--seconds must be in (0, 3600]");
+  // Loaded as a closed solid: its back faces are culled, as the peers (vkmark, glmark2) cull them.
   auto mesh = PolygonMesh::load(options.mesh, /*closed=*/true);
   gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx);
@@ -61,9 +62,11 @@ int runPeer(const GlobalOptions& global, const BenchOptions& options) {
     if (frame >= 5) wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - f0).count());
   }
   bench::Summary s = bench::summarize(wall);
-  std::printf("%s, %s, %ux%u, %zu triangles, indexed: %.3f ms per frame median, %.3f ms p95 (%zu frames, %s)\n",
-              options.mesh.c_str(), modeName(mode), size.width, size.height, mesh->data().triangleCount(), s.median, s.p95,
-              s.count, ctx.deviceName().c_str());
+  // The peers draw the same triangles with back faces culled, one frame in flight.
+  std::printf("%s, %s, %ux%u, %zu triangles, %zu vertices, indexed, back faces culled: %.3f ms per frame median, "
+              "%.3f ms p95 (%zu frames, %s)\n",
+              options.mesh.c_str(), modeName(mode), size.width, size.height, mesh->data().triangleCount(),
+              mesh->data().vertices.size(), s.median, s.p95, s.count, ctx.deviceName().c_str());
   return 0;
 }
 

@@ -42,5 +42,8 @@ printf 'v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nf 1 2 5\nf 2 3 5\nf 3 4
 "$motorka" bench --mesh "$dir/pyramid.obj" --size 320x240 --shading gouraud --seconds 1 >"$dir/peer" \
   || fail "the peer workload failed"
 grep -qE "ms per frame median" "$dir/peer" || fail "the peer workload does not print ms per frame"
+# Four side faces and a quad base (two triangles) on five corners (the OBJ has no normals, so
+# the smooth normals keep one vertex per corner).
+grep -qE ", 6 triangles, 5 vertices," "$dir/peer" || fail "the peer workload does not print its triangle and vertex counts"
 cat "$dir/peer"
 echo "bench: all checks passed"
