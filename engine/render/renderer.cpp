@@ -395,6 +395,10 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
       key.topology = d.mesh->topology;
       key.depthFormat = kShadowFormat;
       key.deform = d.item->wave.has_value();
+      // A closed solid's nearest surface seen from the light is a front face, so its back faces
+      // cannot change the map: culled, they cost no binning or rasterization.
+      key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
+      key.mirrored = key.cullBack && mirrors(d.item->M);
       draw(cmd, d, pipelines->get(key), frame.shadowViews[view] * d.item->M, bound, boundTexture);
       ++stats.shadowDraws;
     }
