@@ -254,8 +254,8 @@ TEST_P(Shadows, NoContactGapUnderARestingSphere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ImageSizes, Shadows, ::testing::Values(ImageSize{320, 240}, ImageSize{640, 480}, ImageSize{1280, 720}),
-                         [](const ::testing::TestParamInfo<ImageSize>& info) {
-                           return std::to_string(info.param.w) + "x" + std::to_string(info.param.h);
+                         [](const ::testing::TestParamInfo<ImageSize>& size) {
+                           return std::to_string(size.param.w) + "x" + std::to_string(size.param.h);
                          });
 
 }  // namespace
