@@ -2,8 +2,10 @@
 // a cone light has one perspective view along its axis; a point light has one view that holds
 // all its casters where they fit in one, else six 90-degree views, the faces of a cube, chosen by
 // the major axis of the direction from the light. Depth is
-// reversed-Z like the camera's, so a point is lit when its depth is >= the stored one. 3x3 taps
-// of the comparison sampler (PCF) soften the edge by about a texel. Only drawn views have a layer.
+// reversed-Z like the camera's, so a point is lit when its depth is >= the stored one. 2x2 taps
+// of the comparison sampler half a texel apart, each filtered over 2x2 texels (PCF), soften the
+// edge over 3x3 texels. (3x3 taps a texel apart cost 10% more of a LuxoGrandpa frame and were no
+// closer to the exact shadow once the maps had several texels per pixel.) Only drawn views have a layer.
 
 // Light i's shadow factor, 1: lit, 0: in shadow, between: the edge. `first` is its first view
 // (see MOTORKA_FOR_EACH_LIGHT), `cube` whether it has six. N: the unit normal at worldPos.
@@ -50,12 +52,12 @@ float shadowFactor(uint i, uint first, bool cube, vec3 worldPos, vec3 N) {
   float step = frame.shadowParams.w, lit = 0.0;
   vec2 at = uv * frame.shadowParams.z;
   vec2 lo = vec2(0.5 * step), hi = vec2(frame.shadowParams.z - 0.5 * step);
-  for (int y = -1; y <= 1; ++y) {
-    for (int x = -1; x <= 1; ++x) {
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 2; ++x) {
       // textureGrad works in the vertex stage too (Gouraud); the map has one level.
-      vec2 tap = clamp(at + vec2(x, y) * step, lo, hi);
+      vec2 tap = clamp(at + (vec2(x, y) - 0.5) * step, lo, hi);
       lit += textureGrad(shadowMaps, vec4(tap, info.x, ndc.z), vec2(0.0), vec2(0.0));
     }
   }
-  return max(lit / 9.0, skipped);
+  return max(lit / 4.0, skipped);
 }
