@@ -553,8 +553,8 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
       const Draw& d = frame.casters[c];
       casters.add(footprint(frame.shadowViews[v] * d.item->M, d.bounds));
     }
-    // The part of each receiver that the camera and this view both see (and, in a cube face, that
-    // lies where the casters are): its rectangle on screen against its rectangle in the view.
+    // The part of each receiver that the camera and this view both see and that lies where the
+    // casters are: its rectangle on screen against its rectangle in the view.
     NdcRect inView, onScreen;
     for (const Receiver& r : receivers) {
       const glm::dmat4 lightClip = frame.shadowViews[v] * r.draw->item->M;
@@ -579,7 +579,9 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
     cull(v);
     sizes.push_back(shadowViewSize(onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, rule));
   }
-  frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, rule.cap) : shadowMapSize(sizes, rule);
+  // A size the caller fixes is bounded by the device alone; the rule's by its cap.
+  frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, ctx.properties().limits.maxImageDimension2D)
+                                               : shadowMapSize(sizes, rule);
   // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
   for (glm::uvec4& info : plan.perLight) {
     for (uint32_t f = 0; f < info.y; ++f) info.w |= frame.viewCasters[info.x + f].empty() ? 1u << f : 0u;
