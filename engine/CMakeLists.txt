@@ -11,6 +11,19 @@ target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(meshoptimizer REQUIRED)
 target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOBJ meshoptimizer::meshoptimizer motorka_warnings)
 
+# Scene files (docs/scenes.md): reading with positions, writing, building a Scene. The fuzz build
+# compiles the same list into its target, instrumented.
+set(MOTORKA_SCENE_FILE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/located_json.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_writer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_builder.cpp
+  CACHE INTERNAL "")
+# The built-in LuxoGrandpa is scenes/luxo.json, compiled in (configure_file re-runs when it changes).
+file(READ ${PROJECT_SOURCE_DIR}/scenes/luxo.json MOTORKA_LUXO_JSON)
+configure_file(scene_file/builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
+
 add_library(motorka_scene STATIC
   scene/camera.cpp
   scene/transform.cpp
@@ -22,8 +35,14 @@ add_library(motorka_scene STATIC
   scene/shadow_views.cpp
   scene/shadow_resolution.cpp
   scene/adaptive_tessellation.cpp
-  scene/texture.cpp)
-target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image PRIVATE motorka_warnings)
+  scene/texture.cpp
+  scene/animation.cpp
+  scene/animated_object.cpp
+  ${MOTORKA_SCENE_FILE_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
+target_include_directories(motorka_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE motorka_warnings)
 
 add_library(motorka_image STATIC image/image.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -61,29 +61,53 @@ double boundingRadius(const Geometry& g) {
   return r;
 }
 
+
+// The N that keeps draw `d`'s chord error (and, for Gouraud, its highlight loss) under `target`.
+AdaptiveChoice chooseTessellation(const Scene& scene, const DrawItem& d, double focalPixels, double target) {
+  glm::dvec3 centre(d.M[3]);
+  double scale = std::max({glm::length(glm::dvec3(d.M[0])), glm::length(glm::dvec3(d.M[1])), glm::length(glm::dvec3(d.M[2]))});
+  double radius = boundingRadius(*d.geometry) * scale;
+  double distance = std::max(glm::length(centre - scene.camera.eye) - radius, double(scene.camera.nearPlane));
+  double radiusPixels = radius / distance * focalPixels;
+  // A flat surface has no chord error; only per-vertex lighting asks it for vertices.
+  const auto* surface = dynamic_cast<const SurfaceGeometry*>(d.geometry.get());
+  const bool flat = surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
+  int n = flat ? kMinAdaptiveN : chordTessellation(radiusPixels, target);
+  if (d.shading == ShadingMode::Gouraud) n = std::max(n, highlightTessellation(d.material.shininess, target));
+  return {d.name, radiusPixels, n};
+}
+
+double focalPixels(const Scene& scene, uint32_t height) {
+  return double(height) / 2.0 / std::tan(double(scene.camera.fov) / 2.0);
+}
+
 }  // namespace
 
 std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uint32_t height, double target) {
   std::vector<AdaptiveChoice> choices;
-  const double focalPixels = double(height) / 2.0 / std::tan(double(scene.camera.fov) / 2.0);
   (void)width;
-  std::vector<DrawItem> draws = scene.collectDraws();
-  for (const DrawItem& d : draws) {
+  for (const DrawItem& d : scene.collectDraws()) {
     auto* object = const_cast<Object*>(d.object);  // the scene is ours to change; draws only point into it
     int reference = currentTessellation(*d.geometry);
     if (reference == 0) continue;
-    glm::dvec3 centre(d.M[3]);
-    double scale = std::max({glm::length(glm::dvec3(d.M[0])), glm::length(glm::dvec3(d.M[1])), glm::length(glm::dvec3(d.M[2]))});
-    double radius = boundingRadius(*d.geometry) * scale;
-    double distance = std::max(glm::length(centre - scene.camera.eye) - radius, double(scene.camera.nearPlane));
-    double radiusPixels = radius / distance * focalPixels;
-    // A flat surface has no chord error; only per-vertex lighting asks it for vertices.
-    const auto* surface = dynamic_cast<const SurfaceGeometry*>(d.geometry.get());
-    const bool flat = surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
-    int n = flat ? kMinAdaptiveN : chordTessellation(radiusPixels, target);
-    if (d.shading == ShadingMode::Gouraud) n = std::max(n, highlightTessellation(d.material.shininess, target));
-    object->geometry = retessellate(*d.geometry, n, reference);
-    choices.push_back({d.name, radiusPixels, n});
+    AdaptiveChoice choice = chooseTessellation(scene, d, focalPixels(scene, height), target);
+    object->geometry = retessellate(*d.geometry, choice.n, reference);
+    choices.push_back(choice);
+  }
+  return choices;
+}
+
+std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height) {
+  std::vector<AdaptiveChoice> choices;
+  for (const DrawItem& d : scene.collectDraws()) {
+    auto* object = const_cast<Object*>(d.object);
+    int reference = currentTessellation(*d.geometry);
+    if (!object->targetError || reference == 0) continue;
+    AdaptiveChoice choice = chooseTessellation(scene, d, focalPixels(scene, height), *object->targetError);
+    // The mesh is rebuilt (and uploaded again) only when its N changes.
+    auto retessellated = retessellate(*d.geometry, choice.n, reference);
+    if (currentTessellation(*retessellated) != reference) object->geometry = retessellated;
+    choices.push_back(choice);
   }
   return choices;
 }

@@ -25,4 +25,8 @@ struct AdaptiveChoice {
 // Returns each object's choice.
 std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uint32_t height, double target);
 
+// The same for the objects that carry their own target (Object::targetError, from scene files),
+// at a frame `height` pixels high; the others keep their tessellation.
+std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height);
+
 }  // namespace motorka

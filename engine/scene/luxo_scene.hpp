@@ -6,12 +6,13 @@
 // point light at its focus. Each joint is a transform node (its sphere and the next rod are its
 // children), so a rod's scale does not squash what hangs from it.
 //
-// Joint motion (angles in radians, t in seconds), about axes that are not coordinate axes:
-//   joint 1 turns:  axis normalize(0.15, 1, 0.1),   angle = 0.45 t          (full turns)
-//   joint 2 swings: axis normalize(1, 0.25, 0.35),  angle = 0.55 + 0.35 sin(0.8 t)
-//   joint 3 swings: axis normalize(0.3, 0.2, 1),    angle = 2.0 + 0.3 sin(1.3 t + 1)
+// The scene is the file scenes/luxo.json (compiled in): one source of truth. Its joint motion
+// (angles in degrees, t in seconds), about axes that are not coordinate axes:
+//   joint 1 turns:  axis (0.15, 1, 0.1),   angle = 25.8 t                          (full turns)
+//   joint 2 swings: axis (1, 0.25, 0.35),  angle = 31.5 + 20 sin(2 pi t / 7.85)
+//   joint 3 swings: axis (0.3, 0.2, 1),    angle = 114.6 + 17.2 sin(2 pi t / 4.83 + 57.3 deg)
 // Joints 2 and 3 swing rather than spin so the lamp never dips into the ground.
-// The camera orbits the lamp at 0.25 rad/s.
+// The camera orbits the lamp at 14.3 degrees per second.
 #include "scene/scene.hpp"
 
 namespace motorka {
@@ -30,6 +31,8 @@ struct LuxoOptions {
   bool glass = false;  // a translucent glass pane stands on the ground beside the lamp
 };
 
+// scenes/luxo.json at options.tessellation, with the options applied: the second light's shadow
+// technique, the lamp's shadow, the glass pane shown or not, posed at options.time.
 Scene makeLuxoScene(const LuxoOptions& options = {});
 
 // The names of the objects, for tests and tools.
@@ -44,19 +47,5 @@ inline constexpr const char* kGlass = "glass";
 inline constexpr size_t kLampLight = 0;    // index of the light at the shade's focus
 inline constexpr size_t kSecondLight = 1;  // the other point light
 }  // namespace luxo
-
-// A joint of the lamp: a transform node whose rotation angle is a closed-form function of time,
-// so any frame can be rendered on its own (frames are independent and deterministic).
-class Joint final : public Object {
- public:
-  enum class Motion { Turn, Swing };
-  Joint(Motion motion, glm::vec3 axis, float base, float speed, float amplitude = 0.0f, float phase = 0.0f);
-  void animate(double t0, double t1) override;
-  float angleAt(double t) const;
-
- private:
-  Motion motion_;
-  float base_, speed_, amplitude_, phase_;
-};
 
 }  // namespace motorka

@@ -10,6 +10,7 @@ struct Material {
   glm::vec3 ks{0.0f};
   float shininess = 1.0f;
   float alpha = 1.0f;  // 1: opaque
+  bool operator==(const Material&) const = default;
 };
 
 }  // namespace motorka

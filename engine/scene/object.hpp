@@ -58,6 +58,8 @@ class Object {
   bool castsShadow = true;    // opaque objects cast shadows in shadow maps and planar shadows
   bool planarShadowReceiver = false;  // the surface that planar shadows fall on (the ground)
   std::optional<FlagWave> wave;  // set: the geometry is the flag's (u, v) grid, waved on the GPU
+  // Set: the surface is tessellated for this error in pixels at the frame's size (applyTargetErrors).
+  std::optional<double> targetError;
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;
 

@@ -53,10 +53,11 @@ std::vector<Light> Scene::resolveLights() const {
     }
     if (!found) throw std::invalid_argument("a light is mounted on an object that is not in the scene");
     glm::dvec4 position = M * glm::dvec4(light.mount.localPosition);
+    light.position = glm::vec4(position);
+    if (!light.hasCone() || position.w == 0.0) continue;  // no cone to carry along
     glm::dvec3 focus = glm::dvec3(position) / position.w;
     glm::dvec3 axis = glm::normalize(glm::dvec3(M * glm::dvec4(glm::dvec3(light.mount.localAxis), 0.0)));
     glm::dvec3 rim(M * glm::dvec4(glm::dvec3(light.mount.localRim), 1.0));
-    light.position = glm::vec4(position);
     light.coneAxis = glm::vec3(axis);
     light.coneCos = float(glm::dot(glm::normalize(rim - focus), axis));
   }

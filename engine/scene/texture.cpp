@@ -1,18 +1,28 @@
 #include "scene/texture.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace motorka {
 
-std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY) {
+namespace {
+
+std::array<uint8_t, 4> rgba8(glm::vec3 c) {
+  auto byte = [](float x) { return uint8_t(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f)); };
+  return {byte(c.r), byte(c.g), byte(c.b), 255};
+}
+
+}  // namespace
+
+std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY, glm::vec3 first, glm::vec3 second) {
   if (cellsX < 1 || cellsY < 1) throw std::invalid_argument("a checkerboard needs at least one cell each way");
   auto texture = std::make_shared<Texture>();
   texture->name = "checkerboard";
   texture->image = Image8(uint32_t(cellsX), uint32_t(cellsY));
   for (uint32_t y = 0; y < uint32_t(cellsY); ++y) {
     for (uint32_t x = 0; x < uint32_t(cellsX); ++x) {
-      bool yellow = ((x ^ y) & 1u) == 0;
-      texture->image.set(x, y, yellow ? std::array<uint8_t, 4>{255, 255, 0, 255} : std::array<uint8_t, 4>{0, 0, 255, 255});
+      texture->image.set(x, y, ((x ^ y) & 1u) == 0 ? rgba8(first) : rgba8(second));
     }
   }
   texture->filter = TextureFilter::Nearest;

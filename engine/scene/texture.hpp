@@ -2,6 +2,8 @@
 // A texture as the scene describes it: pixels plus how to sample them. The renderer uploads it.
 #include "image/image.hpp"
 
+#include <glm/vec3.hpp>
+
 #include <memory>
 #include <string>
 
@@ -20,9 +22,9 @@ struct Texture {
   bool mipmaps = false;  // build the full mip chain on upload
 };
 
-// The course's procedural checkerboard: cellsX x cellsY cells, yellow (1,1,0) and blue (0,0,1),
-// one texel per cell, sampled nearest.
-std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY);
+// The course's procedural checkerboard: cellsX x cellsY cells, yellow (1,1,0) and blue (0,0,1)
+// unless told other colours (components in [0, 1]), one texel per cell, sampled nearest.
+std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY, glm::vec3 first = {1, 1, 0}, glm::vec3 second = {0, 0, 1});
 
 // A PNG or JPEG file (stb_image). Trilinear filtering with mipmaps unless told otherwise.
 std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter = TextureFilter::Trilinear);

@@ -17,15 +17,16 @@ glm::dmat4 rotation(const glm::vec3& axis, float angle) {
 
 glm::dmat4 Transform::matrix() const {
   const glm::dmat4 I(1.0);
-  return glm::translate(I, translation) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale));
+  return glm::translate(I, translation + pivot) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale)) *
+         glm::translate(I, -pivot);
 }
 
 glm::dmat4 Transform::inverse() const {
   // The inverse of a rotation is its transpose; a zero scale has no inverse and gives infinity,
   // which the caller must not ask for (the scene refuses zero scales until the cofactor path).
   const glm::dmat4 I(1.0);
-  return glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
-         glm::translate(I, -translation);
+  return glm::translate(I, pivot) * glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
+         glm::translate(I, -(translation + pivot));
 }
 
 glm::dmat3 normalMatrix(const glm::dmat4& M) {

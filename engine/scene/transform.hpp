@@ -2,6 +2,7 @@
 // An object's own transformation: scale, rotation by an angle about an axis, translation.
 // The seed writes row vectors, M = S*R*T; with GLM's column vectors the same map is M = T*R*S,
 // and Minv = S^-1 * R^-1 * T^-1 is composed from the inverse factors, never by inverting M.
+// A pivot moves the centre of scaling and rotation: M = T * T(pivot) * R * S * T(-pivot).
 // Both are built in double precision: deep trees compose many of them, and M * Minv stays I to
 // about 1e-12; the renderer rounds to float once, at upload.
 #include <glm/mat3x3.hpp>
@@ -15,6 +16,7 @@ struct Transform {
   glm::vec3 axis{0.0f, 0.0f, 1.0f};  // need not be unit length; a zero axis means no rotation
   float angle = 0.0f;                // radians, counter-clockwise about `axis`
   glm::dvec3 translation{0.0};  // double: objects far from the origin stay where they are put
+  glm::dvec3 pivot{0.0};        // the point (in the object's own frame) that S and R keep fixed
 
   glm::dmat4 matrix() const;
   glm::dmat4 inverse() const;

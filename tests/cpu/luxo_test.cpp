@@ -10,15 +10,17 @@
 namespace motorka {
 namespace {
 
-// The shade's world matrix computed step by step from the documented constants (luxo_scene.hpp),
-// with GLM alone: an independent check of Object's composition and Scene::resolveLights.
+// The shade's world matrix computed step by step from the documented constants (luxo_scene.hpp,
+// degrees as scenes/luxo.json writes them), with GLM alone: an independent check of the scene
+// file's tracks, Object's composition and Scene::resolveLights.
 glm::dmat4 shadeMatrixByHand(double t) {
   const glm::dmat4 I(1.0);
-  auto R = [&](glm::dvec3 axis, double angle) { return glm::rotate(I, angle, glm::normalize(axis)); };
+  auto R = [&](glm::dvec3 axis, double degrees) { return glm::rotate(I, glm::radians(degrees), glm::normalize(axis)); };
+  const double pi = 3.14159265358979323846;
   auto T = [&](double x, double y, double z) { return glm::translate(I, glm::dvec3(x, y, z)); };
-  glm::dmat4 joint1 = T(0, 0.3, 0) * R({0.15, 1, 0.1}, 0.45 * t);
-  glm::dmat4 joint2 = T(0, 1.6, 0) * R({1, 0.25, 0.35}, 0.55 + 0.35 * std::sin(0.8 * t));
-  glm::dmat4 joint3 = T(0, 1.4, 0) * R({0.3, 0.2, 1}, 2.0 + 0.3 * std::sin(1.3 * t + 1.0));
+  glm::dmat4 joint1 = T(0, 0.3, 0) * R({0.15, 1, 0.1}, 25.8 * t);
+  glm::dmat4 joint2 = T(0, 1.6, 0) * R({1, 0.25, 0.35}, 31.5 + 20 * std::sin(2 * pi * t / 7.85));
+  glm::dmat4 joint3 = T(0, 1.4, 0) * R({0.3, 0.2, 1}, 114.6 + 17.2 * std::sin(2 * pi * t / 4.83 + glm::radians(57.3)));
   glm::dmat4 shade = T(0, 0.05, 0) * glm::scale(I, glm::dvec3(0.4));
   return joint1 * joint2 * joint3 * shade;
 }

@@ -1,0 +1,42 @@
+#pragma once
+// JSON parsed by nlohmann-json, with where each value and each key began in the text, so that
+// errors found later (a wrong type, a value out of range) can name their line and column.
+// Paths are written as the error lines show them: objects[2].transform.axis.
+#include "scene_file/scene_file_error.hpp"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unordered_map>
+
+namespace motorka::scenefile {
+
+struct TextPosition {
+  int line = 1, column = 1;
+};
+
+class LocatedJson {
+ public:
+  // Throws SceneFileError (named `file`) for malformed JSON, a duplicate key or a number that
+  // does not fit a double.
+  static LocatedJson parse(const std::string& text, const std::string& file);
+
+  const nlohmann::json& root() const { return root_; }
+  const std::string& file() const { return file_; }
+  // Where the value at `path` began (for an unknown path, the start of the file).
+  TextPosition valueAt(const std::string& path) const;
+  // Where the key that names `path` began (a value in an object); else where the value began.
+  TextPosition keyAt(const std::string& path) const;
+  TextPosition positionOf(size_t offset) const;
+
+ private:
+  std::string file_, text_;
+  nlohmann::json root_;
+  std::unordered_map<std::string, size_t> values_, keys_;
+  friend class LocatingSax;
+};
+
+// "objects" + "[2]" / ".axis"; keys that are not identifiers are quoted: materials["my metal"].
+std::string childPath(const std::string& parent, const std::string& key);
+std::string childPath(const std::string& parent, size_t index);
+
+}  // namespace motorka::scenefile

@@ -1,0 +1,243 @@
+#include "scene_file/scene_builder.hpp"
+
+#include "geometry/polygon_mesh.hpp"
+#include "geometry/surfaces.hpp"
+#include "scene/animated_object.hpp"
+#include "scene_file/scene_file_error.hpp"
+#include "scene_file/scene_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <map>
+#include <numbers>
+
+namespace motorka::scenefile {
+namespace {
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+// A track in the file's degrees as the engine's radians: every value scales, the phase is an angle.
+Track<double> angleTrack(Track<double> t) {
+  t.value = radians(t.value);
+  t.rate = radians(t.rate);
+  t.amplitude = radians(t.amplitude);
+  for (auto& k : t.keys) k.value = radians(k.value);
+  t.phase = radians(t.phase);
+  return t;
+}
+template <class T>
+Track<T> phaseInRadians(Track<T> t) {
+  t.phase = radians(t.phase);
+  return t;
+}
+
+[[noreturn]] void failAt(const SourceRef& at, const std::string& message) {
+  throw SceneFileError(at.file, at.line, at.column, at.path, message);
+}
+
+class Builder {
+ public:
+  Builder(const SceneDescription& d, std::filesystem::path base, const BuildOptions& options)
+      : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)) {}
+
+  Scene build();
+
+ private:
+  std::unique_ptr<Object> object(const ObjectDesc& o);
+  std::shared_ptr<const Geometry> geometry(const GeometryDesc& g);
+  std::shared_ptr<const Texture> texture(const TextureDesc& t);
+  Light light(const LightDesc& l);
+
+  const SceneDescription& d_;
+  std::filesystem::path base_;
+  int n_;
+  std::vector<std::pair<GeometryDesc, std::shared_ptr<const Geometry>>> geometries_;
+  std::vector<std::pair<TextureDesc, std::shared_ptr<const Texture>>> textures_;
+  std::map<std::string, const Object*> byName_;
+};
+
+std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described) {
+  GeometryDesc g = described;
+  auto [n, m] = defaultTessellation(g.surface, g.n, g.m, n_);
+  g.n = n;
+  g.m = m;
+  for (const auto& [key, made] : geometries_) {
+    if (key == g) return made;  // the same surface: one mesh, uploaded once
+  }
+  std::shared_ptr<const Geometry> made;
+  auto surface = [&](std::shared_ptr<const ParamSurface> s, bool closed) {
+    return std::make_shared<SurfaceGeometry>(std::move(s), n, m, g.closed.value_or(closed));
+  };
+  switch (g.surface) {
+    case SurfaceKind::Sphere: made = surface(std::make_shared<Sphere>(), true); break;
+    case SurfaceKind::Plane: made = surface(std::make_shared<Plane>(), false); break;
+    case SurfaceKind::Disc: made = surface(std::make_shared<Disc>(), false); break;
+    case SurfaceKind::Cylinder: made = surface(std::make_shared<Cylinder>(), false); break;
+    case SurfaceKind::ClosedCylinder: {
+      auto c = makeClosedCylinder(n, m);
+      made = g.closed.value_or(true) ? std::shared_ptr<const Geometry>(c)
+                                     : std::make_shared<CompositeGeometry>(c->parts(), false);
+      break;
+    }
+    case SurfaceKind::Paraboloid: made = surface(std::make_shared<Paraboloid>(g.rim), false); break;
+    case SurfaceKind::Torus: made = surface(std::make_shared<Torus>(g.majorRadius, g.minorRadius), true); break;
+    case SurfaceKind::Flag:
+      made = surface(std::make_shared<Flag>(FlagShape{g.width, g.height, g.amplitude, g.waveNumber}), false);
+      break;
+    case SurfaceKind::Mesh:
+      try {
+        made = PolygonMesh::load((base_ / g.mesh).string(), g.closed.value_or(false));
+      } catch (const std::exception& e) {
+        failAt(g.meshAt, std::string("cannot load the mesh: ") + e.what());
+      }
+      break;
+  }
+  geometries_.emplace_back(g, made);
+  return made;
+}
+
+std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
+  for (const auto& [key, made] : textures_) {
+    if (key == t) return made;
+  }
+  static const TextureFilter filters[] = {TextureFilter::Nearest, TextureFilter::Linear, TextureFilter::Trilinear};
+  std::shared_ptr<Texture> made;
+  if (t.kind == TextureKind::Checkerboard) {
+    made = makeCheckerboard(t.cells.x, t.cells.y, glm::vec3(t.first), glm::vec3(t.second));
+    if (t.filter) made->filter = filters[int(*t.filter)];
+    made->mipmaps = made->filter == TextureFilter::Trilinear;
+  } else {
+    try {
+      made = loadTexture((base_ / t.image).string(), filters[int(t.filter.value_or(FilterKind::Trilinear))]);
+    } catch (const std::exception& e) {
+      failAt(t.imageAt, std::string("cannot load the texture: ") + e.what());
+    }
+  }
+  textures_.emplace_back(t, made);
+  return made;
+}
+
+std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
+  auto object = std::make_unique<AnimatedObject>();
+  object->name = o.name;
+  object->material = std::holds_alternative<Material>(o.material) ? std::get<Material>(o.material)
+                                                                  : d_.materials.at(std::get<std::string>(o.material));
+  object->shading = o.shading.value_or(d_.shading);
+  object->visible = o.visible;
+  object->castsShadow = o.castsShadow;
+  object->planarShadowReceiver = o.receivesPlanarShadow;
+  if (o.texture) object->texture = texture(*o.texture);
+  if (o.geometry) {
+    object->geometry = geometry(*o.geometry);
+    if (o.geometry->error) object->targetError = o.geometry->error;
+    else if (d_.targetError && !o.geometry->n && !o.geometry->m) object->targetError = d_.targetError;
+    if (o.geometry->surface == SurfaceKind::Flag) {
+      const GeometryDesc& g = *o.geometry;
+      Track<double> phase = angleTrack(g.phase);
+      object->wave = FlagWave{FlagShape{g.width, g.height, g.amplitude, g.waveNumber}, phase.at(0.0)};
+      if (phase.animated()) object->wavePhase = phase;
+    }
+  }
+  const TransformDesc& t = o.transform;
+  object->transform.axis = glm::vec3(t.axis);
+  object->transform.pivot = t.pivot;
+  object->transform.scale = glm::vec3(t.scale.at(0.0));
+  object->transform.angle = float(angleTrack(t.angle).at(0.0));
+  object->transform.translation = t.translation.at(0.0);
+  if (t.scale.animated()) object->tracks.scale = phaseInRadians(t.scale);
+  if (t.angle.animated()) object->tracks.angle = angleTrack(t.angle);
+  if (t.translation.animated()) object->tracks.translation = phaseInRadians(t.translation);
+  if (!o.name.empty()) byName_[o.name] = object.get();
+  for (const ObjectDesc& child : o.children) object->add(this->object(child));
+  return object;
+}
+
+Light Builder::light(const LightDesc& l) {
+  Light light;
+  light.La = glm::vec3(l.ambient);
+  light.Le = glm::vec3(l.emission);
+  light.position = glm::vec4(l.position);
+  light.shadow = l.shadow;
+  if (!l.housing.empty()) light.mount.housing = byName_.at(l.housing);
+  const glm::dvec3 at(l.position);
+  if (l.cone) {
+    const glm::dvec3 axis = glm::normalize(l.cone->axis);
+    glm::dvec3 rim;
+    if (l.cone->rim) {
+      rim = *l.cone->rim;
+    } else {
+      // A point on the rim at the cone's angle: along the axis, turned towards a perpendicular.
+      glm::dvec3 other = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+      glm::dvec3 perpendicular = glm::normalize(glm::cross(axis, other));
+      const double a = radians(*l.cone->angle);
+      rim = at + std::cos(a) * axis + std::sin(a) * perpendicular;
+    }
+    light.coneAxis = glm::vec3(axis);
+    light.coneCos = l.cone->angle ? float(std::cos(radians(*l.cone->angle))) : float(glm::dot(glm::normalize(rim - at), axis));
+    light.coneTest = l.cone->test;
+    light.mount.localAxis = glm::vec3(l.cone->axis);
+    light.mount.localRim = glm::vec3(rim);
+  }
+  if (!l.mount.empty()) {
+    light.mount.object = byName_.at(l.mount);
+    light.mount.localPosition = glm::vec4(l.position);
+  }
+  return light;
+}
+
+Scene Builder::build() {
+  Scene scene;
+  scene.clearColor = glm::vec4(d_.clearColor);
+  const CameraDesc& c = d_.camera;
+  scene.camera.eye = c.eye;
+  scene.camera.lookat = c.lookat;
+  scene.camera.up = glm::vec3(c.up);
+  scene.camera.fov = float(radians(c.fov));
+  scene.camera.nearPlane = float(c.nearPlane);
+  scene.camera.farPlane = float(c.farPlane);
+  if (c.orbit) {
+    const OrbitDesc& o = *c.orbit;
+    scene.orbit = CameraOrbit{glm::vec3(o.centre), float(o.radius), float(o.height), float(radians(o.speed)), float(radians(o.phase))};
+  }
+  scene.shadowPlane = glm::vec4(d_.shadowPlane);
+  scene.planarShadowOpacity = float(d_.planarShadowOpacity);
+  for (const ObjectDesc& o : d_.objects) scene.add(object(o));
+  for (const LightDesc& l : d_.lights) scene.lights.push_back(light(l));
+  scene.animate(0.0, 0.0);
+  return scene;
+}
+
+}  // namespace
+
+std::pair<int, int> defaultTessellation(SurfaceKind surface, std::optional<int> n, std::optional<int> m, int sceneN) {
+  auto quarter = [](int k) { return std::max(1, k / 4); };
+  switch (surface) {
+    case SurfaceKind::Disc:  // rings outwards, segments around
+      if (!n && !m) return {quarter(sceneN), sceneN};
+      return {n.value_or(quarter(m.value_or(0))), m.value_or(n.value_or(1) * 4)};
+    case SurfaceKind::ClosedCylinder: {  // segments around, strips along the side
+      int around = n.value_or(sceneN);
+      return {around, m.value_or(quarter(around))};
+    }
+    case SurfaceKind::Torus:
+    case SurfaceKind::Flag: {
+      int first = n.value_or(sceneN);
+      return {first, m.value_or(2 * first)};
+    }
+    default: {
+      int first = n.value_or(sceneN);
+      return {first, m.value_or(first)};
+    }
+  }
+}
+
+Scene buildScene(const SceneDescription& description, const std::string& baseDir, const BuildOptions& options) {
+  return Builder(description, baseDir, options).build();
+}
+
+Scene loadSceneFile(const std::string& path, const BuildOptions& options) {
+  return buildScene(readSceneFile(path), std::filesystem::path(path).parent_path().string(), options);
+}
+
+}  // namespace motorka::scenefile
