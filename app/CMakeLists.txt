@@ -8,7 +8,8 @@ add_executable(motorka
   bench_engine_costs.cpp
   bench_reports.cpp
   bench_peer.cpp
-  options.cpp)
+  options.cpp
+  scene_source.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(motorka PRIVATE motorka_render motorka_reference motorka_bench CLI11::CLI11 glfw
                       nlohmann_json::nlohmann_json motorka_warnings)

@@ -7,6 +7,8 @@
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
+#include "scene_file/scene_reader.hpp"
+#include "scene_source.hpp"
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <optional>
 #include <filesystem>
 #include <stdexcept>
 
@@ -64,8 +67,10 @@ struct Window {
 // What the user changes while the demo runs.
 struct DemoState {
   ShadingMode shading = ShadingMode::Phong;
+  bool shadingChosen = false;  // by --shading or a key; else a file's own
   int tessellation = 32;
-  ShadowTechnique shadows = ShadowTechnique::Map;
+  bool tessellationChosen = false;  // by --tess or +/-; else a file's own N
+  std::optional<ShadowTechnique> shadows;  // unset: the scene's own (luxo: maps)
   bool paused = false, rebuild = true, screenshot = false;
   double yaw = 0.0, pitch = 0.0, zoom = 1.0;
   bool dragging = false;
@@ -84,25 +89,27 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
   auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
   switch (key) {
     case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    case GLFW_KEY_1: s.shading = ShadingMode::Gouraud; break;
-    case GLFW_KEY_2: s.shading = ShadingMode::Phong; break;
-    case GLFW_KEY_3: s.shading = ShadingMode::Npr; break;
+    case GLFW_KEY_1: s.shading = ShadingMode::Gouraud, s.shadingChosen = true; break;
+    case GLFW_KEY_2: s.shading = ShadingMode::Phong, s.shadingChosen = true; break;
+    case GLFW_KEY_3: s.shading = ShadingMode::Npr, s.shadingChosen = true; break;
     case GLFW_KEY_EQUAL:
     case GLFW_KEY_KP_ADD:
       s.tessellation = std::min(512, s.tessellation * 2);
-      s.rebuild = true;
+      s.tessellationChosen = s.rebuild = true;
       break;
     case GLFW_KEY_MINUS:
     case GLFW_KEY_KP_SUBTRACT:
       s.tessellation = std::max(2, s.tessellation / 2);
+      s.tessellationChosen = s.rebuild = true;
+      break;
+    case GLFW_KEY_S: {
+      ShadowTechnique now = s.shadows.value_or(ShadowTechnique::Map);
+      s.shadows = now == ShadowTechnique::None     ? ShadowTechnique::Planar
+                  : now == ShadowTechnique::Planar ? ShadowTechnique::Map
+                                                   : ShadowTechnique::None;
       s.rebuild = true;
       break;
-    case GLFW_KEY_S:
-      s.shadows = s.shadows == ShadowTechnique::None     ? ShadowTechnique::Planar
-                  : s.shadows == ShadowTechnique::Planar ? ShadowTechnique::Map
-                                                         : ShadowTechnique::None;
-      s.rebuild = true;
-      break;
+    }
     case GLFW_KEY_P: s.paused = !s.paused; break;
     case GLFW_KEY_F12: s.screenshot = true; break;
     default: break;
@@ -130,17 +137,58 @@ void onScroll(GLFWwindow* window, double, double dy) {
   s.zoom = std::clamp(s.zoom * std::pow(0.9, dy), 0.2, 5.0);
 }
 
-Scene buildScene(const std::string& name, const DemoState& s) {
-  if (name == "gallery") return makeGalleryScene({s.tessellation, 0.0, "", ""});
-  if (name == "slice") return makeSliceScene(s.tessellation);
-  LuxoOptions luxo;
-  luxo.tessellation = s.tessellation;
-  luxo.shadows = s.shadows;
-  return makeLuxoScene(luxo);
-}
+// The scene the demo shows. A scene file is watched: when it changes on disk it is read again; a
+// bad version leaves the last good scene on screen and its error in the title bar and on stderr.
+struct SceneSource {
+  std::string name;
+  bool file = false;
+  scenefile::SceneDescription description;  // the last good read of the file
+  std::filesystem::file_time_type modified{};
+  uintmax_t bytes = 0;
+  std::string error;  // the last reload's error; empty once a reload succeeds
+  std::chrono::steady_clock::time_point lastCheck{};
+
+  SceneRequest request(const DemoState& s) const {
+    SceneRequest r;
+    r.scene = name;
+    if (s.tessellationChosen || !file) r.tessellation = s.tessellation;
+    r.shadows = file ? s.shadows : std::optional(s.shadows.value_or(ShadowTechnique::Map));
+    return r;
+  }
+  Scene build(const DemoState& s) const { return file ? makeScene(request(s), description, name) : makeScene(request(s)); }
+
+  // Reads the file again when its time or size changed (checked at most four times a second).
+  // Returns true when a new description was read and built into `scene`.
+  bool reloadIfChanged(const DemoState& s, Scene& scene) {
+    auto now = std::chrono::steady_clock::now();
+    if (!file || now - lastCheck < std::chrono::milliseconds(250)) return false;
+    lastCheck = now;
+    std::error_code ec;
+    auto time = std::filesystem::last_write_time(name, ec);
+    uintmax_t size = ec ? 0 : std::filesystem::file_size(name, ec);
+    if (ec || (time == modified && size == bytes)) return false;
+    modified = time;
+    bytes = size;
+    try {
+      scenefile::SceneDescription next = scenefile::readSceneFile(name);
+      SceneRequest r = request(s);
+      Scene built = makeScene(r, next, name);
+      description = std::move(next);
+      scene = std::move(built);
+      error.clear();
+      std::printf("motorka: reloaded %s\n", name.c_str());
+      std::fflush(stdout);
+      return true;
+    } catch (const std::exception& e) {
+      error = e.what();
+      std::fprintf(stderr, "%s (keeping the last good scene)\n", error.c_str());
+      return false;
+    }
+  }
+};
 
 // The scene at time t seen through the user's orbit changes.
-void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState& s, double t) {
+void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState& s, bool file, double t) {
   if (base) {
     CameraOrbit orbit = *base;
     orbit.phase += float(s.yaw);
@@ -149,7 +197,7 @@ void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState&
     scene.orbit = orbit;
   }
   scene.animate(0.0, t);
-  scene.setShading(s.shading);
+  if (!file || s.shadingChosen) scene.setShading(s.shading);
 }
 
 // The scripted session (--script): frame k -> what happens before it is drawn.
@@ -159,7 +207,7 @@ void scriptStep(GLFWwindow* window, DemoState& s, int64_t frame) {
     case 12: glfwSetWindowSize(window, 500, 376); break;
     case 18: glfwIconifyWindow(window); break;
     case 19: glfwRestoreWindow(window); break;
-    case 24: s.shading = ShadingMode::Gouraud; break;
+    case 24: s.shading = ShadingMode::Gouraud, s.shadingChosen = true; break;
     case 28: glfwSetWindowSize(window, 401, 299); break;
     default: break;
   }
@@ -178,18 +226,19 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   CLI::App* demo = app.add_subcommand("demo", "Show a scene in a window");
   demo->footer(std::string("Controls: ") + kDemoControls +
                "\nWithout a display it says so and exits non-zero: use 'motorka render' then.");
-  demo->add_option("--scene", options.scene, "luxo, gallery or slice")
-      ->check(CLI::IsMember({"luxo", "gallery", "slice"}))
+  demo->add_option("--scene", options.scene, "luxo, gallery, slice or a scene file (reloaded when it changes on disk)")
       ->capture_default_str();
   demo->add_option("--size", options.size, "Window size WxH")->capture_default_str();
   demo->add_option("--vsync", options.vsync, "on: FIFO; off: MAILBOX or IMMEDIATE")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  demo->add_option("--shading", options.shading, "gouraud, phong or npr to start with")
+  demo->add_option("--shading", options.shading, "gouraud, phong or npr to start with (a file: its own unless given)")
       ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+      ->each([&options](const std::string&) { options.shadingGiven = true; })
       ->capture_default_str();
-  demo->add_option("--tess", options.tessellation, "Tessellation N to start with")
+  demo->add_option("--tess", options.tessellation, "Tessellation N to start with (a file: its own unless given)")
       ->check(CLI::Range(2, 512))
+      ->each([&options](const std::string&) { options.tessellationGiven = true; })
       ->capture_default_str();
   demo->add_option("--frames", options.frames, "Quit after N frames (time then advances 1/30 s per frame)")
       ->check(CLI::Range(1, 100000000));
@@ -202,7 +251,21 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   Size size = parseSize(options.size);
   DemoState state;
   state.shading = parseShading(options.shading);
+  state.shadingChosen = options.shadingGiven;
   state.tessellation = options.tessellation;
+  state.tessellationChosen = options.tessellationGiven;
+  checkSceneName(options.scene);
+  SceneSource source;
+  source.name = options.scene;
+  source.file = !isBuiltinScene(options.scene);
+  if (source.file) {
+    // A bad file at the start is an error: there is no last good scene to show.
+    source.description = scenefile::readSceneFile(source.name);
+    std::error_code ec;
+    source.modified = std::filesystem::last_write_time(source.name, ec);
+    source.bytes = std::filesystem::file_size(source.name, ec);
+    if (!state.tessellationChosen) state.tessellation = std::clamp(source.description.tessellation, 2, 512);
+  }
   const int64_t frameLimit = options.frames > 0 ? options.frames : options.script ? 32 : 0;
   const bool fixedStep = frameLimit > 0;
 
@@ -241,12 +304,16 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
       continue;
     }
     if (state.rebuild) {
-      scene = buildScene(options.scene, state);
+      scene = source.build(state);
       baseOrbit = scene.orbit;
       renderer.releaseUnused();
       state.rebuild = false;
+      if (global.verbose) std::fprintf(stderr, "motorka: scene %s built\n", source.name.c_str());
+    } else if (source.reloadIfChanged(state, scene)) {
+      baseOrbit = scene.orbit;
+      renderer.releaseUnused();
     }
-    pose(scene, baseOrbit, state, t);
+    pose(scene, baseOrbit, state, source.file, t);
     scene.camera.aspect = float(fbw) / float(fbh);
     const bool lastFrame = frameLimit > 0 && drawn + 1 >= frameLimit;
     const bool capture = state.screenshot || (lastFrame && !options.screenshot.empty());
@@ -267,10 +334,15 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     if (!state.paused) t += fixedStep ? kScriptStep : ms / 1000.0;
     if (now - lastTitle > std::chrono::milliseconds(500)) {
       char title[512];
-      std::snprintf(title, sizeof title, "motorka: %.1f ms, %.0f fps, %s, N = %d, %zu triangles, %s%s | %s", averageMs,
-                    1000.0 / averageMs, shadingName(state.shading), state.tessellation,
-                    renderer.lastFrame().triangles, shadowName(state.shadows), state.paused ? ", paused" : "",
-                    kDemoControls);
+      if (!source.error.empty()) {
+        std::snprintf(title, sizeof title, "motorka: scene error (showing the last good scene): %s", source.error.c_str());
+      } else {
+        std::snprintf(title, sizeof title, "motorka: %.1f ms, %.0f fps, %s, N = %d, %zu triangles, %s%s | %s", averageMs,
+                      1000.0 / averageMs, state.shadingChosen || !source.file ? shadingName(state.shading) : "the file's shading",
+                      state.tessellation, renderer.lastFrame().triangles,
+                      state.shadows ? shadowName(*state.shadows) : source.file ? "the file's shadows" : shadowName(ShadowTechnique::Map),
+                      state.paused ? ", paused" : "", kDemoControls);
+      }
       glfwSetWindowTitle(window.handle, title);
       lastTitle = now;
     }

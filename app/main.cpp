@@ -3,6 +3,7 @@
 #include "demo_command.hpp"
 #include "options.hpp"
 #include "render_command.hpp"
+#include "scene_file/scene_file_error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return runRender(global, render);
     if (app.got_subcommand("demo")) return runDemo(global, demo);
     if (app.got_subcommand("bench")) return runBench(global, bench);
+  } catch (const motorka::scenefile::SceneFileError& e) {
+    std::fprintf(stderr, "%s\n", e.what());  // FILE:LINE:COLUMN: PATH: what is wrong, as compilers write it
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "motorka: error: %s\n", e.what());
     return 1;

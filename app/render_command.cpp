@@ -6,7 +6,9 @@
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
+#include "scene/adaptive_tessellation.hpp"
 #include "scene/scene.hpp"
+#include "scene_source.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -24,43 +26,31 @@ ShadowTechnique parseShadows(const std::string& text) {
   throw std::invalid_argument("shadows '" + text + "' is not none, planar or map");
 }
 
-Scene buildScene(const RenderOptions& options, double time) {
-  if (options.scene == "luxo") {
-    LuxoOptions luxo{options.tessellation, time, parseShadows(options.shadows),
-                     options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone, options.glass};
-    return makeLuxoScene(luxo);
-  }
-  if (options.scene == "gallery") return makeGalleryScene({options.tessellation, time, options.mesh, options.texture});
-  if (options.scene == "slice") {
-    Scene scene = makeSliceScene(options.tessellation);
-    scene.animate(0.0, time);
-    return scene;
-  }
-  throw std::invalid_argument("unknown scene '" + options.scene + "' (luxo, gallery or slice)");
-}
-
 }  // namespace
 
 void addRenderCommand(CLI::App& app, RenderOptions& options) {
   CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
   render->add_option("--scene", options.scene,
-                     "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ) or slice (a sphere over a plane)")
-      ->check(CLI::IsMember({"luxo", "gallery", "slice"}))
+                     "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ), slice (a sphere over a plane) "
+                     "or a scene file (docs/scenes.md)")
       ->capture_default_str();
   render->add_option("--out,-o", options.out,
-                     "Output PNG (default <scene>.png); with --frames a pattern like 'frame_%04d.png'");
+                     "Output PNG (default <scene>.png, a file's name without .json); with --frames a pattern like 'frame_%04d.png'");
   render->add_option("--size", options.size, "Image size WxH")->capture_default_str();
-  render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon)")
+  render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon) for every object (default: phong, a file: its own)")
       ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+      ->each([&options](const std::string&) { options.shadingGiven = true; })
       ->capture_default_str();
-  render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface")
+  render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface (a file: of those that do not set their own; default 32 or the file's)")
       ->check(CLI::Range(1, 4096))
+      ->each([&options](const std::string&) { options.tessellationGiven = true; })
       ->capture_default_str();
   render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
   render->add_option("--mesh", options.mesh, "An OBJ file to show in the gallery scene");
   render->add_option("--texture", options.texture, "A PNG or JPEG image for the gallery's sphere");
-  render->add_option("--shadows", options.shadows, "luxo: how the lamp shadows the second light: none, planar or map")
+  render->add_option("--shadows", options.shadows, "luxo: how the lamp shadows the second light; a file: the technique of every light that has one (none, planar or map)")
       ->check(CLI::IsMember({"none", "planar", "map"}))
+      ->each([&options](const std::string&) { options.shadowsGiven = true; })
       ->capture_default_str();
   render->add_option("--lamp-shadow", options.lampShadow,
                      "luxo: the lamp's own light, by the angle test (cone) or a shadow map of its shade (map)")
@@ -84,12 +74,23 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   }
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
-  const bool luxoOnly = options.glass || options.shadows != "map" || options.lampShadow != "cone";
-  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--shadows, --lamp-shadow and --glass are for --scene luxo");
+  checkSceneName(options.scene);
+  const bool file = !isBuiltinScene(options.scene);
+  const bool luxoOnly = options.glass || options.lampShadow != "cone";
+  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--lamp-shadow and --glass are for --scene luxo");
+  if (options.shadowsGiven && !file && options.scene != "luxo") {
+    throw std::invalid_argument("--shadows is for --scene luxo and scene files");
+  }
   if ((!options.mesh.empty() || !options.texture.empty()) && options.scene != "gallery") {
     throw std::invalid_argument("--mesh and --texture are shown by --scene gallery");
   }
-  std::string out = options.out.empty() ? options.scene + (sequence ? "_%04d.png" : ".png") : options.out;
+  SceneRequest request{options.scene, std::nullopt, std::nullopt, options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone,
+                       options.glass, options.mesh, options.texture};
+  if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
+  if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
+  // Read the file before touching the device: a bad one fails fast and writes nothing.
+  Scene scene = makeScene(request);
+  std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
   if (sequence) checkFramePattern(out);
 
   auto start = std::chrono::steady_clock::now();
@@ -99,13 +100,13 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
   // independent and deterministic.
-  Scene scene = buildScene(options, 0.0);
-  scene.setShading(shading);
+  if (options.shadingGiven || !file) scene.setShading(shading);
   scene.camera.aspect = float(size.width) / float(size.height);
   scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
   for (int64_t frame = range.first; frame < range.end; ++frame) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
+    applyTargetErrors(scene, size.height);
     Image8 image = renderer.render(scene, size.width, size.height);
     if (global.verbose) {
       const render::FrameStats& f = renderer.lastFrame();
@@ -120,9 +121,11 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::printf("wrote %s (%s, t = %g s, %ux%u, %s, N = %d, %zu triangles, %s, %.0f ms)\n",
+      std::string n = request.tessellation ? "N = " + std::to_string(*request.tessellation) : "the file's N";
+      std::printf("wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
                   std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
-                  options.shading.c_str(), options.tessellation, renderer.lastFrame().triangles,
+                  file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
+                  n.c_str(), renderer.lastFrame().triangles,
                   ctx.deviceName().c_str(), ms);
     } else {
       std::fprintf(stderr, "\rmotorka: frame %lld of %lld-%lld", static_cast<long long>(frame),

@@ -19,6 +19,7 @@ struct RenderOptions {
   std::string lampShadow = "cone";
   std::string depth = "reversed";
   bool glass = false;
+  bool shadingGiven = false, tessellationGiven = false, shadowsGiven = false;  // on the command line
   int tessellation = 32;
   double time = 0.0;
   double fps = 30.0;
