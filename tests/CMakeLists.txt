@@ -18,7 +18,9 @@ add_executable(motorka_cpu_tests
   cpu/adaptive_test.cpp
   cpu/vertex_reuse_test.cpp
   cpu/shadow_resolution_test.cpp
+  cpu/scene_file_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
+target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image GTest::gtest_main motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)

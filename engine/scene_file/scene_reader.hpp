@@ -2,6 +2,7 @@
 // Reads a scene file (docs/scenes.md) into a SceneDescription, checking every key, type and range.
 // Any problem is one SceneFileError: FILE:LINE:COLUMN: JSON.PATH: what is wrong.
 #include "scene_file/scene_description.hpp"
+#include "scene_file/scene_file_error.hpp"
 
 #include <string>
 
