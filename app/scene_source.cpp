@@ -25,7 +25,10 @@ std::string sceneStem(const std::string& scene) {
 
 void overrideShadows(Scene& scene, const scenefile::SceneDescription& description, ShadowTechnique technique) {
   for (size_t i = 0; i < description.lights.size() && i < scene.lights.size(); ++i) {
-    if (description.lights[i].shadow != ShadowTechnique::None) scene.lights[i].shadow = technique;
+    if (description.lights[i].shadow == ShadowTechnique::None) continue;
+    // A directional light has no shadow map (see shadow_views.hpp): it keeps planar shadows then.
+    const bool directional = description.lights[i].position.w == 0.0;
+    scene.lights[i].shadow = technique == ShadowTechnique::Map && directional ? ShadowTechnique::Planar : technique;
   }
 }
 

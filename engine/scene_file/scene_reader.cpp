@@ -433,6 +433,9 @@ LightDesc Reader::light(const json& j, const std::string& path) const {
   if (const json* v = find(j, "shadow")) {
     l.shadow = choice<ShadowTechnique>(*v, p("shadow"),
                                        {{"none", ShadowTechnique::None}, {"map", ShadowTechnique::Map}, {"planar", ShadowTechnique::Planar}});
+    if (l.shadow == ShadowTechnique::Map && pos[3] == 0.0) {
+      fail(p("shadow"), "shadow maps are made from a point (w = 1); a directional light can cast planar shadows");
+    }
   }
   return l;
 }
