@@ -36,9 +36,11 @@ add_executable(motorka_gpu_tests
   gpu/shadow_test.cpp
   gpu/numerics_test.cpp
   gpu/convergence_test.cpp
-  gpu/backend_test.cpp)
+  gpu/backend_test.cpp
+  gpu/scene_file_render_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
+target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
+                                                    MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings)
 gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 
@@ -47,6 +49,11 @@ add_test(NAME spirv_val_all_modules
   COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL}
           -DLIST=${PROJECT_BINARY_DIR}/shaders_glsl/motorka_shaders_modules.txt
           -P ${CMAKE_CURRENT_SOURCE_DIR}/spirv_val.cmake)
+
+# docs/scene.schema.json agrees with the loader on scenes/, docs/scenes.md and bad files.
+find_program(PYTHON3 python3 REQUIRED)
+add_test(NAME scene_schema COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scene_schema_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 
 # The command line as a user meets it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)

@@ -10,6 +10,7 @@ packages=(
   libglm-dev libglfw3-dev libstb-dev libpng-dev libcli11-dev
   libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev
   libgtest-dev
+  python3-jsonschema  # the scene schema's test
   clang libclang-rt-14-dev
   xvfb xauth
   libxrandr2 libxinerama1 libxcursor1 libxi6 libx11-xcb1  # GLFW loads these at run time

@@ -513,6 +513,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   stats = {};
   stats.transparentDraws = frame.transparent.size();
+  stats.texturedDraws = size_t(std::count_if(frame.items.begin(), frame.items.end(), [](const DrawItem& i) { return i.texture != nullptr; }));
   stats.shadowMapSize = frame.shadowLayers > 0 ? frame.shadowSize : 0;
   stats.shadowViewsSkipped = frame.shadowViews.size() - frame.shadowLayers;
 }

@@ -39,6 +39,7 @@ struct FrameStats {
   uint32_t shadowMapSize = 0;   // texels per side that this frame's shadow views drew
   size_t planarShadows = 0;     // casters flattened onto the shadow plane
   size_t transparentDraws = 0;  // objects in the blended pass
+  size_t texturedDraws = 0;     // objects drawn by a pipeline that samples a texture
   uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count
   double gpuMilliseconds = -1.0;     // with measureGpuTime, where the queue has timestamps; else < 0
   double cpuMilliseconds = 0.0;      // motorka's own work for the frame: preparing and recording it
