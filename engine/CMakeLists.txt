@@ -13,12 +13,12 @@ target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOB
 
 # Scene files (docs/scenes.md): reading with positions, writing, building a Scene. The fuzz build
 # compiles the same list into its target, instrumented.
-set(MOTORKA_SCENE_FILE_SOURCES
+set(MOTORKA_SCENE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/located_json.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_reader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_writer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_builder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/animation.cpp
   CACHE INTERNAL "")
 # The built-in LuxoGrandpa is scenes/luxo.json, compiled in (configure_file re-runs when it changes).
 file(READ ${PROJECT_SOURCE_DIR}/scenes/luxo.json MOTORKA_LUXO_JSON)
@@ -36,9 +36,9 @@ add_library(motorka_scene STATIC
   scene/shadow_resolution.cpp
   scene/adaptive_tessellation.cpp
   scene/texture.cpp
-  scene/animation.cpp
   scene/animated_object.cpp
-  ${MOTORKA_SCENE_FILE_SOURCES}
+  ${MOTORKA_SCENE_READER_SOURCES}
+  scene_file/scene_builder.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(motorka_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)

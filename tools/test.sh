@@ -33,11 +33,13 @@ fi
 if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then
   step "fuzz (libFuzzer, ${MOTORKA_FUZZ_SECONDS:-60} s per target)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text
-  for target in obj text; do
+  cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text fuzz_scene
+  for target in obj text scene; do
     corpus=$(mktemp -d)
     cp tests/fuzz/corpus/$target/* "$corpus"/
-    (cd "$corpus" && "$OLDPWD/build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
+    dict=()
+    [ -f tests/fuzz/$target.dict ] && dict=(-dict="$PWD/tests/fuzz/$target.dict")
+    (cd "$corpus" && "$OLDPWD/build-fuzz/tests/fuzz/fuzz_$target" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
        -rss_limit_mb=2048 -print_final_stats=1 . 2>&1 | tail -n 4) || { echo "fuzz_$target found a crash"; exit 1; }
     rm -rf "$corpus"
   done
