@@ -86,4 +86,36 @@ expect_error "malformed image" render --scene gallery --texture "$dir/bad.png" -
 expect_error "infinite time" render --time inf --out "$dir/a.png"
 expect_error "nan fps" render --frames 0:2 --fps nan --out "$dir/f_%d.png"
 [ -e "$dir/a.png" ] && fail "a failed render left an output file"
+
+# Scene files (docs/scenes.md): render one, the built-in luxo is scenes/luxo.json, bad files.
+scenes=$(cd "$(dirname "$0")/../scenes" && pwd)
+MOTORKA_VALIDATION=1 "$motorka" render --scene "$scenes/orrery.json" --size 96x64 --time 2 --out "$dir/orrery.png" \
+  >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "render --scene orrery.json"; }
+[ -s "$dir/err" ] && { cat "$dir/err"; fail "the orrery printed on stderr (validation messages?)"; }
+(cd "$dir" && "$motorka" render --scene "$scenes/orrery.json" --size 32x24 >/dev/null) || fail "default output name"
+[ -s "$dir/orrery.png" ] || fail "a scene file's default output is not <stem>.png"
+for t in 0 3.7; do
+  "$motorka" render --scene "$scenes/luxo.json" --size 96x64 --time $t --out "$dir/file.png" >/dev/null || fail "luxo.json"
+  "$motorka" render --scene luxo --size 96x64 --time $t --out "$dir/builtin.png" >/dev/null || fail "luxo"
+  cmp -s "$dir/file.png" "$dir/builtin.png" || fail "scenes/luxo.json and --scene luxo differ at t = $t"
+done
+"$motorka" render --scene "$scenes/luxo.json" --shadows none --tess 8 --size 64x48 --out "$dir/file_none.png" >/dev/null
+"$motorka" render --scene luxo --shadows none --tess 8 --size 64x48 --out "$dir/luxo_none.png" >/dev/null
+cmp -s "$dir/file_none.png" "$dir/luxo_none.png" || fail "--shadows and --tess do not apply to a scene file as to luxo"
+expect_scene_error() {  # expect_scene_error WHAT PATTERN TEXT: one FILE:LINE:COLUMN: PATH: line, no output
+  printf '%s' "$3" >"$dir/bad.json"
+  "$motorka" render --scene "$dir/bad.json" --size 8x8 --out "$dir/a.png" >"$dir/out" 2>"$dir/err" && fail "$1: exit 0"
+  [ "$(wc -l <"$dir/err")" -eq 1 ] || { cat "$dir/err"; fail "$1: not one line on stderr"; }
+  grep -qE "^$dir/bad.json:[0-9]+:[0-9]+: $2" "$dir/err" || { cat "$dir/err"; fail "$1: not FILE:LINE:COLUMN: $2"; }
+  [ -e "$dir/a.png" ] && fail "$1: a bad scene left an output file"
+  return 0
+}
+expect_scene_error "malformed" "objects: syntax error" '{"objects": [1,]}'
+expect_scene_error "typo" "objects\\[0\\]\\.geometry\\.surfce: unknown key 'surfce' \\(did you mean 'surface'\\?\\)" \
+  '{"objects": [{"geometry": {"surfce": "sphere"}}]}'
+expect_scene_error "alpha" "objects\\[0\\]\\.material\\.alpha: expected a number in \\[0, 1\\]" \
+  '{"objects": [{"material": {"alpha": -0.5}}]}'
+expect_scene_error "missing mesh" "objects\\[0\\]\\.geometry\\.path: no such file" \
+  '{"objects": [{"geometry": {"surface": "mesh", "path": "nowhere.obj"}}]}'
+expect_error "missing scene file" render --scene "$dir/none.json" --out "$dir/a.png"
 echo "cli: all checks passed"

@@ -40,4 +40,27 @@ recreations=$(sed -E 's/.* ([0-9]+) swapchain recreations.*/\1/' <<<"$line")
 xvfb "$motorka" --validation demo --scene gallery --vsync off --frames 5 --size 320x240 >"$dir/out" 2>"$dir/err" \
   || { cat "$dir/err"; fail "demo --vsync off"; }
 [ -s "$dir/err" ] && { cat "$dir/err"; fail "demo --vsync off printed on stderr"; }
+
+# A scene file is reloaded when it changes on disk; a bad version keeps the last good scene and
+# says why (FILE:LINE:COLUMN) on stderr.
+scenes=$(cd "$(dirname "$0")/../scenes" && pwd)
+printf '{"objects": [{"geometry": {"surface": "sphere", "n": 0}}]}' >"$dir/broken.json"
+env -u DISPLAY "$motorka" demo --scene "$dir/broken.json" >"$dir/out" 2>"$dir/err" && fail "demo of a bad file exited 0"
+grep -q "^$dir/broken.json:1:[0-9]*: objects\[0\].geometry.n: " "$dir/err" || { cat "$dir/err"; fail "a bad file's demo error"; }
+cp "$scenes/orrery.json" "$dir/live.json"
+wait_for() {  # wait_for FILE PATTERN: up to 60 s
+  for _ in $(seq 600); do grep -qE "$2" "$1" && return 0; sleep 0.1; done
+  cat "$dir/live.out" "$dir/live.err"; fail "timed out waiting for '$2' in $1"
+}
+xvfb "$motorka" -v --validation demo --scene "$dir/live.json" --size 200x150 --frames 100000000 \
+  >"$dir/live.out" 2>"$dir/live.err" &
+wait_for "$dir/live.err" "scene .*live.json built"
+sleep 0.5
+printf '{"objects": [{"name": "a"}, {"name": "a"}]}' >"$dir/live.json"
+wait_for "$dir/live.err" "^$dir/live.json:1:[0-9]+: objects\[1\]\.name: duplicate object name 'a'.*keeping the last good scene"
+sed 's/"clearColor": \[0.01, 0.01, 0.03\]/"clearColor": [0.3, 0.1, 0.1]/' "$scenes/orrery.json" >"$dir/live.json"
+wait_for "$dir/live.out" "^motorka: reloaded $dir/live.json"
+pkill -f -- "--scene $dir/live.json"
+wait
+grep -q "motorka: validation" "$dir/live.err" && { cat "$dir/live.err"; fail "validation messages while reloading"; }
 echo "demo: all checks passed"

@@ -270,6 +270,11 @@ Material Reader::material(const json& j, const std::string& path) const {
 GeometryDesc Reader::geometry(const json& j, const std::string& path) const {
   if (!j.is_object()) fail(path, "expected an object, got " + typeName(j));
   GeometryDesc g;
+  if (!find(j, "surface")) {
+    // A typo of 'surface' itself gets its did-you-mean before the key is missed.
+    object(j, path, {"surface", "closed", "n", "m", "error", "rim", "majorRadius", "minorRadius", "width", "height",
+                     "amplitude", "waveNumber", "phase", "path"});
+  }
   g.surface = choice<SurfaceKind>(require(j, path, "surface"), childPath(path, "surface"),
                                   {{"sphere", SurfaceKind::Sphere}, {"plane", SurfaceKind::Plane}, {"disc", SurfaceKind::Disc},
                                    {"cylinder", SurfaceKind::Cylinder}, {"closedCylinder", SurfaceKind::ClosedCylinder},
