@@ -20,8 +20,9 @@ set(MOTORKA_SCENE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/animation.cpp
   CACHE INTERNAL "")
-# The built-in LuxoGrandpa is scenes/luxo.json, compiled in (configure_file re-runs when it changes).
+# The built-in LuxoGrandpa and gallery are scenes/luxo.json and gallery.json, compiled in (configure_file re-runs when it changes).
 file(READ ${PROJECT_SOURCE_DIR}/scenes/luxo.json MOTORKA_LUXO_JSON)
+file(READ ${PROJECT_SOURCE_DIR}/scenes/gallery.json MOTORKA_GALLERY_JSON)
 configure_file(scene_file/builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
 
 add_library(motorka_scene STATIC

@@ -99,6 +99,9 @@ for t in 0 3.7; do
   "$motorka" render --scene luxo --size 96x64 --time $t --out "$dir/builtin.png" >/dev/null || fail "luxo"
   cmp -s "$dir/file.png" "$dir/builtin.png" || fail "scenes/luxo.json and --scene luxo differ at t = $t"
 done
+"$motorka" render --scene "$scenes/gallery.json" --size 96x64 --time 1 --out "$dir/file.png" >/dev/null || fail "gallery.json"
+"$motorka" render --scene gallery --size 96x64 --time 1 --out "$dir/builtin.png" >/dev/null || fail "gallery"
+cmp -s "$dir/file.png" "$dir/builtin.png" || fail "scenes/gallery.json and --scene gallery differ"
 "$motorka" render --scene "$scenes/luxo.json" --shadows none --tess 8 --size 64x48 --out "$dir/file_none.png" >/dev/null
 "$motorka" render --scene luxo --shadows none --tess 8 --size 64x48 --out "$dir/luxo_none.png" >/dev/null
 cmp -s "$dir/file_none.png" "$dir/luxo_none.png" || fail "--shadows and --tess do not apply to a scene file as to luxo"

@@ -1,6 +1,7 @@
 #pragma once
 // Every surface of the course side by side on the checkerboard: sphere, torus, closed cylinder,
 // paraboloid, disc and a waving flag (and, optionally, a mesh from an OBJ file in the middle).
+// The scene is scenes/gallery.json (compiled in); the options add to it.
 #include "scene/scene.hpp"
 
 #include <string>

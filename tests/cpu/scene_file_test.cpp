@@ -2,6 +2,7 @@
 // the scenes in scenes/, and what the built scene holds (tracks, mounts, shared meshes).
 #include "geometry/polygon_mesh.hpp"
 #include "scene/animated_object.hpp"
+#include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
 #include "scene_file/builtin_scenes.hpp"
 #include "scene_file/scene_builder.hpp"
@@ -101,7 +102,7 @@ class BadSceneFile : public testing::TestWithParam<BadCase> {};
 TEST_P(BadSceneFile, GivesItsOneLine) { EXPECT_EQ(errorOf(GetParam().text), GetParam().error); }
 
 INSTANTIATE_TEST_SUITE_P(Errors, BadSceneFile, testing::ValuesIn(kBadCases),
-                         [](const testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 TEST(SceneFileErrors, AnUnreadableFileIsNamed) {
   try {
@@ -194,6 +195,27 @@ TEST(SceneFiles, TheBuiltInLuxoIsScenesLuxoJson) {
       EXPECT_EQ(a[i].M, b[i].M) << a[i].name << " at t = " << t;
     }
   }
+}
+
+TEST(SceneFiles, TheBuiltInGalleryIsScenesGalleryJson) {
+  EXPECT_EQ(std::string(kGallerySceneJson), readText(kSource + "/scenes/gallery.json"));
+  Scene fromFile = loadSceneFile(kSource + "/scenes/gallery.json");
+  Scene builtIn = makeGalleryScene({});
+  for (double t : {0.0, 2.2}) {
+    fromFile.animate(0.0, t);
+    builtIn.animate(0.0, t);
+    auto a = fromFile.collectDraws();
+    auto b = builtIn.collectDraws();
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].M, b[i].M) << a[i].name;
+      EXPECT_EQ(a[i].wave.has_value(), b[i].wave.has_value());
+      if (a[i].wave) {
+        EXPECT_EQ(a[i].wave->phase, b[i].wave->phase);
+      }
+    }
+  }
+  EXPECT_EQ(fromFile.camera.eye, builtIn.camera.eye);
 }
 
 TEST(SceneFiles, TracksAnimateInDegreesAndKeysInterpolate) {
