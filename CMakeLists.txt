@@ -37,6 +37,11 @@ if(MOTORKA_SANITIZE OR MOTORKA_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(MOTORKA_FUZZ)
+  # Every library a fuzz target links is instrumented for coverage, so libFuzzer sees the code
+  # under test and not only the target's own few lines (the targets add -fsanitize=fuzzer).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(shaders_glsl)
 add_subdirectory(engine)

@@ -9,7 +9,12 @@ add_library(motorka_geometry STATIC
   geometry/vertex_reuse.cpp)
 target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE PkgConfig::TINYOBJ meshoptimizer::meshoptimizer motorka_warnings)
+target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer motorka_warnings)
+if(MOTORKA_FUZZ)
+  target_sources(motorka_geometry PRIVATE geometry/tinyobj_implementation.cpp)
+else()
+  target_link_libraries(motorka_geometry PRIVATE PkgConfig::TINYOBJ)
+endif()
 
 # Scene files (docs/scenes.md): reading with positions, writing, building a Scene. The fuzz build
 # compiles the same list into its target, instrumented.

@@ -35,13 +35,25 @@ if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON >/dev/null
   cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text fuzz_scene
   for target in obj text scene; do
+    fuzzer="$PWD/build-fuzz/tests/fuzz/fuzz_$target"
     corpus=$(mktemp -d)
     cp tests/fuzz/corpus/$target/* "$corpus"/
+    # A target that goes blind (its code under test no longer instrumented) fails here, not only one
+    # that crashes: replaying the seed corpus must reach the coverage recorded beside it.
+    floor=$(cat tests/fuzz/corpus/$target.coverage-floor)
+    seeded=$("$fuzzer" -runs=0 "$corpus" 2>&1 | sed -nE 's/.*(INITED|DONE) +cov: ([0-9]+).*/\2/p' | tail -n 1)
+    echo "fuzz_$target: the seed corpus covers ${seeded:-0} edges (floor $floor)"
+    [ "${seeded:-0}" -ge "$floor" ] || { echo "fuzz_$target covers less than its floor: is the code under test instrumented?"; exit 1; }
     dict=()
     [ -f tests/fuzz/$target.dict ] && dict=(-dict="$PWD/tests/fuzz/$target.dict")
-    (cd "$corpus" && "$OLDPWD/build-fuzz/tests/fuzz/fuzz_$target" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
-       -rss_limit_mb=2048 -print_final_stats=1 . 2>&1 | tail -n 4) || { echo "fuzz_$target found a crash"; exit 1; }
-    rm -rf "$corpus"
+    log=$(mktemp)
+    (cd "$corpus" && "$fuzzer" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" -rss_limit_mb=2048 \
+       -print_final_stats=1 . >"$log" 2>&1) || { tail -n 40 "$log"; echo "fuzz_$target found a crash"; exit 1; }
+    final=$(grep -E ' cov: ' "$log" | tail -n 1 | sed -nE 's/.*cov: ([0-9]+) ft: ([0-9]+).*/\1 edges, \2 features/p')
+    speed=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log")
+    runs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log")
+    echo "fuzz_$target: $runs inputs, $speed per second, final coverage $final"
+    rm -rf "$corpus" "$log"
   done
 fi
 echo
