@@ -35,7 +35,10 @@ void checkNumbers(const std::string& text, const std::string& name) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (keyword != "v" && keyword != "vt" && keyword != "vn") continue;
+    // vw (skin weights, unused here): tinyobjloader turns its joint ids into int unchecked, so a
+    // number beyond int's range there would be undefined behaviour (fuzz_obj found it).
+    const bool weights = keyword == "vw";
+    if (keyword != "v" && keyword != "vt" && keyword != "vn" && !weights) continue;
     std::string word;
     int count = 0;
     while (words >> word) {
@@ -45,8 +48,12 @@ void checkNumbers(const std::string& text, const std::string& name) {
       if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is not a finite number");
       }
+      if (weights && std::abs(value) >= 2147483647.0) {
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range for a vw line");
+      }
       ++count;
     }
+    if (weights) continue;
     if (count < (keyword == "vt" ? 1 : 3)) {
       throw std::runtime_error(name + ":" + std::to_string(number) + ": too few coordinates for '" + keyword + "'");
     }

@@ -94,6 +94,14 @@ TEST(PolygonMesh, MalformedFilesGiveOneClearError) {
   }
 }
 
+// Found by fuzz_obj once tinyobjloader was instrumented: a skin-weight joint id beyond int's range,
+// which tinyobjloader converts unchecked (undefined behaviour), is refused before it gets there.
+TEST(PolygonMesh, ASkinWeightBeyondIntIsRefused) {
+  std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 099999999999999999 0\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:4: '099999999999999999' is out of range for a vw line"), std::string::npos) << error;
+  EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 0.5\nf 1 2 3\n").empty());  // an ordinary one still loads
+}
+
 TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
   std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   EXPECT_NE(error.find("line"), std::string::npos) << error;
