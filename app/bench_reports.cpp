@@ -3,20 +3,21 @@
 #include "bench/plot.hpp"
 #include "gpu/context.hpp"
 #include "image/image.hpp"
+#include "image/output_file.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace motorka::app {
 
 void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const gpu::Context& ctx,
                   const std::string& threads, const EngineCosts& costs) {
   const std::string device = ctx.deviceName(), driver = ctx.driverDescription();
-  std::ofstream csv(dir / "results.csv");
+  std::ostringstream csv;  // each report is written whole (image/output_file.hpp)
   // The device and driver (which hold commas) come last, quoted.
   csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
          "cpu_ms_median,cpu_ms_p95,cpu_ms_p99,wall_ms_median,wall_ms_p95,wall_ms_p99,frames,flip,psnr_db,mae,off_5,"
@@ -44,23 +45,24 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                     {"peak_loss", r.peakLoss >= 0 ? nlohmann::json(r.peakLoss) : nlohmann::json(nullptr)},
                     {"predicted_peak_loss", r.predictedLoss >= 0 ? nlohmann::json(r.predictedLoss) : nlohmann::json(nullptr)}});
   }
-  std::ofstream(dir / "results.json") << json.dump(2) << '\n';
+  writeTextOutput((dir / "results.csv").string(), csv.str());
+  writeTextOutput((dir / "results.json").string(), json.dump(2) + "\n");
 
   auto captureJson = [](const CaptureCost& c) {
     return nlohmann::json{{"render_only_fps", c.renderOnlyFps}, {"capture_fps_overlapped", c.captureFps},
                           {"capture_fps_inline", c.inlineFps}, {"capture_share_of_render_only", c.share}, {"at", c.at}};
   };
-  std::ofstream(dir / "engine_costs.json")
-      << nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
+  writeTextOutput((dir / "engine_costs.json").string(),
+                  nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
                         {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
                         {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
                         {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
                         {"pipeline_creation_ms_cold", costs.coldPipelineMs}, {"pipeline_creation_ms_warm", costs.warmPipelineMs},
                         {"pipeline_cache_bytes", costs.cacheBytes}, {"capture_default_sequence", captureJson(costs.capture)},
                         {"capture_light_frame", captureJson(costs.lightCapture)}}
-             .dump(2)
-      << '\n';
-  std::ofstream md(dir / "results.md");
+                          .dump(2) +
+                      "\n");
+  std::ostringstream md;
   auto captureLine = [](const CaptureCost& c, const char* what) {
     char text[512];
     std::snprintf(text, sizeof text,
@@ -102,6 +104,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                   std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
     md << line;
   }
+  writeTextOutput((dir / "results.md").string(), md.str());
 
   // One plot per scene at the first size: error against GPU time, a curve per shading mode.
   const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},

@@ -353,7 +353,8 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     if (presenter.capture().width == 0) throw std::runtime_error("no frame was drawn, so there is no screenshot");
     writePng(options.screenshot, presenter.capture());
   }
-  std::printf("demo: %lld frames, last at t = %.6f s, %ux%u, %s, %u swapchain recreations%s%s\n",
+  // With the screenshot on stdout ('-'), what the demo says goes to stderr.
+  std::fprintf(options.screenshot == "-" ? stderr : stdout, "demo: %lld frames, last at t = %.6f s, %ux%u, %s, %u swapchain recreations%s%s\n",
               static_cast<long long>(drawn), lastT, presenter.capture().width ? presenter.capture().width : uint32_t(fbw),
               presenter.capture().height ? presenter.capture().height : uint32_t(fbh), shadingName(state.shading),
               presenter.recreations(), options.screenshot.empty() ? "" : ", screenshot ",

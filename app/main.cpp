@@ -3,6 +3,7 @@
 #include "demo_command.hpp"
 #include "options.hpp"
 #include "render_command.hpp"
+#include "image/output_file.hpp"
 #include "scene_file/scene_file_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   // workload's 14k-triangle cat: 16 ms per frame, 5.7 ms with the pages kept). Up to 256 MiB of
   // free heap is kept instead.
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // A stopped run removes its temporary files; a closed pipe is an error to report, not a silent death.
+  motorka::installOutputCleanup();
   using namespace motorka::app;
   CLI::App app{"motorka: a small, exact Vulkan 3D engine (the course's 3D motorka on Vulkan 1.3)", "motorka"};
   app.set_version_flag("--version", "motorka " MOTORKA_VERSION);

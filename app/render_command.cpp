@@ -2,6 +2,7 @@
 
 #include "context_options.hpp"
 #include "gpu/context.hpp"
+#include "image/output_file.hpp"
 #include "image/png_queue.hpp"
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
@@ -35,7 +36,8 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
                      "or a scene file (docs/scenes.md)")
       ->capture_default_str();
   render->add_option("--out,-o", options.out,
-                     "Output PNG (default <scene>.png, a file's name without .json); with --frames a pattern like 'frame_%04d.png'");
+                     "Output PNG (default <scene>.png, a file's name without .json; '-': standard output); with --frames a pattern like "
+                     "'frame_%04d.png' (or '-': the frames' PNGs one after another)");
   render->add_option("--size", options.size, "Image size WxH")->capture_default_str();
   render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon) for every object (default: phong, a file: its own)")
       ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
@@ -91,7 +93,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   // Read the file before touching the device: a bad one fails fast and writes nothing.
   Scene scene = makeScene(request);
   std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
-  if (sequence) checkFramePattern(out);
+  const bool toStdout = isStandardOutput(out);  // every frame's PNG, one after another, on stdout
+  if (sequence && !toStdout) checkFramePattern(out);
+  // What the command says goes to stderr when the pictures go to stdout.
+  std::FILE* report = toStdout ? stderr : stdout;
 
   auto start = std::chrono::steady_clock::now();
   gpu::Context ctx(contextOptions(global));
@@ -116,14 +121,14 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
                    static_cast<long long>(frame), f.drawCalls, f.triangles, f.shadowViews, f.shadowMapSize,
                    f.shadowMapSize, f.shadowDraws, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
     }
-    std::string path = sequence ? formatFrame(out, frame) : out;
+    std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
     files.push(path, std::move(image));
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       std::string n = request.tessellation ? "N = " + std::to_string(*request.tessellation) : "the file's N";
-      std::printf("wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
-                  std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
+      std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
+                  toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
                   file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
                   n.c_str(), renderer.lastFrame().triangles,
                   ctx.deviceName().c_str(), ms);
@@ -136,9 +141,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (sequence) {
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "\n");
-    std::printf("wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),
-                std::filesystem::absolute(formatFrame(out, range.first)).c_str(),
-                std::filesystem::absolute(formatFrame(out, range.end - 1)).c_str(), s,
+    const std::string first = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.first)).string();
+    const std::string last = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.end - 1)).string();
+    std::fprintf(report, "wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),
+                first.c_str(), last.c_str(), s,
                 double(range.end - range.first) / s);
   }
   if (ctx.validationMessageCount() > 0) {

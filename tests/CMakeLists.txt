@@ -59,6 +59,10 @@ set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(cli PROPERTIES LABELS gpu)
 
+# Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
+add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
+set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300)
+
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
 set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300)

@@ -18,9 +18,13 @@ grep -q "motorka render" "$dir/err" || fail "the message does not point to motor
 command -v xvfb-run >/dev/null || fail "xvfb-run is missing (tools/setup.sh installs xvfb)"
 xvfb() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
 
+# The screenshot goes through a symbolic link (followed, the link kept: image/output_file.hpp).
+mkdir -p "$dir/shots"
+ln -s shots/last.png "$dir/demo.png"
 xvfb "$motorka" --validation demo --script --screenshot "$dir/demo.png" >"$dir/out" 2>"$dir/err" \
   || { cat "$dir/out" "$dir/err"; fail "the scripted demo failed"; }
 [ -s "$dir/err" ] && { cat "$dir/err"; fail "the scripted demo printed on stderr (validation messages?)"; }
+[ -L "$dir/demo.png" ] && [ -s "$dir/shots/last.png" ] || fail "the screenshot replaced its link instead of writing its target"
 cat "$dir/out"
 line=$(grep '^demo: ' "$dir/out") || fail "no summary line"
 frames=$(sed -E 's/^demo: ([0-9]+) frames.*/\1/' <<<"$line")

@@ -1,5 +1,7 @@
 #include "gpu/pipeline.hpp"
 
+#include "image/output_file.hpp"
+
 #include "gpu/context.hpp"
 #include "gpu/embedded_shaders.hpp"
 #include "gpu/error.hpp"
@@ -159,10 +161,13 @@ PersistentPipelineCache::~PersistentPipelineCache() {
       if (vkGetPipelineCacheData(ctx_.device(), cache_, &size, data.data()) == VK_SUCCESS) {
         std::error_code ec;
         std::filesystem::create_directories(std::filesystem::path(path_).parent_path(), ec);
-        std::string temp = path_ + ".tmp" + std::to_string(::getpid());
-        std::ofstream(temp, std::ios::binary).write(data.data(), std::streamsize(size));
-        std::filesystem::rename(temp, path_, ec);  // a cache that cannot be saved is only slower next time
-        if (ec) std::filesystem::remove(temp, ec);
+        try {
+          writeOutput(path_, [&](std::FILE* file) -> std::string {
+            return std::fwrite(data.data(), 1, size, file) == size ? "" : "short write";
+          });
+        } catch (const std::exception&) {
+          // A cache that cannot be saved is only slower next time.
+        }
       }
     }
   }

@@ -1,13 +1,13 @@
 #include "image/image.hpp"
 
+#include "image/output_file.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <png.h>
 #include <stb_image.h>
 #include <stdexcept>
-#include <unistd.h>
 #include <zlib.h>
 
 namespace motorka {
@@ -16,8 +16,12 @@ namespace {
 
 // Encodes with libpng into an open file; returns an error text, empty on success. libpng reports
 // errors by longjmp, so nothing with a destructor lives in this frame.
+// libpng's own handlers print to stderr; ours only return to encodePng, which reports once.
+void quietError(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void quietWarning(png_structp, png_const_charp) {}
+
 std::string encodePng(std::FILE* file, const Image8& image, bool opaque) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quietError, quietWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
@@ -49,27 +53,11 @@ std::string encodePng(std::FILE* file, const Image8& image, bool opaque) {
 
 void writePng(const std::string& path, const Image8& image) {
   if (image.width == 0 || image.height == 0) throw std::runtime_error("cannot write an empty image to " + path);
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  fs::path temp = target;
-  temp += ".tmp" + std::to_string(::getpid());
-  // Written beside the target and renamed over it, so that a reader never sees half a file.
-  std::FILE* file = std::fopen(temp.c_str(), "wb");
-  if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  errno = 0;
   // A frame with alpha 255 everywhere (every rendered frame) is written as RGB: a quarter fewer
   // bytes to filter, compress and check.
   bool opaque = true;
   for (size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
-  std::string error = encodePng(file, image, opaque);
-  if (std::fclose(file) != 0 && error.empty()) error = std::strerror(errno ? errno : EIO);
-  std::error_code ec;
-  if (error.empty()) fs::rename(temp, target, ec);
-  if (!error.empty() || ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw std::runtime_error("cannot write " + path + ": " + (error.empty() ? ec.message() : error));
-  }
+  writeOutput(path, [&](std::FILE* file) { return encodePng(file, image, opaque); });
 }
 
 Image8 readImage(const std::string& path) {

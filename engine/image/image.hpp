@@ -24,7 +24,9 @@ struct Image8 {
   }
 };
 
-// Writes a PNG through a temporary file renamed into place, so a failure leaves no partial file.
+// Writes a PNG as image/output_file.hpp writes any output: a regular file through a temporary file
+// renamed into place (a failure leaves no partial file), links followed, pipes, devices and "-"
+// (standard output) written straight through.
 // Throws std::runtime_error naming the path on failure.
 void writePng(const std::string& path, const Image8& image);
 
