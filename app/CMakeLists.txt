@@ -2,6 +2,7 @@ add_executable(motorka
   main.cpp
   render_command.cpp
   demo_command.cpp
+  demo_scenario.cpp
   context_options.cpp
   bench_command.cpp
   bench_sweep.cpp

@@ -1,5 +1,7 @@
 #include "demo_command.hpp"
 
+#include "demo_scenario.hpp"
+
 #include "context_options.hpp"
 #include "gpu/context.hpp"
 #include "gpu/glfw_surface.hpp"
@@ -243,6 +245,10 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_option("--frames", options.frames, "Quit after N frames (time then advances 1/30 s per frame)")
       ->check(CLI::Range(1, 100000000));
   demo->add_option("--screenshot", options.screenshot, "Write the last frame to this PNG");
+  demo->add_option("--scenario", options.scenario,
+                   "A test session that measures itself: minimize (2 s iconified), resize-storm (50 resizes in 2 s) or "
+                   "soak (10,000 frames, a resize every 500)")
+      ->check(CLI::IsMember({"minimize", "resize-storm", "soak"}));
   demo->add_flag("--script", options.script,
                  "Run a scripted session: three resizes, a minimize and restore, a shading switch (32 frames unless --frames)");
 }
@@ -266,6 +272,7 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     source.bytes = std::filesystem::file_size(source.name, ec);
     if (!state.tessellationChosen) state.tessellation = std::clamp(source.description.tessellation, 2, 512);
   }
+  DemoScenario scenario(options.scenario);
   const int64_t frameLimit = options.frames > 0 ? options.frames : options.script ? 32 : 0;
   const bool fixedStep = frameLimit > 0;
 
@@ -294,12 +301,14 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   auto last = std::chrono::steady_clock::now(), lastTitle = last;
   while (!glfwWindowShouldClose(window.handle)) {
     if (options.script) scriptStep(window.handle, state, drawn);
+    if (scenario.active() && !scenario.beforeFrame(window.handle, drawn, presenter.recreations())) break;
     glfwPollEvents();
     glfwGetFramebufferSize(window.handle, &fbw, &fbh);
     if (fbw == 0 || fbh == 0 || glfwGetWindowAttrib(window.handle, GLFW_ICONIFIED)) {
       // Minimized: wait for events without spinning (a script restores the window itself).
       ++minimizedWaits;
       if (options.script && minimizedWaits % 3 == 0) glfwRestoreWindow(window.handle);
+      scenario.whileMinimized(window.handle);
       glfwWaitEventsTimeout(0.1);
       continue;
     }

@@ -16,6 +16,7 @@ struct DemoOptions {
   int frames = 0;          // > 0: quit after this many frames (fixed 1/30 s steps)
   std::string screenshot;  // write the last frame here
   bool shadingGiven = false, tessellationGiven = false;  // on the command line
+  std::string scenario;    // a self-measuring test session (demo_scenario.hpp)
   bool script = false;     // a scripted session: resizes, a minimize, a shading switch
 };
 

@@ -12,7 +12,7 @@ packages=(
   libgtest-dev
   python3-jsonschema  # the scene schema's test
   clang libclang-rt-14-dev
-  xvfb xauth
+  xvfb xauth openbox  # openbox: a window manager, so that the demo test can really minimize
   libxrandr2 libxinerama1 libxcursor1 libxi6 libx11-xcb1  # GLFW loads these at run time
 )
 

@@ -30,7 +30,16 @@ struct Image8 {
 // Throws std::runtime_error naming the path on failure.
 void writePng(const std::string& path, const Image8& image);
 
+// The largest image motorka reads: its file, its sides and its pixels (a texture of 16384 x 4096
+// is 256 MiB as RGBA).
+inline constexpr size_t kMaxImageFileBytes = size_t(256) << 20;
+inline constexpr uint32_t kMaxTextureSide = 16384;
+inline constexpr uint64_t kMaxTexturePixels = uint64_t(64) << 20;
+
 // Reads a PNG (or any format stb_image knows) as RGBA; throws std::runtime_error naming the path.
 Image8 readImage(const std::string& path);
+// The same from the file's bytes (`name` names them in errors); refuses a picture larger than
+// the limits above from its header, before decoding it.
+Image8 decodeImage(const std::string& bytes, const std::string& name);
 
 }  // namespace motorka

@@ -1,5 +1,6 @@
 #include "scene_file/scene_reader.hpp"
 
+#include "image/input_file.hpp"
 #include "scene_file/located_json.hpp"
 
 #include <algorithm>
@@ -562,14 +563,15 @@ SceneDescription readSceneText(const std::string& text, const std::string& file,
 }
 
 SceneDescription readSceneFile(const std::string& path, const ReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneFileError(path, 0, 0, "", "is a folder, not a scene file");
-  if (!in) throw SceneFileError(path, 0, 0, "", "cannot open the scene file (" + std::string(std::strerror(errno)) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneFileError(path, 0, 0, "", "cannot read the scene file");
-  return readSceneText(text.str(), path, options);
+  std::string text;
+  try {
+    text = readInput(path, kMaxSceneFileBytes, "the scene file");
+  } catch (const std::runtime_error& e) {
+    // "cannot read the scene file PATH: why" as one SceneFileError naming the file.
+    std::string why = e.what();
+    throw SceneFileError(path, 0, 0, "", "cannot read the scene file (" + why.substr(why.rfind(": ") + 2) + ")");
+  }
+  return readSceneText(text, path, options);
 }
 
 }  // namespace motorka::scenefile

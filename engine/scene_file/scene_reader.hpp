@@ -8,6 +8,9 @@
 
 namespace motorka::scenefile {
 
+// A scene file is text; one larger than this is refused (and /dev/zero read no further).
+inline constexpr size_t kMaxSceneFileBytes = size_t(64) << 20;
+
 struct ReadOptions {
   // Check that mesh and texture files exist (relative paths are taken from the scene file's folder).
   bool checkFiles = true;

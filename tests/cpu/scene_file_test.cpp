@@ -109,7 +109,7 @@ TEST(SceneFileErrors, AnUnreadableFileIsNamed) {
     readSceneFile("/nonexistent/scene.json");
     FAIL();
   } catch (const SceneFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.json: cannot open the scene file (No such file or directory)");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.json: cannot read the scene file (No such file or directory)");
   }
 }
 

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON).
-foreach(target fuzz_obj fuzz_text fuzz_scene)
+foreach(target fuzz_obj fuzz_text fuzz_scene fuzz_texture)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -12,4 +12,5 @@ target_link_libraries(fuzz_text PRIVATE glm::glm)
 target_sources(fuzz_scene PRIVATE ${MOTORKA_SCENE_READER_SOURCES})
 target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json motorka_image)
+target_link_libraries(fuzz_texture PRIVATE motorka_image)
