@@ -50,7 +50,7 @@ target_include_directories(motorka_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE motorka_warnings)
 
-add_library(motorka_image STATIC image/image.cpp image/output_file.cpp image/input_file.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
+add_library(motorka_image STATIC image/image.cpp image/output_file.cpp image/input_file.cpp image/jpeg_guard.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)

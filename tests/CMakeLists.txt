@@ -42,7 +42,31 @@ target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings)
-gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+# In the sanitizer build LeakSanitizer runs on the device tests too. The Vulkan loader unloads the
+# driver and the validation layer before the leak check, which leaves their allocations as
+# '<unknown module>' that no suppression can name; preloading both keeps them mapped, so that
+# tests/lsan.supp suppresses them by library and what remains is motorka's (leak_probe shows it).
+set(MOTORKA_DEVICE_TEST_ENVIRONMENT "")
+set(MOTORKA_SHELL_TEST_ENVIRONMENT "")
+if(MOTORKA_SANITIZE)
+  find_library(MOTORKA_LAVAPIPE_LIBRARY vulkan_lvp REQUIRED)
+  find_library(MOTORKA_VALIDATION_LIBRARY VkLayer_khronos_validation REQUIRED)
+  # The sanitizer runtime first, as it must be; tools/test.sh sets ASAN_OPTIONS and LSAN_OPTIONS.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE MOTORKA_ASAN_RUNTIME
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(MOTORKA_DEVICE_TEST_ENVIRONMENT "LD_PRELOAD=${MOTORKA_ASAN_RUNTIME}:${MOTORKA_LAVAPIPE_LIBRARY}:${MOTORKA_VALIDATION_LIBRARY}")
+  # The shell tests run motorka without the leak check: preloading the driver there would load it
+  # into Xvfb and the window manager too.
+  set(MOTORKA_SHELL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_DEVICE_TEST_ENVIRONMENT}")
+if(MOTORKA_SANITIZE)
+  # A deliberate leak in device code that LeakSanitizer must report.
+  add_executable(leak_probe support/leak_probe.cpp)
+  target_link_libraries(leak_probe PRIVATE motorka_render motorka_warnings)
+  add_test(NAME lsan_sees_device_code_leaks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lsan_probe_test.sh $<TARGET_FILE:leak_probe>)
+  set_tests_properties(lsan_sees_device_code_leaks PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_DEVICE_TEST_ENVIRONMENT}")
+endif()
 
 # Every SPIR-V module we ship passes spirv-val.
 add_test(NAME spirv_val_all_modules
@@ -57,15 +81,15 @@ set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 
 # The command line as a user meets it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)
-set_tests_properties(cli PROPERTIES LABELS gpu)
+set_tests_properties(cli PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
-set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300)
+set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
-set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300)
+set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The soak test runs on its own (it takes about a minute).
 add_executable(motorka_soak_test support/gpu_fixture.cpp gpu/soak_test.cpp)
@@ -73,8 +97,8 @@ target_include_directories(motorka_soak_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(motorka_soak_test PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
 target_link_libraries(motorka_soak_test PRIVATE motorka_render GTest::gtest_main motorka_warnings)
 add_test(NAME soak_10000_frames COMMAND motorka_soak_test)
-set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900)
+set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900 ENVIRONMENT "${MOTORKA_DEVICE_TEST_ENVIRONMENT}")
 
 # The benchmark's quick smoke run and the peer workload.
 add_test(NAME bench_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:motorka>)
-set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300)
+set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")

@@ -21,13 +21,14 @@ if [ "${MOTORKA_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOTORKA_SANITIZE=ON >/dev/null
   cmake --build build-sanitize -j"$jobs"
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  # LeakSanitizer on the CPU tests. The device tests run without it: the Vulkan loader unloads the
-  # driver and the validation layer before the leak check, so their own leaks show up as
-  # '<unknown module>' and cannot be suppressed; the validation layer's leak report and the soak
-  # test's live-object count watch motorka's Vulkan objects there instead.
+  # LeakSanitizer on the CPU tests, and on the device tests (gtest) with the driver and the
+  # validation layer preloaded so that their own allocations can be suppressed by name (the tests'
+  # ENVIRONMENT, tests/CMakeLists.txt; leak_probe shows a leak in device code is reported). The
+  # shell tests run motorka without the leak check: it would preload the driver into Xvfb too.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -L cpu
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE cpu
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0 \
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE cpu
 fi
 
 if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then

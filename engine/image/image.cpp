@@ -1,6 +1,7 @@
 #include "image/image.hpp"
 
 #include "image/input_file.hpp"
+#include "image/jpeg_guard.hpp"
 #include "image/output_file.hpp"
 
 #include <cerrno>
@@ -66,6 +67,10 @@ Image8 decodeImage(const std::string& bytes, const std::string& name) {
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw std::runtime_error("cannot read image " + name + ": too large");
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = int(bytes.size());
+  // Before stb reads even the header (reading it builds the Huffman tables).
+  if (std::string problem = jpegHuffmanProblem(bytes); !problem.empty()) {
+    throw std::runtime_error("cannot read image " + name + ": " + problem);
+  }
   int w = 0, h = 0, channels = 0;
   // The header first: a picture too large to be a texture is refused before it is decoded (a few
   // bytes can claim gigabytes).
