@@ -1,3 +1,4 @@
+#include <cmath>
 #include "options.hpp"
 
 #include <cctype>
@@ -46,6 +47,11 @@ FrameRange parseFrameRange(const std::string& text) {
     throw std::invalid_argument("frames '" + text + "': need A < B <= " + std::to_string(kMaxFrame));
   }
   return {int64_t(a), int64_t(b)};
+}
+
+void checkTimeAndFps(double time, double fps) {
+  if (!std::isfinite(time)) throw std::invalid_argument("--time must be a finite number");
+  if (!std::isfinite(fps) || fps <= 0 || fps > kMaxFps) throw std::invalid_argument("--fps must be a number in (0, 10000]");
 }
 
 ShadingMode parseShading(const std::string& text) {

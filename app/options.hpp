@@ -28,6 +28,10 @@ struct FrameRange {
 };
 FrameRange parseFrameRange(const std::string& text);
 
+// --time finite, --fps in (0, kMaxFps]; throws std::invalid_argument otherwise.
+constexpr double kMaxFps = 10000.0;
+void checkTimeAndFps(double time, double fps);
+
 // "gouraud", "phong" or "npr".
 ShadingMode parseShading(const std::string& text);
 

@@ -70,10 +70,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   // Check every input before touching the device.
   Size size = parseSize(options.size);
   ShadingMode shading = parseShading(options.shading);
-  if (!std::isfinite(options.time)) throw std::invalid_argument("--time must be a finite number");
-  if (!std::isfinite(options.fps) || options.fps <= 0 || options.fps > 10000) {
-    throw std::invalid_argument("--fps must be a number in (0, 10000]");
-  }
+  checkTimeAndFps(options.time, options.fps);
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
   checkSceneName(options.scene);

@@ -7,8 +7,12 @@ namespace motorka {
 std::string jpegHuffmanProblem(const std::string& bytes) {
   const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
   const size_t n = bytes.size();
-  if (n < 2 || b[0] != 0xFF || b[1] != 0xD8) return {};  // not a JPEG: stb decides
-  size_t i = 2;
+  // stb takes a JPEG as FF (FF...) D8: fill bytes may come before the start-of-image marker.
+  size_t i = 0;
+  if (n < 2 || b[0] != 0xFF) return {};  // not a JPEG: stb decides
+  while (i < n && b[i] == 0xFF) ++i;
+  if (i >= n || b[i] != 0xD8) return {};
+  ++i;
   while (i + 1 < n) {
     if (b[i] != 0xFF) {
       ++i;  // entropy-coded data (after a scan) until the next marker

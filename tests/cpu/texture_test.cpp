@@ -47,8 +47,9 @@ std::string fileBytes(const std::string& path) {
 // Found by fuzz_texture: a JPEG whose Huffman table claims more than 256 codes makes Debian's
 // stb_image 2.27 write past its arrays; it is refused before stb sees it.
 TEST(DecodeImage, AJpegHuffmanTableOfTooManyCodesIsRefused) {
-  // In a scan's tables, in a truncated table, and in the header that stb reads for the size alone.
-  for (const char* name : {"dht_too_many_codes.jpg", "dht_truncated_table.jpg", "dht_in_header.jpg"}) {
+  // In a scan's tables, in a truncated table, in the header that stb reads for the size alone, and
+  // after fill bytes before the start-of-image marker.
+  for (const char* name : {"dht_too_many_codes.jpg", "dht_truncated_table.jpg", "dht_in_header.jpg", "dht_after_fill_bytes.jpg"}) {
     std::string bytes = fileBytes(std::string(MOTORKA_SOURCE_DIR) + "/tests/fuzz/corpus/texture/" + name);
     ASSERT_GT(bytes.size(), 100u) << name;
     try {
