@@ -60,11 +60,14 @@ bool DemoScenario::beforeFrame(GLFWwindow* window, int64_t drawn, uint32_t recre
     auto now = Clock::now();
     if (resizes_ == 0 && drawn == 2) stormStart_ = lastResize_ = now;
     if (drawn >= 2 && resizes_ < kStormResizes) {
-      // On a fixed schedule from the storm's start (one every 40 ms), whatever the frame time.
+      // On a fixed schedule from the storm's start (one every 40 ms), whatever the frame time: a
+      // slow frame (a sanitizer build) is followed by the resizes it held up, each one processed.
       const double interval = kStormSeconds / kStormResizes;
-      if (std::chrono::duration<double>(now - stormStart_).count() >= resizes_ * interval) {
+      const double elapsed = std::chrono::duration<double>(now - stormStart_).count();
+      while (resizes_ < kStormResizes && elapsed >= resizes_ * interval) {
         // Sizes that change every time, odd ones among them.
         glfwSetWindowSize(window, 160 + (resizes_ * 37) % 241, 120 + (resizes_ * 53) % 181);
+        glfwPollEvents();
         lastResize_ = now;
         ++resizes_;
       }

@@ -57,7 +57,9 @@ if(MOTORKA_SANITIZE)
   set(MOTORKA_DEVICE_TEST_ENVIRONMENT "LD_PRELOAD=${MOTORKA_ASAN_RUNTIME}:${MOTORKA_LAVAPIPE_LIBRARY}:${MOTORKA_VALIDATION_LIBRARY}")
   # The shell tests run motorka without the leak check: preloading the driver there would load it
   # into Xvfb and the window manager too.
-  set(MOTORKA_SHELL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # MOTORKA_SANITIZED: the demo soak's memory bound is the Release build's (ASan's allocator keeps
+  # freed memory in quarantine and its stack depot, so resident memory says nothing there).
+  set(MOTORKA_SHELL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "MOTORKA_SANITIZED=1")
 endif()
 gtest_discover_tests(motorka_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_DEVICE_TEST_ENVIRONMENT}")
 if(MOTORKA_SANITIZE)
@@ -89,7 +91,7 @@ set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMEN
 
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
-set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The soak test runs on its own (it takes about a minute).
 add_executable(motorka_soak_test support/gpu_fixture.cpp gpu/soak_test.cpp)

@@ -100,6 +100,10 @@ read -r rss2 objects2 < <(sed -nE 's/^scenario: frame 10000: resident ([0-9]+) K
 [ "$objects1" = "$objects2" ] || fail "live Vulkan objects went from $objects1 to $objects2"
 sed -nE 's/^scenario: frame ([0-9]+): resident [0-9]+ KiB, live Vulkan objects ([0-9]+),.*/\2/p' "$dir/out" | tail -n +3 | sort -u | wc -l \
   | grep -qx 1 || fail "live Vulkan objects changed between reports after the warm-up"
-[ $((rss2 - rss1)) -le 1024 ] || fail "resident memory grew by $((rss2 - rss1)) KiB after the warm-up"
+if [ "${MOTORKA_SANITIZED:-0}" = 1 ]; then
+  echo "demo soak: resident memory not bounded in a sanitizer build (ASan keeps freed memory)"
+else
+  [ $((rss2 - rss1)) -le 1024 ] || fail "resident memory grew by $((rss2 - rss1)) KiB after the warm-up"
+fi
 echo "demo soak: resident memory $rss1 -> $rss2 KiB, live Vulkan objects $objects1 -> $objects2"
 echo "demo: all checks passed"
