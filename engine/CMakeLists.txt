@@ -58,6 +58,9 @@ target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG mot
 if(MOTORKA_FUZZ)
   # stb_image's implementation from Debian's header, instrumented, instead of Debian's libstb.
   target_sources(motorka_image PRIVATE image/stb_image_implementation.cpp)
+  # stb copies zero bytes from a null pointer for an empty PNG chunk (memcpy(0, p, 0)): undefined
+  # by the letter of the C standard, harmless in glibc; not a finding worth stopping the fuzzer.
+  set_source_files_properties(image/stb_image_implementation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
   target_include_directories(motorka_image PUBLIC ${STB_INCLUDE_DIRS})
 else()
   target_link_libraries(motorka_image PUBLIC PkgConfig::STB)
