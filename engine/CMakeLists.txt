@@ -50,21 +50,15 @@ target_include_directories(motorka_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE motorka_warnings)
 
-add_library(motorka_image STATIC image/image.cpp image/output_file.cpp image/input_file.cpp image/jpeg_guard.cpp image/compare.cpp image/flip.cpp image/png_queue.cpp)
+add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp
+            image/compare.cpp image/flip.cpp image/png_queue.cpp)
 target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
-target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG motorka_warnings)
-if(MOTORKA_FUZZ)
-  # stb_image's implementation from Debian's header, instrumented, instead of Debian's libstb.
-  target_sources(motorka_image PRIVATE image/stb_image_implementation.cpp)
-  # stb copies zero bytes from a null pointer for an empty PNG chunk (memcpy(0, p, 0)): undefined
-  # by the letter of the C standard, harmless in glibc; not a finding worth stopping the fuzzer.
-  set_source_files_properties(image/stb_image_implementation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
-  target_include_directories(motorka_image PUBLIC ${STB_INCLUDE_DIRS})
-else()
-  target_link_libraries(motorka_image PUBLIC PkgConfig::STB)
-endif()
+find_package(JPEG REQUIRED)
+# Textures are decoded by libpng and libjpeg-turbo (image_decode.cpp), prebuilt Debian libraries
+# that the fuzz build cannot instrument: fuzz_texture sees motorka's side of them.
+target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG motorka_warnings)
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   glslang-tools spirv-tools
-  libglm-dev libglfw3-dev libstb-dev libpng-dev libcli11-dev
+  libglm-dev libglfw3-dev libstb-dev libpng-dev libjpeg-dev libcli11-dev
   libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev
   libgtest-dev
   python3-jsonschema  # the scene schema's test

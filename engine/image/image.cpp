@@ -1,15 +1,12 @@
 #include "image/image.hpp"
 
 #include "image/input_file.hpp"
-#include "image/jpeg_guard.hpp"
 #include "image/output_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <png.h>
-#include <stb_image.h>
-#include <limits>
 #include <stdexcept>
 #include <zlib.h>
 
@@ -61,33 +58,6 @@ void writePng(const std::string& path, const Image8& image) {
   bool opaque = true;
   for (size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
   writeOutput(path, [&](std::FILE* file) { return encodePng(file, image, opaque); });
-}
-
-Image8 decodeImage(const std::string& bytes, const std::string& name) {
-  if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw std::runtime_error("cannot read image " + name + ": too large");
-  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int length = int(bytes.size());
-  // Before stb reads even the header (reading it builds the Huffman tables).
-  if (std::string problem = jpegHuffmanProblem(bytes); !problem.empty()) {
-    throw std::runtime_error("cannot read image " + name + ": " + problem);
-  }
-  int w = 0, h = 0, channels = 0;
-  // The header first: a picture too large to be a texture is refused before it is decoded (a few
-  // bytes can claim gigabytes).
-  if (!stbi_info_from_memory(data, length, &w, &h, &channels)) {
-    throw std::runtime_error("cannot read image " + name + ": " + stbi_failure_reason());
-  }
-  if (w < 1 || h < 1 || w > int(kMaxTextureSide) || h > int(kMaxTextureSide) || uint64_t(w) * uint64_t(h) > kMaxTexturePixels) {
-    throw std::runtime_error("cannot read image " + name + ": " + std::to_string(w) + "x" + std::to_string(h) +
-                             " is larger than a texture may be (" + std::to_string(kMaxTextureSide) + " per side, " +
-                             std::to_string(kMaxTexturePixels >> 20) + " Mpixels)");
-  }
-  stbi_uc* pixels = stbi_load_from_memory(data, length, &w, &h, &channels, 4);
-  if (!pixels) throw std::runtime_error("cannot read image " + name + ": " + stbi_failure_reason());
-  Image8 image{uint32_t(w), uint32_t(h)};
-  std::memcpy(image.rgba.data(), pixels, image.rgba.size());
-  stbi_image_free(pixels);
-  return image;
 }
 
 Image8 readImage(const std::string& path) { return decodeImage(readInput(path, kMaxImageFileBytes, "image"), path); }

@@ -36,7 +36,7 @@ inline constexpr size_t kMaxImageFileBytes = size_t(256) << 20;
 inline constexpr uint32_t kMaxTextureSide = 16384;
 inline constexpr uint64_t kMaxTexturePixels = uint64_t(64) << 20;
 
-// Reads a PNG (or any format stb_image knows) as RGBA; throws std::runtime_error naming the path.
+// Reads a PNG or JPEG as RGBA (libpng, libjpeg-turbo); throws std::runtime_error naming the path.
 Image8 readImage(const std::string& path);
 // The same from the file's bytes (`name` names them in errors); refuses a picture larger than
 // the limits above from its header, before decoding it.

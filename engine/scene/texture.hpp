@@ -26,7 +26,7 @@ struct Texture {
 // unless told other colours (components in [0, 1]), one texel per cell, sampled nearest.
 std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY, glm::vec3 first = {1, 1, 0}, glm::vec3 second = {0, 0, 1});
 
-// A PNG or JPEG file (stb_image). Trilinear filtering with mipmaps unless told otherwise.
+// A PNG or JPEG file (libpng, libjpeg-turbo). Trilinear filtering with mipmaps unless told otherwise.
 std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter = TextureFilter::Trilinear);
 
 }  // namespace motorka

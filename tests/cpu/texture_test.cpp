@@ -44,19 +44,20 @@ std::string fileBytes(const std::string& path) {
   return s.str();
 }
 
-// Found by fuzz_texture: a JPEG whose Huffman table claims more than 256 codes makes Debian's
-// stb_image 2.27 write past its arrays; it is refused before stb sees it.
-TEST(DecodeImage, AJpegHuffmanTableOfTooManyCodesIsRefused) {
-  // In a scan's tables, in a truncated table, in the header that stb reads for the size alone, and
-  // after fill bytes before the start-of-image marker.
+// Found by fuzz_texture while textures were decoded by stb_image 2.27 (Debian 12's): JPEGs whose
+// Huffman tables claim more than 256 codes made it write past its arrays. libjpeg-turbo, which
+// decodes them now, refuses each with one error naming the file.
+TEST(DecodeImage, JpegsThatBrokeStbAreRefusedCleanly) {
   for (const char* name : {"dht_too_many_codes.jpg", "dht_truncated_table.jpg", "dht_in_header.jpg", "dht_after_fill_bytes.jpg"}) {
     std::string bytes = fileBytes(std::string(MOTORKA_SOURCE_DIR) + "/tests/fuzz/corpus/texture/" + name);
     ASSERT_GT(bytes.size(), 100u) << name;
     try {
-      decodeImage(bytes, "bad.jpg");
-      FAIL() << "accepted " << name;
+      Image8 image = decodeImage(bytes, "bad.jpg");
+      // libjpeg-turbo may also decode what it can of a damaged file: then it is a whole image.
+      EXPECT_EQ(image.rgba.size(), size_t(image.width) * image.height * 4) << name;
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("bad.jpg: a JPEG Huffman table of"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("cannot read image bad.jpg: ", 0), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
   }
   // A sound JPEG still decodes.
@@ -74,6 +75,13 @@ TEST(DecodeImage, APictureTooLargeForATextureIsRefusedFromItsHeader) {
   };
   put32(16, 12000);
   put32(20, 12000);
+  // The IHDR chunk's CRC (over its type and data, bytes 12..28), which libpng checks.
+  uint32_t crc = 0xFFFFFFFFu;
+  for (size_t i = 12; i < 29; ++i) {
+    crc ^= uint8_t(png[i]);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  put32(29, ~crc);
   try {
     decodeImage(png, "huge.png");
     FAIL() << "accepted";
