@@ -1,5 +1,8 @@
 # One library per layer; dependencies point one way (see ../shared/DESIGN.md). Only gpu and render
-# see Vulkan.
+# see Vulkan. Installed (cmake --install), the headers live in include/motorka and the libraries
+# are motorka::<layer> (install.cmake).
+set(MOTORKA_ENGINE_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/motorka>)
+set(MOTORKA_WARNINGS $<BUILD_INTERFACE:motorka_warnings>)
 add_library(motorka_geometry STATIC
   geometry/mesh_data.cpp
   geometry/param_surface.cpp
@@ -7,9 +10,9 @@ add_library(motorka_geometry STATIC
   geometry/geometry.cpp
   geometry/polygon_mesh.cpp
   geometry/vertex_reuse.cpp)
-target_include_directories(motorka_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(motorka_geometry PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(meshoptimizer REQUIRED)
-target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer motorka_warnings)
+target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer ${MOTORKA_WARNINGS})
 if(MOTORKA_FUZZ)
   target_sources(motorka_geometry PRIVATE geometry/tinyobj_implementation.cpp)
 else()
@@ -46,19 +49,19 @@ add_library(motorka_scene STATIC
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
-target_include_directories(motorka_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(motorka_scene PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE motorka_warnings)
+target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp
             image/compare.cpp image/flip.cpp image/png_queue.cpp)
-target_include_directories(motorka_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(motorka_image PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 # Textures are decoded by libpng and libjpeg-turbo (image_decode.cpp), prebuilt Debian libraries
 # that the fuzz build cannot instrument: fuzz_texture sees motorka's side of them.
-target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG motorka_warnings)
+target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG ${MOTORKA_WARNINGS})
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp
@@ -73,21 +76,28 @@ add_library(motorka_gpu STATIC
   gpu/texture.cpp
   gpu/swapchain.cpp
   gpu/glfw_surface.cpp)
-target_include_directories(motorka_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE glfw motorka_warnings)
+target_include_directories(motorka_gpu PUBLIC ${MOTORKA_ENGINE_INCLUDES})
+target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_shaders PRIVATE glfw ${MOTORKA_WARNINGS})
 
 add_library(motorka_render STATIC
   render/gpu_mesh.cpp
   render/renderer.cpp
   render/pipeline_cache.cpp
   render/shadow_maps.cpp
-  render/presenter.cpp)
-target_include_directories(motorka_render PRIVATE ${PROJECT_SOURCE_DIR}/shaders_glsl)
-target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE motorka_warnings)
+  render/presenter.cpp
+  render/offscreen_renderer.cpp)
+target_include_directories(motorka_render PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
+target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_reference STATIC reference/ray_caster.cpp)
-target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE motorka_warnings)
+target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_bench STATIC bench/statistics.cpp bench/plot.cpp)
-target_include_directories(motorka_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::STB motorka_warnings)
+target_include_directories(motorka_bench PUBLIC ${MOTORKA_ENGINE_INCLUDES})
+target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::STB ${MOTORKA_WARNINGS})
+
+# The whole engine as one target: what a program of its own links (examples/hello_scene).
+add_library(motorka_engine INTERFACE)
+target_link_libraries(motorka_engine INTERFACE motorka_render motorka_reference)
+
+include(install.cmake)

@@ -89,6 +89,14 @@ set_tests_properties(cli PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_SHELL_TEST
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
+# The installed engine: find_package(motorka) and pkg-config, examples/hello_scene against it. Not
+# in the sanitizer build: a program built without the sanitizers cannot link its libraries.
+if(NOT MOTORKA_SANITIZE)
+  add_test(NAME install_and_example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+           $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_and_example PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+endif()
+
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
 set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
