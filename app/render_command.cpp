@@ -33,7 +33,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
   CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
   render->add_option("--scene", options.scene,
                      "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ), slice (a sphere over a plane) "
-                     "or a scene file (docs/scenes.md)")
+                     "a scene file (docs/scenes.md) or a glTF 2.0 file (.gltf, .glb)")
       ->capture_default_str();
   render->add_option("--out,-o", options.out,
                      "Output PNG (default <scene>.png, a file's name without .json; '-': standard output); with --frames a pattern like "

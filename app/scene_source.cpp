@@ -15,7 +15,7 @@ void checkSceneName(const std::string& scene) {
   if (isBuiltinScene(scene)) return;
   std::error_code ec;
   if (!std::filesystem::exists(scene, ec)) {
-    throw std::invalid_argument("unknown scene '" + scene + "' (luxo, gallery, slice or a scene file such as scenes/luxo.json)");
+    throw std::invalid_argument("unknown scene '" + scene + "' (luxo, gallery, slice, a scene file such as scenes/luxo.json or a glTF file)");
   }
 }
 
@@ -34,7 +34,15 @@ void overrideShadows(Scene& scene, const scenefile::SceneDescription& descriptio
 
 Scene makeScene(const SceneRequest& r, const scenefile::SceneDescription& description, const std::string& file) {
   Scene scene = scenefile::buildScene(description, std::filesystem::path(file).parent_path().string(), {r.tessellation});
-  if (r.shadows) overrideShadows(scene, description, *r.shadows);
+  if (r.shadows && !description.gltf.empty()) {
+    // A glTF light has no technique of its own: --shadows gives every one the technique asked for.
+    for (Light& light : scene.lights) {
+      const bool directional = light.mount.object ? light.mount.localPosition.w == 0.0f : light.position.w == 0.0f;
+      light.shadow = *r.shadows == ShadowTechnique::Map && directional ? ShadowTechnique::Planar : *r.shadows;
+    }
+  } else if (r.shadows) {
+    overrideShadows(scene, description, *r.shadows);
+  }
   return scene;
 }
 

@@ -28,6 +28,11 @@ set(MOTORKA_SCENE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/animation.cpp
   CACHE INTERNAL "")
+# glTF scenes (scene_file/gltf_loader.hpp), tinygltf's implementation compiled from Debian's header.
+set(MOTORKA_GLTF_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp
+  CACHE INTERNAL "")
 # The built-in LuxoGrandpa and gallery are scenes/luxo.json and gallery.json, compiled in (configure_file re-runs when it changes).
 file(READ ${PROJECT_SOURCE_DIR}/scenes/luxo.json MOTORKA_LUXO_JSON)
 file(READ ${PROJECT_SOURCE_DIR}/scenes/gallery.json MOTORKA_GALLERY_JSON)
@@ -48,9 +53,12 @@ add_library(motorka_scene STATIC
   scene/animated_object.cpp
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
+  ${MOTORKA_GLTF_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(motorka_scene PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(nlohmann_json REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # libtinygltf-dev
+target_include_directories(motorka_scene SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp

@@ -16,12 +16,13 @@ add_executable(motorka_cpu_tests
   cpu/texture_test.cpp
   cpu/flip_test.cpp
   cpu/adaptive_test.cpp
+  cpu/gltf_test.cpp
   cpu/vertex_reuse_test.cpp
   cpu/shadow_resolution_test.cpp
   cpu/scene_file_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image GTest::gtest_main motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
@@ -37,7 +38,8 @@ add_executable(motorka_gpu_tests
   gpu/numerics_test.cpp
   gpu/convergence_test.cpp
   gpu/backend_test.cpp
-  gpu/scene_file_render_test.cpp)
+  gpu/scene_file_render_test.cpp
+  gpu/gltf_render_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

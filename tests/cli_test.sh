@@ -121,4 +121,21 @@ expect_scene_error "alpha" "objects\\[0\\]\\.material\\.alpha: expected a number
 expect_scene_error "missing mesh" "objects\\[0\\]\\.geometry\\.path: no such file" \
   '{"objects": [{"geometry": {"surface": "mesh", "path": "nowhere.obj"}}]}'
 expect_error "missing scene file" render --scene "$dir/none.json" --out "$dir/a.png"
+
+# glTF: a .glb and a .gltf (the fuzz seeds: lights, a camera, a texture, a strip) render validation
+# clean; --shadows map gives their lights shadow views; a bad one is one line and no file.
+gltf=$(cd "$(dirname "$0")/fuzz/corpus/gltf" && pwd)
+for f in everything.glb everything.gltf strip_matrix.gltf; do
+  MOTORKA_VALIDATION=1 "$motorka" render --scene "$gltf/$f" --size 64x48 --out "$dir/gltf.png" >"$dir/out" 2>"$dir/err" ||
+    { cat "$dir/err"; fail "render --scene $f"; }
+  [ -s "$dir/err" ] && { cat "$dir/err"; fail "$f printed on stderr"; }
+  [ -s "$dir/gltf.png" ] || fail "$f: no picture"
+done
+MOTORKA_VALIDATION=1 "$motorka" --verbose render --scene "$gltf/lamp.glb" --shadows map --size 64x48 --out "$dir/gltf.png" \
+  >/dev/null 2>"$dir/err" || { cat "$dir/err"; fail "a glTF scene with --shadows map"; }
+grep -qE "shadow views [1-9]" "$dir/err" || { cat "$dir/err"; fail "--shadows map drew no shadow view for the glTF's lights"; }
+head -c 300 "$gltf/everything.glb" >"$dir/cut.glb"
+"$motorka" render --scene "$dir/cut.glb" --size 8x8 --out "$dir/b.png" >"$dir/out" 2>"$dir/err" && fail "a cut .glb: exit 0"
+[ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q "cut.glb: " "$dir/err" || { cat "$dir/err"; fail "a cut .glb: not one line naming it"; }
+[ -e "$dir/b.png" ] && fail "a bad glTF left an output file"
 echo "cli: all checks passed"

@@ -8,9 +8,10 @@ packages=(
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   glslang-tools spirv-tools
   libglm-dev libglfw3-dev libstb-dev libpng-dev libjpeg-dev libcli11-dev
-  libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev
+  libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev libtinygltf-dev
   libgtest-dev
   python3-jsonschema  # the scene schema's test
+  parallel  # the sharding test runs shards through GNU parallel
   clang libclang-rt-14-dev
   xvfb xauth openbox  # openbox: a window manager, so that the demo test can really minimize
   libxrandr2 libxinerama1 libxcursor1 libxi6 libx11-xcb1  # GLFW loads these at run time

@@ -34,8 +34,8 @@ fi
 if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then
   step "fuzz (libFuzzer, ${MOTORKA_FUZZ_SECONDS:-60} s per target)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text fuzz_scene fuzz_texture
-  for target in obj text scene texture; do
+  cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text fuzz_scene fuzz_texture fuzz_gltf
+  for target in obj text scene texture gltf; do
     fuzzer="$PWD/build-fuzz/tests/fuzz/fuzz_$target"
     corpus=$(mktemp -d)
     cp tests/fuzz/corpus/$target/* "$corpus"/

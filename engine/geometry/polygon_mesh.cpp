@@ -185,4 +185,14 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
   }
 }
 
+std::shared_ptr<PolygonMesh> PolygonMesh::fromTriangles(MeshData mesh, bool closed, const std::string& name) {
+  if (mesh.topology != Topology::Triangles || mesh.indices.empty() || mesh.indices.size() % 3 != 0) {
+    throw std::runtime_error(name + ": not a whole number of triangles");
+  }
+  for (uint32_t index : mesh.indices) {
+    if (index >= mesh.vertices.size()) throw std::runtime_error(name + ": an index is past the vertices");
+  }
+  return std::shared_ptr<PolygonMesh>(new PolygonMesh(std::move(mesh), closed));
+}
+
 }  // namespace motorka

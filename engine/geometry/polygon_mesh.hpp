@@ -18,6 +18,9 @@ class PolygonMesh final : public Geometry {
   // The same from OBJ text in memory; `name` is used in error messages.
   static std::shared_ptr<PolygonMesh> parse(const std::string& objText, const std::string& name, bool closed = false);
 
+  // An indexed triangle list made elsewhere (a glTF primitive); throws std::runtime_error naming
+  // `name` unless it is a whole number of triangles whose indices name vertices.
+  static std::shared_ptr<PolygonMesh> fromTriangles(MeshData mesh, bool closed, const std::string& name);
   MeshData mesh() const override { return mesh_; }
   MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size()}; }
   bool closed() const override { return closed_; }

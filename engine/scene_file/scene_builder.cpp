@@ -1,5 +1,7 @@
 #include "scene_file/scene_builder.hpp"
 
+#include "scene_file/gltf_loader.hpp"
+
 #include "geometry/polygon_mesh.hpp"
 #include "geometry/surfaces.hpp"
 #include "scene/animated_object.hpp"
@@ -7,12 +9,15 @@
 #include "scene_file/scene_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
 
 namespace motorka::scenefile {
+
+static_assert(kMaxLightsInGltf == kMaxLights, "a glTF scene holds as many lights as a scene file");
 namespace {
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
@@ -59,7 +64,8 @@ class Builder {
 
 std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described) {
   GeometryDesc g = described;
-  auto [n, m] = defaultTessellation(g.surface, g.n, g.m, n_);
+  const auto [first, second] = defaultTessellation(g.surface, g.n, g.m, n_);
+  const int n = first, m = second;  // plain names: lambdas below capture them
   g.n = n;
   g.m = m;
   for (const auto& [key, made] : geometries_) {
@@ -150,6 +156,22 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
   if (t.translation.animated()) object->tracks.translation = phaseInRadians(t.translation);
   if (!o.name.empty()) byName_[o.name] = object.get();
   for (const ObjectDesc& child : o.children) object->add(this->object(child));
+  if (!o.gltf.empty()) {
+    GltfContent content;
+    try {
+      content = loadGltf((base_ / o.gltf).string());
+    } catch (const GltfError& e) {
+      failAt(o.gltfAt, e.what());
+    }
+    for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+    for (auto& root : content.roots) {
+      root->forEach([&](Object& part) {
+        part.shading = object->shading;
+        part.castsShadow = part.castsShadow && o.castsShadow;
+      });
+      object->add(std::move(root));
+    }
+  }
   return object;
 }
 
@@ -187,6 +209,14 @@ Light Builder::light(const LightDesc& l) {
 }
 
 Scene Builder::build() {
+  if (!d_.gltf.empty()) {
+    const std::string path = (base_ / d_.gltf).string();
+    GltfContent content = loadGltf(path);
+    for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+    Scene scene = gltfScene(std::move(content));
+    scene.setShading(d_.shading);
+    return scene;
+  }
   Scene scene;
   scene.clearColor = glm::vec4(d_.clearColor);
   const CameraDesc& c = d_.camera;

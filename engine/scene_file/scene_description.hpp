@@ -77,6 +77,10 @@ struct ObjectDesc {
   bool receivesPlanarShadow = false;
   TransformDesc transform;
   std::vector<ObjectDesc> children;
+  // A glTF file (relative to the scene file) whose node tree joins `children`: its meshes,
+  // materials and transforms (not its lights or cameras), shaded and casting as this object says.
+  std::string gltf;
+  SourceRef gltfAt;
   SourceRef at;
   bool operator==(const ObjectDesc&) const = default;
 };
@@ -129,6 +133,9 @@ struct SceneDescription {
   std::map<std::string, Material> materials;
   std::vector<LightDesc> lights;
   std::vector<ObjectDesc> objects;
+  // Set: the whole scene is this glTF file (what reading a .gltf or .glb gives), lights and
+  // camera included; the fields above are not used. Relative to the folder buildScene is given.
+  std::string gltf;
   bool operator==(const SceneDescription&) const = default;
 };
 

@@ -1,5 +1,7 @@
 #include "scene_file/scene_reader.hpp"
 
+#include "scene_file/gltf_loader.hpp"
+
 #include "image/input_file.hpp"
 #include "scene_file/located_json.hpp"
 
@@ -363,7 +365,7 @@ TransformDesc Reader::transform(const json& j, const std::string& path) const {
 
 ObjectDesc Reader::objectNode(const json& j, const std::string& path, const SceneDescription& scene) {
   object(j, path, {"name", "geometry", "material", "texture", "shading", "visible", "castsShadow", "receivesPlanarShadow",
-                   "transform", "children"});
+                   "transform", "children", "gltf"});
   ObjectDesc o;
   TextPosition at = doc_.valueAt(path);
   o.at = {doc_.file(), path, at.line, at.column};
@@ -402,6 +404,10 @@ ObjectDesc Reader::objectNode(const json& j, const std::string& path, const Scen
   if (const json* v = find(j, "children")) {
     if (!v->is_array()) fail(p("children"), "expected a list of objects, got " + typeName(*v));
     for (size_t i = 0; i < v->size(); ++i) o.children.push_back(objectNode((*v)[i], childPath(p("children"), i), scene));
+  }
+  if (const json* v = find(j, "gltf")) {
+    o.gltf = file(*v, p("gltf"), o.gltfAt);
+    if (!isGltfPath(o.gltf)) fail(p("gltf"), "expected a .gltf or .glb file, got '" + o.gltf + "'");
   }
   return o;
 }
@@ -563,6 +569,13 @@ SceneDescription readSceneText(const std::string& text, const std::string& file,
 }
 
 SceneDescription readSceneFile(const std::string& path, const ReadOptions& options) {
+  if (isGltfPath(path)) {  // a whole glTF scene: read when it is built
+    std::error_code ec;
+    if (options.checkFiles && !std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path, 0, 0, "", "no such file");
+    SceneDescription gltf;
+    gltf.gltf = std::filesystem::path(path).filename().string();
+    return gltf;
+  }
   std::string text;
   try {
     text = readInput(path, kMaxSceneFileBytes, "the scene file");

@@ -114,6 +114,7 @@ json object(const ObjectDesc& o) {
     for (const ObjectDesc& c : o.children) children.push_back(object(c));
     j["children"] = children;
   }
+  if (!o.gltf.empty()) j["gltf"] = o.gltf;
   return j;
 }
 
@@ -157,6 +158,7 @@ json camera(const CameraDesc& c) {
 }  // namespace
 
 json toJson(const SceneDescription& s) {
+  if (!s.gltf.empty()) throw std::invalid_argument("a glTF scene (" + s.gltf + ") is not written as a scene file");
   const SceneDescription d;
   json j = json::object();
   if (s.targetError) j["tessellation"] = {{"error", *s.targetError}};

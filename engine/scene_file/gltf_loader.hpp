@@ -1,0 +1,66 @@
+#pragma once
+// glTF 2.0 scenes in (docs/scenes.md, "glTF"), read by Debian's tinygltf: .gltf (buffers embedded
+// as data URIs or in files beside it) and .glb. What the engine models is taken, the rest ignored:
+// - the default scene's node tree becomes Objects (a node's TRS or matrix, decomposed, in its
+//   Transform; each mesh primitive one child with the geometry);
+// - triangle primitives (lists, strips, fans; indexed or not) with POSITION, NORMAL (flat normals
+//   where missing, as the glTF specification asks) and TEXCOORD_0;
+// - a material's base colour factor and texture (kd, ka, alpha for BLEND), metallic and roughness
+//   mapped onto ks and the shininess, doubleSided -> an open surface (else closed: back faces culled);
+// - KHR_lights_punctual point, spot and directional lights, mounted on their nodes;
+// - the first camera (perspective) a node carries.
+// Every accessor is checked against its buffer before it is read; any problem is one line.
+#include "scene/scene.hpp"
+
+#include <cctype>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace motorka::scenefile {
+
+// One line: "FILE: what is wrong".
+class GltfError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr size_t kMaxLightsInGltf = 8;  // as many as a scene has (scene_description.hpp)
+
+struct GltfContent {
+  std::vector<std::unique_ptr<Object>> roots;  // the default scene's root nodes
+  std::vector<Light> lights;                   // mounted on objects in `roots`
+  std::optional<Camera> camera;                // the first perspective camera
+  std::vector<std::string> warnings;           // what was ignored (lines, points, ...), one line each
+};
+
+inline bool isGltfPath(const std::string& path) {
+  auto ends = [&](const char* suffix) {
+    const std::string s(suffix);
+    if (path.size() < s.size()) return false;
+    for (size_t i = 0; i < s.size(); ++i) {
+      if (std::tolower(static_cast<unsigned char>(path[path.size() - s.size() + i])) != s[i]) return false;
+    }
+    return true;
+  };
+  return ends(".gltf") || ends(".glb");
+}
+
+struct GltfReadOptions {
+  bool externalFiles = true;  // false: buffers and images must be embedded (the fuzz target)
+};
+
+// Throws GltfError.
+GltfContent loadGltf(const std::string& path, const GltfReadOptions& options = {});
+// The same from the file's bytes; `name` is used in errors, `baseDir` for external files; binary
+// (.glb) when the bytes start with "glTF".
+GltfContent parseGltf(const std::string& bytes, const std::string& name, const std::string& baseDir,
+                      const GltfReadOptions& options = {});
+
+// A whole scene: the content, its camera (or one that frames the content's bounding box, looking
+// down -z), its lights (or, with none, one directional light from above-front-right).
+Scene gltfScene(GltfContent content);
+
+}  // namespace motorka::scenefile

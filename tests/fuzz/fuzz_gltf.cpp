@@ -1,0 +1,38 @@
+// libFuzzer target: the glTF loader (tinygltf's parser, compiled from Debian's header and
+// instrumented, and motorka's checks of every accessor) accepts a .gltf or .glb or refuses it with
+// one GltfError line, never crashes, hangs or reads out of bounds, whatever the bytes. What it
+// accepts becomes a scene whose every index names a vertex and whose every matrix inverts.
+#include "scene_file/gltf_loader.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace motorka;
+  using namespace motorka::scenefile;
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  GltfContent content;
+  try {
+    content = parseGltf(bytes, "fuzz.gltf", "", {.externalFiles = false});
+  } catch (const GltfError& e) {
+    const std::string what = e.what();
+    if (what.find('\n') != std::string::npos || what.rfind("fuzz.gltf: ", 0) != 0) __builtin_trap();
+    return 0;
+  }
+  if (content.roots.empty() || content.lights.size() > kMaxLightsInGltf) __builtin_trap();
+  Scene scene = gltfScene(std::move(content));
+  for (const DrawItem& draw : scene.collectDraws()) {
+    const MeshData mesh = draw.geometry->mesh();
+    if (mesh.indices.empty() || mesh.indices.size() % 3 != 0) __builtin_trap();
+    for (uint32_t index : mesh.indices) {
+      if (index >= mesh.vertices.size()) __builtin_trap();
+    }
+    for (const Vertex& v : mesh.vertices) {
+      if (!std::isfinite(v.position.x + v.position.y + v.position.z)) __builtin_trap();
+    }
+  }
+  scene.resolveLights();
+  return 0;
+}
