@@ -9,6 +9,7 @@ add_executable(motorka
   bench_engine_costs.cpp
   bench_reports.cpp
   bench_peer.cpp
+  bench_merge.cpp
   options.cpp
   scene_source.cpp)
 find_package(nlohmann_json REQUIRED)

@@ -1,6 +1,7 @@
 #include "bench_command.hpp"
 
 #include "bench_engine_costs.hpp"
+#include "bench_merge.hpp"
 #include "bench_peer.hpp"
 #include "bench_reports.hpp"
 #include "bench_sweep.hpp"
@@ -59,10 +60,32 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
       ->check(CLI::IsMember({"gouraud", "phong"}))
       ->capture_default_str();
   bench->add_option("--seconds", options.seconds, "Peer workload: how long to run")->capture_default_str();
+  bench->add_option("--shard", options.shard,
+                    "Run only part K of N of the sweep (K/N: every N-th configuration from the K-th); the folder's "
+                    "shard.json says which, for --merge");
+  bench->add_option("--merge", options.merge,
+                    "Combine these shard folders (of one plan, each shard once) into one report in --out, plots included")
+      ->expected(1, -1);
 }
 
 int runBench(const GlobalOptions& global, const BenchOptions& options) {
-  if (!options.mesh.empty()) return runPeer(global, options);
+  if (!options.merge.empty()) {
+    if (!options.shard.empty() || !options.mesh.empty()) throw std::invalid_argument("--merge takes only folders and --out");
+    std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;
+    for (const std::string& d : options.merge) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(d, dir, ec)) throw std::invalid_argument("--out must not be one of the folders merged");
+    }
+    const size_t n = mergeShards(options.merge, dir);
+    std::printf("merged %zu shard folders (%zu configurations) into %s: results.csv, results.json, results.md, pareto_*.png\n",
+                options.merge.size(), n, std::filesystem::absolute(dir).c_str());
+    return 0;
+  }
+  if (!options.mesh.empty()) {
+    if (!options.shard.empty()) throw std::invalid_argument("--shard splits the sweep, not the peer workload (--mesh)");
+    return runPeer(global, options);
+  }
+  const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
   if (!(options.targetError > 0 && options.targetError < 100)) throw std::invalid_argument("--target-error must be in (0, 100)");
   SweepSelection selection;
   selection.quick = options.quick;
@@ -71,7 +94,15 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   for (const std::string& m : options.modes) selection.modes.push_back(parseShading(m));
   selection.tessellations = options.tessellations;
   for (const std::string& s : options.sizes) selection.sizes.push_back(parseSize(s));
-  const std::vector<Config> configs = plan(selection);
+  const std::vector<Config> whole = plan(selection);
+  std::vector<Config> configs;
+  std::vector<size_t> indices;
+  for (size_t i = 0; i < whole.size(); ++i) {
+    if (inShard(i, shard)) {
+      configs.push_back(whole[i]);
+      indices.push_back(i);
+    }
+  }
   SweepTiming timing;
   timing.frames = options.quick ? std::min(options.frames, 10) : options.frames;
   timing.warmUp = options.quick ? std::min(options.warmUp, 2) : options.warmUp;
@@ -83,13 +114,18 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
 
   gpu::Context ctx(contextOptions(global));
   auto start = std::chrono::steady_clock::now();
-  std::vector<Row> rows = runSweep(ctx, configs, timing, dir);
-  EngineCosts costs = measureEngineCosts(ctx, dir, options.quick, rows);
+  std::vector<Row> rows = configs.empty() ? std::vector<Row>{} : runSweep(ctx, configs, timing, dir);
+  // A sharded run's engine costs are shard 1's (they are the machine's, not the configurations').
+  EngineCosts costs;
+  if (shard.index == 1) costs = measureEngineCosts(ctx, dir, options.quick, rows);
+  else costs.measured = false;
   std::fprintf(stderr, "\n");
-  writeReports(dir, rows, ctx, threads, costs);
-  std::printf("wrote %zu configurations (%d measured frames each) to %s: results.csv, results.json, results.md, "
-              "engine_costs.json, pareto_sphere.png, pareto_luxo.png (%s)\n",
-              rows.size(), timing.frames, std::filesystem::absolute(dir).c_str(),
+  writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads}, costs);
+  writeShardFile(dir, shard, whole, indices);
+  const std::string part = shard.whole() ? "" : " (shard " + options.shard + ", of the plan's " + std::to_string(whole.size()) + ")";
+  std::printf("wrote %zu configurations%s (%d measured frames each) to %s: results.csv, results.json, results.md, "
+              "%spareto_sphere.png, pareto_luxo.png, shard.json (%s)\n",
+              rows.size(), part.c_str(), timing.frames, std::filesystem::absolute(dir).c_str(), costs.measured ? "engine_costs.json, " : "",
               duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str());
   return ctx.validationMessageCount() > 0 ? 3 : 0;
 }

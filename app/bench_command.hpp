@@ -25,6 +25,9 @@ struct BenchOptions {
   std::string size = "800x600";
   std::string shading = "phong";
   double seconds = 10.0;
+  // Spreading a sweep over machines (bench_merge.hpp).
+  std::string shard;               // "K/N"
+  std::vector<std::string> merge;  // folders of shards to combine into --out
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& options);

@@ -20,6 +20,7 @@ struct CaptureCost {
 };
 
 struct EngineCosts {
+  bool measured = true;  // false: a shard other than the first (which measures them for the whole run)
   double cpuShare = -1;  // motorka's CPU time per frame as a share of the frame (LuxoGrandpa, Phong)
   std::string cpuShareAt;
   double coldFirstFrameMs = 0, warmFirstFrameMs = 0;  // a new renderer's first frame, without and with the cache file

@@ -1,12 +1,13 @@
 #include "bench_reports.hpp"
 
 #include "bench/plot.hpp"
-#include "gpu/context.hpp"
 #include "image/image.hpp"
 #include "image/output_file.hpp"
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,9 +15,87 @@
 
 namespace motorka::app {
 
-void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const gpu::Context& ctx,
-                  const std::string& threads, const EngineCosts& costs) {
-  const std::string device = ctx.deviceName(), driver = ctx.driverDescription();
+std::string configKey(const Config& c) {
+  std::ostringstream key;
+  key << c.scene << ',' << modeName(c.mode) << ',' << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ','
+      << lampName(c.lamp) << ',' << c.targetError;
+  return key.str();
+}
+
+namespace {
+
+ShadowTechnique shadowFromName(const std::string& s) {
+  if (s == "none") return ShadowTechnique::None;
+  if (s == "planar") return ShadowTechnique::Planar;
+  if (s == "map") return ShadowTechnique::Map;
+  throw std::runtime_error("unknown shadow technique '" + s + "'");
+}
+
+bench::Summary summaryFromJson(const nlohmann::json& j, size_t count) {
+  bench::Summary s;
+  s.median = j.at("median").get<double>();
+  s.p95 = j.at("p95").get<double>();
+  s.p99 = j.at("p99").get<double>();
+  s.count = count;
+  return s;
+}
+
+double numberOr(const nlohmann::json& j, const char* key, double otherwise) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : otherwise;
+}
+
+CaptureCost captureFromJson(const nlohmann::json& j) {
+  return {j.at("render_only_fps").get<double>(), j.at("capture_fps_overlapped").get<double>(),
+          j.at("capture_fps_inline").get<double>(), j.at("capture_share_of_render_only").get<double>(),
+          j.at("at").get<std::string>()};
+}
+
+}  // namespace
+
+Row rowFromJson(const nlohmann::json& j) {
+  Row r;
+  Config& c = r.config;
+  c.scene = j.at("scene").get<std::string>();
+  c.mode = parseShading(j.at("shading").get<std::string>());
+  c.n = j.at("n").get<int>();
+  c.size = parseSize(j.at("size").get<std::string>());
+  c.shadows = shadowFromName(j.at("shadows").get<std::string>());
+  const std::string lamp = j.at("lamp").get<std::string>();
+  if (lamp != "cone" && lamp != "map") throw std::runtime_error("unknown lamp shadow '" + lamp + "'");
+  c.lamp = lamp == "map" ? LampShadow::Map : LampShadow::Cone;
+  c.targetError = j.at("target_error").get<double>();
+  r.triangles = j.at("triangles").get<size_t>();
+  r.choice = j.at("adaptive_choice").get<std::string>();
+  const size_t frames = j.at("frames").get<size_t>();
+  r.gpu = summaryFromJson(j.at("gpu_ms"), frames);
+  r.cpu = summaryFromJson(j.at("cpu_ms"), frames);
+  r.wall = summaryFromJson(j.at("wall_ms"), frames);
+  r.error.flip = j.at("flip").get<double>();
+  r.error.psnr = numberOr(j, "psnr_db", std::numeric_limits<double>::infinity());  // null: identical images
+  r.error.mae = j.at("mae").get<double>();
+  r.error.offFraction = j.at("off_5").get<double>();
+  r.peakLoss = numberOr(j, "peak_loss", -1);
+  r.predictedLoss = numberOr(j, "predicted_peak_loss", -1);
+  return r;
+}
+
+EngineCosts engineCostsFromJson(const nlohmann::json& j) {
+  EngineCosts c;
+  c.cpuShare = j.at("cpu_share_of_frame").get<double>();
+  c.cpuShareAt = j.at("cpu_share_at").get<std::string>();
+  c.coldFirstFrameMs = j.at("first_frame_ms_cold_pipeline_cache").get<double>();
+  c.warmFirstFrameMs = j.at("first_frame_ms_warm_pipeline_cache").get<double>();
+  c.coldPipelineMs = j.at("pipeline_creation_ms_cold").get<double>();
+  c.warmPipelineMs = j.at("pipeline_creation_ms_warm").get<double>();
+  c.cacheBytes = j.at("pipeline_cache_bytes").get<uintmax_t>();
+  c.capture = captureFromJson(j.at("capture_default_sequence"));
+  c.lightCapture = captureFromJson(j.at("capture_light_frame"));
+  return c;
+}
+
+void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where,
+                  const EngineCosts& costs) {
+  const std::string device = where.name, driver = where.driver, threads = where.threads;
   std::ostringstream csv;  // each report is written whole (image/output_file.hpp)
   // The device and driver (which hold commas) come last, quoted.
   csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
@@ -52,7 +131,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
     return nlohmann::json{{"render_only_fps", c.renderOnlyFps}, {"capture_fps_overlapped", c.captureFps},
                           {"capture_fps_inline", c.inlineFps}, {"capture_share_of_render_only", c.share}, {"at", c.at}};
   };
-  writeTextOutput((dir / "engine_costs.json").string(),
+  if (costs.measured) writeTextOutput((dir / "engine_costs.json").string(),
                   nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
                         {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
                         {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
@@ -87,7 +166,10 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                 captureLine(costs.capture, "the default sequence (`motorka render --frames`)").c_str(),
                 captureLine(costs.lightCapture, "a light frame").c_str(), costs.coldFirstFrameMs, costs.coldPipelineMs,
                 costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes);
-  md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costLine << "## Sweep\n\n"
+  const std::string costText = costs.measured ? std::string(costLine)
+                                            : "## Engine costs\n\nNot measured in this shard: shard 1 measures them, and "
+                                              "`bench --merge` reports its figures.\n\n";
+  md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costText << "## Sweep\n\n"
      << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
         "highlight loss), chosen per object.\n\n"
      << "| scene | shading | N | size | shadows | lamp | triangles | GPU ms (median / p95 / p99) | CPU ms (median) | "
@@ -107,6 +189,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   writeTextOutput((dir / "results.md").string(), md.str());
 
   // One plot per scene at the first size: error against GPU time, a curve per shading mode.
+  if (rows.empty()) return;  // a shard with no configurations
   const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},
                                                                {ShadingMode::Phong, {40, 90, 220}},
                                                                {ShadingMode::Npr, {40, 160, 70}}};

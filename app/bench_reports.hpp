@@ -1,16 +1,29 @@
 #pragma once
 // The benchmark's files: results.csv, results.json, results.md (engine costs and the sweep table),
-// engine_costs.json and a Pareto plot per scene (error against GPU time, a curve per shading mode).
+// engine_costs.json and a Pareto plot per scene (error against GPU time, a curve per shading mode);
+// and reading results.json and engine_costs.json back, for merging shards (bench_merge.hpp).
 #include "bench_engine_costs.hpp"
 #include "bench_sweep.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace motorka::app {
 
-void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const gpu::Context& ctx,
-                  const std::string& threads, const EngineCosts& costs);
+struct ReportDevice {
+  std::string name, driver, threads;  // threads: LP_NUM_THREADS, or "default"
+};
+
+void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& device,
+                  const EngineCosts& costs);
+
+// A configuration as one line of text (the CSV's first columns): what shards and merges compare.
+std::string configKey(const Config& c);
+
+// The inverses of what writeReports writes; throw std::runtime_error on a value they cannot read.
+Row rowFromJson(const nlohmann::json& j);
+EngineCosts engineCostsFromJson(const nlohmann::json& j);
 
 }  // namespace motorka::app

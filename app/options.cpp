@@ -49,6 +49,27 @@ FrameRange parseFrameRange(const std::string& text) {
   return {int64_t(a), int64_t(b)};
 }
 
+Shard parseShard(const std::string& text) {
+  size_t slash = text.find('/');
+  bool okK = false, okN = false;
+  std::string_view all(text);
+  uint64_t k = slash == std::string::npos ? 0 : parseUnsigned(all.substr(0, slash), okK);
+  uint64_t n = slash == std::string::npos ? 0 : parseUnsigned(all.substr(slash + 1), okN);
+  if (!okK || !okN) throw std::invalid_argument("shard '" + text + "' is not K/N (for example 2/3: the second of three parts)");
+  constexpr uint64_t kMaxShards = 100'000;
+  if (n < 1 || n > kMaxShards || k < 1 || k > n) {
+    throw std::invalid_argument("shard '" + text + "': need 1 <= K <= N <= " + std::to_string(kMaxShards));
+  }
+  return {int64_t(k), int64_t(n)};
+}
+
+FrameRange shardFrames(FrameRange frames, Shard shard) {
+  const int64_t length = frames.end - frames.first;  // <= 1e8 frames, N <= 1e5: no overflow
+  return {frames.first + length * (shard.index - 1) / shard.count, frames.first + length * shard.index / shard.count};
+}
+
+bool inShard(size_t configuration, Shard shard) { return int64_t(configuration % size_t(shard.count)) == shard.index - 1; }
+
 void checkTimeAndFps(double time, double fps) {
   if (!std::isfinite(time)) throw std::invalid_argument("--time must be a finite number");
   if (!std::isfinite(fps) || fps <= 0 || fps > kMaxFps) throw std::invalid_argument("--fps must be a number in (0, 10000]");

@@ -28,6 +28,18 @@ struct FrameRange {
 };
 FrameRange parseFrameRange(const std::string& text);
 
+// --shard K/N: this run is part K (1-based) of N of a job split over machines. The split is a
+// function of K, N and the job alone, so N runs with K = 1..N together do every piece once.
+struct Shard {
+  int64_t index = 1, count = 1;
+  bool whole() const { return count == 1; }
+};
+Shard parseShard(const std::string& text);  // throws std::invalid_argument with one line
+// Frames: N consecutive blocks, their lengths within one of each other (empty when N > frames).
+FrameRange shardFrames(FrameRange frames, Shard shard);
+// Configurations of a sweep: every N-th, from the K-th (spreads the slow large-N rows evenly).
+bool inShard(size_t configuration, Shard shard);
+
 // --time finite, --fps in (0, kMaxFps]; throws std::invalid_argument otherwise.
 constexpr double kMaxFps = 10000.0;
 void checkTimeAndFps(double time, double fps);

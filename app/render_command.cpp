@@ -64,6 +64,9 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->capture_default_str();
   render->add_option("--frames", options.frames, "Render frames A to B-1 of the animation (A:B)");
   render->add_option("--fps", options.fps, "Frames per second for --frames")->capture_default_str();
+  render->add_option("--shard", options.shard,
+                     "With --frames: render only part K of N (K/N; N consecutive blocks of the range), to spread a "
+                     "sequence over machines (README: GNU parallel, Slurm)");
 }
 
 int runRender(const GlobalOptions& global, const RenderOptions& options) {
@@ -73,6 +76,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   checkTimeAndFps(options.time, options.fps);
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
+  if (!options.shard.empty() && !sequence) throw std::invalid_argument("--shard splits a sequence: give --frames A:B too");
+  const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
+  const FrameRange whole = range;
+  range = shardFrames(range, shard);
   checkSceneName(options.scene);
   const bool file = !isBuiltinScene(options.scene);
   const bool luxoOnly = options.glass || options.lampShadow != "cone";
@@ -92,6 +99,11 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
   const bool toStdout = isStandardOutput(out);  // every frame's PNG, one after another, on stdout
   if (sequence && !toStdout) checkFramePattern(out);
+  if (range.first == range.end) {  // more shards than frames: this one has none
+    std::fprintf(stderr, "motorka: shard %s of frames %lld:%lld has no frames\n", options.shard.c_str(),
+                 static_cast<long long>(whole.first), static_cast<long long>(whole.end));
+    return 0;
+  }
   // What the command says goes to stderr when the pictures go to stdout.
   std::FILE* report = toStdout ? stderr : stdout;
 

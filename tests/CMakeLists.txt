@@ -99,6 +99,10 @@ if(NOT MOTORKA_SANITIZE)
   set_tests_properties(install_and_example PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 endif()
 
+# Sharding: render --frames and bench in three shards through GNU parallel, bench --merge.
+add_test(NAME shards_through_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:motorka>)
+set_tests_properties(shards_through_parallel PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
 # The windowed demo under Xvfb, against the headless renderer.
 add_test(NAME demo_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
 set_tests_properties(demo_xvfb PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
