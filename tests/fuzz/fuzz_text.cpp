@@ -1,5 +1,5 @@
 // libFuzzer target: every text parser of the command line (sizes, frame ranges, shading modes,
-// output patterns, and the numbers --time and --fps as CLI11 converts and motorka checks them)
+// output patterns, shards of frame ranges, and the numbers --time and --fps as CLI11 converts and motorka checks them)
 // accepts its input or refuses it with std::invalid_argument, and nothing else.
 #include "options.hpp"
 
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   using namespace motorka::app;
   try {
-    switch (data[0] % 5) {
+    switch (data[0] % 6) {
       case 0: {
         Size s = parseSize(text);
         if (s.width < 1 || s.height < 1 || s.width > kMaxImageSide || s.height > kMaxImageSide) __builtin_trap();
@@ -38,6 +38,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         }
         checkTimeAndFps(time, fps);
         if (!std::isfinite(time) || !(fps > 0 && fps <= kMaxFps)) __builtin_trap();
+        break;
+      }
+      case 5: {
+        // "A:B\nK/N": shard K's block lies in the range and ends where shard K + 1's begins.
+        size_t cut = text.find('\n');
+        if (cut == std::string::npos) break;
+        FrameRange r = parseFrameRange(text.substr(0, cut));
+        Shard s = parseShard(text.substr(cut + 1));
+        if (s.index < 1 || s.index > s.count) __builtin_trap();
+        FrameRange mine = shardFrames(r, s);
+        if (mine.first < r.first || mine.end > r.end || mine.first > mine.end) __builtin_trap();
+        if (s.index == 1 && mine.first != r.first) __builtin_trap();
+        if (s.index == s.count && mine.end != r.end) __builtin_trap();
+        if (s.index < s.count && shardFrames(r, {s.index + 1, s.count}).first != mine.end) __builtin_trap();
         break;
       }
       case 3: {
