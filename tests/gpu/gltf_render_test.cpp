@@ -31,13 +31,6 @@ class GltfRender : public test::GpuTest {
   std::filesystem::path dir_;
 };
 
-size_t differingPixels(const Image8& a, const Image8& b) {
-  size_t off = 0;
-  for (uint32_t y = 0; y < a.height; ++y)
-    for (uint32_t x = 0; x < a.width; ++x) off += a.at(x, y) != b.at(x, y);
-  return off;
-}
-
 TEST_F(GltfRender, ACubeRendersAsTheSameSceneFromAFile) {
   Image8 checker(4, 4);
   for (uint32_t y = 0; y < 4; ++y)
@@ -115,7 +108,7 @@ TEST_F(GltfRender, ACubeRendersAsTheSameSceneFromAFile) {
   EXPECT_GT(yellowish, 300u);
   EXPECT_GT(bluish, 300u);
   // Transforms are rounded to float through different routes (quaternion against axis-angle).
-  EXPECT_LE(differingPixels(a, c), 16u);
+  EXPECT_LE(test::differingPixels(a, c), 16u);
 
   // Shadows asked for on the command line give the glTF's point light a map.
   fromGltf.lights[0].shadow = ShadowTechnique::Map;

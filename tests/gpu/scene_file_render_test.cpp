@@ -15,13 +15,6 @@ const std::string kSource = MOTORKA_SOURCE_DIR;
 
 class SceneFileRender : public test::GpuTest {};
 
-size_t differingPixels(const Image8& a, const Image8& b) {
-  size_t off = 0;
-  for (uint32_t y = 0; y < a.height; ++y)
-    for (uint32_t x = 0; x < a.width; ++x) off += a.at(x, y) != b.at(x, y);
-  return off;
-}
-
 TEST_F(SceneFileRender, LuxoFromItsFileIsTheBuiltInPixelForPixel) {
   Scene fromFile = scenefile::loadSceneFile(kSource + "/scenes/luxo.json");
   Scene builtIn = makeLuxoScene({});
@@ -31,7 +24,7 @@ TEST_F(SceneFileRender, LuxoFromItsFileIsTheBuiltInPixelForPixel) {
     builtIn.animate(0.0, t);
     Image8 a = renderer().render(fromFile, 160, 120);
     Image8 b = renderer().render(builtIn, 160, 120);
-    EXPECT_EQ(differingPixels(a, b), 0u) << "t = " << t;
+    EXPECT_EQ(test::differingPixels(a, b), 0u) << "t = " << t;
   }
 }
 
@@ -47,7 +40,7 @@ TEST_F(SceneFileRender, TheOrreryRendersAndMoves) {
   orrery.animate(0.0, 1.5);
   Image8 later = renderer().render(orrery, 200, 150);
   // The arm, the planet, the moon, the flag and the camera all move: much of the frame changes.
-  EXPECT_GT(double(differingPixels(first, later)) / (200.0 * 150.0), 0.05);
+  EXPECT_GT(double(test::differingPixels(first, later)) / (200.0 * 150.0), 0.05);
   // Each level of the hierarchy moved its child (the moon's world position follows all four).
   auto moonAt = [&](double t) {
     orrery.animate(0.0, t);

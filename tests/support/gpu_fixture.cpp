@@ -46,4 +46,11 @@ bool updatingReferences() {
   return v && *v && std::strcmp(v, "0") != 0;
 }
 
+size_t differingPixels(const Image8& a, const Image8& b) {
+  size_t off = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x) off += a.at(x, y) != b.at(x, y);
+  return off;
+}
+
 }  // namespace motorka::test

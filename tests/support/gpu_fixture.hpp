@@ -27,6 +27,9 @@ class GpuTest : public ::testing::Test {
   static std::shared_ptr<gpu::ValidationLog> log_;
 };
 
+// Pixels of two same-sized images that differ in any channel.
+size_t differingPixels(const Image8& a, const Image8& b);
+
 // Where tests write images worth looking at after a failure (the build tree's test output).
 std::string testOutputPath(const std::string& fileName);
 
