@@ -39,6 +39,8 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
                     "slow spells of a shared machine)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  bench->add_flag("--error-maps", options.errorMaps,
+                  "Write each configuration's per-pixel FLIP against the ray-cast reference as error_*.png (magma)");
   bench->add_option("--target-error", options.targetError,
                     "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
       ->capture_default_str();
@@ -107,6 +109,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   timing.frames = options.quick ? std::min(options.frames, 10) : options.frames;
   timing.warmUp = options.quick ? std::min(options.warmUp, 2) : options.warmUp;
   timing.rounds = std::min(options.quick ? 1 : options.rounds, timing.frames);
+  timing.errorMaps = options.errorMaps;
   std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;
   std::filesystem::create_directories(dir);
   const char* lp = std::getenv("LP_NUM_THREADS");

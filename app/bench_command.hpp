@@ -16,6 +16,7 @@ struct BenchOptions {
   int frames = 100;      // measured frames per configuration
   int warmUp = 5;
   int rounds = 4;
+  bool errorMaps = false;  // write each configuration's FLIP error map
   // The sweep's selection (empty: the default set).
   std::vector<std::string> scenes, modes, sizes;
   std::vector<int> tessellations;

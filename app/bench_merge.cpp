@@ -141,11 +141,13 @@ size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::
   } else {
     costs.measured = false;
   }
-  // Reference images: the same configuration's reference is the same picture in every shard.
+  // Reference images (the same configuration's reference is the same picture in every shard) and
+  // each configuration's error map.
   for (const ShardFolder& f : folders) {
     for (const auto& entry : std::filesystem::directory_iterator(f.dir)) {
       const std::string name = entry.path().filename().string();
-      if (name.rfind("reference_", 0) == 0 && entry.path().extension() == ".png") {
+      const bool picture = name.rfind("reference_", 0) == 0 || name.rfind("error_", 0) == 0;  // error maps: --error-maps
+      if (picture && entry.path().extension() == ".png") {
         std::filesystem::copy_file(entry.path(), out / name, std::filesystem::copy_options::overwrite_existing);
       }
     }

@@ -1,5 +1,7 @@
 #include "bench_sweep.hpp"
 
+#include "image/error_map.hpp"
+
 #include "gpu/context.hpp"
 #include "image/image.hpp"
 #include "reference/ray_caster.hpp"
@@ -34,15 +36,6 @@ void progress(size_t done, size_t total, const std::string& what, double elapsed
   std::fflush(stderr);
 }
 
-Image8 toImage(const reference::ReferenceImage& ref) {
-  Image8 image(ref.width, ref.height);
-  for (size_t i = 0; i < ref.radiance.size(); ++i) {
-    for (int k = 0; k < 3; ++k) image.rgba[i * 4 + size_t(k)] = uint8_t(std::lround(std::clamp(ref.radiance[i][k], 0.0, 1.0) * 255.0));
-    image.rgba[i * 4 + 3] = 255;
-  }
-  return image;
-}
-
 template <typename T>
 bool selected(const std::vector<T>& chosen, const T& value) {
   return std::find(chosen.begin(), chosen.end(), value) != chosen.end();
@@ -55,6 +48,12 @@ const char* shadowName(ShadowTechnique t) {
   return t == ShadowTechnique::None ? "none" : t == ShadowTechnique::Planar ? "planar" : "map";
 }
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
+std::string errorMapName(const Config& c) {
+  const std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+  return "error_" + c.scene + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
+         lampName(c.lamp) + ".png";
+}
+
 std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
 std::string duration(double seconds) {
@@ -190,7 +189,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
           auto ref = references.find(key);
           if (ref == references.end()) {
             reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
-            Image8 image = toImage(exact);
+            Image8 image = reference::toImage(exact);
             writePng((dir / ("reference_" + key + ".png")).string(), image);
             FlipReference prepared(image);
             ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
@@ -198,6 +197,9 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
           const Reference& truth = ref->second;
           Image8 frame = renderer.render(scene, c.size.width, c.size.height);
           row.error = bench::measureError(truth.image, truth.flip, frame);
+          if (timing.errorMaps) {
+            writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
+          }
           if (c.scene == "sphere") {
             std::vector<bool> mask(truth.exact.item.size());
             for (size_t p = 0; p < mask.size(); ++p) mask[p] = truth.exact.item[p] == 0;

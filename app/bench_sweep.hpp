@@ -54,6 +54,7 @@ struct SweepTiming {
   int frames = 100;  // measured frames per configuration, over all rounds
   int warmUp = 5;    // frames before measuring, in the first round
   int rounds = 4;    // the sweep is run this many times, each taking a share of every configuration's frames
+  bool errorMaps = false;  // write each configuration's FLIP map (errorMapName) beside the results
 };
 
 // Runs every configuration, writing the reference images into `dir`, with a progress bar on stderr.
@@ -62,6 +63,9 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
 
 // The scene a configuration draws; `choice` receives the adaptive tessellation's N per object.
 Scene buildScene(const Config& c, std::string* choice);
+
+// error_<scene>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>.png
+std::string errorMapName(const Config& c);
 
 const char* modeName(ShadingMode m);
 const char* shadowName(ShadowTechnique t);

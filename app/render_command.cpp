@@ -1,5 +1,8 @@
 #include "render_command.hpp"
 
+#include "image/error_map.hpp"
+#include "reference/ray_caster.hpp"
+
 #include "context_options.hpp"
 #include "gpu/context.hpp"
 #include "image/output_file.hpp"
@@ -11,6 +14,7 @@
 #include "scene/scene.hpp"
 #include "scene_source.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +68,9 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->capture_default_str();
   render->add_option("--frames", options.frames, "Render frames A to B-1 of the animation (A:B)");
   render->add_option("--fps", options.fps, "Frames per second for --frames")->capture_default_str();
+  render->add_option("--error-map", options.errorMap,
+                     "Also ray-cast the exact frame on the CPU and write the per-pixel FLIP between the two here, in the "
+                     "magma colour map (black: no visible difference, pale yellow: the largest); prints the mean FLIP");
   render->add_option("--shard", options.shard,
                      "With --frames: render only part K of N (K/N; N consecutive blocks of the range), to spread a "
                      "sequence over machines (README: GNU parallel, Slurm)");
@@ -77,6 +84,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
   if (!options.shard.empty() && !sequence) throw std::invalid_argument("--shard splits a sequence: give --frames A:B too");
+  if (!options.errorMap.empty() && sequence) throw std::invalid_argument("--error-map is for one frame: leave out --frames");
   const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
   const FrameRange whole = range;
   range = shardFrames(range, shard);
@@ -103,6 +111,16 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     std::fprintf(stderr, "motorka: shard %s of frames %lld:%lld has no frames\n", options.shard.c_str(),
                  static_cast<long long>(whole.first), static_cast<long long>(whole.end));
     return 0;
+  }
+  // The error map's ground truth first: a scene the ray caster cannot draw fails before any file is written.
+  Image8 truth;
+  if (!options.errorMap.empty()) {
+    scene.animate(0.0, options.time);
+    try {
+      truth = reference::toImage(reference::render(scene, size.width, size.height));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--error-map: the ray-cast reference cannot draw this scene: ") + e.what());
+    }
   }
   // What the command says goes to stderr when the pictures go to stdout.
   std::FILE* report = toStdout ? stderr : stdout;
@@ -131,6 +149,13 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
                    f.shadowMapSize, f.shadowDraws, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
     }
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
+    if (!options.errorMap.empty()) {
+      const FlipResult error = flip(truth, image);
+      writePng(options.errorMap, errorMap(error, size.width, size.height));
+      std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
+                   double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),
+                   isStandardOutput(options.errorMap) ? "standard output" : std::filesystem::absolute(options.errorMap).c_str());
+    }
     files.push(path, std::move(image));
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced

@@ -13,6 +13,7 @@ struct RenderOptions {
   std::string size = "600x600";  // the course's default window
   std::string shading = "phong";
   std::string frames;            // "A:B": frames A to B-1
+  std::string errorMap;          // FILE.png: the frame's FLIP against the ray-cast reference, in magma
   std::string shard;             // "K/N": part K of N of the frames (options.hpp, shardFrames)
   std::string mesh;              // an OBJ for the gallery
   std::string texture;           // an image for the gallery's sphere

@@ -61,8 +61,17 @@ find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # libtinygltf-dev
 target_include_directories(motorka_scene SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE ${MOTORKA_WARNINGS})
 
+# The magma colour map of the error maps, from Debian's python3-matplotlib (cmake/magma_table.py).
+find_program(MOTORKA_PYTHON3 python3 REQUIRED)
+find_file(MOTORKA_MATPLOTLIB_COLORMAPS _cm_listed.py PATHS /usr/lib/python3/dist-packages/matplotlib REQUIRED
+          DOC "matplotlib's listed colour maps (Debian's python3-matplotlib)")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
+                   COMMAND ${MOTORKA_PYTHON3} ${PROJECT_SOURCE_DIR}/cmake/magma_table.py ${MOTORKA_MATPLOTLIB_COLORMAPS}
+                           ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
+                   DEPENDS ${PROJECT_SOURCE_DIR}/cmake/magma_table.py ${MOTORKA_MATPLOTLIB_COLORMAPS}
+                   COMMENT "Reading the magma colour map from python3-matplotlib")
 add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp
-            image/compare.cpp image/flip.cpp image/png_queue.cpp)
+            image/compare.cpp image/flip.cpp image/error_map.cpp image/png_queue.cpp ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp)
 target_include_directories(motorka_image PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)

@@ -17,6 +17,7 @@ add_executable(motorka_cpu_tests
   cpu/flip_test.cpp
   cpu/adaptive_test.cpp
   cpu/gltf_test.cpp
+  cpu/error_map_colour_test.cpp
   cpu/vertex_reuse_test.cpp
   cpu/shadow_resolution_test.cpp
   cpu/scene_file_test.cpp
@@ -39,7 +40,8 @@ add_executable(motorka_gpu_tests
   gpu/convergence_test.cpp
   gpu/backend_test.cpp
   gpu/scene_file_render_test.cpp
-  gpu/gltf_render_test.cpp)
+  gpu/gltf_render_test.cpp
+  gpu/error_map_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,7 +9,7 @@ trap 'rm -rf "$dir"' EXIT
 export XDG_CACHE_HOME="$dir/cache"  # the pipeline cache file goes here, not into the user's home
 fail() { echo "FAIL: $*"; exit 1; }
 
-"$motorka" bench --quick --out "$dir/bench" >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "bench --quick failed"; }
+"$motorka" bench --quick --error-maps --out "$dir/bench" >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "bench --quick failed"; }
 for f in results.csv results.json results.md engine_costs.json pareto_sphere.png pareto_luxo.png; do
   [ -s "$dir/bench/$f" ] || fail "$f is missing"
 done
@@ -18,6 +18,8 @@ csv="$dir/bench/results.csv"
 head -1 "$csv" | grep -q "gpu_ms_median" || fail "the CSV has no header"
 [ "$(($(wc -l <"$csv") - 1))" -eq 39 ] || fail "expected 39 configurations"
 grep -q "E=0.5" "$dir/bench/results.md" || fail "no adaptive (target error) rows in the report"
+[ "$(ls "$dir/bench"/error_*.png | wc -l)" -eq 39 ] || fail "--error-maps did not write one map per configuration"
+[ -s "$dir/bench/error_luxo_phong_16_320x240_none_cone.png" ] || fail "no error map named after its configuration"
 
 # value SCENE SHADING N COLUMN: one number from the main sweep (no second-light shadows, lamp cone)
 value() {

@@ -122,6 +122,25 @@ expect_scene_error "missing mesh" "objects\\[0\\]\\.geometry\\.path: no such fil
   '{"objects": [{"geometry": {"surface": "mesh", "path": "nowhere.obj"}}]}'
 expect_error "missing scene file" render --scene "$dir/none.json" --out "$dir/a.png"
 
+# Error maps: the FLIP against the ray-cast reference, in magma, and its mean; a frame closer to
+# the reference has the lower mean; only for one frame of a scene the ray caster can draw.
+mean_flip() { sed -nE 's/^error map: mean FLIP ([0-9.]+).*/\1/p' "$dir/out"; }
+"$motorka" render --scene slice --shading phong --tess 256 --size 160x120 --out "$dir/p.png" --error-map "$dir/p_err.png" \
+  >"$dir/out" || fail "--error-map, Phong N = 256"
+fine=$(mean_flip)
+"$motorka" render --scene slice --shading gouraud --tess 4 --size 160x120 --out "$dir/g.png" --error-map "$dir/g_err.png" \
+  >"$dir/out" || fail "--error-map, Gouraud N = 4"
+coarse=$(mean_flip)
+[ -n "$fine" ] && [ -n "$coarse" ] && awk -v a="$fine" -v b="$coarse" 'BEGIN { exit !(a < b) }' ||
+  fail "mean FLIP of Phong N = 256 ($fine) is not below Gouraud N = 4's ($coarse)"
+[ "$(od -An -tx1 -N8 "$dir/g_err.png" | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "the error map is not a PNG"
+cmp -s "$dir/p_err.png" "$dir/g_err.png" && fail "two different errors gave the same map"
+expect_error "error map of a sequence" render --scene slice --frames 0:2 --error-map "$dir/e.png" --out "$dir/s_%d.png"
+"$motorka" render --scene gallery --size 32x24 --out "$dir/gal.png" --error-map "$dir/gal_err.png" >/dev/null 2>"$dir/err" &&
+  fail "an error map of a scene the ray caster cannot draw: exit 0"
+[ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q "ray-cast reference cannot draw" "$dir/err" || { cat "$dir/err"; fail "unclear error map error"; }
+[ -e "$dir/gal.png" ] || [ -e "$dir/gal_err.png" ] && fail "a refused error map left a file"
+
 # glTF: a .glb and a .gltf (the fuzz seeds: lights, a camera, a texture, a strip) render validation
 # clean; --shadows map gives their lights shadow views; a bad one is one line and no file.
 gltf=$(cd "$(dirname "$0")/fuzz/corpus/gltf" && pwd)

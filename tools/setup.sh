@@ -11,6 +11,7 @@ packages=(
   libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev libtinygltf-dev
   libgtest-dev
   python3-jsonschema  # the scene schema's test
+  python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
   parallel  # the sharding test runs shards through GNU parallel
   clang libclang-rt-14-dev
   xvfb xauth openbox  # openbox: a window manager, so that the demo test can really minimize

@@ -195,4 +195,15 @@ ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height) {
   return image;
 }
 
+Image8 toImage(const ReferenceImage& reference) {
+  Image8 image(reference.width, reference.height);
+  for (size_t i = 0; i < reference.radiance.size(); ++i) {
+    for (size_t k = 0; k < 3; ++k) {
+      image.rgba[i * 4 + k] = uint8_t(std::lround(std::clamp(reference.radiance[i][int(k)], 0.0, 1.0) * 255.0));
+    }
+    image.rgba[i * 4 + 3] = 255;
+  }
+  return image;
+}
+
 }  // namespace motorka::reference

@@ -2,6 +2,7 @@
 // The CPU reference: it ray-casts the exact surfaces of a scene (not their tessellation), one ray
 // through each pixel centre, with the same camera, lights and per-pixel Blinn-Phong as the GPU.
 // Its images are a ground truth that no tessellation or shading shortcut shares.
+#include "image/image.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/vec3.hpp>
@@ -45,5 +46,8 @@ glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const s
                  const Ray& ray, const Hit& hit);
 
 ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height);
+
+// The radiance clamped to [0, 1] and rounded to 8 bits, as the GPU's colour target stores it.
+Image8 toImage(const ReferenceImage& reference);
 
 }  // namespace motorka::reference
