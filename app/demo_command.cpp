@@ -1,11 +1,15 @@
 #include "demo_command.hpp"
 
 #include "demo_scenario.hpp"
+#include "demo_state.hpp"
+#include "demo_hud.hpp"
+#include "demo_views.hpp"
 
 #include "context_options.hpp"
 #include "gpu/context.hpp"
 #include "gpu/glfw_surface.hpp"
 #include "render/presenter.hpp"
+#include "scene/adaptive_tessellation.hpp"
 #include "render/renderer.hpp"
 #include "scene/gallery_scene.hpp"
 #include "scene/luxo_scene.hpp"
@@ -27,7 +31,7 @@ namespace motorka::app {
 
 const char* const kDemoControls =
     "drag: orbit, scroll: zoom, 1/2/3: Gouraud/Phong/NPR, +/-: tessellation, S: shadows, P: pause, "
-    "F12: screenshot, Esc: quit";
+    "H: overlay, E: error map, F12: screenshot, Esc: quit";
 
 namespace {
 
@@ -66,19 +70,6 @@ struct Window {
   ~Window() { glfwDestroyWindow(handle); }
 };
 
-// What the user changes while the demo runs.
-struct DemoState {
-  ShadingMode shading = ShadingMode::Phong;
-  bool shadingChosen = false;  // by --shading or a key; else a file's own
-  int tessellation = 32;
-  bool tessellationChosen = false;  // by --tess or +/-; else a file's own N
-  std::optional<ShadowTechnique> shadows;  // unset: the scene's own (luxo: maps)
-  bool paused = false, rebuild = true, screenshot = false;
-  double yaw = 0.0, pitch = 0.0, zoom = 1.0;
-  bool dragging = false;
-  double lastX = 0.0, lastY = 0.0;
-};
-
 const char* shadingName(ShadingMode m) {
   return m == ShadingMode::Gouraud ? "Gouraud" : m == ShadingMode::Npr ? "NPR" : "Phong";
 }
@@ -113,6 +104,8 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
       break;
     }
     case GLFW_KEY_P: s.paused = !s.paused; break;
+    case GLFW_KEY_H: s.hud = !s.hud; break;
+    case GLFW_KEY_E: s.errorMapWanted = true; break;
     case GLFW_KEY_F12: s.screenshot = true; break;
     default: break;
   }
@@ -121,7 +114,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
 void onMouseButton(GLFWwindow* window, int button, int action, int) {
   auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
   if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-  s.dragging = action == GLFW_PRESS;
+  s.dragging = action == GLFW_PRESS && !s.overlayHasMouse;  // a click on the overlay is not a drag
   glfwGetCursorPos(window, &s.lastX, &s.lastY);
 }
 
@@ -136,6 +129,7 @@ void onCursor(GLFWwindow* window, double x, double y) {
 
 void onScroll(GLFWwindow* window, double, double dy) {
   auto& s = *static_cast<DemoState*>(glfwGetWindowUserPointer(window));
+  if (s.overlayHasMouse) return;
   s.zoom = std::clamp(s.zoom * std::pow(0.9, dy), 0.2, 5.0);
 }
 
@@ -155,9 +149,16 @@ struct SceneSource {
     r.scene = name;
     if (s.tessellationChosen || !file) r.tessellation = s.tessellation;
     r.shadows = file ? s.shadows : std::optional(s.shadows.value_or(ShadowTechnique::Map));
+    if (name == "luxo") r.lampShadow = s.lampShadow, r.glass = s.glass;
     return r;
   }
-  Scene build(const DemoState& s) const { return file ? makeScene(request(s), description, name) : makeScene(request(s)); }
+  Scene build(const DemoState& s) const {
+    Scene scene = file ? makeScene(request(s), description, name) : makeScene(request(s));
+    if (s.targetError) {
+      for (auto& root : scene.objects) root->forEach([&](Object& o) { if (o.geometry) o.targetError = *s.targetError; });
+    }
+    return scene;
+  }
 
   // Reads the file again when its time or size changed (checked at most four times a second).
   // Returns true when a new description was read and built into `scene`.
@@ -200,6 +201,7 @@ void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState&
   }
   scene.animate(0.0, t);
   if (!file || s.shadingChosen) scene.setShading(s.shading);
+  scene.camera.depth = s.reversedDepth ? DepthMode::Reversed : DepthMode::Standard;
 }
 
 // The scripted session (--script): frame k -> what happens before it is drawn.
@@ -247,8 +249,12 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_option("--screenshot", options.screenshot, "Write the last frame to this PNG");
   demo->add_option("--scenario", options.scenario,
                    "A test session that measures itself: minimize (2 s iconified), resize-storm (50 resizes in 2 s) or "
-                   "soak (10,000 frames, a resize every 500)")
-      ->check(CLI::IsMember({"minimize", "resize-storm", "soak"}));
+                   "soak (10,000 frames, a resize every 500) or error-map (E pressed at the second frame; the screenshot is "
+                   "taken once the map shows)")
+      ->check(CLI::IsMember({"minimize", "resize-storm", "soak", "error-map"}));
+  demo->add_flag("--hud", options.hud, "Show the overlay from the start (frame times, statistics, controls; H toggles it)");
+  demo->add_option("--split", options.split,
+                   "Draw the same frame in two or three shading modes side by side, e.g. gouraud,phong (also from the overlay)");
   demo->add_flag("--script", options.script,
                  "Run a scripted session: three resizes, a minimize and restore, a shading switch (32 frames unless --frames)");
 }
@@ -260,6 +266,21 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   state.shadingChosen = options.shadingGiven;
   state.tessellation = options.tessellation;
   state.tessellationChosen = options.tessellationGiven;
+  state.hud = options.hud;
+  state.vsync = options.vsync == "on";
+  if (!options.split.empty()) {
+    std::string rest = options.split;
+    while (!rest.empty()) {
+      const size_t comma = rest.find(',');
+      const ShadingMode mode = parseShading(rest.substr(0, comma));
+      if (std::find(state.split.begin(), state.split.end(), mode) != state.split.end()) {
+        throw std::invalid_argument("--split names " + rest.substr(0, comma) + " twice");
+      }
+      state.split.push_back(mode);
+      rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    }
+    if (state.split.size() < 2) throw std::invalid_argument("--split needs two or three modes, e.g. gouraud,phong");
+  }
   checkSceneName(options.scene);
   SceneSource source;
   source.name = options.scene;
@@ -272,7 +293,8 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     source.bytes = std::filesystem::file_size(source.name, ec);
     if (!state.tessellationChosen) state.tessellation = std::clamp(source.description.tessellation, 2, 512);
   }
-  DemoScenario scenario(options.scenario);
+  const bool errorMapScenario = options.scenario == "error-map";  // drives the demo's own keys, below
+  DemoScenario scenario(errorMapScenario ? std::string() : options.scenario);
   const int64_t frameLimit = options.frames > 0 ? options.frames : options.script ? 32 : 0;
   const bool fixedStep = frameLimit > 0;
 
@@ -293,6 +315,14 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   render::Presenter presenter(ctx, renderer, uint32_t(std::max(fbw, 1)), uint32_t(std::max(fbh, 1)),
                               options.vsync == "on");
   if (global.verbose) std::fprintf(stderr, "motorka: swapchain %s\n", presenter.describe().c_str());
+  // The overlay, the split view and the error map are made when first used: a plain demo has none.
+  std::unique_ptr<DemoHud> hud;
+  std::unique_ptr<render::Renderer> headless;  // the split view's parts and the error map's frame
+  ErrorMapJob errorJob;
+  std::optional<ErrorMapResult> shownMap;
+  std::string errorStatus;
+  std::vector<SplitLabel> labels;
+  double errorMapTime = 0.0;
 
   Scene scene;
   std::optional<CameraOrbit> baseOrbit;
@@ -324,9 +354,91 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     }
     pose(scene, baseOrbit, state, source.file, t);
     scene.camera.aspect = float(fbw) / float(fbh);
-    const bool lastFrame = frameLimit > 0 && drawn + 1 >= frameLimit;
+    if (state.targetError) applyTargetErrors(scene, uint32_t(fbh));
+    presenter.setVsync(state.vsync);
+    if (errorMapScenario && drawn == 1 && !errorJob.running() && !shownMap) state.errorMapWanted = true;
+    const bool lastFrame = (frameLimit > 0 && drawn + 1 >= frameLimit) || (errorMapScenario && shownMap);
     const bool capture = state.screenshot || (lastFrame && !options.screenshot.empty());
-    if (!presenter.drawFrame(scene, uint32_t(fbw), uint32_t(fbh), {}, capture)) continue;
+    const bool split = state.split.size() >= 2 && uint32_t(fbw) >= state.split.size() * (kSplitDivider + 1);
+    if (!headless && (split || state.errorMapWanted)) headless = std::make_unique<render::Renderer>(ctx);
+    if (state.errorMapWanted) {
+      state.errorMapWanted = false;
+      if (shownMap) {
+        shownMap.reset();  // E again: back to the frame
+      } else if (!errorJob.running()) {
+        // The frame as the window shows it, drawn headless, and the same scene posed anew for the
+        // ray caster's thread (the demo goes on animating its own).
+        Scene posed = source.build(state);
+        pose(posed, posed.orbit, state, source.file, t);
+        posed.camera.aspect = scene.camera.aspect;
+        if (state.targetError) applyTargetErrors(posed, uint32_t(fbh));
+        Image8 frame = headless->render(posed, uint32_t(fbw), uint32_t(fbh));
+        errorJob.start(std::move(posed), std::move(frame));
+        errorMapTime = t;
+      }
+    }
+    if (errorJob.running()) {
+      try {
+        if (auto result = errorJob.poll()) {
+          char line[160];
+          std::snprintf(line, sizeof line, "mean FLIP %.5f against the ray-cast reference", result->mean);
+          errorStatus = line;
+          std::printf("error map: %s, frame at t = %.17g s\n", line, errorMapTime);
+          std::fflush(stdout);
+          shownMap = std::move(result);
+        }
+      } catch (const std::exception& e) {
+        errorStatus = std::string("no error map: ") + e.what();
+        std::fprintf(stderr, "motorka: %s\n", errorStatus.c_str());
+      }
+    }
+    if (shownMap && (shownMap->map.width != uint32_t(fbw) || shownMap->map.height != uint32_t(fbh))) shownMap.reset();
+    render::RenderOptions renderOptions;
+    renderOptions.measureGpuTime = state.hud;
+    Image8 composed;
+    labels.clear();
+    if (split && !shownMap) {
+      const SplitLayout layout = splitLayout(uint32_t(fbw), state.split.size());
+      std::vector<Image8> parts;
+      Scene& s = scene;
+      s.camera.aspect = float(layout.partWidth) / float(fbh);
+      render::RenderOptions timed = renderOptions;
+      timed.measureGpuTime = true;
+      for (size_t i = 0; i < state.split.size(); ++i) {
+        s.setShading(state.split[i]);
+        parts.push_back(headless->render(s, layout.partWidth, uint32_t(fbh), timed));
+        const render::FrameStats& f = headless->lastFrame();
+        char text[96];
+        std::snprintf(text, sizeof text, "%s  %.2f ms", shadingName(state.split[i]),
+                      f.gpuMilliseconds >= 0 ? f.gpuMilliseconds : f.cpuMilliseconds);
+        labels.push_back({int(layout.x[i]), text});
+      }
+      composed = composeSplit(parts, layout, uint32_t(fbw), uint32_t(fbh));
+    }
+    const bool overlaid = state.hud || !labels.empty() || errorJob.running() || shownMap;
+    if (!hud && overlaid) {
+      hud = std::make_unique<DemoHud>(window.handle, ctx);
+      presenter.setOverlay(&hud->overlay());
+    }
+    if (hud) {
+      HudFrame frame;
+      frame.stats = split && !shownMap ? headless->lastFrame() : renderer.lastFrame();
+      if (!split) {
+        frame.stats.gpuMilliseconds = presenter.lastGpuMilliseconds();
+        frame.stats.cpuMilliseconds = presenter.lastCpuMilliseconds();
+      }
+      frame.frameMs = averageMs;
+      frame.luxo = source.name == "luxo";
+      frame.labels = labels;
+      frame.errorStatus = shownMap ? errorStatus + " (E: back)" : errorStatus;
+      frame.errorProgress = errorJob.running() ? errorJob.progress() : -1.0;
+      hud->build(state, frame, t);
+      state.overlayHasMouse = hud->wantsMouse();
+    }
+    const bool presented = shownMap                ? presenter.drawImage(shownMap->map, capture)
+                           : split                 ? presenter.drawImage(composed, capture)
+                                                   : presenter.drawFrame(scene, uint32_t(fbw), uint32_t(fbh), renderOptions, capture);
+    if (!presented) continue;
     lastT = t;
     ++drawn;
     if (state.screenshot) {
@@ -358,12 +470,14 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     if (lastFrame) break;
   }
   presenter.waitIdle();
+  // Where the overlay drew in the last frame, for whoever compares screenshots (the tests).
+  if (hud && !options.screenshot.empty() && options.screenshot != "-") std::printf("overlay: %s\n", hud->rectangles().c_str());
   if (!options.screenshot.empty()) {
     if (presenter.capture().width == 0) throw std::runtime_error("no frame was drawn, so there is no screenshot");
     writePng(options.screenshot, presenter.capture());
   }
   // With the screenshot on stdout ('-'), what the demo says goes to stderr.
-  std::fprintf(options.screenshot == "-" ? stderr : stdout, "demo: %lld frames, last at t = %.6f s, %ux%u, %s, %u swapchain recreations%s%s\n",
+  std::fprintf(options.screenshot == "-" ? stderr : stdout, "demo: %lld frames, last at t = %.17g s, %ux%u, %s, %u swapchain recreations%s%s\n",
               static_cast<long long>(drawn), lastT, presenter.capture().width ? presenter.capture().width : uint32_t(fbw),
               presenter.capture().height ? presenter.capture().height : uint32_t(fbh), shadingName(state.shading),
               presenter.recreations(), options.screenshot.empty() ? "" : ", screenshot ",

@@ -18,6 +18,8 @@ struct DemoOptions {
   bool shadingGiven = false, tessellationGiven = false;  // on the command line
   std::string scenario;    // a self-measuring test session (demo_scenario.hpp)
   bool script = false;     // a scripted session: resizes, a minimize, a shading switch
+  bool hud = false;        // the overlay from the start
+  std::string split;       // "gouraud,phong": the same frame in each mode, side by side
 };
 
 // The controls, for --help and the window's title bar.

@@ -112,16 +112,6 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
                  static_cast<long long>(whole.first), static_cast<long long>(whole.end));
     return 0;
   }
-  // The error map's ground truth first: a scene the ray caster cannot draw fails before any file is written.
-  Image8 truth;
-  if (!options.errorMap.empty()) {
-    scene.animate(0.0, options.time);
-    try {
-      truth = reference::toImage(reference::render(scene, size.width, size.height));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--error-map: the ray-cast reference cannot draw this scene: ") + e.what());
-    }
-  }
   // What the command says goes to stderr when the pictures go to stdout.
   std::FILE* report = toStdout ? stderr : stdout;
 
@@ -135,6 +125,17 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (options.shadingGiven || !file) scene.setShading(shading);
   scene.camera.aspect = float(size.width) / float(size.height);
   scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+  // The error map's ground truth first (the camera set up as for the frame): a scene the ray caster
+  // cannot draw fails before any file is written.
+  Image8 truth;
+  if (!options.errorMap.empty()) {
+    scene.animate(0.0, options.time);
+    try {
+      truth = reference::toImage(reference::render(scene, size.width, size.height));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--error-map: the ray-cast reference cannot draw this scene: ") + e.what());
+    }
+  }
   for (int64_t frame = range.first; frame < range.end; ++frame) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);

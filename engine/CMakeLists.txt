@@ -101,10 +101,23 @@ add_library(motorka_render STATIC
   render/renderer.cpp
   render/pipeline_cache.cpp
   render/shadow_maps.cpp
-  render/presenter.cpp
   render/offscreen_renderer.cpp)
 target_include_directories(motorka_render PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
 target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE ${MOTORKA_WARNINGS})
+
+# The window's side: presenting to a swapchain and the Dear ImGui overlay over it. ImGui's GLFW and
+# Vulkan backends are built from the sources that Debian's libimgui-dev ships among its examples
+# (its own archive's copies are left out: ours are compiled with this project's Vulkan headers).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_path(MOTORKA_IMGUI_BACKENDS imgui_impl_vulkan.cpp PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED
+          DOC "Dear ImGui's backend sources (libimgui-dev)")
+add_library(motorka_imgui_backends STATIC ${MOTORKA_IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${MOTORKA_IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
+target_include_directories(motorka_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(motorka_imgui_backends PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
+target_compile_options(motorka_imgui_backends PRIVATE -w)  # third-party code, as shipped
+add_library(motorka_present STATIC render/presenter.cpp render/overlay.cpp)
+target_include_directories(motorka_present PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
+target_link_libraries(motorka_present PUBLIC motorka_render motorka_imgui_backends PRIVATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_reference STATIC reference/ray_caster.cpp)
 target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE ${MOTORKA_WARNINGS})

@@ -101,6 +101,10 @@ if(NOT MOTORKA_SANITIZE)
   set_tests_properties(install_and_example PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 endif()
 
+# The demo's overlay, split view and error map under Xvfb.
+add_test(NAME overlay_split_error_map COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/overlay_test.sh $<TARGET_FILE:motorka> $<TARGET_FILE:imgdiff>)
+set_tests_properties(overlay_split_error_map PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
 # Sharding: render --frames and bench in three shards through GNU parallel, bench --merge.
 add_test(NAME shards_through_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(shards_through_parallel PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")

@@ -18,7 +18,8 @@ VkImageAspectFlags depthAspects(VkFormat format) {
 
 OffscreenTarget::OffscreenTarget(const Context& ctx, VkExtent2D extent, VkFormat depthFormat)
     : color_(createImage2D(ctx, extent, kColorFormat,
-                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                               VK_IMAGE_USAGE_TRANSFER_DST_BIT,  // the demo's composed pictures are copied in
                            VK_IMAGE_ASPECT_COLOR_BIT, "offscreen colour")),
       depth_(createImage2D(ctx, extent, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                            depthAspects(depthFormat), "offscreen depth")),

@@ -23,6 +23,8 @@ class Swapchain {
 
   // Makes the swapchain anew for the window's current size (the device must be idle).
   void recreate(VkExtent2D wanted);
+  void setVsync(bool vsync) { vsync_ = vsync; }  // takes effect at the next recreate
+  bool vsync() const { return vsync_; }
 
   VkExtent2D extent() const { return extent_; }
   VkFormat format() const { return format_; }

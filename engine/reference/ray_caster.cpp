@@ -177,7 +177,7 @@ glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const s
   return blinnPhong(N, V, hit.position, item.material, visible, exempt, texColor);
 }
 
-ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height) {
+ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::atomic<uint32_t>* rowsDone) {
   ReferenceImage image{width, height, std::vector<int>(size_t(width) * height, -1),
                        std::vector<glm::dvec3>(size_t(width) * height, glm::dvec3(scene.clearColor))};
   std::vector<DrawItem> draws = scene.collectDraws();
@@ -191,6 +191,7 @@ ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height) {
       image.item[i] = hit->item;
       image.radiance[i] = shade(scene, draws, lights, ray, *hit);
     }
+    if (rowsDone) rowsDone->store(y + 1, std::memory_order_relaxed);
   }
   return image;
 }

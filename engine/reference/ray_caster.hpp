@@ -5,6 +5,7 @@
 #include "image/image.hpp"
 #include "scene/scene.hpp"
 
+#include <atomic>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <vector>
@@ -45,7 +46,8 @@ struct ReferenceImage {
 glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const std::vector<Light>& lights,
                  const Ray& ray, const Hit& hit);
 
-ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height);
+// `rowsDone`, when given, counts the rows finished (for a progress bar on another thread).
+ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::atomic<uint32_t>* rowsDone = nullptr);
 
 // The radiance clamped to [0, 1] and rounded to 8 bits, as the GPU's colour target stores it.
 Image8 toImage(const ReferenceImage& reference);

@@ -10,6 +10,8 @@
 
 namespace motorka::render {
 
+class Overlay;
+
 class Presenter {
  public:
   // The context must have been made with a window surface (ContextOptions::surface).
@@ -24,6 +26,22 @@ class Presenter {
   // read back (waiting for it) and kept for capture().
   bool drawFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options, bool capture);
 
+  // Drawn over every frame from now on, before it is shown or captured (null: none).
+  void setOverlay(Overlay* overlay) { overlay_ = overlay; }
+  // FIFO (on) or MAILBOX/IMMEDIATE (off): the swapchain is made anew before the next frame.
+  void setVsync(bool vsync);
+  bool vsync() const;
+
+  // Presents a picture made on the CPU (the demo's split view, an error map) at the window's size
+  // (its own size; the window is expected to match), with the overlay over it. As drawFrame.
+  bool drawImage(const Image8& image, bool capture);
+
+  // drawFrame's last measured times: the GPU's (with RenderOptions::measureGpuTime; from the
+  // frame that last used the same slot, so a frame or two behind; < 0 until there is one) and the
+  // CPU's preparing and recording.
+  double lastGpuMilliseconds() const { return gpuMs_; }
+  double lastCpuMilliseconds() const { return cpuMs_; }
+
   const Image8& capture() const { return capture_; }
   std::string describe() const;       // surface format, present mode, images
   uint32_t recreations() const { return recreations_; }  // swapchains made after the first
@@ -33,6 +51,8 @@ class Presenter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Image8 capture_;
+  Overlay* overlay_ = nullptr;
+  double gpuMs_ = -1.0, cpuMs_ = 0.0;
   uint32_t recreations_ = 0;
 };
 

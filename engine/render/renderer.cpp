@@ -615,7 +615,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   return key;
 }
 
-void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
+void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback) {
   Slot& slot = frames[frame.slot];
   const uint32_t firstQuery = 2 * frame.slot;
   if (frame.timed) {
@@ -683,6 +683,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback) {
     draw(cmd, d, pipelines->get(key), d.cameraClip, bound, boundTexture);
   }
   vkCmdEndRendering(cmd);
+  if (beforeReadback) beforeReadback(cmd);
   if (readback) target->recordReadback(cmd);
   if (frame.timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 1);
   if (frame.count) {
@@ -706,6 +707,18 @@ void Renderer::Impl::finish() {
     gpu::invalidate(ctx, counterBuffer);
     stats.fragmentInvocations = *static_cast<const uint32_t*>(counterBuffer.mapped);
   }
+}
+
+std::optional<double> Renderer::Impl::slotGpuMilliseconds(uint32_t slot) {
+  if (!timestamps) return std::nullopt;
+  uint64_t ticks[2] = {};
+  if (vkGetQueryPoolResults(ctx.device(), timestamps.get(), 2 * slot, 2, sizeof ticks, ticks, sizeof(uint64_t),
+                            VK_QUERY_RESULT_64_BIT) != VK_SUCCESS) {
+    return std::nullopt;
+  }
+  const uint32_t bits = ctx.timestampBits();
+  const uint64_t mask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
+  return double((ticks[1] - ticks[0]) & mask) * timestampPeriodNs * 1e-6;
 }
 
 Image8 Renderer::Impl::render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {

@@ -12,6 +12,8 @@
 #include "scene/shadow_resolution.hpp"
 #include "interface.h"
 
+#include <functional>
+
 #include <array>
 #include <optional>
 #include <unordered_map>
@@ -91,9 +93,13 @@ struct Renderer::Impl {
   // previous frame must have finished.
   void prepare(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options, uint32_t slot);
   // Records the prepared frame into the offscreen target (and, with readback, copies it out).
-  void record(VkCommandBuffer cmd, bool readback);
+  // `beforeReadback` records more over the finished colour target (the demo's overlay).
+  void record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback = {});
   // After the recorded frame has finished on the GPU: results that come back to the host.
   void finish();
+  // The GPU time of the last frame recorded in `slot`, once its submission has finished (no wait);
+  // nothing when it was not timed or its results are not there.
+  std::optional<double> slotGpuMilliseconds(uint32_t slot);
   Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options);
 
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,

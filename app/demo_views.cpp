@@ -1,0 +1,62 @@
+#include "demo_views.hpp"
+
+#include "image/error_map.hpp"
+#include "image/flip.hpp"
+#include "reference/ray_caster.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+namespace motorka::app {
+
+SplitLayout splitLayout(uint32_t width, size_t parts) {
+  if (parts < 2 || width < parts * (kSplitDivider + 1)) throw std::invalid_argument("the window is too narrow to split");
+  SplitLayout layout;
+  const uint32_t n = uint32_t(parts);
+  layout.partWidth = (width - (n - 1) * kSplitDivider) / n;
+  for (uint32_t i = 0; i < n; ++i) layout.x.push_back(i * (layout.partWidth + kSplitDivider));
+  return layout;
+}
+
+Image8 composeSplit(const std::vector<Image8>& parts, const SplitLayout& layout, uint32_t width, uint32_t height) {
+  Image8 out(width, height);
+  for (size_t p = 0; p < out.rgba.size(); p += 4) {
+    out.rgba[p] = out.rgba[p + 1] = out.rgba[p + 2] = 230;  // the divider: light grey
+    out.rgba[p + 3] = 255;
+  }
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const Image8& part = parts[i];
+    if (part.width != layout.partWidth || part.height != height) throw std::invalid_argument("a split part has the wrong size");
+    for (uint32_t y = 0; y < height; ++y) {
+      std::memcpy(&out.rgba[(size_t(y) * width + layout.x[i]) * 4], &part.rgba[size_t(y) * part.width * 4], size_t(part.width) * 4);
+    }
+  }
+  return out;
+}
+
+void ErrorMapJob::start(Scene scene, Image8 frame) {
+  if (running()) return;
+  rows_ = std::make_shared<std::atomic<uint32_t>>(0);
+  height_ = std::max(frame.height, 1u);
+  auto rows = rows_;
+  auto posed = std::make_shared<Scene>(std::move(scene));
+  future_ = std::async(std::launch::async, [posed, rows, frame = std::move(frame)]() {
+    const Image8 truth = reference::toImage(reference::render(*posed, frame.width, frame.height, rows.get()));
+    const FlipResult error = flip(truth, frame);
+    return ErrorMapResult{errorMap(error, frame.width, frame.height), error.mean};
+  });
+}
+
+double ErrorMapJob::progress() const { return rows_ ? double(rows_->load(std::memory_order_relaxed)) / double(height_) : 0.0; }
+
+std::optional<ErrorMapResult> ErrorMapJob::poll() {
+  if (!running() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+  return future_.get();  // rethrows what the job threw (a scene the ray caster cannot draw)
+}
+
+ErrorMapJob::~ErrorMapJob() {
+  if (future_.valid()) future_.wait();
+}
+
+}  // namespace motorka::app

@@ -1,0 +1,119 @@
+#include "render/overlay_impl.hpp"
+
+#include "gpu/error.hpp"
+#include "gpu/offscreen_target.hpp"
+#include "render/renderer_impl.hpp"
+
+#include <imgui.h>
+#include <imgui_impl_vulkan.h>
+#include <stdexcept>
+
+namespace motorka::render {
+
+namespace {
+void checkImGuiResult(VkResult result) {
+  if (result < 0) throw std::runtime_error("the overlay's Vulkan call failed (VkResult " + std::to_string(int(result)) + ")");
+}
+}  // namespace
+
+Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
+  if (!ImGui::GetCurrentContext()) throw std::logic_error("Overlay needs a current ImGui context");
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
+  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+  poolInfo.maxSets = 4;
+  poolInfo.poolSizeCount = 1;
+  poolInfo.pPoolSizes = &size;
+  VkDescriptorPool handle;
+  MOTORKA_VK(vkCreateDescriptorPool(ctx.device(), &poolInfo, nullptr, &handle));
+  pool = gpu::UniqueDescriptorPool(ctx.device(), handle);
+
+  // One subpass that keeps the finished frame (load, store) and leaves it as it found it.
+  VkAttachmentDescription color{};
+  color.format = gpu::kColorFormat;
+  color.samples = VK_SAMPLE_COUNT_1_BIT;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  color.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &ref;
+  // The frame's own writes come first; what follows (the blit, the readback) waits on this pass's
+  // colour writes with its own barrier.
+  VkSubpassDependency before{};
+  before.srcSubpass = VK_SUBPASS_EXTERNAL;
+  before.dstSubpass = 0;
+  before.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  before.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  before.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  before.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  VkRenderPassCreateInfo passInfo{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  passInfo.attachmentCount = 1;
+  passInfo.pAttachments = &color;
+  passInfo.subpassCount = 1;
+  passInfo.pSubpasses = &subpass;
+  passInfo.dependencyCount = 1;
+  passInfo.pDependencies = &before;
+  MOTORKA_VK(vkCreateRenderPass(ctx.device(), &passInfo, nullptr, &renderPass));
+
+  ImGui_ImplVulkan_InitInfo init{};
+  init.Instance = ctx.instance();
+  init.PhysicalDevice = ctx.physicalDevice();
+  init.Device = ctx.device();
+  init.QueueFamily = ctx.queueFamily();
+  init.Queue = ctx.queue();
+  init.DescriptorPool = pool.get();
+  init.Subpass = 0;
+  init.MinImageCount = kFramesInFlight;
+  init.ImageCount = kFramesInFlight;  // its vertex buffers rotate with the Presenter's frames
+  init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+  init.CheckVkResultFn = checkImGuiResult;
+  if (!ImGui_ImplVulkan_Init(&init, renderPass)) throw std::runtime_error("the overlay's Vulkan backend did not start");
+  ctx.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  ImGui_ImplVulkan_DestroyFontUploadObjects();
+}
+
+Overlay::Impl::~Impl() {
+  vkDeviceWaitIdle(ctx.device());
+  ImGui_ImplVulkan_Shutdown();
+  if (framebuffer) vkDestroyFramebuffer(ctx.device(), framebuffer, nullptr);
+  vkDestroyRenderPass(ctx.device(), renderPass, nullptr);
+}
+
+void Overlay::Impl::record(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent) {
+  ImDrawData* data = ImGui::GetDrawData();
+  if (!data || data->CmdListsCount == 0) return;
+  if (view != framebufferView || extent.width != framebufferExtent.width || extent.height != framebufferExtent.height) {
+    // A new target (the window was resized): the old framebuffer may still be in flight.
+    vkDeviceWaitIdle(ctx.device());
+    if (framebuffer) vkDestroyFramebuffer(ctx.device(), framebuffer, nullptr);
+    VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    info.renderPass = renderPass;
+    info.attachmentCount = 1;
+    info.pAttachments = &view;
+    info.width = extent.width;
+    info.height = extent.height;
+    info.layers = 1;
+    MOTORKA_VK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer));
+    framebufferView = view;
+    framebufferExtent = extent;
+  }
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = renderPass;
+  begin.framebuffer = framebuffer;
+  begin.renderArea = {{0, 0}, extent};
+  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  ImGui_ImplVulkan_RenderDrawData(data, cmd);
+  vkCmdEndRenderPass(cmd);
+}
+
+Overlay::Overlay(gpu::Context& ctx) : impl_(std::make_unique<Impl>(ctx)) {}
+Overlay::~Overlay() = default;
+void Overlay::newFrame() { ImGui_ImplVulkan_NewFrame(); }
+
+}  // namespace motorka::render
