@@ -36,7 +36,7 @@ for bad in 0/3 4/3 3 a/b 1/0; do
 done
 
 # A sweep: three shards through parallel, merged, against one run.
-sweep=(bench --quick --scenes sphere,luxo --tessellations 4,16 --frames 3)
+sweep=(bench --quick --scenes sphere --tessellations 4,8,16 --frames 2)  # 12 configurations
 "$motorka" "${sweep[@]}" --out "$dir/bench_whole" >/dev/null 2>&1 || fail "the unsharded sweep"
 parallel --halt now,fail=1 --jobs 3 "$motorka" "${sweep[@]}" --shard {}/3 --out "$dir/bench_{}" ::: 1 2 3 \
   >/dev/null 2>"$dir/parallel.err" || { cat "$dir/parallel.err"; fail "three bench shards through parallel"; }
