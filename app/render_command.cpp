@@ -1,6 +1,7 @@
 #include "render_command.hpp"
 
 #include "image/error_map.hpp"
+#include "scene_file/gltf_loader.hpp"
 #include "reference/ray_caster.hpp"
 
 #include "context_options.hpp"
@@ -161,7 +162,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::string n = request.tessellation ? "N = " + std::to_string(*request.tessellation) : "the file's N";
+      std::string n = request.tessellation         ? "N = " + std::to_string(*request.tessellation)
+                      : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
+                                                             : "the file's N";
       std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
                   toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
                   file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
