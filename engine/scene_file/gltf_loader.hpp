@@ -11,6 +11,7 @@
 // - the first camera (perspective) a node carries.
 // Every accessor is checked against its buffer before it is read; any problem is one line.
 #include "scene/scene.hpp"
+#include "scene_file/one_line.hpp"
 
 #include <cctype>
 #include <memory>
@@ -24,7 +25,7 @@ namespace motorka::scenefile {
 // One line: "FILE: what is wrong".
 class GltfError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit GltfError(const std::string& what) : std::runtime_error(oneLine(what)) {}
 };
 
 inline constexpr size_t kMaxLightsInGltf = 8;  // as many as a scene has (scene_description.hpp)

@@ -1,5 +1,7 @@
 #pragma once
 // One error in a scene file, as one line: FILE:LINE:COLUMN: JSON.PATH: what is wrong.
+#include "scene_file/one_line.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -21,7 +23,7 @@ class SceneFileError : public std::runtime_error {
                             const std::string& message) {
     // line 0: the file as a whole (it cannot be read).
     std::string where = line > 0 ? file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " : file + ": ";
-    return where + (path.empty() ? "" : path + ": ") + message;
+    return oneLine(where + (path.empty() ? "" : path + ": ") + message);
   }
 };
 

@@ -297,6 +297,7 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
         }), "not finite");
   fails("light.gltf", cube([](GltfBuilder& b) { b.json["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 3}}}}; }),
         "light 3 does not exist");
+  fails("control.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"EXT_a\nb\x7f"}; }), "EXT_a\\nb\\x7f,");
   expectError([&] { scenefile::loadGltf(write("text.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [")); }, "text.gltf", "");
   expectError([&] { scenefile::loadGltf(write("short.glb", "glTF\x02")); }, "short.glb", "");
   expectError([&] { scenefile::loadGltf(write("missing.gltf", cube([](GltfBuilder&) {}).external("nowhere.bin"))); }, "missing.gltf", "");

@@ -93,6 +93,12 @@ const BadCase kBadCases[] = {
     {"NotAnObject", "[1, 2]", "dir/scene.json:1:1: expected an object, got an array"},
     {"LightW", "{\"lights\": [{\"position\": [0, 1, 0, 2]}], \"objects\": []}",
      "dir/scene.json:1:26: lights[0].position: w must be 1 (a point light) or 0 (a directional light), got 2"},
+    // Text quoted from the file stays on the line: control characters are written as escapes.
+    {"NewlineInAKey", "{\"objects\": [{\"a\\nb\": 1}]}",
+     "dir/scene.json:1:15: objects[0][\"a\\nb\"]: unknown key 'a\\nb' (expected one of: name, geometry, material, texture, "
+     "shading, visible, castsShadow, receivesPlanarShadow, transform, children, gltf)"},
+    {"ControlCharactersInAValue", "{\"objects\": [{\"gltf\": \"x\\n\\t\\u0001.obj\"}]}",
+     "dir/scene.json:1:23: objects[0].gltf: no such file: dir/x\\n\\t\\x01.obj"},
     {"SwingWithoutPeriod", "{\"objects\": [{\"transform\": {\"angle\": {\"amplitude\": 10}}}]}",
      "dir/scene.json:1:52: objects[0].transform.angle.amplitude: a swing needs a period (seconds)"},
 };
