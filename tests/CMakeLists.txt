@@ -124,3 +124,14 @@ set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900 
 # The benchmark's quick smoke run and the peer workload.
 add_test(NAME bench_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
+# The longest tests start first, so that on a fresh clone (no timings recorded yet) ctest -j does
+# not leave one of them running alone at the end. Costs: seconds in the sanitizer build on 2 cores.
+set_tests_properties(demo_xvfb PROPERTIES COST 180)
+set_tests_properties(bench_quick PROPERTIES COST 75)
+set_tests_properties(cli PROPERTIES COST 50)
+set_tests_properties(soak_10000_frames PROPERTIES COST 42)
+set_tests_properties(output_targets shards_through_parallel overlay_split_error_map PROPERTIES COST 28)
+if(NOT MOTORKA_SANITIZE)
+  set_tests_properties(install_and_example PROPERTIES COST 30)
+endif()

@@ -31,31 +31,60 @@ if [ "${MOTORKA_SKIP_SANITIZERS:-0}" != 1 ]; then
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE cpu
 fi
 
+# One fuzz target: its seed corpus must reach the coverage recorded beside it (a target that goes
+# blind, its code under test no longer instrumented, fails here, not only one that crashes), then it
+# fuzzes for the set time. A crash prints the libFuzzer report and the input, base64, to reproduce it.
+fuzz_target() {
+  local target=$1 fuzzer="$PWD/build-fuzz/tests/fuzz/fuzz_$1" corpus found floor seeded log final speed runs
+  corpus=$(mktemp -d)
+  found=$(mktemp -d)
+  cp tests/fuzz/corpus/$target/* "$corpus"/
+  floor=$(cat tests/fuzz/corpus/$target.coverage-floor)
+  seeded=$("$fuzzer" -runs=0 "$corpus" 2>&1 | sed -nE 's/.*(INITED|DONE) +cov: ([0-9]+).*/\2/p' | tail -n 1)
+  echo "fuzz_$target: the seed corpus covers ${seeded:-0} edges (floor $floor)"
+  [ "${seeded:-0}" -ge "$floor" ] || { echo "fuzz_$target covers less than its floor: is the code under test instrumented?"; return 1; }
+  local dict=()
+  [ -f tests/fuzz/$target.dict ] && dict=(-dict="$PWD/tests/fuzz/$target.dict")
+  log=$(mktemp)
+  if ! (cd "$corpus" && "$fuzzer" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
+          -rss_limit_mb=2048 -artifact_prefix="$found/" -print_final_stats=1 . >"$log" 2>&1); then
+    grep -vE '^#[0-9]+' "$log" | tail -n 40
+    for input in "$found"/*; do
+      [ -f "$input" ] && { echo "fuzz_$target: the input ($(stat -c %s "$input") bytes), base64:"; head -c 4096 "$input" | base64 -w 0; echo; }
+    done
+    echo "fuzz_$target found a crash"
+    return 1
+  fi
+  final=$(grep -E ' cov: ' "$log" | tail -n 1 | sed -nE 's/.*cov: ([0-9]+) ft: ([0-9]+).*/\1 edges, \2 features/p')
+  speed=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log")
+  runs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log")
+  echo "fuzz_$target: $runs inputs, $speed per second, final coverage $final"
+  rm -rf "$corpus" "$found" "$log"
+}
+
 if [ "${MOTORKA_SKIP_FUZZ:-0}" != 1 ]; then
-  step "fuzz (libFuzzer, ${MOTORKA_FUZZ_SECONDS:-60} s per target)"
+  step "fuzz (libFuzzer, ${MOTORKA_FUZZ_SECONDS:-60} s per target, $jobs at a time)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DMOTORKA_FUZZ=ON >/dev/null
   cmake --build build-fuzz -j"$jobs" --target fuzz_obj fuzz_text fuzz_scene fuzz_texture fuzz_gltf
+  # The targets run side by side, one per core; each one's report is printed whole when it ends.
+  reports=$(mktemp -d)
+  failed=0
+  running=0
   for target in obj text scene texture gltf; do
-    fuzzer="$PWD/build-fuzz/tests/fuzz/fuzz_$target"
-    corpus=$(mktemp -d)
-    cp tests/fuzz/corpus/$target/* "$corpus"/
-    # A target that goes blind (its code under test no longer instrumented) fails here, not only one
-    # that crashes: replaying the seed corpus must reach the coverage recorded beside it.
-    floor=$(cat tests/fuzz/corpus/$target.coverage-floor)
-    seeded=$("$fuzzer" -runs=0 "$corpus" 2>&1 | sed -nE 's/.*(INITED|DONE) +cov: ([0-9]+).*/\2/p' | tail -n 1)
-    echo "fuzz_$target: the seed corpus covers ${seeded:-0} edges (floor $floor)"
-    [ "${seeded:-0}" -ge "$floor" ] || { echo "fuzz_$target covers less than its floor: is the code under test instrumented?"; exit 1; }
-    dict=()
-    [ -f tests/fuzz/$target.dict ] && dict=(-dict="$PWD/tests/fuzz/$target.dict")
-    log=$(mktemp)
-    (cd "$corpus" && "$fuzzer" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" -rss_limit_mb=2048 \
-       -print_final_stats=1 . >"$log" 2>&1) || { tail -n 40 "$log"; echo "fuzz_$target found a crash"; exit 1; }
-    final=$(grep -E ' cov: ' "$log" | tail -n 1 | sed -nE 's/.*cov: ([0-9]+) ft: ([0-9]+).*/\1 edges, \2 features/p')
-    speed=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log")
-    runs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log")
-    echo "fuzz_$target: $runs inputs, $speed per second, final coverage $final"
-    rm -rf "$corpus" "$log"
+    if [ "$running" -ge "$jobs" ]; then
+      wait -n || failed=1
+      running=$((running - 1))
+    fi
+    (if fuzz_target "$target" >"$reports/$target" 2>&1; then status=0; else status=1; fi
+     cat "$reports/$target"; exit $status) &
+    running=$((running + 1))
   done
+  while [ "$running" -gt 0 ]; do
+    wait -n || failed=1
+    running=$((running - 1))
+  done
+  rm -rf "$reports"
+  [ "$failed" = 0 ] || exit 1
 fi
 echo
 echo "all tests passed"
