@@ -7,6 +7,10 @@
 
 namespace motorka {
 
+// The largest coordinate a loaded mesh may have: its square still fits a float (3.4e38), so lengths,
+// bounding boxes and the framing camera stay finite. Larger ones are refused where they are read.
+inline constexpr double kMaxCoordinate = 1e18;
+
 struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;

@@ -48,6 +48,9 @@ void checkNumbers(const std::string& text, const std::string& name) {
       if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is not a finite number");
       }
+      if (keyword == "v" && std::abs(value) > kMaxCoordinate) {
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range (coordinates up to 1e18)");
+      }
       if (weights && std::abs(value) >= 2147483647.0) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range for a vw line");
       }

@@ -231,6 +231,12 @@ std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, bool
   };
   if (attribute("POSITION") < 0) fail(what + ": no POSITION");
   const auto positions = floats<3>(attribute("POSITION"), what + " POSITION");
+  for (size_t k = 0; k < positions.size(); ++k) {
+    const glm::vec3 a = glm::abs(positions[k]);
+    if (std::max({a.x, a.y, a.z}) > kMaxCoordinate) {
+      fail(what + " POSITION: vertex " + std::to_string(k) + " is out of range (coordinates up to 1e18)");
+    }
+  }
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> texcoords;
   if (attribute("NORMAL") >= 0) normals = floats<3>(attribute("NORMAL"), what + " NORMAL");

@@ -295,6 +295,11 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
           std::vector<glm::vec3> p(24, glm::vec3(std::numeric_limits<float>::quiet_NaN()));
           b.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = b.vec3s(p);
         }), "not finite");
+  fails("far.gltf", cube([](GltfBuilder& b) {
+          std::vector<glm::vec3> p(24, glm::vec3(0.5f));
+          p[7] = glm::vec3(0, 3e38f, 0);  // finite, but its square is not
+          b.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = b.vec3s(p);
+        }), "POSITION: vertex 7 is out of range (coordinates up to 1e18)");
   fails("light.gltf", cube([](GltfBuilder& b) { b.json["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 3}}}}; }),
         "light 3 does not exist");
   fails("control.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"EXT_a\nb\x7f"}; }), "EXT_a\\nb\\x7f,");

@@ -107,6 +107,15 @@ TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
   EXPECT_NE(error.find("line"), std::string::npos) << error;
 }
 
+// A coordinate whose square overflows a float would make the bounding box and the framing camera
+// infinite; it is refused with its line, and the largest allowed one still loads.
+TEST(PolygonMesh, ACoordinateBeyond1e18IsRefused) {
+  std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 3e38 0\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:3: '3e38' is out of range (coordinates up to 1e18)"), std::string::npos) << error;
+  EXPECT_NE(errorOf("v 0 0 0\nv -1.5e18 0 0\nv 0 1 0\nf 1 2 3\n").find("bad.obj:2:"), std::string::npos);
+  EXPECT_TRUE(errorOf("v 0 0 0\nv 1e18 0 0\nv 0 -1e18 0\nf 1 2 3\n").empty());
+}
+
 TEST(PolygonMesh, LoadsFromAFile) {
   auto path = std::filesystem::temp_directory_path() / "motorka_quad_test.obj";
   std::ofstream(path) << kQuadWithEverything;
@@ -117,3 +126,4 @@ TEST(PolygonMesh, LoadsFromAFile) {
 
 }  // namespace
 }  // namespace motorka
+

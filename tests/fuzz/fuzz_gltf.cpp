@@ -30,7 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (index >= mesh.vertices.size()) __builtin_trap();
     }
     for (const Vertex& v : mesh.vertices) {
-      if (!std::isfinite(v.position.x + v.position.y + v.position.z)) __builtin_trap();
+      for (int c = 0; c < 3; ++c) {
+        if (!(std::abs(v.position[c]) <= float(kMaxCoordinate))) __builtin_trap();
+      }
     }
   }
   scene.resolveLights();
