@@ -23,6 +23,7 @@ namespace {
 using json = nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxTessellation = 4096;
+constexpr double kMaxColour = 1e6;
 
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -175,8 +176,10 @@ class Reader {
     if (v == glm::dvec3(0.0)) fail(path, "a zero-length direction (an axis needs a length)");
     return v;
   }
-  // A colour (or a material's coefficient) as 3 numbers >= 0 or one number for all three.
-  glm::dvec3 colour(const json& j, const std::string& path, double hi = kInf) const {
+  // A colour (or a material's coefficient) as 3 numbers in [0, 1e6] or one number for all three.
+  // The bound keeps them (and their products in the lighting) finite in single precision, which
+  // materials are stored and shaded in.
+  glm::dvec3 colour(const json& j, const std::string& path, double hi = kMaxColour) const {
     if (j.is_number()) return glm::dvec3(number(j, path, 0.0, hi));
     if (!j.is_array() || j.size() != 3) fail(path, "expected 3 numbers (or one for all three)");
     return vec3(j, path, 0.0, hi);

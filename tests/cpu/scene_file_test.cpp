@@ -99,6 +99,9 @@ const BadCase kBadCases[] = {
      "shading, visible, castsShadow, receivesPlanarShadow, transform, children, gltf)"},
     {"ControlCharactersInAValue", "{\"objects\": [{\"gltf\": \"x\\n\\t\\u0001.obj\"}]}",
      "dir/scene.json:1:23: objects[0].gltf: no such file: dir/x\\n\\t\\x01.obj"},
+    // fuzz_scene: a coefficient beyond a float's range was accepted and saved as infinity.
+    {"HugeCoefficient", "{\"materials\": {\"m\": {\"kd\": 5e50}}, \"objects\": []}",
+     "dir/scene.json:1:28: materials.m.kd: expected a number in [0, 1e+06], got 5e+50"},
     {"SwingWithoutPeriod", "{\"objects\": [{\"transform\": {\"angle\": {\"amplitude\": 10}}}]}",
      "dir/scene.json:1:52: objects[0].transform.angle.amplitude: a swing needs a period (seconds)"},
 };
