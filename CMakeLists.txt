@@ -34,8 +34,18 @@ include(MotorkaShaders)
 option(MOTORKA_SANITIZE "Build with ASan and UBSan" OFF)
 option(MOTORKA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(MOTORKA_SANITIZE OR MOTORKA_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # Line tables only (-g1): the sanitizers' stack traces keep file and line, and the build does not
+  # write full debug information for every template of json, glm and GoogleTest.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MOTORKA_SANITIZE)
+  # -O1 (after the build type's -O2, so it wins): the instrumented build compiles in about 60% of
+  # the time at -O2 (tests/cpu/gltf_test.cpp: 34 s against 68 s), and its tests spend their time
+  # in lavapipe, which is not instrumented. The fuzz build keeps -O2 (inputs per second matter).
+  # GCC's -Wmaybe-uninitialized gives false positives inside libstdc++'s <regex> at -O1 with ASan;
+  # the Release build keeps the warning.
+  add_compile_options(-O1 -Wno-maybe-uninitialized)
 endif()
 if(MOTORKA_FUZZ)
   # Every library a fuzz target links is instrumented for coverage, so libFuzzer sees the code
