@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <tiny_obj_loader.h>
 #include <tuple>
 
@@ -25,6 +26,18 @@ std::string firstLine(const std::string& text) {
 }
 
 bool finite(float x) { return std::isfinite(x); }
+
+// tinyobjloader computes a number as mantissa x 10^exponent, so "0e999999" is 0 x infinity = NaN
+// there although it is exactly 0; on a vw line that NaN would be converted to int (undefined).
+bool hugeExponent(std::string_view word) {
+  const size_t e = word.find_first_of("eE");
+  if (e == std::string_view::npos) return false;
+  std::string_view digits = word.substr(e + 1);
+  if (!digits.empty() && (digits[0] == '+' || digits[0] == '-')) digits.remove_prefix(1);
+  int exponent = 0;
+  auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+  return ec != std::errc() || exponent > 300;
+}
 
 // tinyobjloader reads an unparsable number as 0; check every coordinate of v, vt and vn lines
 // first, so "v nan 0 0" or "v 1 x 2" is refused with its line number.
@@ -51,7 +64,7 @@ void checkNumbers(const std::string& text, const std::string& name) {
       if (keyword == "v" && std::abs(value) > kMaxCoordinate) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range (coordinates up to 1e18)");
       }
-      if (weights && std::abs(value) >= 2147483647.0) {
+      if (weights && (std::abs(value) >= 2147483647.0 || hugeExponent(word))) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range for a vw line");
       }
       ++count;

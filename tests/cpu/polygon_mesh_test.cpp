@@ -100,6 +100,10 @@ TEST(PolygonMesh, ASkinWeightBeyondIntIsRefused) {
   std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 099999999999999999 0\nf 1 2 3\n");
   EXPECT_NE(error.find("bad.obj:4: '099999999999999999' is out of range for a vw line"), std::string::npos) << error;
   EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 0.5\nf 1 2 3\n").empty());  // an ordinary one still loads
+  // Exactly 0, but tinyobjloader makes it 0 x 10^999999 = NaN before the conversion (fuzz_obj).
+  error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 0E999999\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:4: '0E999999' is out of range for a vw line"), std::string::npos) << error;
+  EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 5e-1\nf 1 2 3\n").empty());
 }
 
 TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
