@@ -44,6 +44,18 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_option("--target-error", options.targetError,
                     "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
       ->capture_default_str();
+  bench->add_flag("--no-adaptive", options.noAdaptive, "Leave out the adaptive rows (per-object tessellation for --target-error)");
+  bench->add_option("--shadows", options.shadows,
+                    "LuxoGrandpa's shadow rows: only these techniques of the second light (default none,planar,map; "
+                    "the rows with no shadow at all are the tessellation sweep's)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"none", "planar", "map"}));
+  bench->add_option("--lamp-shadows", options.lampShadows,
+                    "LuxoGrandpa's shadow rows: only these for the lamp's own light (default cone,map)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"cone", "map"}));
+  bench->add_flag("--no-engine-costs", options.noEngineCosts,
+                  "Skip engine_costs.json (pipeline creation, first frame, capture rates: about 20 s), e.g. under a profiler");
   bench->add_option("--scenes", options.scenes, "Sweep only these scenes (default both)")
       ->delimiter(',')
       ->check(CLI::IsMember({"sphere", "luxo"}));
@@ -96,6 +108,11 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   for (const std::string& m : options.modes) selection.modes.push_back(parseShading(m));
   selection.tessellations = options.tessellations;
   for (const std::string& s : options.sizes) selection.sizes.push_back(parseSize(s));
+  selection.adaptive = !options.noAdaptive;
+  for (const std::string& s : options.shadows) {
+    selection.shadows.push_back(s == "none" ? ShadowTechnique::None : s == "planar" ? ShadowTechnique::Planar : ShadowTechnique::Map);
+  }
+  for (const std::string& s : options.lampShadows) selection.lampShadows.push_back(s == "map" ? LampShadow::Map : LampShadow::Cone);
   const std::vector<Config> whole = plan(selection);
   std::vector<Config> configs;
   std::vector<size_t> indices;
@@ -120,7 +137,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   std::vector<Row> rows = configs.empty() ? std::vector<Row>{} : runSweep(ctx, configs, timing, dir);
   // A sharded run's engine costs are shard 1's (they are the machine's, not the configurations').
   EngineCosts costs;
-  if (shard.index == 1) costs = measureEngineCosts(ctx, dir, options.quick, rows);
+  if (shard.index == 1 && !options.noEngineCosts) costs = measureEngineCosts(ctx, dir, options.quick, rows);
   else costs.measured = false;
   std::fprintf(stderr, "\n");
   writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads}, costs);

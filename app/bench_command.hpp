@@ -21,6 +21,9 @@ struct BenchOptions {
   std::vector<std::string> scenes, modes, sizes;
   std::vector<int> tessellations;
   double targetError = 0.5;  // the adaptive rows' target
+  bool noAdaptive = false;     // leave the adaptive rows out
+  std::vector<std::string> shadows, lampShadows;  // LuxoGrandpa's shadow rows (empty: all)
+  bool noEngineCosts = false;  // skip engine_costs.json's measurements (about 20 s)
   // Peer workload.
   std::string mesh;
   std::string size = "800x600";

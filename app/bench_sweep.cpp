@@ -112,12 +112,14 @@ std::vector<Config> plan(const SweepSelection& s) {
       for (ShadowTechnique shadows : {ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map})
         for (LampShadow lamp : {LampShadow::Cone, LampShadow::Map}) {
           if (shadows == ShadowTechnique::None && lamp == LampShadow::Cone) continue;  // in the main sweep
+          if (!s.shadows.empty() && !selected(s.shadows, shadows)) continue;
+          if (!s.lampShadows.empty() && !selected(s.lampShadows, lamp)) continue;
           configs.push_back({"luxo", mode, n, sizes.front(), shadows, lamp});
         }
   }
   // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
   for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
-    if (!selected(scenes, scene)) continue;
+    if (!s.adaptive || !selected(scenes, scene)) continue;
     for (ShadingMode mode : modes) {
       Config c{scene, mode, 0, sizes.front()};
       c.targetError = s.targetError;

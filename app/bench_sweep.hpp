@@ -45,6 +45,11 @@ struct SweepSelection {
   std::vector<ShadingMode> modes;
   std::vector<int> tessellations;
   std::vector<Size> sizes;
+  // LuxoGrandpa's shadow rows: the second light's techniques and the lamp's (empty: all). The
+  // rows without any shadow are the tessellation sweep's, so none with cone is never repeated.
+  std::vector<ShadowTechnique> shadows;
+  std::vector<LampShadow> lampShadows;
+  bool adaptive = true;  // the rows with a per-object tessellation for targetError
   double targetError = 0.5;
 };
 

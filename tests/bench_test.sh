@@ -40,6 +40,17 @@ less "$pl" "$gl" || fail "Gouraud's highlight loss ($gl) does not exceed Phong's
 grep -q '"lp_num_threads"' "$dir/bench/results.json" || fail "the JSON rows lack LP_NUM_THREADS"
 grep -q "llvmpipe\|Mesa" "$dir/bench/results.md" || fail "the report does not name the device and driver"
 
+# Only some of LuxoGrandpa's shadow rows, no adaptive rows, no engine costs: what a profile of one
+# technique against no shadows needs (docs/performance.md).
+"$motorka" bench --scenes luxo --modes phong --tessellations 16 --sizes 160x120 --shadows map,none --lamp-shadows cone \
+  --no-adaptive --no-engine-costs --frames 4 --rounds 2 --out "$dir/only" >"$dir/only.out" 2>"$dir/only.err" \
+  || { cat "$dir/only.err"; fail "bench with --shadows, --lamp-shadows, --no-adaptive, --no-engine-costs failed"; }
+rows=$(tail -n +2 "$dir/only/results.csv" | cut -d, -f1-6 | sort | tr '\n' ' ')
+[ "$rows" = "luxo,phong,16,160x120,map,cone luxo,phong,16,160x120,none,cone " ] || fail "selected rows: $rows"
+[ ! -e "$dir/only/engine_costs.json" ] || fail "--no-engine-costs still wrote engine_costs.json"
+"$motorka" bench --shadows cube --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--shadows cube was accepted"
+[ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadows cube: not one line: $(cat "$dir/bad.err")"
+
 printf 'v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 1 4 3 2\n' >"$dir/pyramid.obj"
 "$motorka" bench --mesh "$dir/pyramid.obj" --size 320x240 --shading gouraud --seconds 1 >"$dir/peer" \
   || fail "the peer workload failed"
