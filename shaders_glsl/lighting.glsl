@@ -98,11 +98,11 @@ float toonLit(uint i, float shadow, vec3 N, vec3 worldPos) {
 }
 
 vec3 toon(vec3 N, vec3 V, vec3 worldPos, Surface s, vec3 texColor) {
+  if (abs(dot(N, V)) < 0.2) return vec3(0.0);
   float lit = 0.0;
 #define MOTORKA_TOON_STEP(i, shadow) lit = max(lit, toonLit(i, shadow, N, worldPos))
   MOTORKA_FOR_EACH_LIGHT(MOTORKA_TOON_STEP);
-  // A select, not an early return (see shadowFactor): lavapipe would run the lights anyway.
-  return abs(dot(N, V)) < 0.2 ? vec3(0.0) : mix(0.5, 1.0, lit) * s.kd * texColor;
+  return mix(0.5, 1.0, lit) * s.kd * texColor;
 }
 
 // Open surfaces are seen from both sides: turn the normal toward the viewer (compiled in only

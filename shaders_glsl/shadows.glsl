@@ -37,22 +37,18 @@ float shadowFactor(uint i, uint first, bool cube, vec3 worldPos, vec3 N) {
   vec3 offsetN = dot(N, toLight) >= 0.0 ? N : -N;
   vec4 clip = viewProj * vec4(worldPos + offsetN * texel, 1.0);
   float outside = light.shadow.z != 0u ? 0.0 : 1.0;  // a select: light.shadow is uniform
-  // No early returns: lavapipe runs every branch under a mask anyway, and the masks that the
-  // returns left on the rest of the function cost a quarter of the lookups (perf,
-  // docs/performance.md). Every case is computed and the answer picked by selects at the end.
-  bool behind = !(clip.w > 0.0);
-  vec3 ndc = clip.xyz / (behind ? 1.0 : clip.w);
+  if (clip.w <= 0.0) return outside;
+  vec3 ndc = clip.xyz / clip.w;
   // The map covers the crop (the square where casters meet what the camera sees) of the light's
   // view; crop.xy + ndc.xy * crop.z is the point in the whole view. Outside the view: `outside`;
   // inside it but outside the crop: no caster there, lit.
   vec4 crop = frame.shadowViewCrop[view];
   vec2 whole = crop.xy + ndc.xy * crop.z;
-  bool outsideView = behind || any(greaterThan(abs(whole), vec2(1.0))) || ndc.z < 0.0;
+  if (any(greaterThan(abs(whole), vec2(1.0))) || ndc.z < 0.0) return outside;
   vec2 uv = ndc.xy * 0.5 + 0.5;
-  bool outsideCrop = any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)));
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
   // The frame's views fill the first S x S texels of each layer (the maps grow, never shrink):
-  // uv scales by S / allocated, and the taps stay on the drawn texels (also where the point is
-  // outside, so that every tap reads the map).
+  // uv scales by S / allocated, and the taps stay on the drawn texels.
   float step = frame.shadowParams.w, lit = 0.0;
   vec2 at = uv * frame.shadowParams.z;
   vec2 lo = vec2(0.5 * step), hi = vec2(frame.shadowParams.z - 0.5 * step);
@@ -63,6 +59,5 @@ float shadowFactor(uint i, uint first, bool cube, vec3 worldPos, vec3 N) {
       lit += textureGrad(shadowMaps, vec4(tap, info.x, ndc.z), vec2(0.0), vec2(0.0));
     }
   }
-  float s = outsideView ? outside : outsideCrop ? 1.0 : lit / 4.0;
-  return max(s, skipped);
+  return max(lit / 4.0, skipped);
 }
