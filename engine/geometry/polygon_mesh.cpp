@@ -55,7 +55,9 @@ void checkNumbers(const std::string& text, const std::string& name) {
     std::string word;
     int count = 0;
     while (words >> word) {
-      if (word[0] == '#') break;
+      // tinyobjloader reads every word of a vw line as a number, '#' or not (fuzz_obj: "vw #1 9E9"
+      // converted 9e9 to int); elsewhere '#' starts a comment.
+      if (word[0] == '#' && !weights) break;
       double value = 0;
       auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
       if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {

@@ -104,6 +104,11 @@ TEST(PolygonMesh, ASkinWeightBeyondIntIsRefused) {
   error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 0E999999\nf 1 2 3\n");
   EXPECT_NE(error.find("bad.obj:4: '0E999999' is out of range for a vw line"), std::string::npos) << error;
   EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 5e-1\nf 1 2 3\n").empty());
+  // tinyobjloader takes no '#' on a vw line as a comment: it read 9E9 as a joint id (fuzz_obj).
+  error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw #1E0 9E9\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:4: '#1E0' is not a finite number"), std::string::npos) << error;
+  error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 9E9\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:4: '9E9' is out of range for a vw line"), std::string::npos) << error;
 }
 
 TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
