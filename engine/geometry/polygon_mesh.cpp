@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <map>
@@ -27,37 +28,59 @@ std::string firstLine(const std::string& text) {
 
 bool finite(float x) { return std::isfinite(x); }
 
-// tinyobjloader computes a number as mantissa x 10^exponent, so "0e999999" is 0 x infinity = NaN
-// there although it is exactly 0; on a vw line that NaN would be converted to int (undefined).
-bool hugeExponent(std::string_view word) {
+// tinyobjloader computes a number as mantissa x 10^exponent with its own int exponent: "0e999999"
+// is 0 x infinity = NaN there although it is exactly 0, and an exponent of ten digits such as
+// "0e2147483649" overflows that int (undefined; fuzz_obj found both). True where the digits after
+// the first e or E (and a sign) are a number above 300; a word without them is not affected.
+bool exponentBeyond300(std::string_view word) {
   const size_t e = word.find_first_of("eE");
   if (e == std::string_view::npos) return false;
   std::string_view digits = word.substr(e + 1);
   if (!digits.empty() && (digits[0] == '+' || digits[0] == '-')) digits.remove_prefix(1);
-  int exponent = 0;
-  auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
-  return ec != std::errc() || exponent > 300;
+  digits = digits.substr(0, std::min(digits.find_first_not_of("0123456789"), digits.size()));
+  digits.remove_prefix(std::min(digits.find_first_not_of('0'), digits.size()));
+  return digits.size() > 3 || (digits.size() == 3 && digits > "300");
+}
+
+// The next line as tinyobjloader cuts it: at "\n", "\r\n" or a lone "\r" (old Mac files), so the
+// checks below see the lines, and count the line numbers, that the library parses. False at the end.
+bool nextObjLine(std::string_view text, size_t& position, std::string_view& line) {
+  if (position >= text.size()) return false;
+  const size_t end = std::min(text.find_first_of("\r\n", position), text.size());
+  line = text.substr(position, end - position);
+  position = end + (end < text.size() && text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
+  return true;
 }
 
 // tinyobjloader reads an unparsable number as 0; check every coordinate of v, vt and vn lines
-// first, so "v nan 0 0" or "v 1 x 2" is refused with its line number.
+// first, so "v nan 0 0" or "v 1 x 2" is refused with its line number, and every word it parses as
+// a number for what its parser cannot take.
 void checkNumbers(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  std::string line;
-  for (size_t number = 1; std::getline(in, line); ++number) {
-    std::istringstream words(line);
+  size_t position = 0;
+  std::string_view line;
+  for (size_t number = 1; nextObjLine(text, position, line); ++number) {
+    std::istringstream words{std::string(line)};
     std::string keyword;
     words >> keyword;
     // vw (skin weights, unused here): tinyobjloader turns its joint ids into int unchecked, so a
     // number beyond int's range there would be undefined behaviour (fuzz_obj found it).
-    const bool weights = keyword == "vw";
-    if (keyword != "v" && keyword != "vt" && keyword != "vn" && !weights) continue;
+    const bool weights = keyword == "vw", tag = keyword == "t";
+    if (keyword != "v" && keyword != "vt" && keyword != "vn" && !weights && !tag) continue;
+    // The words tinyobjloader parses as numbers, a '#' among them or not: three reals and three
+    // colours on v, up to three on vt and vn, all on vw and on a tag line ("t name 1/2/0 ints reals
+    // strings", whose reals it finds by the counts).
+    const size_t parsed = keyword == "v" ? 6 : weights || tag ? SIZE_MAX : 3;
     std::string word;
     int count = 0;
-    while (words >> word) {
+    bool comment = false;
+    for (size_t index = 0; words >> word; ++index) {
+      if (index < parsed && exponentBeyond300(word)) {
+        throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' has an exponent beyond 300");
+      }
       // tinyobjloader reads every word of a vw line as a number, '#' or not (fuzz_obj: "vw #1 9E9"
       // converted 9e9 to int); elsewhere '#' starts a comment.
-      if (word[0] == '#' && !weights) break;
+      comment |= word[0] == '#' && !weights;
+      if (comment || tag) continue;
       double value = 0;
       auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
       if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
@@ -66,12 +89,12 @@ void checkNumbers(const std::string& text, const std::string& name) {
       if (keyword == "v" && std::abs(value) > kMaxCoordinate) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range (coordinates up to 1e18)");
       }
-      if (weights && (std::abs(value) >= 2147483647.0 || hugeExponent(word))) {
+      if (weights && std::abs(value) >= 2147483647.0) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range for a vw line");
       }
       ++count;
     }
-    if (weights) continue;
+    if (weights || tag) continue;
     if (count < (keyword == "vt" ? 1 : 3)) {
       throw std::runtime_error(name + ":" + std::to_string(number) + ": too few coordinates for '" + keyword + "'");
     }

@@ -102,13 +102,46 @@ TEST(PolygonMesh, ASkinWeightBeyondIntIsRefused) {
   EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 0.5\nf 1 2 3\n").empty());  // an ordinary one still loads
   // Exactly 0, but tinyobjloader makes it 0 x 10^999999 = NaN before the conversion (fuzz_obj).
   error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 0E999999\nf 1 2 3\n");
-  EXPECT_NE(error.find("bad.obj:4: '0E999999' is out of range for a vw line"), std::string::npos) << error;
+  EXPECT_NE(error.find("bad.obj:4: '0E999999' has an exponent beyond 300"), std::string::npos) << error;
   EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2 5e-1\nf 1 2 3\n").empty());
   // tinyobjloader takes no '#' on a vw line as a comment: it read 9E9 as a joint id (fuzz_obj).
   error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw #1E0 9E9\nf 1 2 3\n");
   EXPECT_NE(error.find("bad.obj:4: '#1E0' is not a finite number"), std::string::npos) << error;
   error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 9E9\nf 1 2 3\n");
   EXPECT_NE(error.find("bad.obj:4: '9E9' is out of range for a vw line"), std::string::npos) << error;
+}
+
+// tinyobjloader keeps a number's exponent in an int: ten digits overflow it (undefined; fuzz_obj
+// found "0e2147483649", a zero that from_chars takes), wherever it parses a number: coordinates,
+// colours after a '#', tag lines.
+TEST(PolygonMesh, AnExponentBeyond300IsRefusedWhereverTinyobjloaderReadsANumber) {
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (const char* line : {"vn 0e2147483649 0 1", "v 1 1 0e2147483649", "vt 0.5 0E+301", "v 1 1 1 # 0e2147483649",
+                           "t crease 0/1/0 0e2147483649", "t crease 0/2/0 # 0e-2147483649"}) {
+    const std::string error = errorOf(triangle + line + "\nf 1 2 3\n");
+    EXPECT_NE(error.find("bad.obj:4: '"), std::string::npos) << line << ": " << error;
+    EXPECT_NE(error.find("' has an exponent beyond 300"), std::string::npos) << line << ": " << error;
+  }
+  // Exponents up to 300, leading zeros, names with an e and comments past the parsed words still load.
+  for (const char* line : {"vn 0 0 1e300", "vt 0.5 1e-0000000000300", "t crease 2/1/0 1 2 3.5e2", "t edge 0/0/1 hello",
+                           "vn 0 0 1 # see e99999", "v 1 1 1 1 1 1 # e99999"}) {
+    EXPECT_EQ(errorOf(triangle + line + "\nf 1 2 3\n"), "") << line;
+  }
+}
+
+// tinyobjloader ends a line at "\n", "\r\n" or a lone "\r"; the checks cut lines the same way and
+// count them as it does (fuzz_obj: a vw line after "\r\r" went unchecked, its '0E000E99' became NaN).
+TEST(PolygonMesh, LinesEndAtCarriageReturnsAsTinyobjloaderCutsThem) {
+  std::string error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\r\rvw 1 0E000E99\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:5: '0E000E99' is not a finite number"), std::string::npos) << error;
+  error = errorOf("v 0 0 0\rv 1 0 0\rv 0 1 0\rvw 1 9E9\rf 1 2 3\r");
+  EXPECT_NE(error.find("bad.obj:4: '9E9' is out of range for a vw line"), std::string::npos) << error;
+  error = errorOf("v 0 0 0\r\nv 1 0 0\r\nv 0 nan 0\r\nf 1 2 3\r\n");
+  EXPECT_NE(error.find("bad.obj:3: 'nan' is not a finite number"), std::string::npos) << error;
+  // Files with old-Mac and Windows line ends still load, whole.
+  for (const char* text : {"v 0 0 0\rv 1 0 0\rv 0 1 0\rvw 1 2 0.5\rf 1 2 3", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n"}) {
+    EXPECT_EQ(PolygonMesh::parse(text, "good.obj")->data().triangleCount(), 1u) << text;
+  }
 }
 
 TEST(PolygonMesh, OutOfRangeIndexNamesTheLine) {
