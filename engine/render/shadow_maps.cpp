@@ -32,7 +32,9 @@ ShadowMaps::ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers)
   info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   info.compareEnable = VK_TRUE;
   info.compareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;
-  info.maxLod = 0.0f;
+  // The view has one level, so any maxLod samples level 0; above 0 it lets lavapipe drop mip
+  // selection from the lookups (it keeps it when maxLod is 0: per-lane level sizes for textureGrad).
+  info.maxLod = 1.0f;
   VkSampler sampler;
   MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
   sampler_ = gpu::UniqueSampler(ctx.device(), sampler);
