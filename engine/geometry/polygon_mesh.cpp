@@ -89,7 +89,9 @@ void checkNumbers(const std::string& text, const std::string& name) {
       if (keyword == "v" && std::abs(value) > kMaxCoordinate) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range (coordinates up to 1e18)");
       }
-      if (weights && std::abs(value) >= 2147483647.0) {
+      // The library reads them as float: 2147483645 rounds up to 2^31, beyond int (fuzz_obj). Up to
+      // 2e9 the float stays below 2^31.
+      if (weights && std::abs(value) > 2e9) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is out of range for a vw line");
       }
       ++count;

@@ -109,6 +109,10 @@ TEST(PolygonMesh, ASkinWeightBeyondIntIsRefused) {
   EXPECT_NE(error.find("bad.obj:4: '#1E0' is not a finite number"), std::string::npos) << error;
   error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 9E9\nf 1 2 3\n");
   EXPECT_NE(error.find("bad.obj:4: '9E9' is out of range for a vw line"), std::string::npos) << error;
+  // Below int's maximum, but tinyobjloader reads it as a float, which rounds it to 2^31 (fuzz_obj).
+  error = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 000000000002147483645\nf 1 2 3\n");
+  EXPECT_NE(error.find("bad.obj:4: '000000000002147483645' is out of range for a vw line"), std::string::npos) << error;
+  EXPECT_TRUE(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvw 1 2000000000 0.5\nf 1 2 3\n").empty());
 }
 
 // tinyobjloader keeps a number's exponent in an int: ten digits overflow it (undefined; fuzz_obj
