@@ -63,10 +63,17 @@ vec3 towardLight(uint i, vec3 worldPos) {
 // loop with a per-light test ran every light's lookups under a mask, lavapipe running a skipped
 // branch all the same), and a single view's data are read at a constant offset. Writing the
 // loops out per light instead made pipeline creation six times slower.
+// A one-view light's point in its view comes interpolated from the vertex stage in the per-pixel
+// modes (shadowClips, see surface.vert); a Gouraud vertex computes it where it shades.
+#if defined(MOTORKA_SHADOW_CLIPS)
+#define MOTORKA_ONE_VIEW_SHADOW(i, view) shadowLookup(i, view, 0u, shadowClips[i - kCubeShadowLights])
+#else
+#define MOTORKA_ONE_VIEW_SHADOW(i, view) shadowFactor(i, view, false, worldPos, N)
+#endif
 #define MOTORKA_FOR_EACH_LIGHT(STEP)                                                          \
   for (uint i = 0u; i < kCubeShadowLights; ++i) STEP(i, shadowFactor(i, 6u * i, true, worldPos, N)); \
   for (uint i = kCubeShadowLights; i < kShadowLights; ++i)                                  \
-    STEP(i, shadowFactor(i, 6u * kCubeShadowLights + (i - kCubeShadowLights), false, worldPos, N)); \
+    STEP(i, MOTORKA_ONE_VIEW_SHADOW(i, oneViewShadowView(i)));                              \
   for (uint i = kShadowLights; i < kLightCount; ++i) STEP(i, 1.0)
 
 // One light's Blinn-Phong terms, added to r. They are weighted by 0 or 1 instead of skipped:

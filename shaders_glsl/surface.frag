@@ -6,9 +6,6 @@
 //   MOTORKA_PER_PIXEL      Phong or NPR (kShading), shaded here;
 //   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd.
 #include "bindings.glsl"
-#if defined(MOTORKA_PER_PIXEL)
-#include "lighting.glsl"
-#endif
 
 #if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) in vec4 gouraudModulated;
@@ -21,6 +18,11 @@ layout(location = 1) in vec3 wNormal;
 #endif
 #if defined(MOTORKA_TEXTURED)
 layout(location = 2) in vec2 texcoord;
+#endif
+#if defined(MOTORKA_PER_PIXEL)
+layout(location = 3) in vec4 shadowClips[MOTORKA_MAX_LIGHTS];  // see surface.vert
+#define MOTORKA_SHADOW_CLIPS
+#include "lighting.glsl"
 #endif
 
 layout(location = 0) out vec4 outColor;

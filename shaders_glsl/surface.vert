@@ -12,6 +12,8 @@
 #include "bindings.glsl"
 #if defined(MOTORKA_GOURAUD)
 #include "lighting.glsl"
+#elif defined(MOTORKA_PER_PIXEL)
+#include "shadows.glsl"
 #endif
 
 layout(location = 0) in vec3 inPosition;
@@ -29,6 +31,12 @@ layout(location = 1) out vec3 wNormal;
 #endif
 #if defined(MOTORKA_TEXTURED)
 layout(location = 2) out vec2 texcoord;
+#endif
+#if defined(MOTORKA_PER_PIXEL)
+// Per one-view shadow light (lights kCubeShadowLights .. kShadowLights - 1), its lookup point in
+// its view's clip space (shadowClip). Only the first kShadowLights - kCubeShadowLights are
+// written and read; the driver drops the rest of the interface.
+layout(location = 3) out vec4 shadowClips[MOTORKA_MAX_LIGHTS];
 #endif
 
 // The course's flag, evaluated here from (u, v) = the texture coordinates so that its animation
@@ -65,6 +73,9 @@ void main() {
 #elif defined(MOTORKA_PER_PIXEL)
   wPos = worldPos;
   wNormal = worldNormal;
+  vec3 unitNormal = normalize(worldNormal);
+  for (uint i = kCubeShadowLights; i < kShadowLights; ++i)
+    shadowClips[i - kCubeShadowLights] = shadowClip(i, oneViewShadowView(i), worldPos, unitNormal);
 #endif
 #if defined(MOTORKA_TEXTURED)
   texcoord = inTexcoord;

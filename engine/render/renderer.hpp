@@ -22,7 +22,7 @@ struct RenderOptions {
   bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
   bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
   uint32_t shadowMapSize = 0;    // texels per side of each shadow view; 0: sized to the image (below)
-  double shadowDensity = 6.0;    // with shadowMapSize 0: shadow texels per screen pixel, along a line
+  double shadowDensity = 1.0;    // with shadowMapSize 0: shadow texels per screen pixel, along a line
                                  // (the rule is in scene/shadow_resolution.hpp)
   bool measureGpuTime = false;   // timestamp queries around the frame's commands
   bool readBack = true;          // false: render() returns an empty image (for timing the rendering alone)

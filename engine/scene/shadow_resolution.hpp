@@ -65,11 +65,18 @@ std::vector<glm::dvec4> rectPlanes(const glm::dmat4& clipFromObject, const NdcRe
 NdcRect squareAround(const NdcRect& rect, double margin);
 glm::dmat4 cropTo(const NdcRect& square);
 
-constexpr uint32_t kMinShadowMapSize = 32;
+// The floor: below it a map costs little against the frame, while the PCF's edge (about a texel
+// wide) spans a larger part of a small image; at 200x150 and 320x240 LuxoGrandpa's FLIP against
+// the ray-cast frame stays within about 10% of what a 1024 map gives.
+constexpr uint32_t kMinShadowMapSize = 384;
 constexpr uint32_t kMaxShadowMapSize = 1024;
 
 struct ShadowResolutionRule {
-  double density = 6.0;  // shadow texels per screen pixel, along a line
+  // Shadow texels per screen pixel, along a line: one. With the lookups' half-texel normal offset
+  // and single bilinear tap, LuxoGrandpa at 640x480 (a 480 map) is as close to the ray-cast frame
+  // as the earlier 4-tap lookups were with 1024 (docs/performance.md), and the shadow tests keep
+  // their limits at 320x240 to 1280x720.
+  double density = 1.0;
   uint32_t cap = kMaxShadowMapSize;
 };
 

@@ -81,7 +81,8 @@ TEST(ShadowResolution, SizeGivesTheDensityOfTexelsPerPixel) {
 
 TEST(ShadowResolution, FrameSizeIsTheLargestRoundedUpAndClamped) {
   ShadowResolutionRule rule;
-  EXPECT_EQ(shadowMapSize({100.0, 257.0, 30.0}, rule), 288u);
+  EXPECT_EQ(shadowMapSize({100.0, 417.0, 30.0}, rule), 448u);
+  EXPECT_EQ(shadowMapSize({100.0, 257.0, 30.0}, rule), kMinShadowMapSize);  // small images keep the floor
   EXPECT_EQ(shadowMapSize({1.0}, rule), kMinShadowMapSize);
   EXPECT_EQ(shadowMapSize({}, rule), kMinShadowMapSize);
   EXPECT_EQ(shadowMapSize({1e9}, rule), kMaxShadowMapSize);
