@@ -64,6 +64,15 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->check(CLI::IsMember({"cone", "map"}))
       ->capture_default_str();
   render->add_flag("--glass", options.glass, "luxo: add a translucent glass pane (blended pass)");
+  render->add_option("--shadow-density", options.shadowDensity,
+                     "Shadow map texels per screen pixel, along a line, where the casters' shadows fall (more: closer to the "
+                     "exact shadow, slower; the README's rule, floor 384 and cap 1024 texels)")
+      ->check(CLI::Range(0.0625, 16.0))
+      ->capture_default_str();
+  render->add_option("--shadow-map-size", options.shadowMapSize,
+                     "Fix every shadow view at SxS texels instead of the rule's size (0: the rule)")
+      ->check(CLI::Range(0, 8192))
+      ->capture_default_str();
   render->add_option("--depth", options.depth, "Depth: reversed (reversed-Z float) or standard")
       ->check(CLI::IsMember({"reversed", "standard"}))
       ->capture_default_str();
@@ -119,6 +128,9 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   auto start = std::chrono::steady_clock::now();
   gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx, pipelineCachePath(ctx));
+  render::RenderOptions shadowOptions;
+  shadowOptions.shadowDensity = options.shadowDensity;
+  shadowOptions.shadowMapSize = uint32_t(options.shadowMapSize);
   PngQueue files;  // encodes frame k while frame k + 1 renders
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
@@ -141,7 +153,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
     applyTargetErrors(scene, size.height);
-    Image8 image = renderer.render(scene, size.width, size.height);
+    Image8 image = renderer.render(scene, size.width, size.height, shadowOptions);
     if (global.verbose) {
       const render::FrameStats& f = renderer.lastFrame();
       std::fprintf(stderr,

@@ -23,6 +23,8 @@ struct RenderOptions {
   bool glass = false;
   bool shadingGiven = false, tessellationGiven = false, shadowsGiven = false;  // on the command line
   int tessellation = 32;
+  double shadowDensity = 1.0;  // shadow texels per screen pixel along a line (the README's rule)
+  int shadowMapSize = 0;       // texels per side of every shadow view; 0: by the rule
   double time = 0.0;
   double fps = 30.0;
 };

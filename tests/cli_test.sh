@@ -67,6 +67,28 @@ done
 "$motorka" render --tess 8 --size 64x48 --shadows map --out "$dir/map.png" >/dev/null
 cmp -s "$dir/none.png" "$dir/map.png" && fail "--shadows map draws no shadow"
 expect_error "bad shadows" render --shadows soft --out "$dir/a.png"
+# The maps' size: the rule's (1 texel per screen pixel along a line, at least 384, at most 1024),
+# another density, or a fixed size; -v prints it. Fewer texels are farther from the exact shadow.
+map_size() {
+  "$motorka" --verbose render --tess 8 --size 640x480 "$@" --out "$dir/s.png" 2>&1 >/dev/null \
+    | sed -n 's/.*drawn (\([0-9]*\)x[0-9]* texels.*/\1/p' | head -1
+}
+rule=$(map_size); denser=$(map_size --shadow-density 2); sparse=$(map_size --shadow-density 0.25)
+[ -n "$rule" ] && [ "$rule" -gt 384 ] && [ "$rule" -lt 1024 ] || fail "640x480 map size by the rule: '$rule'"
+[ -n "$denser" ] && [ "$denser" -gt "$rule" ] || fail "--shadow-density 2 gives $denser texels against $rule"
+[ "$sparse" = 384 ] || fail "--shadow-density 0.25 gives $sparse texels, not the floor 384"
+[ "$(map_size --shadow-density 16)" = 1024 ] || fail "--shadow-density 16 is not capped at 1024"
+[ "$(map_size --shadow-map-size 200)" = 200 ] || fail "--shadow-map-size 200 does not fix the size"
+flip_of() {
+  "$motorka" render --tess 16 --size 160x120 --time 2.5 "$@" --out "$dir/s.png" --error-map "$dir/e.png" \
+    | sed -n 's/.*mean FLIP \([0-9.]*\).*/\1/p'
+}
+coarse=$(flip_of --shadow-map-size 48); fine=$(flip_of --shadow-map-size 1024)
+awk -v c="$coarse" -v f="$fine" 'BEGIN { exit !(c > 1.1 * f && f > 0) }' \
+  || fail "a 48-texel map (FLIP $coarse) is not farther from the exact frame than a 1024 one ($fine)"
+expect_error "zero shadow density" render --shadow-density 0 --out "$dir/a.png"
+expect_error "negative shadow map size" render --shadow-map-size -1 --out "$dir/a.png"
+expect_error "huge shadow map size" render --shadow-map-size 100000 --out "$dir/a.png"
 expect_error "shadows outside luxo" render --scene slice --shadows planar --out "$dir/a.png"
 
 # A sequence: frames are independent, so frame 3 at 10 fps is the frame at t = 0.3 s.
