@@ -65,7 +65,7 @@ vec3 towardLight(uint i, vec3 worldPos) {
 // loops out per light instead made pipeline creation six times slower.
 // A one-view light's point in its view comes interpolated from the vertex stage in the per-pixel
 // modes (shadowClips, see surface.vert); a Gouraud vertex computes it where it shades.
-#if defined(MOTORKA_SHADOW_CLIPS)
+#if defined(MOTORKA_VERTEX_SHADOWS)
 #define MOTORKA_ONE_VIEW_SHADOW(i, view) shadowLookup(i, view, 0u, shadowClips[i - kCubeShadowLights])
 #else
 #define MOTORKA_ONE_VIEW_SHADOW(i, view) shadowFactor(i, view, false, worldPos, N)

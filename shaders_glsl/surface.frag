@@ -19,9 +19,10 @@ layout(location = 1) in vec3 wNormal;
 #if defined(MOTORKA_TEXTURED)
 layout(location = 2) in vec2 texcoord;
 #endif
+#if defined(MOTORKA_VERTEX_SHADOWS)
+layout(location = 3) in vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];  // see surface.vert
+#endif
 #if defined(MOTORKA_PER_PIXEL)
-layout(location = 3) in vec4 shadowClips[MOTORKA_MAX_LIGHTS];  // see surface.vert
-#define MOTORKA_SHADOW_CLIPS
 #include "lighting.glsl"
 #endif
 

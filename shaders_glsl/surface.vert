@@ -12,7 +12,7 @@
 #include "bindings.glsl"
 #if defined(MOTORKA_GOURAUD)
 #include "lighting.glsl"
-#elif defined(MOTORKA_PER_PIXEL)
+#elif defined(MOTORKA_VERTEX_SHADOWS)
 #include "shadows.glsl"
 #endif
 
@@ -32,11 +32,10 @@ layout(location = 1) out vec3 wNormal;
 #if defined(MOTORKA_TEXTURED)
 layout(location = 2) out vec2 texcoord;
 #endif
-#if defined(MOTORKA_PER_PIXEL)
-// Per one-view shadow light (lights kCubeShadowLights .. kShadowLights - 1), its lookup point in
-// its view's clip space (shadowClip). Only the first kShadowLights - kCubeShadowLights are
-// written and read; the driver drops the rest of the interface.
-layout(location = 3) out vec4 shadowClips[MOTORKA_MAX_LIGHTS];
+#if defined(MOTORKA_VERTEX_SHADOWS)
+// Per light with one shadow view (lights kCubeShadowLights .. kShadowLights - 1, as many as the
+// variant's MOTORKA_VERTEX_SHADOWS), its looked-up point in that view's clip space (shadowClip).
+layout(location = 3) out vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];
 #endif
 
 // The course's flag, evaluated here from (u, v) = the texture coordinates so that its animation
@@ -73,9 +72,11 @@ void main() {
 #elif defined(MOTORKA_PER_PIXEL)
   wPos = worldPos;
   wNormal = worldNormal;
+#if defined(MOTORKA_VERTEX_SHADOWS)
   vec3 unitNormal = normalize(worldNormal);
   for (uint i = kCubeShadowLights; i < kShadowLights; ++i)
     shadowClips[i - kCubeShadowLights] = shadowClip(i, oneViewShadowView(i), worldPos, unitNormal);
+#endif
 #endif
 #if defined(MOTORKA_TEXTURED)
   texcoord = inTexcoord;

@@ -25,6 +25,10 @@ std::pair<std::string, std::string> variants(const PipelineKey& key) {
   if (key.pass == Pass::PlanarShadow) return {"depth.vert", "planar_shadow.frag"};
   std::string base = key.shading == ShadingMode::Gouraud ? "gouraud" : "per_pixel";
   if (key.textured) base += "_textured";
+  // Per pixel, the lights with one shadow view get their looked-up points from the vertex stage:
+  // the variant with exactly that many varyings.
+  const uint32_t oneView = key.shadowLights - key.cubeLights;
+  if (key.shading != ShadingMode::Gouraud && oneView > 0) base += "_shadows" + std::to_string(oneView);
   return {base + ".vert", base + ".frag"};
 }
 
