@@ -253,6 +253,43 @@ TEST_P(Shadows, NoContactGapUnderARestingSphere) {
   }
 }
 
+// The per-pixel modes interpolate one looked-up point per light with one shadow view, in a shader
+// variant with exactly as many (shadowClips). A cone light's shadow is the same, pixel for pixel,
+// whether it is the only such light or the third of three, the other two dark but with their maps
+// drawn; wrong indexing would look it up in another light's view.
+class ShadowLights : public GpuTest {};
+
+TEST_F(ShadowLights, TheThirdOfThreeOneViewLightsShadowsAsTheOnlyOneDoes) {
+  ShadowSetup cone = kFloating;
+  cone.coneCos = std::cos(0.75f);
+  const ImageSize size{320, 240};
+  render::RenderOptions fixed;
+  fixed.shadowMapSize = 512;  // the same map for the light whatever the other views ask for
+  // Phong: a dark light adds nothing there (the toon shading counts a light by N.L alone).
+  for (ShadingMode mode : {ShadingMode::Phong}) {
+    const char* what = "phong";
+    Scene alone = shadowScene(cone, ShadowTechnique::Map, size);
+    alone.setShading(mode);
+    Image8 one = renderer().render(alone, size.w, size.h, fixed);
+    ASSERT_EQ(renderer().lastFrame().shadowViews, 1u);
+    Scene three = shadowScene(cone, ShadowTechnique::Map, size);
+    three.setShading(mode);
+    for (glm::vec3 at : {glm::vec3(-1.5f, 4.0f, 1.0f), glm::vec3(1.0f, 4.0f, -1.5f)}) {
+      Light dark{glm::vec3(0.0f), glm::vec3(0.0f), glm::vec4(at, 1.0f)};
+      dark.coneCos = std::cos(0.6f);
+      dark.coneAxis = glm::normalize(cone.centre - at);
+      dark.shadow = ShadowTechnique::Map;
+      three.lights.insert(three.lights.begin(), dark);
+    }
+    Image8 third = renderer().render(three, size.w, size.h, fixed);
+    EXPECT_EQ(renderer().lastFrame().shadowViews, 3u) << what;
+    EXPECT_EQ(differingPixels(one, third), 0u) << what;
+    Scene unshadowed = shadowScene(cone, ShadowTechnique::None, size);
+    unshadowed.setShading(mode);
+    EXPECT_GT(differingPixels(one, renderer().render(unshadowed, size.w, size.h)), 1000u) << what << ": no shadow to compare";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ImageSizes, Shadows, ::testing::Values(ImageSize{320, 240}, ImageSize{640, 480}, ImageSize{1280, 720}),
                          [](const ::testing::TestParamInfo<ImageSize>& size) {
                            return std::to_string(size.param.w) + "x" + std::to_string(size.param.h);
