@@ -54,6 +54,11 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
                     "LuxoGrandpa's shadow rows: only these for the lamp's own light (default cone,map)")
       ->delimiter(',')
       ->check(CLI::IsMember({"cone", "map"}));
+  bench->add_option("--shadow-densities", options.shadowDensities,
+                    "LuxoGrandpa: more rows of the second light's map at these densities (shadow texels per screen "
+                    "pixel along a line; the rule's is 1), e.g. 0.5,2,4: the map's time against its error")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0625, 16.0));
   bench->add_flag("--no-engine-costs", options.noEngineCosts,
                   "Skip engine_costs.json (pipeline creation, first frame, capture rates: about 20 s), e.g. under a profiler");
   bench->add_option("--scenes", options.scenes, "Sweep only these scenes (default both)")
@@ -113,6 +118,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
     selection.shadows.push_back(s == "none" ? ShadowTechnique::None : s == "planar" ? ShadowTechnique::Planar : ShadowTechnique::Map);
   }
   for (const std::string& s : options.lampShadows) selection.lampShadows.push_back(s == "map" ? LampShadow::Map : LampShadow::Cone);
+  selection.shadowDensities = options.shadowDensities;
   const std::vector<Config> whole = plan(selection);
   std::vector<Config> configs;
   std::vector<size_t> indices;

@@ -23,6 +23,7 @@ struct BenchOptions {
   double targetError = 0.5;  // the adaptive rows' target
   bool noAdaptive = false;     // leave the adaptive rows out
   std::vector<std::string> shadows, lampShadows;  // LuxoGrandpa's shadow rows (empty: all)
+  std::vector<double> shadowDensities;            // more map rows at these densities
   bool noEngineCosts = false;  // skip engine_costs.json's measurements (about 20 s)
   // Peer workload.
   std::string mesh;

@@ -3,6 +3,7 @@
 #include "bench/plot.hpp"
 #include "image/image.hpp"
 #include "image/output_file.hpp"
+#include "render/renderer.hpp"
 
 #include <array>
 #include <cmath>
@@ -19,6 +20,7 @@ std::string configKey(const Config& c) {
   std::ostringstream key;
   key << c.scene << ',' << modeName(c.mode) << ',' << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ','
       << lampName(c.lamp) << ',' << c.targetError;
+  if (c.shadowDensity > 0) key << ",density " << densityName(c.shadowDensity);
   return key.str();
 }
 
@@ -38,6 +40,12 @@ bench::Summary summaryFromJson(const nlohmann::json& j, size_t count) {
   s.p99 = j.at("p99").get<double>();
   s.count = count;
   return s;
+}
+
+// The maps' density of a row that has shadow maps (its own, or the renderer's rule); empty otherwise.
+std::string densityColumn(const Config& c) {
+  if (c.shadows != ShadowTechnique::Map && c.lamp != LampShadow::Map) return "";
+  return densityName(c.shadowDensity > 0 ? c.shadowDensity : render::RenderOptions{}.shadowDensity);
 }
 
 double numberOr(const nlohmann::json& j, const char* key, double otherwise) {
@@ -64,6 +72,7 @@ Row rowFromJson(const nlohmann::json& j) {
   if (lamp != "cone" && lamp != "map") throw std::runtime_error("unknown lamp shadow '" + lamp + "'");
   c.lamp = lamp == "map" ? LampShadow::Map : LampShadow::Cone;
   c.targetError = j.at("target_error").get<double>();
+  c.shadowDensity = numberOr(j, "shadow_density", 0.0);  // null: the rule's
   r.triangles = j.at("triangles").get<size_t>();
   r.choice = j.at("adaptive_choice").get<std::string>();
   const size_t frames = j.at("frames").get<size_t>();
@@ -100,7 +109,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   // The device and driver (which hold commas) come last, quoted.
   csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
          "cpu_ms_median,cpu_ms_p95,cpu_ms_p99,wall_ms_median,wall_ms_p95,wall_ms_p99,frames,flip,psnr_db,mae,off_5,"
-         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice\n";
+         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice,shadow_density\n";
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
     const Config& c = r.config;
@@ -110,11 +119,12 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
         << r.cpu.p99 << ',' << r.wall.median << ',' << r.wall.p95 << ',' << r.wall.p99 << ',' << r.wall.count << ','
         << r.error.flip << ',' << r.error.psnr << ',' << r.error.mae << ',' << r.error.offFraction << ',' << r.peakLoss << ','
         << r.predictedLoss << ',' << c.targetError << ',' << threads << ",\"" << device << "\",\"" << driver << "\",\""
-        << r.choice << "\"\n";
+        << r.choice << "\"," << densityColumn(c) << "\n";
     json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", c.scene},
                     {"shading", modeName(c.mode)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
                     {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
                     {"adaptive_choice", r.choice},
+                    {"shadow_density", c.shadowDensity > 0 ? nlohmann::json(c.shadowDensity) : nlohmann::json(nullptr)},
                     {"gpu_ms", {{"median", r.gpu.median}, {"p95", r.gpu.p95}, {"p99", r.gpu.p99}}},
                     {"cpu_ms", {{"median", r.cpu.median}, {"p95", r.cpu.p95}, {"p99", r.cpu.p99}}},
                     {"wall_ms", {{"median", r.wall.median}, {"p95", r.wall.p95}, {"p99", r.wall.p99}}},
@@ -180,8 +190,10 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
     const Config& c = r.config;
     std::string loss = r.peakLoss >= 0 ? (std::to_string(r.peakLoss).substr(0, 5) + " (" + std::to_string(r.predictedLoss).substr(0, 5) + ")") : "";
     std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+    std::string shadows = shadowName(c.shadows);
+    if (c.shadowDensity > 0) shadows += " (density " + densityName(c.shadowDensity) + ")";
     std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
-                  c.scene.c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadowName(c.shadows), lampName(c.lamp),
+                  c.scene.c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadows.c_str(), lampName(c.lamp),
                   r.triangles, r.gpu.median, r.gpu.p95, r.gpu.p99, r.cpu.median, r.wall.median, r.error.flip,
                   std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
     md << line;

@@ -50,8 +50,15 @@ const char* shadowName(ShadowTechnique t) {
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
 std::string errorMapName(const Config& c) {
   const std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+  const std::string density = c.shadowDensity > 0 ? "_density" + densityName(c.shadowDensity) : "";
   return "error_" + c.scene + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
-         lampName(c.lamp) + ".png";
+         lampName(c.lamp) + density + ".png";
+}
+
+std::string densityName(double density) {
+  std::ostringstream text;
+  text << density;  // the shortest form that reads back: 0.5, 2, 1.25
+  return text.str();
 }
 
 std::string sizeName(Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
@@ -116,6 +123,13 @@ std::vector<Config> plan(const SweepSelection& s) {
           if (!s.lampShadows.empty() && !selected(s.lampShadows, lamp)) continue;
           configs.push_back({"luxo", mode, n, sizes.front(), shadows, lamp});
         }
+    // The map's own trade between time and error: the same rows at other densities.
+    for (double density : s.shadowDensities)
+      for (ShadingMode mode : modes) {
+        Config c{"luxo", mode, n, sizes.front(), ShadowTechnique::Map, LampShadow::Cone};
+        c.shadowDensity = density;
+        configs.push_back(c);
+      }
   }
   // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
   for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
@@ -197,7 +211,9 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
             ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
           }
           const Reference& truth = ref->second;
-          Image8 frame = renderer.render(scene, c.size.width, c.size.height);
+          render::RenderOptions errorOptions;
+          if (c.shadowDensity > 0) errorOptions.shadowDensity = c.shadowDensity;
+          Image8 frame = renderer.render(scene, c.size.width, c.size.height, errorOptions);
           row.error = bench::measureError(truth.image, truth.flip, frame);
           if (timing.errorMaps) {
             writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
@@ -215,6 +231,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         render::RenderOptions options;
         options.measureGpuTime = true;
         options.readBack = false;
+        if (c.shadowDensity > 0) options.shadowDensity = c.shadowDensity;
         const int warmUp = round == 0 ? timing.warmUp : std::min(timing.warmUp, 1);
         for (int f = -warmUp; f < measured; ++f) {
           scene.animate(0.0, framesDone[i]++ * kTimeStep);

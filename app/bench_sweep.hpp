@@ -27,6 +27,7 @@ struct Config {
   ShadowTechnique shadows = ShadowTechnique::None;
   LampShadow lamp = LampShadow::Cone;
   double targetError = 0.0;  // > 0: tessellated per object for this error (n is then 0)
+  double shadowDensity = 0.0;  // > 0: the shadow maps' texels per screen pixel for this row; 0: the rule's
 };
 
 struct Row {
@@ -49,6 +50,8 @@ struct SweepSelection {
   // rows without any shadow are the tessellation sweep's, so none with cone is never repeated.
   std::vector<ShadowTechnique> shadows;
   std::vector<LampShadow> lampShadows;
+  // More rows of the second light's map (lamp cone) at these densities: the map's own trade.
+  std::vector<double> shadowDensities;
   bool adaptive = true;  // the rows with a per-object tessellation for targetError
   double targetError = 0.5;
 };
@@ -76,6 +79,7 @@ const char* modeName(ShadingMode m);
 const char* shadowName(ShadowTechnique t);
 const char* lampName(LampShadow l);
 std::string sizeName(Size s);
+std::string densityName(double density);  // as the reports write it: 0.5, 2, 1.25
 std::string duration(double seconds);  // "42s", "3m07s"
 
 }  // namespace motorka::app

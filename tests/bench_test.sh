@@ -48,6 +48,22 @@ grep -q "llvmpipe\|Mesa" "$dir/bench/results.md" || fail "the report does not na
 rows=$(tail -n +2 "$dir/only/results.csv" | cut -d, -f1-6 | sort | tr '\n' ' ')
 [ "$rows" = "luxo,phong,16,160x120,map,cone luxo,phong,16,160x120,none,cone " ] || fail "selected rows: $rows"
 [ ! -e "$dir/only/engine_costs.json" ] || fail "--no-engine-costs still wrote engine_costs.json"
+# The map's own trade: rows at other densities, labelled, with the error falling as the maps get
+# finer (0.25 texels per pixel gives the floor's 384 texels at 320x240, 4 the cap's 1024).
+"$motorka" bench --scenes luxo --modes phong --tessellations 16 --sizes 320x240 --shadows map --lamp-shadows cone \
+  --shadow-densities 0.25,4 --no-adaptive --no-engine-costs --frames 4 --rounds 1 --error-maps --out "$dir/dens" \
+  >"$dir/dens.out" 2>"$dir/dens.err" || { cat "$dir/dens.err"; fail "bench --shadow-densities failed"; }
+dcsv="$dir/dens/results.csv"
+# shadow_density is the last column (the quoted device name before it holds a comma).
+density_flip() { awk -F, -v d="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "flip") f = i; next }
+  $5 == "map" && $NF == d { print $f; exit }' "$dcsv"; }
+coarse=$(density_flip 0.25) rule=$(density_flip 1) fine=$(density_flip 4)
+[ -n "$coarse" ] && [ -n "$rule" ] && [ -n "$fine" ] || fail "no map rows at densities 0.25, 1 and 4: $(cat "$dcsv")"
+less "$fine" "$coarse" || fail "density 4 (FLIP $fine) is not closer to the exact frame than 0.25 ($coarse)"
+grep -q "map (density 4)" "$dir/dens/results.md" || fail "the report does not label the density rows"
+[ -s "$dir/dens/error_luxo_phong_16_320x240_map_cone_density0.25.png" ] || fail "no error map of its own for a density row"
+"$motorka" bench --shadow-densities 0 --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--shadow-densities 0 was accepted"
+[ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadow-densities 0: not one line: $(cat "$dir/bad.err")"
 "$motorka" bench --shadows cube --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--shadows cube was accepted"
 [ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadows cube: not one line: $(cat "$dir/bad.err")"
 
