@@ -73,6 +73,9 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
                      "Fix every shadow view at SxS texels instead of the rule's size (0: the rule)")
       ->check(CLI::Range(0, 8192))
       ->capture_default_str();
+  render->add_flag("--full-casters", options.fullCasters,
+                   "Draw every shadow caster with its whole tessellation in the depth pass (by default each is drawn as "
+                   "coarse as its shadow view allows within 1/8 texel: the same frame, fewer triangles; to compare)");
   render->add_option("--depth", options.depth, "Depth: reversed (reversed-Z float) or standard")
       ->check(CLI::IsMember({"reversed", "standard"}))
       ->capture_default_str();
@@ -131,6 +134,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   render::RenderOptions shadowOptions;
   shadowOptions.shadowDensity = options.shadowDensity;
   shadowOptions.shadowMapSize = uint32_t(options.shadowMapSize);
+  shadowOptions.coarseCasters = !options.fullCasters;
   PngQueue files;  // encodes frame k while frame k + 1 renders
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
@@ -157,10 +161,10 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     if (global.verbose) {
       const render::FrameStats& f = renderer.lastFrame();
       std::fprintf(stderr,
-                   "motorka: frame %lld: %zu draws, %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters), "
+                   "motorka: frame %lld: %zu draws, %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
                    "%zu skipped; %zu pipelines so far (%.0f ms creating them)\n",
                    static_cast<long long>(frame), f.drawCalls, f.triangles, f.shadowViews, f.shadowMapSize,
-                   f.shadowMapSize, f.shadowDraws, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
+                   f.shadowMapSize, f.shadowDraws, f.shadowTriangles, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
     }
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
     if (!options.errorMap.empty()) {

@@ -25,6 +25,7 @@ struct RenderOptions {
   int tessellation = 32;
   double shadowDensity = 1.0;  // shadow texels per screen pixel along a line (the README's rule)
   int shadowMapSize = 0;       // texels per side of every shadow view; 0: by the rule
+  bool fullCasters = false;    // casters keep their whole tessellation in the depth pass
   double time = 0.0;
   double fps = 30.0;
 };

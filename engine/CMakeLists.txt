@@ -9,7 +9,8 @@ add_library(motorka_geometry STATIC
   geometry/surfaces.cpp
   geometry/geometry.cpp
   geometry/polygon_mesh.cpp
-  geometry/vertex_reuse.cpp)
+  geometry/vertex_reuse.cpp
+  geometry/coarse_grids.cpp)
 target_include_directories(motorka_geometry PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(meshoptimizer REQUIRED)
 target_link_libraries(motorka_geometry PUBLIC glm::glm PRIVATE meshoptimizer::meshoptimizer ${MOTORKA_WARNINGS})

@@ -19,6 +19,7 @@ add_executable(motorka_cpu_tests
   cpu/gltf_test.cpp
   cpu/error_map_colour_test.cpp
   cpu/vertex_reuse_test.cpp
+  cpu/coarse_grids_test.cpp
   cpu/shadow_resolution_test.cpp
   cpu/scene_file_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)

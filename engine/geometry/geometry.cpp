@@ -28,6 +28,17 @@ MeshData CompositeGeometry::mesh() const {
   return merged;
 }
 
+std::vector<GridPart> CompositeGeometry::grid() const {
+  // The parts' grids one after another, as mesh() appends them.
+  std::vector<GridPart> grids;
+  uint32_t first = 0;
+  for (const Part& part : parts_) {
+    grids.push_back({first, part.N, part.M, part.surface->orientation() > 0});
+    first += uint32_t(tessellatedSize(part.N, part.M).vertices);
+  }
+  return grids;
+}
+
 MeshSize CompositeGeometry::size() const {
   MeshSize total;
   for (const Part& part : parts_) {

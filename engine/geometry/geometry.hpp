@@ -1,5 +1,6 @@
 #pragma once
 // What an object draws: something that produces a mesh. No Vulkan here; the renderer uploads it.
+#include "geometry/coarse_grids.hpp"
 #include "geometry/mesh_data.hpp"
 #include "geometry/param_surface.hpp"
 
@@ -22,6 +23,9 @@ class Geometry {
   // A closed solid shows only its outside, so back faces can be culled; an open surface is seen
   // from both sides and is shaded two-sided.
   virtual bool closed() const = 0;
+  // The tessellated grids that mesh() is made of (geometry/coarse_grids.hpp); none for a mesh
+  // that is not a grid (a loaded one).
+  virtual std::vector<GridPart> grid() const { return {}; }
 };
 
 // A parametric surface tessellated into N strips of M quads (the seed's Create(N, M)).
@@ -33,6 +37,7 @@ class SurfaceGeometry final : public Geometry {
   MeshData mesh() const override { return surface_->tessellate(n_, m_); }
   MeshSize size() const override { return tessellatedSize(n_, m_); }
   bool closed() const override { return closed_; }
+  std::vector<GridPart> grid() const override { return {{0, n_, m_, surface_->orientation() > 0}}; }
   const ParamSurface& surface() const { return *surface_; }
   std::shared_ptr<const ParamSurface> surfacePtr() const { return surface_; }
   int n() const { return n_; }
@@ -58,6 +63,7 @@ class CompositeGeometry final : public Geometry {
   MeshData mesh() const override;
   MeshSize size() const override;
   bool closed() const override { return closed_; }
+  std::vector<GridPart> grid() const override;
   const std::vector<Part>& parts() const { return parts_; }
 
  private:

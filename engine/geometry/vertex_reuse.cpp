@@ -17,7 +17,7 @@ std::vector<uint32_t> triangleList(const MeshData& mesh) {
 
 }  // namespace
 
-MeshData orderForVertexReuse(const MeshData& mesh) {
+MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapOut) {
   if (mesh.topology == Topology::Triangles && mesh.indices.size() % 3 != 0) {
     throw std::invalid_argument("a triangle list needs a multiple of 3 indices");
   }
@@ -39,6 +39,8 @@ MeshData orderForVertexReuse(const MeshData& mesh) {
   out.vertices.resize(mesh.vertices.size());
   meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex), remap.data());
   out.vertices.resize(used);  // vertices no triangle uses are dropped
+  static_assert(kUnusedVertex == ~0u, "meshoptimizer marks unused vertices ~0u");
+  if (remapOut) *remapOut = std::move(remap);
   return out;
 }
 

@@ -8,10 +8,15 @@
 // winding are unchanged; only their order and the vertices' numbering change.
 #include "geometry/mesh_data.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace motorka {
 
-// The same triangles as `mesh` (strips or a list), as a list in vertex-cache order.
-MeshData orderForVertexReuse(const MeshData& mesh);
+// The same triangles as `mesh` (strips or a list), as a list in vertex-cache order. With `remap`,
+// also where each of mesh's vertices went (kUnusedVertex for one that no triangle uses).
+inline constexpr uint32_t kUnusedVertex = 0xFFFFFFFFu;
+MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remap = nullptr);
 
 // Average vertex shader invocations per triangle (ACMR) for a FIFO post-transform cache of
 // `cacheSize` entries: 0.5 is ideal for a large grid, 3 means no reuse at all.

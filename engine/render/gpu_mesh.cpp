@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <stdexcept>
 
+#include "geometry/vertex_reuse.hpp"
 #include "gpu/context.hpp"
 
 namespace motorka::render {
@@ -25,6 +26,30 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
     gpuMesh.bounds.hi = glm::max(gpuMesh.bounds.hi, glm::dvec3(v.position));
   }
   return gpuMesh;
+}
+
+GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry) {
+  const MeshData full = geometry.mesh();
+  std::vector<uint32_t> remap;
+  GpuMesh gpuMesh = uploadMesh(ctx, orderForVertexReuse(full, &remap));
+  gpuMesh.grid = geometry.grid();
+  if (gpuMesh.grid.empty() || std::count(remap.begin(), remap.end(), kUnusedVertex) > 0) return gpuMesh;
+  std::vector<glm::vec3> positions(full.vertices.size());
+  for (size_t i = 0; i < positions.size(); ++i) positions[i] = full.vertices[i].position;
+  for (const GridLevel& level : coarseGridLevels(positions, gpuMesh.grid)) gpuMesh.casterLevels.push_back({level, {}, 0});
+  if (!gpuMesh.casterLevels.empty()) gpuMesh.remap = std::move(remap);
+  return gpuMesh;
+}
+
+const CasterLevel& casterIndices(gpu::Context& ctx, GpuMesh& mesh, size_t level) {
+  CasterLevel& l = mesh.casterLevels.at(level);
+  if (l.indexCount > 0) return l;
+  std::vector<uint32_t> list = coarseGridTriangles(mesh.grid, l.level.rowStride, l.level.columnStride);
+  for (uint32_t& index : list) index = mesh.remap[index];
+  l.indices = gpu::uploadBuffer(ctx, list.data(), list.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                "caster indices");
+  l.indexCount = uint32_t(list.size());
+  return l;
 }
 
 MeshLimits meshLimits(const gpu::Context& ctx) {

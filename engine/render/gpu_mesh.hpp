@@ -9,6 +9,14 @@
 
 namespace motorka::render {
 
+// A coarser triangle list over a mesh's vertices, for the depth pass (geometry/coarse_grids.hpp);
+// its indices are uploaded the first time a shadow view draws it.
+struct CasterLevel {
+  GridLevel level;
+  gpu::Buffer indices;
+  uint32_t indexCount = 0;
+};
+
 struct GpuMesh {
   gpu::Buffer vertices;
   gpu::Buffer indices;
@@ -16,9 +24,20 @@ struct GpuMesh {
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
   Box bounds;  // of the vertex positions, for culling and shadow-map sizing
+  // A tessellated geometry's grid, where its vertices went in the upload, and its coarser levels.
+  std::vector<GridPart> grid;
+  std::vector<uint32_t> remap;
+  std::vector<CasterLevel> casterLevels;
 };
 
 GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh);
+
+// The geometry's mesh in vertex-cache order, uploaded, with its coarser caster levels measured
+// (their indices not yet uploaded).
+GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry);
+
+// The level's index buffer, uploaded on first use.
+const CasterLevel& casterIndices(gpu::Context& ctx, GpuMesh& mesh, size_t level);
 
 // What the device allows one mesh.
 struct MeshLimits {

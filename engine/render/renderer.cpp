@@ -9,7 +9,6 @@
 #include "gpu/offscreen_target.hpp"
 #include "gpu/texture.hpp"
 #include "interface.h"
-#include "geometry/vertex_reuse.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
 #include "render/shadow_maps.hpp"
@@ -296,9 +295,24 @@ const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geome
   auto it = meshes.find(geometry.get());
   if (it == meshes.end()) {
     checkMeshFits(geometry->size(), meshLimits(ctx), name);
-    it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadMesh(ctx, orderForVertexReuse(geometry->mesh())))).first;
+    it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadGeometry(ctx, *geometry))).first;
   }
   return it->second.second;
+}
+
+const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) {
+  // A wave moves the vertices in the vertex stage: the grid's straight lines are not straight there.
+  if (caster.item->wave.has_value()) return nullptr;
+  GpuMesh& gpuMesh = meshes.at(caster.item->geometry.get()).second;
+  size_t best = gpuMesh.casterLevels.size();
+  for (size_t l = 0; l < gpuMesh.casterLevels.size(); ++l) {
+    const GridLevel& level = gpuMesh.casterLevels[l].level;
+    if ((best == gpuMesh.casterLevels.size() || level.triangles < gpuMesh.casterLevels[best].level.triangles) &&
+        deviationInTexels(view, caster.item->M, caster.bounds, level.deviation, size) <= kCasterDeviationTexels) {
+      best = l;
+    }
+  }
+  return best < gpuMesh.casterLevels.size() ? &casterIndices(ctx, gpuMesh, best) : nullptr;
 }
 
 void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat) {
@@ -337,7 +351,7 @@ void Renderer::Impl::reserveObjects(Slot& slot, size_t count) {
 }
 
 void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip,
-                          VkPipeline& bound, VkDescriptorSet& boundTexture) {
+                          VkPipeline& bound, VkDescriptorSet& boundTexture, const CasterLevel* level) {
   if (pipeline != bound) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     bound = pipeline;
@@ -353,10 +367,10 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
   VkDeviceSize offset = 0;
   VkBuffer vb = d.mesh->vertices.get();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  vkCmdBindIndexBuffer(cmd, d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, d.mesh->indexCount, 1, 0, 0, 0);
+  vkCmdBindIndexBuffer(cmd, level ? level->indices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, 0, 0, 0);
   ++stats.drawCalls;
-  stats.triangles += d.mesh->triangleCount;
+  stats.triangles += level ? level->level.triangles : d.mesh->triangleCount;
 }
 
 namespace {
@@ -388,8 +402,9 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
     setViewport(cmd, frame.shadowSize, frame.shadowSize);
-    for (uint32_t c : frame.viewCasters[view]) {
-      const Draw& d = frame.casters[c];
+    for (size_t k = 0; k < frame.viewCasters[view].size(); ++k) {
+      const Draw& d = frame.casters[frame.viewCasters[view][k]];
+      const CasterLevel* level = frame.viewCasterLevels[view][k];
       PipelineKey key;
       key.pass = Pass::ShadowDepth;
       key.topology = d.mesh->topology;
@@ -399,8 +414,9 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
       // cannot change the map: culled, they cost no binning or rasterization.
       key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
       key.mirrored = key.cullBack && mirrors(d.item->M);
-      draw(cmd, d, pipelines->get(key), frame.shadowViews[view] * d.item->M, bound, boundTexture);
+      draw(cmd, d, pipelines->get(key), frame.shadowViews[view] * d.item->M, bound, boundTexture, level);
       ++stats.shadowDraws;
+      stats.shadowTriangles += level ? level->level.triangles : d.mesh->triangleCount;
     }
     vkCmdEndRendering(cmd);
     ++stats.shadowViews;
@@ -586,6 +602,13 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
   // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
   for (glm::uvec4& info : plan.perLight) {
     for (uint32_t f = 0; f < info.y; ++f) info.w |= frame.viewCasters[info.x + f].empty() ? 1u << f : 0u;
+  }
+  // Each caster as coarse as the view's texels allow.
+  frame.viewCasterLevels.assign(views, {});
+  for (size_t v = 0; v < views; ++v) {
+    for (uint32_t c : frame.viewCasters[v]) {
+      frame.viewCasterLevels[v].push_back(options.coarseCasters ? casterLevel(frame.casters[c], frame.shadowViews[v], frame.shadowSize) : nullptr);
+    }
   }
   // Only the drawn views get layers of the maps.
   frame.viewLayer.assign(views, 0);

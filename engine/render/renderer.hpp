@@ -24,6 +24,7 @@ struct RenderOptions {
   uint32_t shadowMapSize = 0;    // texels per side of each shadow view; 0: sized to the image (below)
   double shadowDensity = 1.0;    // with shadowMapSize 0: shadow texels per screen pixel, along a line
                                  // (the rule is in scene/shadow_resolution.hpp)
+  bool coarseCasters = true;     // false: casters keep their whole tessellation in the depth pass (to compare)
   bool measureGpuTime = false;   // timestamp queries around the frame's commands
   bool readBack = true;          // false: render() returns an empty image (for timing the rendering alone)
 };
@@ -36,6 +37,7 @@ struct FrameStats {
   size_t shadowViews = 0;       // depth passes rendered from lights
   size_t shadowViewsSkipped = 0;  // shadow views that saw no caster: not cleared, not drawn
   size_t shadowDraws = 0;       // casters drawn into shadow views (after culling against each view)
+  size_t shadowTriangles = 0;   // the triangles those draws had (coarser caster levels counted as drawn)
   uint32_t shadowMapSize = 0;   // texels per side that this frame's shadow views drew
   size_t planarShadows = 0;     // casters flattened onto the shadow plane
   size_t transparentDraws = 0;  // objects in the blended pass

@@ -71,6 +71,8 @@ struct Renderer::Impl {
     std::vector<Draw> opaque, transparent, casters;
     std::vector<glm::dmat4> shadowViews;            // world to each shadow view's clip space
     std::vector<std::vector<uint32_t>> viewCasters;  // per view: the casters (into `casters`) it can see
+    // per view, beside viewCasters: the coarser level each caster is drawn with (null: its whole mesh)
+    std::vector<std::vector<const CasterLevel*>> viewCasterLevels;
     uint32_t shadowSize = 0;                        // texels per side that the views draw this frame
     std::vector<uint32_t> viewLayer;                // per view: its layer of the maps (drawn views only)
     uint32_t shadowLayers = 0;                      // layers in use: the views drawn
@@ -106,12 +108,16 @@ struct Renderer::Impl {
                              TextureFilter filter);
   VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture);
   const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name);
+  // The coarsest level of the caster's mesh that moves nothing in the view by more than
+  // kCasterDeviationTexels (null: none, the whole mesh), its indices uploaded.
+  const CasterLevel* casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size);
   void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
   PipelineKey colorKey(const Draw& d) const;
+  // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
   void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
-            VkDescriptorSet& boundTexture);
+            VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
   // Sizes the frame's shadow views to the image (scene/shadow_resolution.hpp), culls the casters
   // against each view and marks the views that see none in plan.perLight[i].w: those are skipped
   // (no clear, no draw).

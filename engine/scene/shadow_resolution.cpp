@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <array>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -197,6 +198,27 @@ uint32_t shadowMapSize(const std::vector<double>& viewSizes, const ShadowResolut
   if (!(largest < double(cap))) return cap;
   uint32_t size = uint32_t(std::ceil(largest / 32.0)) * 32;
   return std::clamp(size, kMinShadowMapSize, cap);
+}
+
+double deviationInTexels(const glm::dmat4& worldToClip, const glm::dmat4& M, const Box& box,
+                         const glm::dvec3& deviation, uint32_t size) {
+  // In world space, axis r moves by at most sum_k |M_rk| d_k.
+  glm::dvec3 world(0.0);
+  for (int k = 0; k < 3; ++k) world += glm::abs(glm::dvec3(M[k])) * deviation[k];
+  const double moved = glm::length(world);
+  const glm::dmat4 clip = worldToClip * M;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec4 p((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y, (c & 4) ? box.hi.z : box.lo.z, 1.0);
+    nearest = std::min(nearest, (clip * p).w);
+  }
+  if (!(nearest > 0.0)) return std::numeric_limits<double>::infinity();
+  // x_ndc = (r0 . p) / (r3 . p): a move e changes it by at most (|r0| + |x_ndc| |r3|) |e| / w, and
+  // |x_ndc| <= 1 in the view; the same for y. Along the depth, |e| is (|r0| / w) |e| NDC units of
+  // width. Half the view's side, in NDC, is size / 2 texels.
+  auto row = [&](int r) { return glm::dvec3(worldToClip[0][r], worldToClip[1][r], worldToClip[2][r]); };
+  const double across = std::max(glm::length(row(0)), glm::length(row(1))), perspective = glm::length(row(3));
+  return moved * (across + perspective) / nearest * double(size) / 2.0;
 }
 
 }  // namespace motorka

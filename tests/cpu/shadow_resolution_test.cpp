@@ -91,5 +91,34 @@ TEST(ShadowResolution, FrameSizeIsTheLargestRoundedUpAndClamped) {
   EXPECT_EQ(shadowMapSize({std::nan("")}, rule), 512u);  // a NaN never makes a map larger than the cap
 }
 
+// How far a coarser caster mesh may move the map, in texels: exact for an orthographic view (the
+// texel is the view's width over its size), through the nearest corner's depth for a perspective
+// one, scaled per axis by the object's matrix, and unbounded where the box reaches the eye plane.
+TEST(ShadowResolution, DeviationInTexelsFollowsTheViewsTexelAtTheCasterAndTheObjectsScale) {
+  const Box unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
+  const glm::dmat4 I(1.0);
+  // Orthographic, 8 world units across: 512 texels make 64 per unit.
+  const glm::dmat4 ortho = glm::scale(I, glm::dvec3(2.0 / 8.0, 2.0 / 8.0, 0.1));
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.01, 0.0, 0.0}, 512), 0.64, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.0, 0.0, 0.01}, 512), 0.64, 1e-12);  // along the depth too
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.03, 0.0, 0.04}, 512), 3.2, 1e-12);  // a length
+  // The object's axes scale it: a rod 0.1 wide moves a tenth as far across, 2 along its length.
+  const glm::dmat4 rod = glm::scale(I, glm::dvec3(0.1, 2.0, 0.1));
+  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.01, 0.0, 0.0}, 512), 0.064, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.0, 0.01, 0.0}, 512), 1.28, 1e-12);
+  // A rotation about z mixes x into y: |(cos, sin)| d stays d.
+  const glm::dmat4 turned = glm::rotate(I, 0.5, glm::dvec3(0, 0, 1));
+  EXPECT_NEAR(deviationInTexels(ortho, turned, unit, {0.01, 0.0, 0.0}, 512), 0.64, 1e-12);
+  // A 90-degree perspective (|row 0| = 1, |row 3| = 1), the box 4 to 6 units in front of the eye:
+  // d (1 + 1) / 4 NDC units, of which a texel is 2 / size.
+  const glm::dmat4 P = glm::perspective(glm::radians(90.0), 1.0, 0.1, 100.0);
+  const glm::dmat4 ahead = glm::translate(I, glm::dvec3(0, 0, -5));
+  EXPECT_NEAR(deviationInTexels(P, ahead, unit, {0.01, 0.0, 0.0}, 400), 0.01 * 2 / 4 * 200, 1e-9);
+  EXPECT_NEAR(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -9)), unit, {0.01, 0.0, 0.0}, 400),
+              0.01 * 2 / 8 * 200, 1e-9);  // twice as far, half the texels
+  EXPECT_TRUE(std::isinf(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -0.5)), unit, {0.01, 0, 0}, 400)));
+  EXPECT_EQ(deviationInTexels(P, ahead, unit, {0.0, 0.0, 0.0}, 400), 0.0);
+}
+
 }  // namespace
 }  // namespace motorka

@@ -253,5 +253,32 @@ TEST_F(Textures, MipmapsAverageAMinifiedCheckerboard) {
   }
 }
 
+// The depth pass draws each caster as coarse as its view's texels allow (geometry/coarse_grids.hpp).
+// LuxoGrandpa's closed cylinders (the base and both rods: 32 around, 8 along, 1024 triangles) are
+// straight along their axis and flat across their caps, so each casts its shadow with 192; the
+// spheres and the shade are curved both ways and keep theirs. The frame is the same.
+class CoarseCasters : public GpuTest {};
+
+TEST_F(CoarseCasters, LuxoGrandpaCastsTheSameShadowsWithFewerTriangles) {
+  const uint32_t w = 640, h = 480;
+  for (double t : {0.0, 3.0, 6.0}) {
+    Scene scene = makeLuxoScene({32, t});
+    scene.camera.aspect = float(w) / float(h);
+    render::RenderOptions whole;
+    whole.coarseCasters = false;
+    Image8 full = renderer().render(scene, w, h, whole);
+    const render::FrameStats fullStats = renderer().lastFrame();
+    Image8 coarse = renderer().render(scene, w, h);
+    const render::FrameStats coarseStats = renderer().lastFrame();
+    ASSERT_EQ(coarseStats.shadowDraws, fullStats.shadowDraws) << "t = " << t;
+    ASSERT_EQ(fullStats.shadowDraws, 7u) << "t = " << t << ": every part of the lamp casts";
+    EXPECT_EQ(coarseStats.shadowTriangles + 3 * (1024 - 192), fullStats.shadowTriangles) << "t = " << t;
+    const size_t differing = differingPixels(full, coarse);
+    std::printf("t = %.1f: caster triangles %zu -> %zu, %zu pixels differ\n", t, fullStats.shadowTriangles,
+                coarseStats.shadowTriangles, differing);
+    EXPECT_EQ(differing, 0u) << "t = " << t;
+  }
+}
+
 }  // namespace
 }  // namespace motorka::test
