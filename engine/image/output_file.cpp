@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,6 +20,11 @@ namespace {
 constexpr size_t kSlots = 64, kPathMax = 4096;
 std::array<std::array<char, kPathMax>, kSlots> gTemp;
 std::array<std::atomic<bool>, kSlots> gInUse;
+// A signal's handler runs on any thread while others go on: it must not unlink the slots while a
+// file is being made in one (the file would appear after it looked) nor let a new one be made
+// before the process ends. The creating thread blocks the signals while it makes the file.
+std::atomic<int> gCreating{0};
+std::atomic<bool> gExiting{false};
 
 // Creates the temporary file from `pattern` (mkstemps' XXXXXX) in a slot the signal handler sees
 // before the file exists, so that no moment has a file on disk that the handler does not know.
@@ -41,8 +48,19 @@ int createTemp(const std::string& pattern, std::string& path, int& slot) {
   } else {
     name = local.data();  // more than 64 at once: still written, only not cleaned up by a signal
   }
-  int fd = ::mkostemps(name, 4, O_CLOEXEC);
-  int error = errno;
+  sigset_t stop, previous;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop, &previous);
+  gCreating.fetch_add(1);
+  int fd = -1, error = EINTR;
+  if (!gExiting.load()) {  // else a handler is removing the files: the process is ending
+    fd = ::mkostemps(name, 4, O_CLOEXEC);
+    error = errno;
+  }
+  gCreating.fetch_sub(1);
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   path = name;
   if (fd < 0 && slot >= 0) gInUse[size_t(slot)].store(false);
   errno = error;
@@ -54,6 +72,9 @@ void releaseTemp(int slot) {
 }
 
 extern "C" void removeTempsAndExit(int signal) {
+  gExiting.store(true);
+  while (gCreating.load() > 0) {
+  }  // another thread is making a file (this one cannot be: it blocks the signals meanwhile)
   for (size_t i = 0; i < kSlots; ++i) {
     if (gInUse[i].load()) ::unlink(gTemp[i].data());  // async-signal-safe
   }
