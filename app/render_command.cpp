@@ -75,7 +75,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->capture_default_str();
   render->add_flag("--full-casters", options.fullCasters,
                    "Draw every shadow caster with its whole tessellation in the depth pass (by default each is drawn as "
-                   "coarse as its shadow view allows within 1/8 texel: the same frame, fewer triangles; to compare)");
+                   "coarse as its shadow view allows, within a quarter texel: fewer triangles; to compare)");
   render->add_option("--depth", options.depth, "Depth: reversed (reversed-Z float) or standard")
       ->check(CLI::IsMember({"reversed", "standard"}))
       ->capture_default_str();

@@ -79,16 +79,18 @@ rule=$(map_size); denser=$(map_size --shadow-density 2); sparse=$(map_size --sha
 [ "$sparse" = 384 ] || fail "--shadow-density 0.25 gives $sparse texels, not the floor 384"
 [ "$(map_size --shadow-density 16)" = 1024 ] || fail "--shadow-density 16 is not capped at 1024"
 [ "$(map_size --shadow-map-size 200)" = 200 ] || fail "--shadow-map-size 200 does not fix the size"
-# The depth pass draws LuxoGrandpa's cylinders as coarse as the map allows: fewer triangles, the
-# same picture as with --full-casters.
+# The depth pass draws LuxoGrandpa's casters as coarse as the map allows: fewer triangles, and
+# as close to the exact frame as with --full-casters (within 3%).
 caster_triangles() {
-  "$motorka" --verbose render --size 320x240 --time 1.5 "$@" --out "$dir/c.png" 2>&1 >/dev/null \
-    | sed -n 's/.*casters, \([0-9]*\) triangles.*/\1/p' | head -1
+  "$motorka" --verbose render --size 320x240 --time 1.5 "$@" --out "$dir/c.png" --error-map "$dir/ce.png" 2>&1 \
+    | sed -n 's/.*casters, \([0-9]*\) triangles.*/\1/p; s/.*mean FLIP \([0-9.]*\).*/flip \1/p' | tr '\n' ' '
 }
-coarse_casters=$(caster_triangles); cp "$dir/c.png" "$dir/coarse.png"; full_casters=$(caster_triangles --full-casters)
+read -r coarse_casters _ coarse_flip <<<"$(caster_triangles)"
+read -r full_casters _ full_flip <<<"$(caster_triangles --full-casters)"
 [ -n "$coarse_casters" ] && [ -n "$full_casters" ] && [ "$coarse_casters" -lt "$full_casters" ] \
   || fail "coarse casters draw $coarse_casters triangles against $full_casters with --full-casters"
-cmp -s "$dir/coarse.png" "$dir/c.png" || fail "coarse casters change LuxoGrandpa's frame"
+awk -v c="$coarse_flip" -v f="$full_flip" 'BEGIN { exit !(f > 0 && c < 1.03 * f) }' \
+  || fail "coarse casters' frame (FLIP $coarse_flip) is farther from the exact one than --full-casters' ($full_flip)"
 flip_of() {
   "$motorka" render --tess 16 --size 160x120 --time 2.5 "$@" --out "$dir/s.png" --error-map "$dir/e.png" \
     | sed -n 's/.*mean FLIP \([0-9.]*\).*/\1/p'

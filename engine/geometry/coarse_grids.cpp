@@ -55,9 +55,14 @@ glm::dvec3 nearestOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm
 // Per axis, the farthest a vertex of the full grid lies from the level's surface: from the nearer
 // of the two triangles of the level's quad that holds it in the grid. Both meshes interpolate the
 // same surface linearly, so away from the vertices they differ by about as much.
-glm::dvec3 departure(const PartGrid& g, int rowStride, int columnStride) {
+struct Departure {
+  glm::dvec3 perAxis{0.0};
+  double distance = 0.0;
+};
+
+Departure departure(const PartGrid& g, int rowStride, int columnStride) {
   const std::vector<int> rows = kept(g.part->rows, rowStride), columns = kept(g.part->columns, columnStride);
-  glm::dvec3 worst(0.0);
+  Departure worst;
   for (size_t r = 0; r + 1 < rows.size(); ++r) {
     for (size_t c = 0; c + 1 < columns.size(); ++c) {
       const int i0 = rows[r], i1 = rows[r + 1], j0 = columns[c], j1 = columns[c + 1];
@@ -70,7 +75,9 @@ glm::dvec3 departure(const PartGrid& g, int rowStride, int columnStride) {
           const glm::dvec3 n1 = g.part->upperFirst ? nearestOnTriangle(p, a, b, d) : nearestOnTriangle(p, a, b, cc);
           const glm::dvec3 n2 = g.part->upperFirst ? nearestOnTriangle(p, a, cc, d) : nearestOnTriangle(p, b, cc, d);
           const glm::dvec3 e1 = p - n1, e2 = p - n2;
-          worst = glm::max(worst, glm::abs(glm::dot(e1, e1) <= glm::dot(e2, e2) ? e1 : e2));
+          const glm::dvec3 e = glm::dot(e1, e1) <= glm::dot(e2, e2) ? e1 : e2;
+          worst.perAxis = glm::max(worst.perAxis, glm::abs(e));
+          worst.distance = std::max(worst.distance, glm::length(e));
         }
       }
     }
@@ -96,8 +103,8 @@ std::vector<GridLevel> coarseGridLevels(const std::vector<glm::vec3>& positions,
   for (const GridPart& p : parts) fullTriangles += 2 * size_t(p.rows) * size_t(p.columns);
 
   // Strides grow until a level departs by more than a sixteenth of the grid's extent: such a
-  // level moves its shadow by an eighth of a texel only where the whole object covers less than
-  // two texels (kCasterDeviationTexels), and coarser ones depart further still.
+  // level keeps within a quarter texel (kCasterDeviationTexels) only where the whole object
+  // covers less than four texels, and coarser ones depart further still.
   glm::dvec3 lo(positions[parts[0].firstVertex]), hi = lo;
   for (const GridPart& p : parts) {
     for (size_t v = 0; v < size_t(p.rows + 1) * size_t(p.columns + 1); ++v) {
@@ -116,9 +123,11 @@ std::vector<GridLevel> coarseGridLevels(const std::vector<glm::vec3>& positions,
       level.columnStride = columnStride;
       for (size_t k = 0; k < parts.size(); ++k) {
         level.triangles += 2 * (kept(parts[k].rows, rowStride).size() - 1) * (kept(parts[k].columns, columnStride).size() - 1);
-        level.deviation = glm::max(level.deviation, departure(PartGrid{&positions, &parts[k]}, rowStride, columnStride));
+        const Departure d = departure(PartGrid{&positions, &parts[k]}, rowStride, columnStride);
+        level.deviation = glm::max(level.deviation, d.perAxis);
+        level.distance = std::max(level.distance, d.distance);
       }
-      if (glm::length(level.deviation) > useless) break;
+      if (level.distance > useless) break;
       anyUseful = true;
       if (level.triangles < fullTriangles) levels.push_back(level);
     }

@@ -29,6 +29,7 @@ struct GridLevel {
   // the nearer triangle of the level's quad that holds it): 0 where the level only leaves out
   // vertices that lie on its triangles, however the surface is parametrized.
   glm::dvec3 deviation{0.0};
+  double distance = 0.0;  // the largest of those distances itself (at most |deviation|)
 };
 
 // The largest grid (all parts' vertices together) that gets coarser levels: measuring them costs

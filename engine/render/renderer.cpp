@@ -308,7 +308,8 @@ const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dm
   for (size_t l = 0; l < gpuMesh.casterLevels.size(); ++l) {
     const GridLevel& level = gpuMesh.casterLevels[l].level;
     if ((best == gpuMesh.casterLevels.size() || level.triangles < gpuMesh.casterLevels[best].level.triangles) &&
-        deviationInTexels(view, caster.item->M, caster.bounds, level.deviation, size) <= kCasterDeviationTexels) {
+        deviationInTexels(view, caster.item->M, caster.bounds, level.deviation, level.distance, size) <=
+            kCasterDeviationTexels) {
       best = l;
     }
   }

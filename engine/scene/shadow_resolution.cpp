@@ -201,11 +201,19 @@ uint32_t shadowMapSize(const std::vector<double>& viewSizes, const ShadowResolut
 }
 
 double deviationInTexels(const glm::dmat4& worldToClip, const glm::dmat4& M, const Box& box,
-                         const glm::dvec3& deviation, uint32_t size) {
-  // In world space, axis r moves by at most sum_k |M_rk| d_k.
+                         const glm::dvec3& deviation, double distance, uint32_t size) {
+  // In world space, axis r moves by at most sum_k |M_rk| d_k; and a move of length l by at most
+  // sigma l, sigma the largest singular value of M's 3x3, whose square is at most the largest row
+  // sum of |M^T M| (any induced norm bounds the spectral radius).
   glm::dvec3 world(0.0);
   for (int k = 0; k < 3; ++k) world += glm::abs(glm::dvec3(M[k])) * deviation[k];
-  const double moved = glm::length(world);
+  double gramRow = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    double sum = 0.0;
+    for (int j = 0; j < 3; ++j) sum += std::abs(glm::dot(glm::dvec3(M[i]), glm::dvec3(M[j])));
+    gramRow = std::max(gramRow, sum);
+  }
+  const double moved = std::min(glm::length(world), std::sqrt(gramRow) * distance);
   const glm::dmat4 clip = worldToClip * M;
   double nearest = std::numeric_limits<double>::infinity();
   for (int c = 0; c < 8; ++c) {

@@ -89,15 +89,15 @@ uint32_t shadowMapSize(const std::vector<double>& viewSizes, const ShadowResolut
 
 // A bound, in texels of a view `size` texels wide, on how far a point of an object moves in the
 // view (across it, or along its depth in texel widths) when it moves by at most `deviation` along
-// each of the object's axes: how much a coarser caster mesh (geometry/coarse_grids.hpp) can change
-// the map. worldToClip: the view (Vulkan clip space); M: object to world; box: object space.
-// Infinite where the box reaches the view's eye plane.
+// each of the object's axes and by at most `distance` in all: how much a coarser caster mesh
+// (geometry/coarse_grids.hpp) can change the map. worldToClip: the view (Vulkan clip space); M:
+// object to world; box: object space. Infinite where the box reaches the view's eye plane.
 double deviationInTexels(const glm::dmat4& worldToClip, const glm::dmat4& M, const Box& box,
-                         const glm::dvec3& deviation, uint32_t size);
+                         const glm::dvec3& deviation, double distance, uint32_t size);
 
-// The largest such bound a caster's mesh may have in the depth pass: an eighth of a texel, well
-// inside the lookups' half-texel normal offset, so the map's shadows keep their edges and no
-// surface shadows itself.
-constexpr double kCasterDeviationTexels = 0.125;
+// The largest such bound a caster's mesh may have in the depth pass: a quarter of a texel, half
+// the lookups' normal offset, so no surface shadows itself, and less than the map's own rounding
+// of an edge to its texels (docs/performance.md: LuxoGrandpa's frame changes in a few pixels).
+constexpr double kCasterDeviationTexels = 0.25;
 
 }  // namespace motorka

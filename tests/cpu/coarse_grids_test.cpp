@@ -61,22 +61,23 @@ const GridLevel* find(const std::vector<GridLevel>& levels, int rowStride, int c
   return nullptr;
 }
 
+double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+// The exact distance, found differently from the engine's: the plane's distance where p projects
+// inside the triangle, else the nearest of its three edges.
 double distanceToTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  // Brute force on a fine barycentric lattice, then the plane's distance where p projects inside:
-  // independent of the engine's closest-point code.
   const glm::dvec3 n = glm::cross(b - a, c - a);
-  double best = std::min({glm::length(p - a), glm::length(p - b), glm::length(p - c)});
+  double best = std::min({distanceToSegment(p, a, b), distanceToSegment(p, b, c), distanceToSegment(p, c, a)});
   if (glm::length(n) > 0) {
     const glm::dvec3 u = glm::normalize(n);
     const glm::dvec3 q = p - glm::dot(p - a, u) * u;
     auto inside = [&](const glm::dvec3& x, const glm::dvec3& y) { return glm::dot(glm::cross(y - x, q - x), n) >= 0; };
     if (inside(a, b) && inside(b, c) && inside(c, a)) best = std::min(best, std::abs(glm::dot(p - a, u)));
-  }
-  for (int i = 0; i <= 64; ++i) {
-    for (int j = 0; i + j <= 64; ++j) {
-      const double s = i / 64.0, t = j / 64.0;
-      best = std::min(best, glm::length(p - (a + s * (b - a) + t * (c - a))));
-    }
   }
   return best;
 }
@@ -101,6 +102,7 @@ TEST(CoarseGrids, AClosedCylindersStraightLevelIsTheSameSolidWithAFifthOfTheTria
   const GridLevel* straight = find(levels, 8, 1);
   ASSERT_NE(straight, nullptr);
   EXPECT_LT(glm::length(straight->deviation), 1e-6);
+  EXPECT_LT(straight->distance, 1e-6);
   EXPECT_EQ(straight->triangles, 2u * 32 + 2 * (2 * 32));  // one strip up the side, one ring per cap
   const std::vector<uint32_t> list = coarseGridTriangles(cylinder->grid(), 8, 1);
   EXPECT_EQ(list.size(), 3 * straight->triangles);
@@ -141,6 +143,7 @@ TEST(CoarseGrids, AClosedCylindersStraightLevelIsTheSameSolidWithAFifthOfTheTria
   ASSERT_NE(fewerSides, nullptr);
   EXPECT_NEAR(std::max(fewerSides->deviation.x, fewerSides->deviation.z), 1 - std::cos(3.14159265 / 16), 1e-3);
   EXPECT_LT(fewerSides->deviation.y, 1e-6);
+  EXPECT_NEAR(fewerSides->distance, 1 - std::cos(3.14159265 / 16), 1e-3);
 }
 
 TEST(CoarseGrids, EachLevelsDeviationBoundsItsDistanceFromTheGridsVertices) {
@@ -157,8 +160,9 @@ TEST(CoarseGrids, EachLevelsDeviationBoundsItsDistanceFromTheGridsVertices) {
     for (const Vertex& v : mesh.vertices) lo = glm::min(lo, glm::dvec3(v.position)), hi = glm::max(hi, glm::dvec3(v.position));
     for (const GridLevel& level : levels) {
       // Curved both ways: no level leaves out only vertices that lie on its triangles.
-      EXPECT_GT(glm::length(level.deviation), 1e-4) << level.rowStride << "x" << level.columnStride;
-      EXPECT_LE(glm::length(level.deviation), glm::length(hi - lo) / 16);
+      EXPECT_GT(level.distance, 1e-4) << level.rowStride << "x" << level.columnStride;
+      EXPECT_LE(level.distance, glm::length(level.deviation) + 1e-12);
+      EXPECT_LE(level.distance, glm::length(hi - lo) / 16);
       EXPECT_LT(level.triangles, mesh.indices.size());
       const std::vector<uint32_t> list = coarseGridTriangles(g->grid(), level.rowStride, level.columnStride);
       EXPECT_EQ(list.size(), 3 * level.triangles);
@@ -170,7 +174,7 @@ TEST(CoarseGrids, EachLevelsDeviationBoundsItsDistanceFromTheGridsVertices) {
                                                          glm::dvec3(mesh.vertices[list[i + 1]].position),
                                                          glm::dvec3(mesh.vertices[list[i + 2]].position)));
         }
-        EXPECT_LE(nearest, glm::length(level.deviation) + 1e-6) << level.rowStride << "x" << level.columnStride << " vertex " << v;
+        EXPECT_LE(nearest, level.distance + 1e-6) << level.rowStride << "x" << level.columnStride << " vertex " << v;
       }
     }
   }

@@ -96,28 +96,34 @@ TEST(ShadowResolution, FrameSizeIsTheLargestRoundedUpAndClamped) {
 // one, scaled per axis by the object's matrix, and unbounded where the box reaches the eye plane.
 TEST(ShadowResolution, DeviationInTexelsFollowsTheViewsTexelAtTheCasterAndTheObjectsScale) {
   const Box unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
+  const double kAny = 1e9;  // no bound on the move's length: the per-axis bound alone
   const glm::dmat4 I(1.0);
   // Orthographic, 8 world units across: 512 texels make 64 per unit.
   const glm::dmat4 ortho = glm::scale(I, glm::dvec3(2.0 / 8.0, 2.0 / 8.0, 0.1));
-  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.01, 0.0, 0.0}, 512), 0.64, 1e-12);
-  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.0, 0.0, 0.01}, 512), 0.64, 1e-12);  // along the depth too
-  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.03, 0.0, 0.04}, 512), 3.2, 1e-12);  // a length
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.01, 0.0, 0.0}, kAny, 512), 0.64, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.0, 0.0, 0.01}, kAny, 512), 0.64, 1e-12);  // along the depth too
+  EXPECT_NEAR(deviationInTexels(ortho, I, unit, {0.03, 0.0, 0.04}, kAny, 512), 3.2, 1e-12);  // a length
   // The object's axes scale it: a rod 0.1 wide moves a tenth as far across, 2 along its length.
   const glm::dmat4 rod = glm::scale(I, glm::dvec3(0.1, 2.0, 0.1));
-  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.01, 0.0, 0.0}, 512), 0.064, 1e-12);
-  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.0, 0.01, 0.0}, 512), 1.28, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.01, 0.0, 0.0}, kAny, 512), 0.064, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, rod, unit, {0.0, 0.01, 0.0}, kAny, 512), 1.28, 1e-12);
   // A rotation about z mixes x into y: |(cos, sin)| d stays d.
   const glm::dmat4 turned = glm::rotate(I, 0.5, glm::dvec3(0, 0, 1));
-  EXPECT_NEAR(deviationInTexels(ortho, turned, unit, {0.01, 0.0, 0.0}, 512), 0.64, 1e-12);
+  EXPECT_NEAR(deviationInTexels(ortho, turned, unit, {0.01, 0.0, 0.0}, kAny, 512), 0.64, 1e-12);
+  // The length bounds it too: at most 0.01 in all, through a matrix that scales by 2 and turns,
+  // moves 0.02 (the per-axis bound, 0.01 on each axis, allows more).
+  const glm::dmat4 scaledTurn = glm::rotate(glm::scale(I, glm::dvec3(2.0)), 0.7, glm::normalize(glm::dvec3(1, 2, 3)));
+  EXPECT_GT(deviationInTexels(ortho, scaledTurn, unit, {0.01, 0.01, 0.01}, kAny, 512), 1.28 * 1.2);
+  EXPECT_NEAR(deviationInTexels(ortho, scaledTurn, unit, {0.01, 0.01, 0.01}, 0.01, 512), 1.28, 1e-9);
   // A 90-degree perspective (|row 0| = 1, |row 3| = 1), the box 4 to 6 units in front of the eye:
   // d (1 + 1) / 4 NDC units, of which a texel is 2 / size.
   const glm::dmat4 P = glm::perspective(glm::radians(90.0), 1.0, 0.1, 100.0);
   const glm::dmat4 ahead = glm::translate(I, glm::dvec3(0, 0, -5));
-  EXPECT_NEAR(deviationInTexels(P, ahead, unit, {0.01, 0.0, 0.0}, 400), 0.01 * 2 / 4 * 200, 1e-9);
-  EXPECT_NEAR(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -9)), unit, {0.01, 0.0, 0.0}, 400),
+  EXPECT_NEAR(deviationInTexels(P, ahead, unit, {0.01, 0.0, 0.0}, kAny, 400), 0.01 * 2 / 4 * 200, 1e-9);
+  EXPECT_NEAR(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -9)), unit, {0.01, 0.0, 0.0}, kAny, 400),
               0.01 * 2 / 8 * 200, 1e-9);  // twice as far, half the texels
-  EXPECT_TRUE(std::isinf(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -0.5)), unit, {0.01, 0, 0}, 400)));
-  EXPECT_EQ(deviationInTexels(P, ahead, unit, {0.0, 0.0, 0.0}, 400), 0.0);
+  EXPECT_TRUE(std::isinf(deviationInTexels(P, glm::translate(I, glm::dvec3(0, 0, -0.5)), unit, {0.01, 0, 0}, kAny, 400)));
+  EXPECT_EQ(deviationInTexels(P, ahead, unit, {0.0, 0.0, 0.0}, kAny, 400), 0.0);
 }
 
 }  // namespace

@@ -253,10 +253,11 @@ TEST_F(Textures, MipmapsAverageAMinifiedCheckerboard) {
   }
 }
 
-// The depth pass draws each caster as coarse as its view's texels allow (geometry/coarse_grids.hpp).
-// LuxoGrandpa's closed cylinders (the base and both rods: 32 around, 8 along, 1024 triangles) are
-// straight along their axis and flat across their caps, so each casts its shadow with 192; the
-// spheres and the shade are curved both ways and keep theirs. The frame is the same.
+// The depth pass draws each caster as coarse as its view's texels allow (geometry/coarse_grids.hpp,
+// within a quarter texel). LuxoGrandpa's closed cylinders (the base and both rods) are straight
+// along their axis and flat across their caps, and its spheres and shade are small enough in the
+// map for half their rows: the casters need well under half their triangles, and the frame
+// changes in a few pixels on the shadows' edges.
 class CoarseCasters : public GpuTest {};
 
 TEST_F(CoarseCasters, LuxoGrandpaCastsTheSameShadowsWithFewerTriangles) {
@@ -272,11 +273,14 @@ TEST_F(CoarseCasters, LuxoGrandpaCastsTheSameShadowsWithFewerTriangles) {
     const render::FrameStats coarseStats = renderer().lastFrame();
     ASSERT_EQ(coarseStats.shadowDraws, fullStats.shadowDraws) << "t = " << t;
     ASSERT_EQ(fullStats.shadowDraws, 7u) << "t = " << t << ": every part of the lamp casts";
-    EXPECT_EQ(coarseStats.shadowTriangles + 3 * (1024 - 192), fullStats.shadowTriangles) << "t = " << t;
+    // At least the cylinders' saving: 32 around and 8 along, 1024 triangles, cast with 192.
+    EXPECT_LE(coarseStats.shadowTriangles + 3 * (1024 - 192), fullStats.shadowTriangles) << "t = " << t;
+    EXPECT_LT(coarseStats.shadowTriangles, fullStats.shadowTriangles / 2) << "t = " << t;
     const size_t differing = differingPixels(full, coarse);
     std::printf("t = %.1f: caster triangles %zu -> %zu, %zu pixels differ\n", t, fullStats.shadowTriangles,
                 coarseStats.shadowTriangles, differing);
-    EXPECT_EQ(differing, 0u) << "t = " << t;
+    EXPECT_LE(differing, size_t(w) * h / 10000) << "t = " << t;  // 0.01% of the frame
+    EXPECT_EQ(differingPixels(coarse, renderer().render(scene, w, h)), 0u) << "t = " << t << ": not deterministic";
   }
 }
 
