@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <glm/vec3.hpp>
 
 namespace motorka {
@@ -133,6 +134,20 @@ std::vector<GridLevel> coarseGridLevels(const std::vector<glm::vec3>& positions,
     }
     if (!anyUseful && rowStride > 1) break;
   }
+  // Only the levels that no other beats: none has as few triangles and departs as little.
+  auto beats = [](const GridLevel& a, const GridLevel& b) {
+    return a.triangles <= b.triangles && a.distance <= b.distance && glm::all(glm::lessThanEqual(a.deviation, b.deviation));
+  };
+  std::vector<GridLevel> kept;
+  for (size_t i = 0; i < levels.size(); ++i) {
+    bool beaten = false;
+    for (size_t j = 0; j < levels.size() && !beaten; ++j) {
+      // Of two that beat each other (the same triangles and departures) the first stays.
+      beaten = j != i && beats(levels[j], levels[i]) && (j < i || !beats(levels[i], levels[j]));
+    }
+    if (!beaten) kept.push_back(levels[i]);
+  }
+  levels = std::move(kept);
   return levels;
 }
 

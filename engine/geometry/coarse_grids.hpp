@@ -40,7 +40,8 @@ inline constexpr size_t kMaxCoarseGridVertices = size_t(1) << 17;
 // The levels with strides 1, 2, 4, ... (up to the parts' largest rows and columns; the full grid,
 // strides 1 x 1, left out) that have fewer triangles than the full grid and depart from it by at
 // most a sixteenth of its extent, the same strides in every part so that parts meeting at a rim
-// keep sharing its points. `positions` are the vertices
+// keep sharing its points; of those, only the ones that no other has as few triangles as while
+// departing as little (so a cylinder keeps one level that is straight along its axis). `positions` are the vertices
 // in the tessellation's numbering. Empty for no parts or more than kMaxCoarseGridVertices.
 std::vector<GridLevel> coarseGridLevels(const std::vector<glm::vec3>& positions, const std::vector<GridPart>& parts);
 

@@ -32,24 +32,21 @@ GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry) {
   const MeshData full = geometry.mesh();
   std::vector<uint32_t> remap;
   GpuMesh gpuMesh = uploadMesh(ctx, orderForVertexReuse(full, &remap));
-  gpuMesh.grid = geometry.grid();
-  if (gpuMesh.grid.empty() || std::count(remap.begin(), remap.end(), kUnusedVertex) > 0) return gpuMesh;
+  const std::vector<GridPart> grid = geometry.grid();
+  if (grid.empty() || std::count(remap.begin(), remap.end(), kUnusedVertex) > 0) return gpuMesh;
   std::vector<glm::vec3> positions(full.vertices.size());
   for (size_t i = 0; i < positions.size(); ++i) positions[i] = full.vertices[i].position;
-  for (const GridLevel& level : coarseGridLevels(positions, gpuMesh.grid)) gpuMesh.casterLevels.push_back({level, {}, 0});
-  if (!gpuMesh.casterLevels.empty()) gpuMesh.remap = std::move(remap);
+  std::vector<uint32_t> all;
+  for (const GridLevel& level : coarseGridLevels(positions, grid)) {
+    std::vector<uint32_t> list = coarseGridTriangles(grid, level.rowStride, level.columnStride);
+    gpuMesh.casterLevels.push_back({level, uint32_t(all.size()), uint32_t(list.size())});
+    for (uint32_t index : list) all.push_back(remap[index]);  // into the uploaded vertices' order
+  }
+  if (!all.empty()) {
+    gpuMesh.casterIndices = gpu::uploadBuffer(ctx, all.data(), all.size() * sizeof(uint32_t),
+                                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "caster indices");
+  }
   return gpuMesh;
-}
-
-const CasterLevel& casterIndices(gpu::Context& ctx, GpuMesh& mesh, size_t level) {
-  CasterLevel& l = mesh.casterLevels.at(level);
-  if (l.indexCount > 0) return l;
-  std::vector<uint32_t> list = coarseGridTriangles(mesh.grid, l.level.rowStride, l.level.columnStride);
-  for (uint32_t& index : list) index = mesh.remap[index];
-  l.indices = gpu::uploadBuffer(ctx, list.data(), list.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                "caster indices");
-  l.indexCount = uint32_t(list.size());
-  return l;
 }
 
 MeshLimits meshLimits(const gpu::Context& ctx) {

@@ -9,12 +9,11 @@
 
 namespace motorka::render {
 
-// A coarser triangle list over a mesh's vertices, for the depth pass (geometry/coarse_grids.hpp);
-// its indices are uploaded the first time a shadow view draws it.
+// A coarser triangle list over a mesh's vertices, for the depth pass (geometry/coarse_grids.hpp):
+// indexCount indices from firstIndex in the mesh's casterIndices.
 struct CasterLevel {
   GridLevel level;
-  gpu::Buffer indices;
-  uint32_t indexCount = 0;
+  uint32_t firstIndex = 0, indexCount = 0;
 };
 
 struct GpuMesh {
@@ -24,20 +23,16 @@ struct GpuMesh {
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
   Box bounds;  // of the vertex positions, for culling and shadow-map sizing
-  // A tessellated geometry's grid, where its vertices went in the upload, and its coarser levels.
-  std::vector<GridPart> grid;
-  std::vector<uint32_t> remap;
+  // A tessellated geometry's coarser levels, all in one index buffer made with the mesh (so that
+  // no frame later makes another).
   std::vector<CasterLevel> casterLevels;
+  gpu::Buffer casterIndices;
 };
 
 GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh);
 
-// The geometry's mesh in vertex-cache order, uploaded, with its coarser caster levels measured
-// (their indices not yet uploaded).
+// The geometry's mesh in vertex-cache order, uploaded, with its coarser caster levels.
 GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry);
-
-// The level's index buffer, uploaded on first use.
-const CasterLevel& casterIndices(gpu::Context& ctx, GpuMesh& mesh, size_t level);
 
 // What the device allows one mesh.
 struct MeshLimits {

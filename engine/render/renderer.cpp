@@ -300,10 +300,10 @@ const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geome
   return it->second.second;
 }
 
-const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) {
+const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) const {
   // A wave moves the vertices in the vertex stage: the grid's straight lines are not straight there.
   if (caster.item->wave.has_value()) return nullptr;
-  GpuMesh& gpuMesh = meshes.at(caster.item->geometry.get()).second;
+  const GpuMesh& gpuMesh = *caster.mesh;
   size_t best = gpuMesh.casterLevels.size();
   for (size_t l = 0; l < gpuMesh.casterLevels.size(); ++l) {
     const GridLevel& level = gpuMesh.casterLevels[l].level;
@@ -313,7 +313,7 @@ const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dm
       best = l;
     }
   }
-  return best < gpuMesh.casterLevels.size() ? &casterIndices(ctx, gpuMesh, best) : nullptr;
+  return best < gpuMesh.casterLevels.size() ? &gpuMesh.casterLevels[best] : nullptr;
 }
 
 void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat) {
@@ -368,8 +368,8 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
   VkDeviceSize offset = 0;
   VkBuffer vb = d.mesh->vertices.get();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  vkCmdBindIndexBuffer(cmd, level ? level->indices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, 0, 0, 0);
+  vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
   ++stats.drawCalls;
   stats.triangles += level ? level->level.triangles : d.mesh->triangleCount;
 }

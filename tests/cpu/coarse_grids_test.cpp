@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <map>
 #include <memory>
 
@@ -158,6 +159,14 @@ TEST(CoarseGrids, EachLevelsDeviationBoundsItsDistanceFromTheGridsVertices) {
     ASSERT_FALSE(levels.empty());
     glm::dvec3 lo(1e30), hi(-1e30);
     for (const Vertex& v : mesh.vertices) lo = glm::min(lo, glm::dvec3(v.position)), hi = glm::max(hi, glm::dvec3(v.position));
+    for (const GridLevel& a : levels) {
+      for (const GridLevel& b : levels) {
+        if (&a == &b) continue;
+        EXPECT_FALSE(a.triangles <= b.triangles && a.distance <= b.distance &&
+                     glm::all(glm::lessThanEqual(a.deviation, b.deviation)))
+            << a.rowStride << "x" << a.columnStride << " beats " << b.rowStride << "x" << b.columnStride;
+      }
+    }
     for (const GridLevel& level : levels) {
       // Curved both ways: no level leaves out only vertices that lie on its triangles.
       EXPECT_GT(level.distance, 1e-4) << level.rowStride << "x" << level.columnStride;
@@ -188,7 +197,7 @@ TEST(CoarseGrids, AFlatGridCoarsensToTwoTriangles) {
   ASSERT_NE(whole, nullptr);
   EXPECT_EQ(whole->triangles, 2u);
   EXPECT_LT(glm::length(whole->deviation), 1e-6);
-  EXPECT_EQ(levels.size(), 6u * 6u - 1u);  // every pair of strides 1 .. 32 but the full grid
+  EXPECT_EQ(levels.size(), 1u);  // it departs by nothing with the fewest triangles: it beats every other
 }
 
 TEST(CoarseGrids, NoLevelsForTooLargeAGridOrOneThatDoesNotFitItsVertices) {
@@ -201,7 +210,9 @@ TEST(CoarseGrids, NoLevelsForTooLargeAGridOrOneThatDoesNotFitItsVertices) {
   EXPECT_TRUE(coarseGridLevels({}, {}).empty());
   std::vector<glm::vec3> small;
   for (int i = 0; i < 25; ++i) small.push_back(glm::vec3(float(i % 5), float(i / 5), 0.0f));
-  EXPECT_EQ(coarseGridLevels(small, {{0, 4, 4, true}}).size(), 3u * 3u - 1u);
+  const std::vector<GridLevel> flat = coarseGridLevels(small, {{0, 4, 4, true}});
+  ASSERT_EQ(flat.size(), 1u);
+  EXPECT_EQ(flat[0].triangles, 2u);
 }
 
 }  // namespace
