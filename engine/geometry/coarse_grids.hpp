@@ -33,9 +33,9 @@ struct GridLevel {
 };
 
 // The largest grid (all parts' vertices together) that gets coarser levels: measuring them costs
-// time in proportion to the vertices and the levels, once per mesh (about 0.1 s at this size, a
-// closed cylinder of N = 256; larger grids are drawn whole).
-inline constexpr size_t kMaxCoarseGridVertices = size_t(1) << 17;
+// time in proportion to the vertices and the levels, once per mesh (tens of milliseconds at this
+// size; a sphere of N = 128 has 16,641 vertices, one of N = 256 66,049 and is drawn whole).
+inline constexpr size_t kMaxCoarseGridVertices = size_t(1) << 16;
 
 // The levels with strides 1, 2, 4, ... (up to the parts' largest rows and columns; the full grid,
 // strides 1 x 1, left out) that have fewer triangles than the full grid and depart from it by at

@@ -32,21 +32,33 @@ GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry) {
   const MeshData full = geometry.mesh();
   std::vector<uint32_t> remap;
   GpuMesh gpuMesh = uploadMesh(ctx, orderForVertexReuse(full, &remap));
+  // Kept for the caster levels only where there can be some.
+  if (!geometry.grid().empty() && full.vertices.size() <= kMaxCoarseGridVertices &&
+      std::count(remap.begin(), remap.end(), kUnusedVertex) == 0) {
+    gpuMesh.remap = std::move(remap);
+  }
+  return gpuMesh;
+}
+
+void makeCasterLevels(gpu::Context& ctx, GpuMesh& gpuMesh, const Geometry& geometry) {
+  if (gpuMesh.casterLevelsMade) return;
+  gpuMesh.casterLevelsMade = true;
+  if (gpuMesh.remap.empty()) return;
   const std::vector<GridPart> grid = geometry.grid();
-  if (grid.empty() || std::count(remap.begin(), remap.end(), kUnusedVertex) > 0) return gpuMesh;
+  const MeshData full = geometry.mesh();
   std::vector<glm::vec3> positions(full.vertices.size());
   for (size_t i = 0; i < positions.size(); ++i) positions[i] = full.vertices[i].position;
   std::vector<uint32_t> all;
   for (const GridLevel& level : coarseGridLevels(positions, grid)) {
     std::vector<uint32_t> list = coarseGridTriangles(grid, level.rowStride, level.columnStride);
     gpuMesh.casterLevels.push_back({level, uint32_t(all.size()), uint32_t(list.size())});
-    for (uint32_t index : list) all.push_back(remap[index]);  // into the uploaded vertices' order
+    for (uint32_t index : list) all.push_back(gpuMesh.remap[index]);  // into the uploaded vertices' order
   }
   if (!all.empty()) {
     gpuMesh.casterIndices = gpu::uploadBuffer(ctx, all.data(), all.size() * sizeof(uint32_t),
                                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "caster indices");
   }
-  return gpuMesh;
+  gpuMesh.remap = {};
 }
 
 MeshLimits meshLimits(const gpu::Context& ctx) {

@@ -23,16 +23,22 @@ struct GpuMesh {
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
   Box bounds;  // of the vertex positions, for culling and shadow-map sizing
-  // A tessellated geometry's coarser levels, all in one index buffer made with the mesh (so that
-  // no frame later makes another).
+  // A tessellated geometry's coarser levels, all in one index buffer, made the first time the mesh
+  // casts into a shadow map (measuring them costs time; most meshes that are not casters never
+  // need them). remap: where the tessellation's vertices went in the upload, until then.
   std::vector<CasterLevel> casterLevels;
   gpu::Buffer casterIndices;
+  std::vector<uint32_t> remap;
+  bool casterLevelsMade = false;
 };
 
 GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh);
 
-// The geometry's mesh in vertex-cache order, uploaded, with its coarser caster levels.
+// The geometry's mesh in vertex-cache order, uploaded.
 GpuMesh uploadGeometry(gpu::Context& ctx, const Geometry& geometry);
+
+// Measures and uploads the mesh's coarser caster levels, once (geometry: the one it was made from).
+void makeCasterLevels(gpu::Context& ctx, GpuMesh& mesh, const Geometry& geometry);
 
 // What the device allows one mesh.
 struct MeshLimits {

@@ -300,10 +300,11 @@ const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geome
   return it->second.second;
 }
 
-const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) const {
+const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) {
   // A wave moves the vertices in the vertex stage: the grid's straight lines are not straight there.
   if (caster.item->wave.has_value()) return nullptr;
-  const GpuMesh& gpuMesh = *caster.mesh;
+  GpuMesh& gpuMesh = meshes.at(caster.item->geometry.get()).second;
+  makeCasterLevels(ctx, gpuMesh, *caster.item->geometry);
   size_t best = gpuMesh.casterLevels.size();
   for (size_t l = 0; l < gpuMesh.casterLevels.size(); ++l) {
     const GridLevel& level = gpuMesh.casterLevels[l].level;

@@ -109,8 +109,8 @@ struct Renderer::Impl {
   VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture);
   const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name);
   // The coarsest level of the caster's mesh that moves nothing in the view by more than
-  // kCasterDeviationTexels (null: none, the whole mesh).
-  const CasterLevel* casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) const;
+  // kCasterDeviationTexels (null: none, the whole mesh); the levels are made on first use.
+  const CasterLevel* casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size);
   void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
