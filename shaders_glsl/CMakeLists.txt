@@ -13,6 +13,22 @@ foreach(k RANGE 1 ${max_lights})
   endforeach()
 endforeach()
 
+set(colour_variants
+  gouraud.frag=surface.frag:MOTORKA_GOURAUD
+  gouraud_textured.frag=surface.frag:MOTORKA_GOURAUD,MOTORKA_TEXTURED
+  per_pixel.frag=surface.frag:MOTORKA_PER_PIXEL
+  per_pixel_textured.frag=surface.frag:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED
+  ${vertex_shadow_variants})
+# Every colour pass's fragment stage has a twin that counts its invocations (<name>_counting.frag):
+# the count's store is left out of the SPIR-V of the others, not compiled out by a constant (see
+# MOTORKA_COUNT_FRAGMENTS in interface.h).
+set(counting_variants "")
+foreach(entry IN LISTS colour_variants)
+  if(entry MATCHES "^([^=]+)\\.frag=(.+)$")
+    list(APPEND counting_variants "${CMAKE_MATCH_1}_counting.frag=${CMAKE_MATCH_2},MOTORKA_COUNT_FRAGMENTS")
+  endif()
+endforeach()
+
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY
   gouraud.vert=surface.vert:MOTORKA_GOURAUD
@@ -20,9 +36,6 @@ motorka_add_shaders(TARGET motorka_shaders SOURCES
   per_pixel.vert=surface.vert:MOTORKA_PER_PIXEL
   per_pixel_textured.vert=surface.vert:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED
   planar_shadow.frag=surface.frag:MOTORKA_PLANAR_SHADOW
-  gouraud.frag=surface.frag:MOTORKA_GOURAUD
-  gouraud_textured.frag=surface.frag:MOTORKA_GOURAUD,MOTORKA_TEXTURED
-  per_pixel.frag=surface.frag:MOTORKA_PER_PIXEL
-  per_pixel_textured.frag=surface.frag:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED
-  ${vertex_shadow_variants}
+  ${colour_variants}
+  ${counting_variants}
 )

@@ -9,9 +9,11 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
+#if defined(MOTORKA_COUNT_FRAGMENTS)
 layout(std430, set = 0, binding = MOTORKA_BINDING_COUNTERS) buffer Counters {
   uint fragments;
 } counters;
+#endif
 
 layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow shadowMaps;
 
@@ -28,7 +30,6 @@ layout(push_constant) uniform Push {
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
 layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
 layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
-layout(constant_id = MOTORKA_SPEC_COUNT) const bool kCountFragments = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14). So how many lights look up maps (they come first, see

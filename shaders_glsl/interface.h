@@ -24,15 +24,19 @@
 #define MOTORKA_SHADING_PHONG 1
 #define MOTORKA_SHADING_NPR 2
 #define MOTORKA_SPEC_DEFORM 1        // 1: the vertex stage evaluates the course's flag
-#define MOTORKA_SPEC_COUNT 2         // 1: every fragment shader invocation adds one to counters.fragments
-#define MOTORKA_SPEC_LIGHTS 3        // the number of lights the frame has (the lighting loops' bound)
-#define MOTORKA_SPEC_SHADOW_LIGHTS 4 // lights 0 .. n-1 look up shadow maps (the renderer orders them so)
-#define MOTORKA_SPEC_CONE_LIGHTS 5   // bit i: light i has the angle test (0 compiles it out)
-#define MOTORKA_SPEC_EXEMPT_LIGHTS 6 // bit i: light i replaces its angle test here by "faces the
+#define MOTORKA_SPEC_LIGHTS 2        // the number of lights the frame has (the lighting loops' bound)
+#define MOTORKA_SPEC_SHADOW_LIGHTS 3 // lights 0 .. n-1 look up shadow maps (the renderer orders them so)
+#define MOTORKA_SPEC_CONE_LIGHTS 4   // bit i: light i has the angle test (0 compiles it out)
+#define MOTORKA_SPEC_EXEMPT_LIGHTS 5 // bit i: light i replaces its angle test here by "faces the
                                      // light" (the object is its housing)
-#define MOTORKA_SPEC_TWO_SIDED 7     // 1: an open surface, shaded on both sides
-#define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 8  // bit i: light i is directional (w = 0; its xyz is unit)
-#define MOTORKA_SPEC_CUBE_LIGHTS 9         // of those, lights 0 .. n-1 have a cube (six views)
+#define MOTORKA_SPEC_TWO_SIDED 6     // 1: an open surface, shaded on both sides
+#define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 7  // bit i: light i is directional (w = 0; its xyz is unit)
+#define MOTORKA_SPEC_CUBE_LIGHTS 8         // of those, lights 0 .. n-1 have a cube (six views)
+// Counting fragments is a variant of its own (<name>_counting.frag, MOTORKA_COUNT_FRAGMENTS), not a
+// specialization constant: lavapipe (Mesa 22.3) marks a storage buffer written when the SPIR-V has
+// any store to it, even one that a constant compiles out, and binding a written buffer that earlier
+// work still references makes it wait for all work in flight, at the first draw of every frame and
+// after each descriptor set bind.
 
 
 #ifdef __cplusplus

@@ -31,7 +31,9 @@ layout(location = 0) out vec4 outColor;
 void main() {
   // The counter's store makes depth testing happen after shading in counting pipelines, so they
   // count every rasterized fragment: what culling saves, not what early depth tests save.
-  if (kCountFragments) atomicAdd(counters.fragments, 1u);
+#if defined(MOTORKA_COUNT_FRAGMENTS)
+  atomicAdd(counters.fragments, 1u);
+#endif
 #if defined(MOTORKA_TEXTURED)
   vec3 texColor = texture(diffuseTexture, texcoord).rgb;
 #else

@@ -29,7 +29,7 @@ std::pair<std::string, std::string> variants(const PipelineKey& key) {
   // the variant with exactly that many varyings.
   const uint32_t oneView = key.shadowLights - key.cubeLights;
   if (key.shading != ShadingMode::Gouraud && oneView > 0) base += "_shadows" + std::to_string(oneView);
-  return {base + ".vert", base + ".frag"};
+  return {base + ".vert", base + (key.countFragments ? "_counting.frag" : ".frag")};
 }
 
 // Shadow maps: the caster's depth pushed away from the light (reversed-Z: toward 0), by a
@@ -62,12 +62,11 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   desc.fragment = module(fragmentName);
   desc.layout = layout_;
   // In the order of the MOTORKA_SPEC_* ids.
-  static_assert(MOTORKA_SPEC_SHADING == 0 && MOTORKA_SPEC_DEFORM == 1 && MOTORKA_SPEC_COUNT == 2 &&
-                MOTORKA_SPEC_LIGHTS == 3 && MOTORKA_SPEC_SHADOW_LIGHTS == 4 && MOTORKA_SPEC_CONE_LIGHTS == 5 &&
-                MOTORKA_SPEC_EXEMPT_LIGHTS == 6 && MOTORKA_SPEC_TWO_SIDED == 7 &&
-                MOTORKA_SPEC_DIRECTIONAL_LIGHTS == 8 && MOTORKA_SPEC_CUBE_LIGHTS == 9);
-  desc.specialization.values = {shadingConstant(key.shading), key.deform ? 1u : 0u, key.countFragments ? 1u : 0u,
-                                key.lights, key.shadowLights, key.coneLights, key.exemptLights,
+  static_assert(MOTORKA_SPEC_SHADING == 0 && MOTORKA_SPEC_DEFORM == 1 && MOTORKA_SPEC_LIGHTS == 2 &&
+                MOTORKA_SPEC_SHADOW_LIGHTS == 3 && MOTORKA_SPEC_CONE_LIGHTS == 4 && MOTORKA_SPEC_EXEMPT_LIGHTS == 5 &&
+                MOTORKA_SPEC_TWO_SIDED == 6 && MOTORKA_SPEC_DIRECTIONAL_LIGHTS == 7 &&
+                MOTORKA_SPEC_CUBE_LIGHTS == 8);
+  desc.specialization.values = {shadingConstant(key.shading), key.deform ? 1u : 0u, key.lights, key.shadowLights, key.coneLights, key.exemptLights,
                                 key.twoSided ? 1u : 0u, key.directionalLights, key.cubeLights};
   desc.vertexBindings = {vertexBinding()};
   desc.vertexAttributes = vertexAttributes();
