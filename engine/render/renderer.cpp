@@ -407,16 +407,7 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
     for (size_t k = 0; k < frame.viewCasters[view].size(); ++k) {
       const Draw& d = frame.casters[frame.viewCasters[view][k]];
       const CasterLevel* level = frame.viewCasterLevels[view][k];
-      PipelineKey key;
-      key.pass = Pass::ShadowDepth;
-      key.topology = d.mesh->topology;
-      key.depthFormat = kShadowFormat;
-      key.deform = d.item->wave.has_value();
-      // A closed solid's nearest surface seen from the light is a front face, so its back faces
-      // cannot change the map: culled, they cost no binning or rasterization.
-      key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
-      key.mirrored = key.cullBack && mirrors(d.item->M);
-      draw(cmd, d, pipelines->get(key), frame.shadowViews[view] * d.item->M, bound, boundTexture, level);
+      draw(cmd, d, pipelines->get(shadowDepthKey(d)), frame.shadowViews[view] * d.item->M, bound, boundTexture, level);
       ++stats.shadowDraws;
       stats.shadowTriangles += level ? level->level.triangles : d.mesh->triangleCount;
     }
@@ -640,9 +631,52 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   return key;
 }
 
+PipelineKey Renderer::Impl::opaqueKey(const Draw& d) const {
+  PipelineKey key = colorKey(d);
+  if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
+  return key;
+}
+
+PipelineKey Renderer::Impl::transparentKey(const Draw& d) const {
+  PipelineKey key = colorKey(d);
+  key.blend = true;
+  key.cullBack = false;  // the far side of a transparent solid shows through its near side
+  return key;
+}
+
+PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
+  PipelineKey key;
+  key.pass = Pass::ShadowDepth;
+  key.topology = caster.mesh->topology;
+  key.depthFormat = kShadowFormat;
+  key.deform = caster.item->wave.has_value();
+  // A closed solid's nearest surface seen from the light is a front face, so its back faces
+  // cannot change the map: culled, they cost no binning or rasterization.
+  key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
+  key.mirrored = key.cullBack && mirrors(caster.item->M);
+  return key;
+}
+
+VkPipeline Renderer::Impl::firstPipeline() {
+  if (frame.shadowLayers > 0) {
+    for (size_t view = 0; view < frame.viewCasters.size(); ++view) {
+      if (!frame.viewCasters[view].empty()) return pipelines->get(shadowDepthKey(frame.casters[frame.viewCasters[view][0]]));
+    }
+  }
+  if (!frame.opaque.empty()) return pipelines->get(opaqueKey(frame.opaque.front()));
+  if (!frame.transparent.empty()) return pipelines->get(transparentKey(frame.transparent.front()));
+  return VK_NULL_HANDLE;
+}
+
 void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback) {
   Slot& slot = frames[frame.slot];
   const uint32_t firstQuery = 2 * frame.slot;
+  // lavapipe (Mesa 22.3) begins each command buffer with no sample count and sets the framebuffer
+  // again at the first pipeline bind, which hands the clears of a pass begun before it to the
+  // rasterizer as a scene of their own: every tile cleared, then every tile drawn. With the first
+  // pipeline bound before the first pass begins, each tile is cleared and drawn in one visit
+  // (docs/performance.md, seventh session). Binding it again later changes nothing.
+  if (VkPipeline first = firstPipeline()) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
   if (frame.timed) {
     vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
@@ -681,11 +715,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
 
   VkPipeline bound = VK_NULL_HANDLE;
   VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (const Draw& d : frame.opaque) {
-    PipelineKey key = colorKey(d);
-    if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
-    draw(cmd, d, pipelines->get(key), d.cameraClip, bound, boundTexture);
-  }
+  for (const Draw& d : frame.opaque) draw(cmd, d, pipelines->get(opaqueKey(d)), d.cameraClip, bound, boundTexture);
   if (frame.planar) {
     // The seed's ShadowShader: every caster flattened onto the plane from the light, dark, only
     // where the plane was drawn, each pixel once.
@@ -701,12 +731,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
       ++stats.planarShadows;
     }
   }
-  for (const Draw& d : frame.transparent) {
-    PipelineKey key = colorKey(d);
-    key.blend = true;
-    key.cullBack = false;  // the far side of a transparent solid shows through its near side
-    draw(cmd, d, pipelines->get(key), d.cameraClip, bound, boundTexture);
-  }
+  for (const Draw& d : frame.transparent) draw(cmd, d, pipelines->get(transparentKey(d)), d.cameraClip, bound, boundTexture);
   vkCmdEndRendering(cmd);
   if (beforeReadback) beforeReadback(cmd);
   if (readback) target->recordReadback(cmd);

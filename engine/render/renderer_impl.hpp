@@ -115,6 +115,11 @@ struct Renderer::Impl {
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
   PipelineKey colorKey(const Draw& d) const;
+  PipelineKey opaqueKey(const Draw& d) const;       // colorKey, marking planar shadows' receivers
+  PipelineKey transparentKey(const Draw& d) const;  // colorKey, blended, both sides
+  PipelineKey shadowDepthKey(const Draw& caster) const;
+  // The pipeline of the frame's first draw (null: it draws nothing).
+  VkPipeline firstPipeline();
   // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
   void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
             VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
