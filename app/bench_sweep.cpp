@@ -4,7 +4,7 @@
 
 #include "gpu/context.hpp"
 #include "image/image.hpp"
-#include "reference/ray_caster.hpp"
+#include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/adaptive_tessellation.hpp"
 #include "scene/luxo_scene.hpp"

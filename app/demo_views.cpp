@@ -2,7 +2,7 @@
 
 #include "image/error_map.hpp"
 #include "image/flip.hpp"
-#include "reference/ray_caster.hpp"
+#include "reference/reference_renderer.hpp"
 
 #include <chrono>
 #include <cstring>

@@ -2,7 +2,7 @@
 
 #include "image/error_map.hpp"
 #include "scene_file/gltf_loader.hpp"
-#include "reference/ray_caster.hpp"
+#include "reference/reference_renderer.hpp"
 
 #include "context_options.hpp"
 #include "gpu/context.hpp"
@@ -147,10 +147,15 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   Image8 truth;
   if (!options.errorMap.empty()) {
     scene.animate(0.0, options.time);
+    reference::ReferenceStats cost;
     try {
-      truth = reference::toImage(reference::render(scene, size.width, size.height));
+      truth = reference::toImage(reference::render(scene, size.width, size.height, nullptr, &cost));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("--error-map: the ray-cast reference cannot draw this scene: ") + e.what());
+    }
+    if (global.verbose) {
+      std::fprintf(stderr, "motorka: reference: %zu triangles traced, built in %.0f ms, traced and shaded in %.0f ms on %u threads\n",
+                   cost.triangles, 1e3 * cost.buildSeconds, 1e3 * cost.traceSeconds, cost.threads);
     }
   }
   for (int64_t frame = range.first; frame < range.end; ++frame) {
@@ -168,7 +173,12 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     }
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
     if (!options.errorMap.empty()) {
+      const auto flipStart = std::chrono::steady_clock::now();
       const FlipResult error = flip(truth, image);
+      if (global.verbose) {
+        std::fprintf(stderr, "motorka: FLIP in %.0f ms\n",
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - flipStart).count());
+      }
       writePng(options.errorMap, errorMap(error, size.width, size.height));
       std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
                    double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),

@@ -120,8 +120,12 @@ add_library(motorka_present STATIC render/presenter.cpp render/overlay.cpp)
 target_include_directories(motorka_present PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
 target_link_libraries(motorka_present PUBLIC motorka_render motorka_imgui_backends PRIVATE ${MOTORKA_WARNINGS})
 
-add_library(motorka_reference STATIC reference/ray_caster.cpp)
-target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE ${MOTORKA_WARNINGS})
+# The ground truth (reference/reference_renderer.hpp): exact geometry traced with Intel Embree 3
+# (Debian's libembree-dev), the closed-form caster beside it as its oracle.
+find_package(embree 3 REQUIRED)
+add_library(motorka_reference STATIC reference/ray.cpp reference/surface_refinement.cpp reference/surface_shading.cpp
+            reference/traced_scene.cpp reference/reference_renderer.cpp reference/ray_caster.cpp)
+target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE embree Threads::Threads ${MOTORKA_WARNINGS})
 
 add_library(motorka_bench STATIC bench/statistics.cpp bench/plot.cpp)
 target_include_directories(motorka_bench PUBLIC ${MOTORKA_ENGINE_INCLUDES})

@@ -23,7 +23,7 @@ foreach(layer geometry scene scene_file image)
   install(DIRECTORY ${layer} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(FILES render/renderer.hpp render/offscreen_renderer.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka/render)
-install(FILES reference/ray_caster.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka/reference)
+install(FILES reference/ray.hpp reference/ray_caster.hpp reference/reference_renderer.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka/reference)
 
 set(motorka_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/motorka)
 install(EXPORT motorkaTargets NAMESPACE motorka:: DESTINATION ${motorka_cmake_dir})

@@ -97,11 +97,13 @@ Radiance blinnPhong(vec3 N, vec3 V, vec3 worldPos, Surface s) {
   return r;
 }
 
-// The course's toon shading: y = 1 where some light that reaches the point (and does not shadow
-// it) has N.L > 0.5, else 0.5; black where |N.V| < 0.2 (the silhouette); otherwise y * kd.
+// The course's toon shading: y = 1 where some light that emits (Le not 0), reaches the point and
+// does not shadow it has N.L > 0.5, else 0.5; black where |N.V| < 0.2 (the silhouette); otherwise
+// y * kd. (An ambient-only light, Le = 0, lights nothing.)
 float toonLit(uint i, float shadow, vec3 N, vec3 worldPos) {
   vec3 L = towardLight(i, worldPos);
-  return float(dot(N, L) > 0.5 && lightReaches(i, worldPos, N) > 0.5 && shadow > 0.5);
+  bool emits = any(greaterThan(frame.lights[i].Le.rgb, vec3(0.0)));
+  return float(emits && dot(N, L) > 0.5 && lightReaches(i, worldPos, N) > 0.5 && shadow > 0.5);
 }
 
 vec3 toon(vec3 N, vec3 V, vec3 worldPos, Surface s, vec3 texColor) {

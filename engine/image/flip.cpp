@@ -87,37 +87,52 @@ void parallelRows(uint32_t rows, Fn fn) {
   for (std::thread& t : pool) t.join();
 }
 
-// One 1D pass of a centred, odd-length kernel along x (stride 1) or y (stride w), borders
-// replicated; the interior skips the clamping.
+// One 1D pass of a centred, odd-length kernel along x or y, borders replicated. Along x the
+// interior skips the clamping; along y whole rows are accumulated, one kernel tap at a time, so
+// that the pass reads memory in order (a column walk was most of the metric's time).
 void convolvePass(const std::vector<double>& kernel, const std::vector<double>& in, std::vector<double>& out, uint32_t w,
                   uint32_t h, bool alongX) {
-  const int r = int(kernel.size() / 2), n = int(alongX ? w : h);
-  const size_t stride = alongX ? 1 : w;
+  const int r = int(kernel.size() / 2);
   out.resize(in.size());
+  if (!alongX) {
+    parallelRows(h, [&](uint32_t y0, uint32_t y1) {
+      for (uint32_t y = y0; y < y1; ++y) {
+        double* row = &out[size_t(y) * w];
+        std::fill(row, row + w, 0.0);
+        for (int k = -r; k <= r; ++k) {
+          const double c = kernel[size_t(k + r)];
+          const double* src = &in[size_t(std::clamp(int(y) + k, 0, int(h) - 1)) * w];
+          for (uint32_t x = 0; x < w; ++x) row[x] += c * src[x];
+        }
+      }
+    });
+    return;
+  }
+  const int n = int(w);
   parallelRows(h, [&](uint32_t y0, uint32_t y1) {
     for (uint32_t y = y0; y < y1; ++y)
       for (uint32_t x = 0; x < w; ++x) {
-        const int i = int(alongX ? x : y);
-        const size_t line = alongX ? size_t(y) * w : x;  // the first sample of this row or column
+        const int i = int(x);
+        const size_t line = size_t(y) * w;  // the first sample of this row
         double sum = 0;
         if (i >= r && i + r < n) {
-          const double* p = &in[line + size_t(i - r) * stride];
-          for (int k = 0; k <= 2 * r; ++k) sum += kernel[size_t(k)] * p[size_t(k) * stride];
+          const double* p = &in[line + size_t(i - r)];
+          for (int k = 0; k <= 2 * r; ++k) sum += kernel[size_t(k)] * p[k];
         } else {
-          for (int k = -r; k <= r; ++k) sum += kernel[size_t(k + r)] * in[line + size_t(std::clamp(i + k, 0, n - 1)) * stride];
+          for (int k = -r; k <= r; ++k) sum += kernel[size_t(k + r)] * in[line + size_t(std::clamp(i + k, 0, n - 1))];
         }
         out[size_t(y) * w + x] = sum;
       }
   });
 }
 
-// Separable convolution: kx along x, then ky along y.
-std::vector<double> convolve(const std::vector<double>& kx, const std::vector<double>& ky, const std::vector<double>& in,
-                             uint32_t w, uint32_t h) {
-  std::vector<double> tmp, out;
+// Separable convolution: kx along x, then ky along y, into `out`. The intermediate buffer is
+// kept per thread: fresh multi-megabyte buffers cost more in page faults than the passes do.
+void convolve(const std::vector<double>& kx, const std::vector<double>& ky, const std::vector<double>& in, uint32_t w,
+              uint32_t h, std::vector<double>& out) {
+  thread_local std::vector<double> tmp;
   convolvePass(kx, in, tmp, w, h, true);
   convolvePass(ky, tmp, out, w, h, false);
-  return out;
 }
 
 // The largest of the CSFs' b parameters sets one kernel radius for all three channels, as in the
@@ -146,7 +161,7 @@ std::vector<double> csfFilter(const std::vector<double>& channel, uint32_t w, ui
     terms.push_back({weight, g});
   }
   for (auto& [weight, g] : terms) {
-    part = convolve(g, g, channel, w, h);
+    convolve(g, g, channel, w, h, part);
     for (size_t i = 0; i < result.size(); ++i) result[i] += weight * part[i];
   }
   for (double& v : result) v /= total;
@@ -180,12 +195,13 @@ Features detectFeatures(const std::vector<double>& y, uint32_t w, uint32_t h, do
   };
   balance(d1);
   balance(d2);
-  std::vector<double> ex = convolve(d1, g, y, w, h), ey = convolve(g, d1, y, w, h), px = convolve(d2, g, y, w, h),
-                      py = convolve(g, d2, y, w, h);
-  Features f{std::vector<double>(y.size()), std::vector<double>(y.size())};
-  for (size_t i = 0; i < y.size(); ++i) {
-    f.edges[i] = std::hypot(ex[i], ey[i]);
-    f.points[i] = std::hypot(px[i], py[i]);
+  Features f;
+  std::vector<double> along, across;
+  for (auto [k, magnitude] : {std::pair{&d1, &f.edges}, std::pair{&d2, &f.points}}) {
+    convolve(*k, g, y, w, h, along);
+    convolve(g, *k, y, w, h, across);
+    magnitude->resize(y.size());
+    for (size_t i = 0; i < y.size(); ++i) (*magnitude)[i] = std::hypot(along[i], across[i]);
   }
   return f;
 }

@@ -1,5 +1,7 @@
 #include "reference/ray_caster.hpp"
 
+#include "reference/surface_shading.hpp"
+
 #include "geometry/surfaces.hpp"
 #include "scene/shading_model.hpp"
 
@@ -46,7 +48,7 @@ double angle01(double x, double y) {  // the u of U = 2 pi u from (cos U, sin U)
   return a < 0 ? a + 1 : a;
 }
 
-// Closed-form intersections in each surface's own frame (SEED.md section 2's equations).
+// Closed-form intersections in each surface's own frame (the equations of geometry/surfaces.hpp).
 std::optional<LocalHit> hitSurface(const ParamSurface& surface, const glm::dvec3& o, const glm::dvec3& d) {
   if (dynamic_cast<const Sphere*>(&surface)) {
     auto t = quadraticRoot(glm::dot(d, d), 2 * glm::dot(o, d), glm::dot(o, o) - 1.0, [](double) { return true; });
@@ -111,28 +113,7 @@ std::optional<GeometryHit> hitGeometry(const Geometry& geometry, const glm::dvec
   throw std::invalid_argument("the reference renderer needs parametric surfaces (not meshes)");
 }
 
-glm::dvec3 sampleNearest(const Texture& texture, glm::dvec2 uv) {
-  const Image8& image = texture.image;
-  auto wrap = [](double x, uint32_t n) {
-    long i = long(std::floor(x * n)) % long(n);
-    return uint32_t(i < 0 ? i + long(n) : i);
-  };
-  auto p = image.at(wrap(uv.x, image.width), wrap(uv.y, image.height));
-  return glm::dvec3(p[0], p[1], p[2]) / 255.0;
-}
-
 }  // namespace
-
-Ray pixelRay(const Camera& camera, uint32_t width, uint32_t height, double x, double y) {
-  // The same basis as lookAtView (its rows), including its fallback for a parallel up vector.
-  glm::dmat4 V(lookAtView(camera.eye, camera.lookat, camera.up));
-  glm::dvec3 u(V[0][0], V[1][0], V[2][0]), v(V[0][1], V[1][1], V[2][1]), w(V[0][2], V[1][2], V[2][2]);
-  double tanHalf = std::tan(double(camera.fov) / 2.0);
-  double ndcX = 2.0 * (x + 0.5) / width - 1.0;
-  double ndcY = 2.0 * (y + 0.5) / height - 1.0;  // Vulkan: +y is down
-  glm::dvec3 dir = ndcX * tanHalf * double(camera.aspect) * u - ndcY * tanHalf * v - w;
-  return {glm::dvec3(camera.eye), dir};
-}
 
 std::optional<Hit> intersect(const std::vector<DrawItem>& draws, const Ray& ray) {
   std::optional<Hit> best;
@@ -148,16 +129,15 @@ std::optional<Hit> intersect(const std::vector<DrawItem>& draws, const Ray& ray)
   return best;
 }
 
+namespace {
+
+// Exact shadows by closed-form shadow rays: a light that casts shadows (by any technique) reaches
+// the point only if no shadow-casting surface lies between them.
 glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const std::vector<Light>& lights,
                  const Ray& ray, const Hit& hit) {
   const DrawItem& item = draws[size_t(hit.item)];
-  glm::dvec3 V = glm::normalize(ray.origin - hit.position);
   glm::dvec3 N = hit.normal;
-  if (!item.geometry->closed() && glm::dot(N, V) < 0) N = -N;  // open surfaces: two-sided, as the shaders
-  glm::dvec3 texColor = item.texture ? sampleNearest(*item.texture, hit.uv) : glm::dvec3(1.0);
-  unsigned exempt = scene.coneExemptMask(item.object);
-  // Exact shadows: a light that casts shadows (by any technique) reaches the point only if no
-  // shadow-casting surface lies between them. The techniques approximate this.
+  if (!item.geometry->closed() && glm::dot(N, ray.origin - hit.position) < 0) N = -N;
   std::vector<Light> visible = lights;
   for (Light& light : visible) {
     if (light.shadow == ShadowTechnique::None) continue;
@@ -174,10 +154,12 @@ glm::dvec3 shade(const Scene& scene, const std::vector<DrawItem>& draws, const s
       }
     }
   }
-  return blinnPhong(N, V, hit.position, item.material, visible, exempt, texColor);
+  return surfaceRadiance(item, scene.coneExemptMask(item.object), visible, ray, hit);
 }
 
-ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::atomic<uint32_t>* rowsDone) {
+}  // namespace
+
+ReferenceImage renderClosedForm(const Scene& scene, uint32_t width, uint32_t height) {
   ReferenceImage image{width, height, std::vector<int>(size_t(width) * height, -1),
                        std::vector<glm::dvec3>(size_t(width) * height, glm::dvec3(scene.clearColor))};
   std::vector<DrawItem> draws = scene.collectDraws();
@@ -191,18 +173,6 @@ ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::
       image.item[i] = hit->item;
       image.radiance[i] = shade(scene, draws, lights, ray, *hit);
     }
-    if (rowsDone) rowsDone->store(y + 1, std::memory_order_relaxed);
-  }
-  return image;
-}
-
-Image8 toImage(const ReferenceImage& reference) {
-  Image8 image(reference.width, reference.height);
-  for (size_t i = 0; i < reference.radiance.size(); ++i) {
-    for (size_t k = 0; k < 3; ++k) {
-      image.rgba[i * 4 + k] = uint8_t(std::lround(std::clamp(reference.radiance[i][int(k)], 0.0, 1.0) * 255.0));
-    }
-    image.rgba[i * 4 + 3] = 255;
   }
   return image;
 }

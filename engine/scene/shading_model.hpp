@@ -60,4 +60,22 @@ inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm
   return radiance;
 }
 
+// The course's toon shading (NPR): black where |N.V| < 0.2 (the silhouette); else kd * texColor,
+// at full strength where some light whose Le is not zero reaches the point (its angle test or
+// housing rule, and not shadowed: such a light arrives here with Le = 0) with N.L > 0.5, at half
+// strength elsewhere. No ambient term, as in the shaders.
+inline glm::dvec3 toon(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos, const Material& m,
+                       std::span<const Light> lights, unsigned coneExempt = 0, glm::dvec3 texColor = glm::dvec3(1.0)) {
+  if (std::abs(glm::dot(N, V)) < 0.2) return glm::dvec3(0.0);
+  bool lit = false;
+  for (size_t i = 0; i < lights.size() && !lit; ++i) {
+    const Light& light = lights[i];
+    if (light.Le.r <= 0.0f && light.Le.g <= 0.0f && light.Le.b <= 0.0f) continue;
+    glm::dvec3 toLight = lightVector(light, worldPos);
+    if (glm::dot(toLight, toLight) == 0.0) continue;
+    lit = glm::dot(N, glm::normalize(toLight)) > 0.5 && lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0);
+  }
+  return (lit ? 1.0 : 0.5) * glm::dvec3(m.kd) * texColor;
+}
+
 }  // namespace motorka

@@ -1,0 +1,24 @@
+#pragma once
+// What the shaders compute at a surface point, evaluated exactly at a reference hit: per-pixel
+// Blinn-Phong (the ideal of Gouraud and Phong alike) or the course's toon rule for NPR objects,
+// textures sampled at the hit's exact texture coordinate.
+#include "reference/ray.hpp"
+#include "scene/object.hpp"
+
+#include <vector>
+
+namespace motorka::reference {
+
+// The texture's colour at `uv` with repeat wrapping, as the GPU's sampler addresses it: the nearest
+// texel for TextureFilter::Nearest (the checkerboard: exact), bilinear on the full-size image for
+// Linear and Trilinear. Trilinear's mip levels are the GPU's answer to minification: against the
+// full-size texel they show as error, which is what they cost.
+glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv);
+
+// The radiance leaving `hit` toward the ray's origin. `lights` are the frame's (resolved) lights
+// with Le set to 0 for each one that an occlusion ray found blocked; `coneExempt` the item's
+// housing bits. Open surfaces are two-sided, as in the shaders.
+glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const Ray& ray,
+                           const Hit& hit);
+
+}  // namespace motorka::reference
