@@ -8,6 +8,7 @@ add_executable(motorka_cpu_tests
   cpu/camera_test.cpp
   cpu/transform_test.cpp
   cpu/reference_test.cpp
+  cpu/exact_reference_test.cpp
   cpu/options_test.cpp
   cpu/dnum_test.cpp
   cpu/surfaces_test.cpp

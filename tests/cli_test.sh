@@ -157,7 +157,7 @@ expect_scene_error "missing mesh" "objects\\[0\\]\\.geometry\\.path: no such fil
 expect_error "missing scene file" render --scene "$dir/none.json" --out "$dir/a.png"
 
 # Error maps: the FLIP against the ray-cast reference, in magma, and its mean; a frame closer to
-# the reference has the lower mean; only for one frame of a scene the ray caster can draw.
+# the reference has the lower mean; only for one frame.
 mean_flip() { sed -nE 's/^error map: mean FLIP ([0-9.]+).*/\1/p' "$dir/out"; }
 "$motorka" render --scene slice --shading phong --tess 256 --size 160x120 --out "$dir/p.png" --error-map "$dir/p_err.png" \
   >"$dir/out" || fail "--error-map, Phong N = 256"
@@ -170,10 +170,18 @@ coarse=$(mean_flip)
 [ "$(od -An -tx1 -N8 "$dir/g_err.png" | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "the error map is not a PNG"
 cmp -s "$dir/p_err.png" "$dir/g_err.png" && fail "two different errors gave the same map"
 expect_error "error map of a sequence" render --scene slice --frames 0:2 --error-map "$dir/e.png" --out "$dir/s_%d.png"
-"$motorka" render --scene gallery --size 32x24 --out "$dir/gal.png" --error-map "$dir/gal_err.png" >/dev/null 2>"$dir/err" &&
-  fail "an error map of a scene the ray caster cannot draw: exit 0"
-[ "$(wc -l <"$dir/err")" -eq 1 ] && grep -q "ray-cast reference cannot draw" "$dir/err" || { cat "$dir/err"; fail "unclear error map error"; }
-[ -e "$dir/gal.png" ] || [ -e "$dir/gal_err.png" ] && fail "a refused error map left a file"
+# Every scene the renderer draws has a ground truth: the built-in ones, the bundled files, a scene
+# file that includes a glTF, glTF files with textures, strips and lights, each one an error map
+# with a mean FLIP, validation clean.
+src=$(cd "$(dirname "$0")/.." && pwd)
+for scene in luxo gallery slice "$src/scenes/orrery.json" "$src/scenes/table.gltf" "$src/tests/fuzz/corpus/gltf/everything.gltf" \
+             "$src/tests/fuzz/corpus/gltf/strip_matrix.gltf"; do
+  MOTORKA_VALIDATION=1 "$motorka" render --scene "$scene" --size 96x72 --out "$dir/any.png" --error-map "$dir/any_err.png" \
+    >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "--error-map of $scene"; }
+  [ -n "$(mean_flip)" ] && [ -s "$dir/any_err.png" ] || fail "--error-map of $scene: no mean FLIP or no map"
+  [ -s "$dir/err" ] && { cat "$dir/err"; fail "--error-map of $scene printed on stderr"; }
+  rm -f "$dir/any_err.png"
+done
 
 # glTF: a .glb and a .gltf (the fuzz seeds: lights, a camera, a texture, a strip) render validation
 # clean; --shadows map gives their lights shadow views; a bad one is one line and no file.

@@ -74,7 +74,7 @@ std::optional<RefinedHit> refineHit(const ParamSurface& surface, const SurfaceDo
       const glm::dvec3 n = normalMatrix(P) * surface.point(u, v).normal;
       const double length = glm::length(n);
       if (!(length > 0)) return std::nullopt;
-      return RefinedHit{t, u, v, r, n / length};
+      return RefinedHit{t, u, v, r, n / length, glm::dot(glm::cross(L * e.du, L * e.dv), d)};
     }
     const glm::dmat3 J(L * e.du, L * e.dv, -d);
     const double det = glm::determinant(J);

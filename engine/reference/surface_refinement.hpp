@@ -40,6 +40,10 @@ struct RefinedHit {
   double u, v;
   glm::dvec3 position;  // P r(u, v), in the ray's frame
   glm::dvec3 normal;    // unit, in the ray's frame, the side orientation() calls front (limit normal at a pole)
+  // (P dr/du x P dr/dv) . d: negative where the ray crosses r from the side the parametrization's
+  // cross product points to. Near a silhouette the ray's two roots are close; the one nearer the
+  // eye crosses the surface as the tessellation's triangle does.
+  double crossing;
 };
 
 // Newton from (u0, v0, t0) for the ray o + t d (the ray's frame) against P r(u, v). Steps are limited to

@@ -74,6 +74,9 @@ struct TracedScene::Impl {
     // A triangle mesh: its vertices (the part's frame) and triangles (three indices each).
     MeshData mesh;
     std::vector<uint32_t> triangles;
+    // Embree's copies (owned by the geometry, alive with the scene).
+    const float* vertices = nullptr;
+    const uint32_t* indices = nullptr;
   };
 
   struct Query {
@@ -135,11 +138,19 @@ struct TracedScene::Impl {
       for (size_t i = 0; i < vertexCount; ++i) put(i, glm::dvec3(part.P * glm::dvec4(glm::dvec3(part.mesh.vertices[i].position), 1.0)));
       std::copy(part.triangles.begin(), part.triangles.end(), indices);
     }
+    part.vertices = vertices;
+    part.indices = indices;
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(rtc, g, id);
     rtcReleaseGeometry(g);
     triangleCount += triangles;
     parts.push_back(std::move(part));
+  }
+
+  // Corner k of a surface part's triangle `prim`, as Embree has it.
+  static glm::dvec3 vertexAt(const Part& part, unsigned prim, int k) {
+    const float* p = part.vertices + 3 * size_t(part.indices[3 * size_t(prim) + size_t(k)]);
+    return {p[0], p[1], p[2]};
   }
 
   // The exact hit behind Embree's hit on `prim` of `part`, in eye-relative world space.
@@ -154,6 +165,22 @@ struct TracedScene::Impl {
       const double step = 1.5 / std::min(part.cells.u, part.cells.v);
       auto h = refineHit(*part.surface, part.domain, part.P, o, d, u, v, double(t), step);
       if (!h) return std::nullopt;
+      // A ray near a silhouette enters the surface and leaves it again within a few cells, and
+      // Newton may have found where it leaves: that root crosses the surface the other way from the
+      // triangle. Then the entry lies on the other side of the triangle's hit: start mirrored.
+      const glm::dvec3 triangleNormal = glm::cross(vertexAt(part, prim, 1) - vertexAt(part, prim, 0),
+                                                   vertexAt(part, prim, 2) - vertexAt(part, prim, 0));
+      const bool entering = glm::dot(triangleNormal, d) < 0;
+      if ((h->crossing < 0) != entering) {
+        for (double k : {1.0, 0.5, 2.0}) {
+          auto other = refineHit(*part.surface, part.domain, part.P, o, d, u - k * (h->u - u), v - k * (h->v - v),
+                                 double(t) - k * (h->t - double(t)), step);
+          if (other && (other->crossing < 0) == entering && other->t < h->t) {
+            h = other;
+            break;
+          }
+        }
+      }
       return Hit{h->t, h->position, h->normal, part.item, part.domain.wrap(h->u, h->v)};
     }
     const uint32_t* tri = &part.triangles[3 * size_t(prim)];

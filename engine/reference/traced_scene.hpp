@@ -20,7 +20,7 @@
 
 namespace motorka::reference {
 
-inline constexpr double kChordPixels = 0.02;
+inline constexpr double kChordPixels = 0.005;
 
 class TracedScene {
  public:
