@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -61,9 +62,10 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
       ->check(CLI::Range(0.0625, 16.0));
   bench->add_flag("--no-engine-costs", options.noEngineCosts,
                   "Skip engine_costs.json (pipeline creation, first frame, capture rates: about 20 s), e.g. under a profiler");
-  bench->add_option("--scenes", options.scenes, "Sweep only these scenes (default both)")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"sphere", "luxo"}));
+  bench->add_option("--scenes", options.scenes,
+                    "Sweep these scenes (default sphere,luxo): sphere (the highlight sphere), luxo, gallery, slice, scene "
+                    "files (.json) and glTF files (.gltf, .glb); a scene of meshes only is swept at its own geometry")
+      ->delimiter(',');
   bench->add_option("--modes", options.modes, "Sweep only these shading modes (default all three)")
       ->delimiter(',')
       ->check(CLI::IsMember({"gouraud", "phong", "npr"}));
@@ -110,6 +112,15 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   selection.quick = options.quick;
   selection.targetError = options.targetError;
   selection.scenes = options.scenes;
+  std::map<std::string, std::string> byLabel;  // the reports name each scene by its label: no two may share one
+  for (const std::string& scene : options.scenes) {
+    checkBenchScene(scene);
+    auto [it, added] = byLabel.emplace(sceneLabel(scene), scene);
+    if (!added && it->second != scene) {
+      throw std::invalid_argument("--scenes: " + it->second + " and " + scene + " would share the name '" + it->first +
+                                  "' in the reports; rename one");
+    }
+  }
   for (const std::string& m : options.modes) selection.modes.push_back(parseShading(m));
   selection.tessellations = options.tessellations;
   for (const std::string& s : options.sizes) selection.sizes.push_back(parseSize(s));
@@ -149,10 +160,15 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads}, costs);
   writeShardFile(dir, shard, whole, indices);
   const std::string part = shard.whole() ? "" : " (shard " + options.shard + ", of the plan's " + std::to_string(whole.size()) + ")";
+  std::string plots;
+  for (const Row& r : rows) {
+    const std::string name = "pareto_" + sceneLabel(r.config.scene) + ".png, ";
+    if (plots.find(name) == std::string::npos) plots += name;
+  }
   std::printf("wrote %zu configurations%s (%d measured frames each) to %s: results.csv, results.json, results.md, "
-              "%spareto_sphere.png, pareto_luxo.png, shard.json (%s)\n",
+              "%s%sshard.json (%s)\n",
               rows.size(), part.c_str(), timing.frames, std::filesystem::absolute(dir).c_str(), costs.measured ? "engine_costs.json, " : "",
-              duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str());
+              plots.c_str(), duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str());
   return ctx.validationMessageCount() > 0 ? 3 : 0;
 }
 

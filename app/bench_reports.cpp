@@ -5,6 +5,7 @@
 #include "image/output_file.hpp"
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -113,14 +114,14 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
     const Config& c = r.config;
-    csv << c.scene << ',' << modeName(c.mode) << ','
+    csv << sceneLabel(c.scene) << ',' << modeName(c.mode) << ','
         << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ',' << lampName(c.lamp) << ',' << r.triangles
         << ',' << r.gpu.median << ',' << r.gpu.p95 << ',' << r.gpu.p99 << ',' << r.cpu.median << ',' << r.cpu.p95 << ','
         << r.cpu.p99 << ',' << r.wall.median << ',' << r.wall.p95 << ',' << r.wall.p99 << ',' << r.wall.count << ','
         << r.error.flip << ',' << r.error.psnr << ',' << r.error.mae << ',' << r.error.offFraction << ',' << r.peakLoss << ','
         << r.predictedLoss << ',' << c.targetError << ',' << threads << ",\"" << device << "\",\"" << driver << "\",\""
         << r.choice << "\"," << densityColumn(c) << "\n";
-    json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", c.scene},
+    json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", sceneLabel(c.scene)},
                     {"shading", modeName(c.mode)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
                     {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
                     {"adaptive_choice", r.choice},
@@ -189,11 +190,12 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   for (const Row& r : rows) {
     const Config& c = r.config;
     std::string loss = r.peakLoss >= 0 ? (std::to_string(r.peakLoss).substr(0, 5) + " (" + std::to_string(r.predictedLoss).substr(0, 5) + ")") : "";
-    std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
-    std::string shadows = shadowName(c.shadows);
+    std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : c.n > 0 ? std::to_string(c.n) : "file's";
+    // A scene other than LuxoGrandpa draws its lights' own shadows.
+    std::string shadows = c.scene == "luxo" || c.scene == "sphere" ? shadowName(c.shadows) : "its own";
     if (c.shadowDensity > 0) shadows += " (density " + densityName(c.shadowDensity) + ")";
     std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
-                  c.scene.c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadows.c_str(), lampName(c.lamp),
+                  sceneLabel(c.scene).c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadows.c_str(), lampName(c.lamp),
                   r.triangles, r.gpu.median, r.gpu.p95, r.gpu.p99, r.cpu.median, r.wall.median, r.error.flip,
                   std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
     md << line;
@@ -205,14 +207,17 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},
                                                                {ShadingMode::Phong, {40, 90, 220}},
                                                                {ShadingMode::Npr, {40, 160, 70}}};
-  for (const char* scene : {"sphere", "luxo"}) {
+  std::vector<std::string> scenes;  // in the order the rows name them
+  for (const Row& r : rows)
+    if (std::find(scenes.begin(), scenes.end(), sceneLabel(r.config.scene)) == scenes.end()) scenes.push_back(sceneLabel(r.config.scene));
+  for (const std::string& scene : scenes) {
     std::vector<bench::Series> series;
     Size first = rows.front().config.size;
     for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr}) {
       bench::Series s{modeName(mode), colours.at(mode), {}};
       for (const Row& r : rows) {
         const Config& c = r.config;
-        if (c.scene == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::None &&
+        if (sceneLabel(c.scene) == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::None &&
             c.lamp == LampShadow::Cone && c.targetError == 0) {
           s.points.push_back({r.gpu.median > 0 ? r.gpu.median : r.wall.median, r.error.flip});
         }
@@ -220,11 +225,11 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
       series.push_back(s);
     }
     bench::PlotSpec spec;
-    spec.title = std::string(scene == std::string("luxo") ? "LuxoGrandpa" : "Highlight sphere") + ", " + sizeName(first) +
-                 ": error against GPU time per frame, N = 4 (left) and up";
+    const std::string title = scene == "luxo" ? "LuxoGrandpa" : scene == "sphere" ? "Highlight sphere" : scene;
+    spec.title = title + ", " + sizeName(first) + ": error against GPU time per frame, coarsest N left";
     spec.xLabel = "GPU time per frame, ms (" + device + ")";
     spec.yLabel = "mean FLIP against the ray-cast reference";
-    writePng((dir / (std::string("pareto_") + scene + ".png")).string(), bench::plot(series, spec));
+    writePng((dir / ("pareto_" + scene + ".png")).string(), bench::plot(series, spec));
   }
 }
 

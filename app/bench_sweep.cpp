@@ -8,6 +8,7 @@
 #include "render/renderer.hpp"
 #include "scene/adaptive_tessellation.hpp"
 #include "scene/luxo_scene.hpp"
+#include "scene_source.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -51,9 +52,31 @@ const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone
 std::string errorMapName(const Config& c) {
   const std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
   const std::string density = c.shadowDensity > 0 ? "_density" + densityName(c.shadowDensity) : "";
-  return "error_" + c.scene + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
+  return "error_" + sceneLabel(c.scene) + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
          lampName(c.lamp) + density + ".png";
 }
+
+std::string sceneLabel(const std::string& scene) { return scene == "sphere" ? scene : sceneStem(scene); }
+
+void checkBenchScene(const std::string& scene) {
+  if (scene == "sphere") return;
+  checkSceneName(scene);
+}
+
+namespace {
+
+// Does the scene draw any parametric surface (so that N changes it)?
+bool hasSurfaces(const Scene& scene) {
+  bool any = false;
+  std::vector<DrawItem> draws = scene.collectDraws();
+  for (const DrawItem& d : draws) {
+    any |= dynamic_cast<const SurfaceGeometry*>(d.geometry.get()) != nullptr ||
+           dynamic_cast<const CompositeGeometry*>(d.geometry.get()) != nullptr;
+  }
+  return any;
+}
+
+}  // namespace
 
 std::string densityName(double density) {
   std::ostringstream text;
@@ -75,12 +98,17 @@ Scene buildScene(const Config& c, std::string* choice) {
   const int n = c.targetError > 0 ? 16 : c.n;
   if (c.scene == "sphere") {
     scene = makeHighlightSphereScene(n);
-  } else {
+  } else if (c.scene == "luxo") {
     LuxoOptions luxo;
     luxo.tessellation = n;
     luxo.shadows = c.shadows;
     luxo.lampShadow = c.lamp;
     scene = makeLuxoScene(luxo);
+  } else {  // another built-in scene or a file, with its own lights and shadows
+    SceneRequest request;
+    request.scene = c.scene;
+    if (n > 0) request.tessellation = n;
+    scene = makeScene(request);
   }
   scene.setShading(c.mode);
   scene.camera.aspect = float(c.size.width) / float(c.size.height);
@@ -106,11 +134,27 @@ std::vector<Config> plan(const SweepSelection& s) {
                                   : q ? std::vector<Size>{{320, 240}}
                                       : std::vector<Size>{{640, 480}, {1280, 720}};
   std::vector<Config> configs;
-  for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
-    if (!selected(scenes, scene)) continue;
+  // Each scene once, in the order given; a scene of meshes only is swept at its own geometry.
+  std::vector<std::string> order;
+  for (const std::string& scene : scenes)
+    if (!selected(order, scene)) order.push_back(scene);
+  std::vector<std::string> withSurfaces;
+  for (const std::string& scene : order) {
+    bool surfaces = true;
+    if (scene != "sphere" && scene != "luxo") {
+      SceneRequest request;
+      request.scene = scene;
+      surfaces = hasSurfaces(makeScene(request));
+    }
+    if (surfaces) withSurfaces.push_back(scene);
     for (Size size : sizes)
-      for (ShadingMode mode : modes)
+      for (ShadingMode mode : modes) {
+        if (!surfaces) {
+          configs.push_back({scene, mode, 0, size});
+          continue;
+        }
         for (int n : tessellations) configs.push_back({scene, mode, n, size});
+      }
   }
   if (selected(scenes, std::string("luxo"))) {
     // The shadow techniques and the lamp's cone against its map, at one tessellation and size.
@@ -132,8 +176,8 @@ std::vector<Config> plan(const SweepSelection& s) {
       }
   }
   // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
-  for (const std::string& scene : {std::string("sphere"), std::string("luxo")}) {
-    if (!s.adaptive || !selected(scenes, scene)) continue;
+  for (const std::string& scene : withSurfaces) {
+    if (!s.adaptive) continue;
     for (ShadingMode mode : modes) {
       Config c{scene, mode, 0, sizes.front()};
       c.targetError = s.targetError;
@@ -190,7 +234,8 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
       Scene scene = buildScene(configs[group.front()], &choice);
       for (size_t i : group) {
         const Config& c = configs[i];
-        std::string what = c.scene + " " + modeName(c.mode) + " N=" + (c.targetError > 0 ? "adaptive" : std::to_string(c.n)) +
+        std::string what = sceneLabel(c.scene) + " " + modeName(c.mode) + " N=" +
+                           (c.targetError > 0 ? "adaptive" : c.n > 0 ? std::to_string(c.n) : "file's") +
                            " " + sizeName(c.size) + (timing.rounds > 1 ? " round " + std::to_string(round + 1) : "");
         progress(done, total, what, std::chrono::duration<double>(Clock::now() - start).count());
         scene.setShading(c.mode);
@@ -201,7 +246,9 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
           row.choice = choice;
           // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
           scene.animate(0.0, kErrorTime);
-          std::string key = c.scene + sizeName(c.size) + shadowName(c.shadows) + lampName(c.lamp);
+          // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
+          std::string key = sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
+                            (c.mode == ShadingMode::Npr ? "_toon" : "");
           auto ref = references.find(key);
           if (ref == references.end()) {
             reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);

@@ -18,9 +18,9 @@ class Context;
 namespace motorka::app {
 
 struct Config {
-  std::string scene;  // "luxo" or "sphere"
+  std::string scene;  // "sphere" (the highlight sphere), a built-in scene's name or a scene or glTF file's path
   ShadingMode mode;
-  int n;
+  int n;  // N of every surface; 0 with targetError 0: the file's own (a scene of meshes only has no N)
   Size size;
   // The main sweep draws LuxoGrandpa without the second light's shadows (a shadow map would
   // multiply the geometry work by its seven views at every N); the shadow sweep compares them.
@@ -42,7 +42,7 @@ struct Row {
 // What to sweep; empty lists mean the defaults (or --quick's).
 struct SweepSelection {
   bool quick = false;
-  std::vector<std::string> scenes;  // "sphere", "luxo"
+  std::vector<std::string> scenes;  // "sphere", built-in names, scene and glTF files (default sphere, luxo)
   std::vector<ShadingMode> modes;
   std::vector<int> tessellations;
   std::vector<Size> sizes;
@@ -72,7 +72,12 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
 // The scene a configuration draws; `choice` receives the adaptive tessellation's N per object.
 Scene buildScene(const Config& c, std::string* choice);
 
-// error_<scene>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>.png
+// How reports and file names call a scene: its built-in name, or a file's stem ("orrery").
+std::string sceneLabel(const std::string& scene);
+// Throws std::invalid_argument naming the scene unless it is one the bench can sweep.
+void checkBenchScene(const std::string& scene);
+
+// error_<scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>.png
 std::string errorMapName(const Config& c);
 
 const char* modeName(ShadingMode m);

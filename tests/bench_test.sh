@@ -67,6 +67,33 @@ grep -q "map (density 4)" "$dir/dens/results.md" || fail "the report does not la
 "$motorka" bench --shadows cube --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--shadows cube was accepted"
 [ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadows cube: not one line: $(cat "$dir/bad.err")"
 
+# The user's own scenes: a scene file and a glTF beside a built-in one, each with its rows and its
+# Pareto plot; the glTF (meshes only) at its own geometry; NPR measured against the exact toon
+# rule, so that its error falls with N as Phong's does.
+src=$(cd "$(dirname "$0")/.." && pwd)
+"$motorka" bench --scenes "$src/scenes/orrery.json,$src/scenes/table.gltf,gallery" --quick --no-adaptive --no-engine-costs \
+  --frames 2 --out "$dir/user" >"$dir/user.out" 2>"$dir/user.err" || { cat "$dir/user.err"; fail "bench --scenes with files failed"; }
+for f in pareto_orrery.png pareto_table.png pareto_gallery.png; do [ -s "$dir/user/$f" ] || fail "bench --scenes: no $f"; done
+ucsv="$dir/user/results.csv"
+[ "$(grep -c '^orrery,' "$ucsv")" -eq 9 ] || fail "orrery: expected 9 rows (3 modes x N = 4, 16, 64)"
+[ "$(grep -c '^table,' "$ucsv")" -eq 3 ] || fail "table.gltf: expected 3 rows (3 modes at its own geometry)"
+[ "$(grep -c '^gallery,' "$ucsv")" -eq 9 ] || fail "gallery: expected 9 rows"
+csv="$ucsv"
+for scene in orrery gallery; do
+  for mode in phong npr; do
+    f4=$(value $scene $mode 4 flip) f64=$(value $scene $mode 64 flip)
+    [ -n "$f4" ] && [ -n "$f64" ] && less "$f64" "$f4" || fail "$scene $mode: FLIP does not fall from N = 4 ($f4) to 64 ($f64)"
+  done
+done
+table=$(awk -F, '$1 == "table" && $2 == "phong" { print $18; exit }' "$ucsv")
+less "$table" 0.001 || fail "table.gltf, Phong: mean FLIP $table, not below 0.001 (only silhouettes may differ)"
+"$motorka" bench --scenes nowhere.json --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--scenes nowhere.json was accepted"
+[ "$(wc -l <"$dir/bad.err")" -eq 1 ] && grep -q "nowhere.json" "$dir/bad.err" || fail "--scenes nowhere.json: $(cat "$dir/bad.err")"
+mkdir -p "$dir/other_dir" && cp "$src/scenes/orrery.json" "$dir/other_dir/"
+"$motorka" bench --scenes "$src/scenes/orrery.json,$dir/other_dir/orrery.json" --out "$dir/bad" >/dev/null 2>"$dir/bad.err" &&
+  fail "two scenes of one name were accepted"
+grep -q "share the name 'orrery'" "$dir/bad.err" || fail "two scenes of one name: $(cat "$dir/bad.err")"
+
 printf 'v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 1 4 3 2\n' >"$dir/pyramid.obj"
 "$motorka" bench --mesh "$dir/pyramid.obj" --size 320x240 --shading gouraud --seconds 1 >"$dir/peer" \
   || fail "the peer workload failed"
