@@ -19,7 +19,7 @@ namespace motorka::app {
 
 std::string configKey(const Config& c) {
   std::ostringstream key;
-  key << c.scene << ',' << modeName(c.mode) << ',' << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ','
+  key << sceneLabel(c.scene) << ',' << modeName(c.mode) << ',' << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ','
       << lampName(c.lamp) << ',' << c.targetError;
   if (c.shadowDensity > 0) key << ",density " << densityName(c.shadowDensity);
   return key.str();

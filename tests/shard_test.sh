@@ -36,13 +36,15 @@ for bad in 0/3 4/3 3 a/b 1/0; do
 done
 
 # A sweep: three shards through parallel, merged, against one run.
-sweep=(bench --quick --scenes sphere --tessellations 4,8,16 --frames 2)  # 12 configurations
+# A user's glTF beside the sphere: 12 configurations of the sphere, 3 of the glTF at its own geometry.
+table=$(cd "$(dirname "$0")/../scenes" && pwd)/table.gltf
+sweep=(bench --quick --scenes "sphere,$table" --tessellations 4,8,16 --frames 2)
 "$motorka" "${sweep[@]}" --out "$dir/bench_whole" >/dev/null 2>&1 || fail "the unsharded sweep"
 parallel --halt now,fail=1 --jobs 3 "$motorka" "${sweep[@]}" --shard {}/3 --out "$dir/bench_{}" ::: 1 2 3 \
   >/dev/null 2>"$dir/parallel.err" || { cat "$dir/parallel.err"; fail "three bench shards through parallel"; }
 [ -s "$dir/bench_1/engine_costs.json" ] && [ ! -e "$dir/bench_2/engine_costs.json" ] || fail "engine costs: shard 1 measures them, only"
 "$motorka" bench --merge "$dir/bench_3" "$dir/bench_1" "$dir/bench_2" --out "$dir/merged" >"$dir/out" || fail "bench --merge"
-for f in results.csv results.json results.md engine_costs.json pareto_sphere.png pareto_luxo.png shard.json; do
+for f in results.csv results.json results.md engine_costs.json pareto_sphere.png pareto_table.png shard.json; do
   [ -s "$dir/merged/$f" ] || fail "the merged report lacks $f"
 done
 configs() { cut -d, -f1-6,24 "$1/results.csv"; }  # scene .. lamp, target_error
