@@ -2,6 +2,8 @@
 // scene far from the origin, a view straight along up, mirrored, flattened, huge and tiny objects,
 // tessellation at its limits, lights at infinity and on a surface, triangles crossing w = 0.
 #include "gpu/scene_builders.hpp"
+#include "image/flip.hpp"
+#include "reference/reference_renderer.hpp"
 #include "render/gpu_mesh.hpp"
 #include "scene/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
@@ -112,6 +114,30 @@ TEST_F(Numerics, AScene1e5FromTheOriginLooksLikeTheSameSceneAtTheOrigin) {
     away.camera.aspect = 4.0f / 3.0f;
     translate(away, offset);
     expectSame(render(away, 320, 240), expected, "offset " + std::to_string(offset.x));
+  }
+}
+
+// The reference is traced relative to the eye (Embree is single precision): far from the origin it
+// draws the same exact frame, so the error map of the same GPU frame is the same.
+TEST_F(Numerics, TheErrorMapFarFromTheOriginIsTheErrorMapAtIt) {
+  auto errorOf = [&](Scene& scene, Image8* truth) {
+    scene.camera.aspect = 4.0f / 3.0f;
+    *truth = reference::toImage(reference::render(scene, 320, 240));
+    return flip(*truth, render(scene, 320, 240));
+  };
+  Scene home = makeSliceScene(32);
+  Image8 homeTruth;
+  const FlipResult atHome = errorOf(home, &homeTruth);
+  for (glm::dvec3 offset : {glm::dvec3(1e5, 0, 0), glm::dvec3(1e5, 1e5, -1e5), glm::dvec3(-3.3e5, 12.5, 7e4)}) {
+    Scene away = makeSliceScene(32);
+    translate(away, offset);
+    Image8 awayTruth;
+    const FlipResult there = errorOf(away, &awayTruth);
+    const size_t moved = test::differingPixels(awayTruth, homeTruth);
+    std::printf("offset %g: %zu reference pixels differ, mean FLIP %.6f against %.6f at the origin\n", offset.x, moved, there.mean,
+                atHome.mean);
+    EXPECT_LE(moved, 2u);
+    EXPECT_NEAR(there.mean, atHome.mean, 0.02 * atHome.mean);
   }
 }
 
@@ -242,6 +268,16 @@ TEST_F(Numerics, LightsOnASurfaceOrWithZeroLeMatchTheReference) {
   dark.lights[0].Le = glm::vec3(0.0f);
   ReferenceAgreement b = compareWithReference(render(dark, 200, 150), dark, 2, "zero_le");
   EXPECT_EQ(b.totalWrong(), 0u) << b.describe();
+  // The toon rule lights a point only from a light that emits: with Le = 0 every surface is at half
+  // strength (its silhouette black), not lit where N.L > 0.5.
+  dark.setShading(ShadingMode::Npr);
+  ReferenceAgreement c = compareWithReference(render(dark, 200, 150), dark, 2, "zero_le_npr");
+  size_t checked = 0;
+  for (const auto& [item, count] : c.checked) checked += count;
+  EXPECT_LE(c.totalWrong(), checked / 200) << c.describe();  // where |N.V| crosses 0.2 between vertex and exact normals
+  Scene lit = makeSliceScene(128);
+  lit.setShading(ShadingMode::Npr);
+  EXPECT_GT(test::differingPixels(render(lit, 200, 150), render(dark, 200, 150)), 1000u) << "the emitting light lights some";
 }
 
 TEST_F(Numerics, TrianglesCrossingTheEyePlaneAreClipped) {
