@@ -60,6 +60,12 @@ class Builder {
   std::vector<std::pair<GeometryDesc, std::shared_ptr<const Geometry>>> geometries_;
   std::vector<std::pair<TextureDesc, std::shared_ptr<const Texture>>> textures_;
   std::map<std::string, const Object*> byName_;
+  // The lights that included glTF files bring (mounted on their nodes), after the file's own.
+  struct IncludedLight {
+    Light light;
+    SourceRef at;
+  };
+  std::vector<IncludedLight> includedLights_;
 };
 
 std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described) {
@@ -164,6 +170,7 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
       failAt(o.gltfAt, e.what());
     }
     for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+    for (const Light& l : content.lights) includedLights_.push_back({l, o.gltfAt});
     for (auto& root : content.roots) {
       root->forEach([&](Object& part) {
         part.shading = object->shading;
@@ -234,6 +241,12 @@ Scene Builder::build() {
   scene.planarShadowOpacity = float(d_.planarShadowOpacity);
   for (const ObjectDesc& o : d_.objects) scene.add(object(o));
   for (const LightDesc& l : d_.lights) scene.lights.push_back(light(l));
+  for (const IncludedLight& l : includedLights_) {
+    if (scene.lights.size() == kMaxLights) {
+      failAt(l.at, "the glTF's lights with the file's make more than " + std::to_string(kMaxLights) + " lights");
+    }
+    scene.lights.push_back(l.light);
+  }
   scene.animate(0.0, 0.0);
   return scene;
 }

@@ -311,7 +311,11 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
 
 TEST_F(Gltf, ASceneFileIncludesAGltfSubtree) {
   GltfBuilder b;
-  b.scene({b.add("nodes", {{"name", "box"}, {"mesh", b.add("meshes", {{"primitives", {test::cubePrimitive(b)}}})}, {"translation", {0, 1, 0}}})});
+  b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"color", {1, 0.5, 0.25}}}};
+  const int lamp = b.add("nodes", {{"translation", {0, 2, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  b.scene({b.add("nodes", {{"name", "box"}, {"mesh", b.add("meshes", {{"primitives", {test::cubePrimitive(b)}}})}, {"translation", {0, 1, 0}}}),
+           lamp});
   write("box.glb", b.glb());
   const std::string file = write("scene.json", R"({
   "lights": [{"position": [1, 2, 3, 1]}],
@@ -320,13 +324,25 @@ TEST_F(Gltf, ASceneFileIncludesAGltfSubtree) {
 })");
   Scene scene = scenefile::loadSceneFile(file);
   auto draws = scene.collectDraws();
-  ASSERT_EQ(draws.size(), 1u);
+  ASSERT_EQ(draws.size(), 1u);  // the lamp's node draws nothing
   EXPECT_EQ(draws[0].name, "box/0");
   EXPECT_NEAR(draws[0].M[3][0], 5.0, 1e-12);
   EXPECT_NEAR(draws[0].M[3][1], 1.0, 1e-12);
   EXPECT_EQ(draws[0].shading, ShadingMode::Gouraud);
   EXPECT_FALSE(draws[0].castsShadow);
-  EXPECT_EQ(scene.lights.size(), 1u);  // the file's own; an included glTF brings no lights
+  // The file's own light, then the glTF's, mounted on its node under the holder.
+  ASSERT_EQ(scene.lights.size(), 2u);
+  const std::vector<Light> world = scene.resolveLights();
+  EXPECT_NEAR(world[0].position.x, 1.0f, 1e-6);
+  EXPECT_NEAR(world[1].position.x, 5.0f, 1e-5);
+  EXPECT_NEAR(world[1].position.y, 2.0f, 1e-5);
+  EXPECT_EQ(world[1].position.w, 1.0f);
+  EXPECT_NEAR(world[1].Le.g, 0.5f, 1e-6);
+  // With eight lights of the file's own, the glTF's one is a ninth: refused at the include.
+  std::string eight;
+  for (int i = 0; i < 8; ++i) eight += std::string(i ? ", " : "") + R"({"position": [0, 1, 0, 0]})";
+  expectError([&] { scenefile::loadSceneFile(write("crowded.json", R"({"lights": [)" + eight + R"(], "objects": [{"gltf": "box.glb"}]})")); },
+              "crowded.json:1:", "more than 8 lights");
 
   // Round trip, and the errors: a missing file and a file that is not glTF at their place.
   scenefile::SceneDescription d = scenefile::readSceneFile(file);
