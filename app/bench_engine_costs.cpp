@@ -1,7 +1,9 @@
 #include "bench_engine_costs.hpp"
 
 #include "gpu/context.hpp"
+#include "image/flip.hpp"
 #include "image/png_queue.hpp"
+#include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 
 #include <chrono>
@@ -57,6 +59,34 @@ CaptureCost measureCapture(gpu::Context& ctx, const std::filesystem::path& dir, 
   return c;
 }
 
+// LuxoGrandpa's ground truth as `render --error-map` makes it: the reference frame and the FLIP of
+// a GPU frame against it, the median of a few runs.
+GroundTruthCost measureGroundTruth(gpu::Context& ctx, const Config& config, bool quick) {
+  std::string unused;
+  Scene scene = buildScene(config, &unused);
+  const uint32_t w = config.size.width, h = config.size.height;
+  render::Renderer renderer(ctx);
+  const Image8 frame = renderer.render(scene, w, h);
+  std::vector<double> build, trace, flipMs;
+  GroundTruthCost g;
+  for (int run = 0; run < (quick ? 1 : 5); ++run) {
+    reference::ReferenceStats stats;
+    const Image8 truth = reference::toImage(reference::render(scene, w, h, nullptr, &stats));
+    auto t0 = Clock::now();
+    (void)flip(truth, frame);
+    flipMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    build.push_back(1e3 * stats.buildSeconds);
+    trace.push_back(1e3 * stats.traceSeconds);
+    g.triangles = stats.triangles;
+  }
+  g.buildMs = bench::summarize(build).median;
+  g.traceMs = bench::summarize(trace).median;
+  g.flipMs = bench::summarize(flipMs).median;
+  g.at = "LuxoGrandpa, Phong, N = " + std::to_string(config.n) + ", " + sizeName(config.size) + ", second light's shadows " +
+         shadowName(config.shadows);
+  return g;
+}
+
 }  // namespace
 
 EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows) {
@@ -108,6 +138,10 @@ EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& d
                   ShadowTechnique::Map, LampShadow::Cone};
   costs.capture = measureCapture(ctx, dir, defaults, quick);
   costs.lightCapture = measureCapture(ctx, dir, first, quick);
+  // `render --error-map` of LuxoGrandpa as it comes (both lights' shadows) at 640x480.
+  const Config truth{"luxo", ShadingMode::Phong, quick ? 16 : 32, quick ? Size{320, 240} : Size{640, 480}, ShadowTechnique::Map,
+                     LampShadow::Cone};
+  costs.groundTruth = measureGroundTruth(ctx, truth, quick);
   return costs;
 }
 

@@ -19,6 +19,13 @@ struct CaptureCost {
   std::string at;
 };
 
+// What one frame's ground truth costs: the reference renderer and the FLIP against it.
+struct GroundTruthCost {
+  double buildMs = 0, traceMs = 0, flipMs = 0;  // medians
+  size_t triangles = 0;                         // in the traced tessellation
+  std::string at;
+};
+
 struct EngineCosts {
   bool measured = true;  // false: a shard other than the first (which measures them for the whole run)
   double cpuShare = -1;  // motorka's CPU time per frame as a share of the frame (LuxoGrandpa, Phong)
@@ -28,6 +35,7 @@ struct EngineCosts {
   uintmax_t cacheBytes = 0;
   CaptureCost capture;       // the sequence `motorka render --frames` captures by default
   CaptureCost lightCapture;  // a light frame, where encoding weighs most
+  GroundTruthCost groundTruth;  // LuxoGrandpa's error map
 };
 
 EngineCosts measureEngineCosts(gpu::Context& ctx, const std::filesystem::path& dir, bool quick, const std::vector<Row>& rows);

@@ -100,6 +100,11 @@ EngineCosts engineCostsFromJson(const nlohmann::json& j) {
   c.cacheBytes = j.at("pipeline_cache_bytes").get<uintmax_t>();
   c.capture = captureFromJson(j.at("capture_default_sequence"));
   c.lightCapture = captureFromJson(j.at("capture_light_frame"));
+  if (j.contains("ground_truth")) {  // absent from reports older than the Embree reference
+    const nlohmann::json& g = j.at("ground_truth");
+    c.groundTruth = {g.at("build_ms").get<double>(), g.at("trace_ms").get<double>(), g.at("flip_ms").get<double>(),
+                     g.at("triangles").get<size_t>(), g.at("at").get<std::string>()};
+  }
   return c;
 }
 
@@ -149,7 +154,10 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                         {"first_frame_ms_warm_pipeline_cache", costs.warmFirstFrameMs},
                         {"pipeline_creation_ms_cold", costs.coldPipelineMs}, {"pipeline_creation_ms_warm", costs.warmPipelineMs},
                         {"pipeline_cache_bytes", costs.cacheBytes}, {"capture_default_sequence", captureJson(costs.capture)},
-                        {"capture_light_frame", captureJson(costs.lightCapture)}}
+                        {"capture_light_frame", captureJson(costs.lightCapture)},
+                        {"ground_truth", {{"build_ms", costs.groundTruth.buildMs}, {"trace_ms", costs.groundTruth.traceMs},
+                                          {"flip_ms", costs.groundTruth.flipMs}, {"triangles", costs.groundTruth.triangles},
+                                          {"at", costs.groundTruth.at}}}}
                           .dump(2) +
                       "\n");
   std::ostringstream md;
@@ -172,11 +180,15 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                 "- motorka's own CPU time per frame (preparing and recording it): %s\n"
                 "%s%s"
                 "- time to first frame of a new renderer: %.0f ms with a cold pipeline cache (%.0f ms of it creating "
-                "pipelines), %.0f ms with a warm one (%.0f ms creating pipelines; the cache file holds %ju bytes)\n\n",
+                "pipelines), %.0f ms with a warm one (%.0f ms creating pipelines; the cache file holds %ju bytes)\n"
+                "- the ground truth of one frame (%s): %.0f ms tracing and shading the exact geometry on every core, "
+                "after %.0f ms tessellating it (%zu triangles) and building its hierarchy, and %.0f ms for the FLIP "
+                "against it (target: the error map adds at most 600 ms)\n\n",
                 cpuShare.c_str(),
                 captureLine(costs.capture, "the default sequence (`motorka render --frames`)").c_str(),
                 captureLine(costs.lightCapture, "a light frame").c_str(), costs.coldFirstFrameMs, costs.coldPipelineMs,
-                costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes);
+                costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes, costs.groundTruth.at.c_str(),
+                costs.groundTruth.traceMs, costs.groundTruth.buildMs, costs.groundTruth.triangles, costs.groundTruth.flipMs);
   const std::string costText = costs.measured ? std::string(costLine)
                                             : "## Engine costs\n\nNot measured in this shard: shard 1 measures them, and "
                                               "`bench --merge` reports its figures.\n\n";

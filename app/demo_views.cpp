@@ -52,7 +52,7 @@ double ErrorMapJob::progress() const { return rows_ ? double(rows_->load(std::me
 
 std::optional<ErrorMapResult> ErrorMapJob::poll() {
   if (!running() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
-  return future_.get();  // rethrows what the job threw (a scene the ray caster cannot draw)
+  return future_.get();  // rethrows what the job threw
 }
 
 ErrorMapJob::~ErrorMapJob() {

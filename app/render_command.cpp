@@ -142,8 +142,8 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
   if (options.shadingGiven || !file) scene.setShading(shading);
   scene.camera.aspect = float(size.width) / float(size.height);
   scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
-  // The error map's ground truth first (the camera set up as for the frame): a scene the ray caster
-  // cannot draw fails before any file is written.
+  // The error map's ground truth first (the camera set up as for the frame), so that a failure
+  // there leaves no file written.
   Image8 truth;
   if (!options.errorMap.empty()) {
     scene.animate(0.0, options.time);
@@ -151,7 +151,7 @@ int runRender(const GlobalOptions& global, const RenderOptions& options) {
     try {
       truth = reference::toImage(reference::render(scene, size.width, size.height, nullptr, &cost));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--error-map: the ray-cast reference cannot draw this scene: ") + e.what());
+      throw std::invalid_argument(std::string("--error-map: the reference cannot draw this scene: ") + e.what());
     }
     if (global.verbose) {
       std::fprintf(stderr, "motorka: reference: %zu triangles traced, built in %.0f ms, traced and shaded in %.0f ms on %u threads\n",

@@ -18,6 +18,9 @@ csv="$dir/bench/results.csv"
 head -1 "$csv" | grep -q "gpu_ms_median" || fail "the CSV has no header"
 [ "$(($(wc -l <"$csv") - 1))" -eq 39 ] || fail "expected 39 configurations"
 grep -q "E=0.5" "$dir/bench/results.md" || fail "no adaptive (target error) rows in the report"
+python3 -c 'import json, sys; g = json.load(open(sys.argv[1]))["ground_truth"]; sys.exit(not (g["trace_ms"] > 0 and g["flip_ms"] > 0 and g["triangles"] > 1000))' \
+  "$dir/bench/engine_costs.json" || fail "engine_costs.json: no ground truth cost"
+grep -q "the ground truth of one frame" "$dir/bench/results.md" || fail "the report does not give the ground truth's cost"
 [ "$(ls "$dir/bench"/error_*.png | wc -l)" -eq 39 ] || fail "--error-maps did not write one map per configuration"
 [ -s "$dir/bench/error_luxo_phong_16_320x240_none_cone.png" ] || fail "no error map named after its configuration"
 

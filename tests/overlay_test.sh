@@ -66,4 +66,15 @@ want=$(sed -nE 's/^error map: mean FLIP ([0-9.]+).*/\1/p' "$dir/r.out")
 grep -q "mean FLIP $want " <<<"$line" || fail "the demo's mean FLIP ($line) is not render's ($want)"
 "$imgdiff" "$dir/errmap.png" "$dir/render_map.png" --ignore "$(overlay_rects errmap)" "${exact[@]}" ||
   fail "the demo's error map differs from render --error-map of the same frame"
+# E on a scene of the user's (the orrery: a torus, a flag, textures): the same map as render's.
+orrery=$(cd "$(dirname "$0")/../scenes" && pwd)/orrery.json
+demo errfile --scene "$orrery" --scenario error-map --size 320x240 --screenshot "$dir/errfile.png"
+line=$(grep '^error map: ' "$dir/errfile.out") || fail "the demo did not report the orrery's error map"
+t=$(sed -nE 's/.*frame at t = ([0-9.e+-]+) s.*/\1/p' <<<"$line")
+"$motorka" render --scene "$orrery" --size 320x240 --time "$t" --out "$dir/fo.png" --error-map "$dir/orrery_map.png" >"$dir/ro.out" ||
+  fail "render --error-map of the orrery"
+want=$(sed -nE 's/^error map: mean FLIP ([0-9.]+).*/\1/p' "$dir/ro.out")
+grep -q "mean FLIP $want " <<<"$line" || fail "the demo's mean FLIP of the orrery ($line) is not render's ($want)"
+"$imgdiff" "$dir/errfile.png" "$dir/orrery_map.png" --ignore "$(overlay_rects errfile)" "${exact[@]}" ||
+  fail "the demo's error map of the orrery differs from render --error-map of the same frame"
 echo "overlay: all checks passed"
