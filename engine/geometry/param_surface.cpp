@@ -11,14 +11,9 @@
 namespace motorka {
 namespace {
 
-struct Derivatives {
-  glm::dvec3 position, du, dv;
-};
+using Derivatives = SurfaceDerivatives;
 
-Derivatives differentiate(const ParamSurface& s, double u, double v) {
-  ParamSurface::Xyz r = s.eval(Dnum2(u, {1.0, 0.0}), Dnum2(v, {0.0, 1.0}));
-  return {{r.x.f, r.y.f, r.z.f}, {r.x.d.x, r.y.d.x, r.z.d.x}, {r.x.d.y, r.y.d.y, r.z.d.y}};
-}
+Derivatives differentiate(const ParamSurface& s, double u, double v) { return s.derivatives(u, v); }
 
 // The cross product counts as vanished when it is tiny against the derivatives themselves.
 bool degenerate(const Derivatives& d, const glm::dvec3& n) {
@@ -27,6 +22,11 @@ bool degenerate(const Derivatives& d, const glm::dvec3& n) {
 }
 
 }  // namespace
+
+SurfaceDerivatives ParamSurface::derivatives(double u, double v) const {
+  Xyz r = eval(Dnum2(u, {1.0, 0.0}), Dnum2(v, {0.0, 1.0}));
+  return {{r.x.f, r.y.f, r.z.f}, {r.x.d.x, r.y.d.x, r.z.d.x}, {r.x.d.y, r.y.d.y, r.z.d.y}};
+}
 
 SurfacePoint ParamSurface::point(double u, double v) const {
   constexpr double kLimitStep = 1e-7;

@@ -13,6 +13,11 @@ struct SurfacePoint {
   glm::dvec3 normal;  // unit length, outward for closed surfaces
 };
 
+// r(u, v) and its partial derivatives, from one evaluation on dual numbers.
+struct SurfaceDerivatives {
+  glm::dvec3 position, du, dv;
+};
+
 // The vertex and index counts of tessellate(N, M): (N+1)(M+1) vertices, N strips of 2(M+1)
 // indices and N-1 restarts.
 struct MeshSize;
@@ -37,6 +42,7 @@ class ParamSurface {
   // paraboloid's apex) the normal is the limit normal: the normal at the interior point 1e-7
   // away in the parameter that degenerates, which differs from the limit by O(1e-7). Never NaN.
   SurfacePoint point(double u, double v) const;
+  SurfaceDerivatives derivatives(double u, double v) const;
 
   // The seed's Create(N, M): N strips of (M+1)*2 vertices, strip i running along u = j/M between
   // v = i/N and v = (i+1)/N. Vertices are shared between neighbouring strips (a (N+1)*(M+1) grid)

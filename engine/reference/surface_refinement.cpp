@@ -10,16 +10,7 @@
 namespace motorka::reference {
 namespace {
 
-struct Evaluated {
-  glm::dvec3 r, du, dv;
-};
-
-Evaluated evaluate(const ParamSurface& s, double u, double v) {
-  ParamSurface::Xyz p = s.eval(Dnum2(u, {1.0, 0.0}), Dnum2(v, {0.0, 1.0}));
-  return {{p.x.f, p.y.f, p.z.f}, {p.x.d.x, p.y.d.x, p.z.d.x}, {p.x.d.y, p.y.d.y, p.z.d.y}};
-}
-
-glm::dvec3 at(const ParamSurface& s, double u, double v) { return evaluate(s, u, v).r; }
+glm::dvec3 at(const ParamSurface& s, double u, double v) { return s.derivatives(u, v).position; }
 
 bool same(const glm::dvec3& a, const glm::dvec3& b) {
   return glm::length(a - b) <= 1e-9 * (1.0 + std::max(glm::length(a), glm::length(b)));
@@ -65,10 +56,10 @@ std::optional<RefinedHit> refineHit(const ParamSurface& surface, const SurfaceDo
   const double size = std::max({glm::length(L[0]), glm::length(L[1]), glm::length(L[2])});
   double u = u0, v = v0, t = t0;
   for (int step = 0; step < 24; ++step) {
-    const Evaluated e = evaluate(surface, u, v);
-    const glm::dvec3 r = L * e.r + offset;
+    const SurfaceDerivatives e = surface.derivatives(u, v);
+    const glm::dvec3 r = L * e.position + offset;
     const glm::dvec3 F = r - (o + t * d);
-    if (glm::length(F) <= kRefineTolerance * (1.0 + glm::length(e.r)) * size) {
+    if (glm::length(F) <= kRefineTolerance * (1.0 + glm::length(e.position)) * size) {
       if (t <= 0 || std::max(std::abs(u - u0), std::abs(v - v0)) > 4 * maxStep || !domain.contains(u, v)) return std::nullopt;
       // The normal with the limit normal where dr/du x dr/dv vanishes, through P's normal matrix.
       const glm::dvec3 n = normalMatrix(P) * surface.point(u, v).normal;
