@@ -8,11 +8,18 @@
 #include "reference/surface_refinement.hpp"
 #include "reference/traced_scene.hpp"
 #include "scene/luxo_scene.hpp"
+#include "scene_file/gltf_loader.hpp"
+#include "scene_file/scene_builder.hpp"
+#include "scene_file/scene_reader.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <regex>
+#include <sstream>
 
 namespace motorka {
 namespace {
@@ -304,6 +311,41 @@ TEST(ReferenceRenderer, AgreesWithTheClosedFormCasterOnSphereAndLuxoGrandpa) {
                 d.offEdges);
     EXPECT_LE(d.meanFlip, 1e-4);
     EXPECT_EQ(d.offEdges, 0u);
+  }
+}
+
+// No scene the renderer accepts is refused by the reference: every bundled scene file, the glTF
+// and every example in docs/scenes.md whose files exist gets a reference frame that sees it.
+TEST(ReferenceRenderer, DrawsEveryBundledSceneAndEveryDocumentedExample) {
+  const std::string source = MOTORKA_SOURCE_DIR;
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (const char* file : {"/scenes/luxo.json", "/scenes/gallery.json", "/scenes/orrery.json"}) {
+    scenes.emplace_back(file, scenefile::loadSceneFile(source + file));
+  }
+  scenes.emplace_back("table.gltf", scenefile::gltfScene(scenefile::loadGltf(source + "/scenes/table.gltf")));
+  std::ifstream in(source + "/docs/scenes.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::regex block("```json\n([\\s\\S]*?)```");
+  int example = 0, drawable = 0;
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+    ++example;
+    scenefile::SceneDescription d;
+    try {
+      d = scenefile::readSceneText((*it)[1].str(), source + "/docs/scenes.md");
+    } catch (const std::exception&) {
+      continue;  // names a mesh, texture or glTF that is not in the repository (models/chair.glb)
+    }
+    ++drawable;
+    scenes.emplace_back("docs/scenes.md example " + std::to_string(example), scenefile::buildScene(d, source + "/docs"));
+  }
+  EXPECT_GE(drawable, 4);
+  for (auto& [name, scene] : scenes) {
+    scene.camera.aspect = 4.0f / 3.0f;
+    const reference::ReferenceImage image = reference::render(scene, 64, 48);
+    const size_t seen = size_t(std::count_if(image.item.begin(), image.item.end(), [](int i) { return i >= 0; }));
+    EXPECT_GT(seen, 16u) << name;  // of 3,072 pixels: some examples show one small object
   }
 }
 
