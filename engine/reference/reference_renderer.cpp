@@ -23,12 +23,13 @@ struct Tracer {
   const std::vector<DrawItem>& draws;
   const std::vector<Light>& lights;
   const TracedScene& traced;
+  const bool transparency = traced.anyTransparent(), casters = traced.anyCaster();
 
   // The lights at `hit`, each one that an occlusion ray finds blocked with Le = 0.
   std::vector<Light> unblocked(const Hit& hit) const {
     std::vector<Light> visible = lights;
     for (Light& light : visible) {
-      if (light.shadow == ShadowTechnique::None) continue;
+      if (light.shadow == ShadowTechnique::None || !casters) continue;
       const glm::dvec3 toLight = lightVector(light, hit.position);
       if (glm::dot(toLight, toLight) == 0.0) continue;
       // toLight spans the whole way to a point light (t < 1); a directional light is at infinity.
@@ -51,6 +52,7 @@ struct Tracer {
       image.item[i] = opaque->item;
       image.radiance[i] = shade(ray, *opaque);
     }
+    if (!transparency) return;
     const std::vector<Hit> panes =
         traced.transparentHits(ray, opaque ? opaque->t : std::numeric_limits<double>::infinity());
     if (panes.empty()) return;

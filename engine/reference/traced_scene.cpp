@@ -301,6 +301,14 @@ TracedScene::~TracedScene() {
 
 size_t TracedScene::triangles() const { return impl_->triangleCount; }
 
+bool TracedScene::anyTransparent() const {
+  return std::any_of(impl_->parts.begin(), impl_->parts.end(), [](const Impl::Part& p) { return p.transparent; });
+}
+
+bool TracedScene::anyCaster() const {
+  return std::any_of(impl_->parts.begin(), impl_->parts.end(), [](const Impl::Part& p) { return p.caster; });
+}
+
 std::optional<Hit> TracedScene::nearest(const Ray& ray, double tMax, Filter filter) const {
   const glm::dvec3 o = ray.origin - impl_->eye;
   std::vector<uint64_t> excluded;

@@ -40,6 +40,8 @@ class TracedScene {
   std::vector<Hit> transparentHits(const Ray& ray, double tMax) const;
 
   size_t triangles() const;
+  bool anyTransparent() const;  // any item that Filter::Transparent admits
+  bool anyCaster() const;
 
  private:
   struct Impl;
