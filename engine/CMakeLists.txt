@@ -1,4 +1,4 @@
-# One library per layer; dependencies point one way (see ../shared/DESIGN.md). Only gpu and render
+# One library per layer; dependencies point one way (docs/architecture.md). Only gpu and render
 # see Vulkan. Installed (cmake --install), the headers live in include/motorka and the libraries
 # are motorka::<layer> (install.cmake).
 set(MOTORKA_ENGINE_INCLUDES $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/motorka>)

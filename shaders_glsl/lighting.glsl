@@ -1,4 +1,4 @@
-// The course's local illumination (SEED.md section 4), summed over the lights:
+// The course's local illumination (docs/course.md, "Shading"), summed over the lights:
 //   L = sum_i ka*La_i + (kd*max(N.L,0) + ks*max(N.H,0)^shine)*Le_i,  H = normalize(L + V).
 // The light vector comes from the homogeneous position: wLight = Lpos.xyz*wPos.w - wPos.xyz*Lpos.w,
 // so w = 0 is a directional light. No attenuation, as in the course. A light with a cone (the

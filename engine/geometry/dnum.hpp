@@ -1,6 +1,6 @@
 #pragma once
 // Dual numbers over two variables (u, v): a value f and its gradient d = (df/du, df/dv).
-// The course differentiates its parametric surfaces with these (SEED.md section 2): evaluate the
+// The course differentiates its parametric surfaces with these (docs/course.md, "The surfaces"): evaluate the
 // surface once on Dnum seeded with U = (u, (1,0)) and V = (v, (0,1)), and the partial
 // derivatives come out exactly (to rounding), with no finite-difference step to choose.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// A parametric surface r(u, v), u, v in [0, 1], written once on dual numbers (SEED.md section 2):
+// A parametric surface r(u, v), u, v in [0, 1], written once on dual numbers (docs/course.md, "The surfaces"):
 // the value gives the position, the two derivatives give the normal by their cross product.
 #include "geometry/dnum.hpp"
 #include "geometry/mesh_data.hpp"

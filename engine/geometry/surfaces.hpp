@@ -1,5 +1,5 @@
 #pragma once
-// The course's parametric surfaces (SEED.md section 2), u, v in [0, 1]. Each writes its equation
+// The course's parametric surfaces (docs/course.md, "The surfaces"), u, v in [0, 1]. Each writes its equation
 // once, on dual numbers; orientation() says which way the derivatives' cross product points, so
 // that normals come out outward (closed solids) or toward the front (open surfaces).
 #include "geometry/param_surface.hpp"

@@ -64,6 +64,7 @@ struct TracedScene::Impl {
   struct Part {
     int item = 0;
     bool transparent = false, caster = false;
+    bool closed = false;  // a closed solid: only its faces toward the eye are seen, toward a light block
     double size = 1;  // the largest column of its placement: the scale of "close to the origin"
     glm::dmat4 P{1.0};  // the part's own frame to eye-relative world space
     glm::dmat3 normals{1.0};
@@ -153,6 +154,15 @@ struct TracedScene::Impl {
     return {p[0], p[1], p[2]};
   }
 
+  // A mesh triangle's front side by its winding, through the part's normal matrix (which keeps
+  // outward outward under a mirroring, as the renderer's culling does).
+  static glm::dvec3 windingNormal(const Part& part, unsigned prim) {
+    const uint32_t* tri = &part.triangles[3 * size_t(prim)];
+    const glm::dvec3 a(part.mesh.vertices[tri[0]].position), b(part.mesh.vertices[tri[1]].position),
+        c(part.mesh.vertices[tri[2]].position);
+    return part.normals * glm::cross(b - a, c - a);
+  }
+
   // The exact hit behind Embree's hit on `prim` of `part`, in eye-relative world space.
   std::optional<Hit> refine(const Part& part, unsigned prim, float b1, float b2, float t, const glm::dvec3& o,
                             const glm::dvec3& d) const {
@@ -236,6 +246,14 @@ struct TracedScene::Impl {
     const Part& part = parts[rh.hit.geomID];
     std::optional<Hit> hit = refine(part, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, o, d);
     if (hit && (hit->t >= tMax || glm::length(hit->position - o) <= 1e-7 * part.size)) hit.reset();
+    // The GPU culls a closed solid's back faces: seen from the eye, and in the shadow maps seen from
+    // the light. So the eye sees only the faces toward it (none from inside the solid), and a
+    // shadow ray is blocked only by faces toward the light (not by a solid the light is inside).
+    if (hit && part.closed && filter != Filter::Transparent) {
+      // A mesh's side is its triangle's winding (as the GPU culls), a surface's its normal.
+      const double facing = glm::dot(part.surface ? hit->normal : windingNormal(part, rh.hit.primID), d);
+      if (filter == Filter::Opaque ? facing > 0 : facing < 0) hit.reset();
+    }
     return Found{rh.hit.geomID, rh.hit.primID, hit};
   }
 };
@@ -255,6 +273,7 @@ TracedScene::TracedScene(const std::vector<DrawItem>& draws, const Camera& camer
     base.item = int(i);
     base.transparent = item.material.alpha < 1.0f;
     base.caster = item.castsShadow;
+    base.closed = item.geometry->closed();
     auto addSurface = [&](std::shared_ptr<const ParamSurface> surface, const glm::dmat4& placement) {
       Impl::Part part = base;
       part.P = fromWorld * item.M * placement;

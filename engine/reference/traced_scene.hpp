@@ -34,7 +34,9 @@ class TracedScene {
 
   // The nearest exact hit of origin + t * direction with t in (0, tMax) on the items `filter`
   // admits (opaque ones, transparent ones, shadow casters). Hits closer than 1e-7 of their part's
-  // size to the origin are its own surface (a shadow ray leaving it) and are passed over.
+  // size to the origin are its own surface (a shadow ray leaving it) and are passed over. Closed
+  // solids are culled as the GPU culls them: an opaque ray sees only the faces turned toward it,
+  // a caster ray is blocked only by faces turned toward where it goes (the light).
   std::optional<Hit> nearest(const Ray& ray, double tMax, Filter filter) const;
   // Every hit on transparent items with t in (0, tMax), nearest first.
   std::vector<Hit> transparentHits(const Ray& ray, double tMax) const;

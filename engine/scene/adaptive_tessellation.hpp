@@ -2,7 +2,8 @@
 // "Model only what a scene requires": the smallest tessellation per object whose error on screen
 // stays under a target. A circle of radius r cut into N segments misses it by r(1 - cos(pi/N)) (the
 // chord error; in pixels with the projected radius), and Gouraud's worst highlight loss with a
-// Blinn exponent s is about 1 - cos^s(pi/N) (../shared/DESIGN.md, "Numbers we rely on").
+// Blinn exponent s is about 1 - cos^s(pi/N) (the highlight's peak midway between two vertices, an
+// angle pi/N from the normals that are shaded).
 #include "scene/scene.hpp"
 
 namespace motorka {

@@ -1,5 +1,5 @@
 #pragma once
-// The course's camera (SEED.md section 3) with Vulkan's conventions: column vectors (M * v),
+// The course's camera (docs/course.md, "Transformations and the camera") with Vulkan's conventions: column vectors (M * v),
 // clip space y down and depth 0..1. Reversed-Z by default: near maps to depth 1, far to 0, which
 // keeps float depth's relative precision near 2^-24 at every distance.
 #include <glm/mat4x4.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// LuxoGrandpa, the course's homework scene (SEED.md section 6): a lamp on a checkerboard plane.
+// LuxoGrandpa, the course's homework scene (docs/course.md, "LuxoGrandpa"): a lamp on a checkerboard plane.
 //
 // The tree, as the seed draws it: ground plane; then the lamp: closed cylinder base, sphere
 // joint 1, cylinder rod 1, sphere joint 2, cylinder rod 2, sphere joint 3, paraboloid shade with a

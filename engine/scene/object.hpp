@@ -1,5 +1,5 @@
 #pragma once
-// The course's object tree (SEED.md section 5). Drawing passes a RenderState by value down the
+// The course's object tree (docs/course.md, "The classes"). Drawing passes a RenderState by value down the
 // tree; each object composes its own transform into its copy, so a child cannot disturb a sibling.
 #include "geometry/geometry.hpp"
 #include "geometry/surfaces.hpp"

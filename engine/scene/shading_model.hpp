@@ -1,5 +1,5 @@
 #pragma once
-// The shading formulas of SEED.md section 4 on the CPU, in double precision: the same sums the
+// The course's shading formulas (docs/course.md, "Shading") on the CPU, in double precision: the same sums the
 // shaders make (shaders_glsl/lighting.glsl), for tests and the reference renderer.
 #include "scene/light.hpp"
 #include "scene/material.hpp"

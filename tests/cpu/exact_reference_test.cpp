@@ -314,6 +314,30 @@ TEST(ReferenceRenderer, AgreesWithTheClosedFormCasterOnSphereAndLuxoGrandpa) {
   }
 }
 
+// A closed solid shows only its outside, as the GPU culls its back faces: from inside a closed
+// dome the eye sees past it, and a light inside a closed caster is not blocked by it (its shadow
+// map culls the faces that turn away from the light), while from outside the same solid blocks.
+TEST(TracedScene, ClosedSolidsAreCulledAsTheGpuCullsThem) {
+  Scene scene;
+  scene.camera.eye = {0, 0, 0};
+  scene.camera.lookat = {0, 0, -1};
+  scene.add(objectWith(std::make_shared<SurfaceGeometry>(std::make_shared<Sphere>(), 16, 16, true), glm::vec3(30.0f), glm::vec3(0.0f)));
+  scene.add(objectWith(std::make_shared<SurfaceGeometry>(std::make_shared<Plane>(), 1, 1, false), glm::vec3(2.0f), {0, 0, -10}));
+  const std::vector<DrawItem> draws = scene.collectDraws();
+  const reference::TracedScene traced(draws, scene.camera, 100);
+  auto seen = traced.nearest({{0, 0, 0}, {0, 0, -1}}, INFINITY, Filter::Opaque);
+  ASSERT_TRUE(seen);
+  EXPECT_EQ(seen->item, 1);  // the plane inside the dome, not the dome's inside
+  EXPECT_FALSE(traced.nearest({{0, 0, 0}, {0, 1, 0}}, INFINITY, Filter::Opaque));  // the dome from inside: culled
+  // Shadow rays toward a light at the dome's centre, from a point outside: its faces toward the
+  // point turn away from the light, so it does not block; toward a light beyond it, it does.
+  EXPECT_FALSE(traced.nearest({{0, 40, 0}, {0, -40, 0}}, 1.0, Filter::Casters));
+  auto beyond = traced.nearest({{0, 40, 0}, {0, -80, 0}}, 1.0, Filter::Casters);  // leaves the dome at y = -30
+  ASSERT_TRUE(beyond);
+  EXPECT_EQ(beyond->item, 0);
+  EXPECT_NEAR(beyond->position.y, -30.0, 1e-6);
+}
+
 // No scene the renderer accepts is refused by the reference: every bundled scene file, the glTF
 // and every example in docs/scenes.md whose files exist gets a reference frame that sees it.
 TEST(ReferenceRenderer, DrawsEveryBundledSceneAndEveryDocumentedExample) {
