@@ -19,3 +19,18 @@ target_link_libraries(motorka PRIVATE motorka_present motorka_render motorka_ref
                       nlohmann_json::nlohmann_json motorka_warnings)
 target_compile_definitions(motorka PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
 set_target_properties(motorka PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The manual page, `man motorka`, written from the commands' --help by help2man (Debian's package).
+if(NOT MOTORKA_FUZZ)
+  find_program(MOTORKA_HELP2MAN help2man REQUIRED)
+  set(MOTORKA_MAN_PAGE ${PROJECT_BINARY_DIR}/motorka.1 CACHE INTERNAL "")
+  add_custom_command(OUTPUT ${MOTORKA_MAN_PAGE}
+                     COMMAND ${CMAKE_COMMAND} -DMOTORKA=$<TARGET_FILE:motorka> -DHELP2MAN=${MOTORKA_HELP2MAN}
+                             -DOUT=${MOTORKA_MAN_PAGE} -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+                     DEPENDS motorka ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+                     COMMENT "Writing the manual page motorka.1 (help2man)")
+  add_custom_target(motorka_man_page ALL DEPENDS ${MOTORKA_MAN_PAGE})
+  include(GNUInstallDirs)
+  install(TARGETS motorka RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${MOTORKA_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()

@@ -16,6 +16,8 @@ inc="$dir/prefix/include/motorka"
 ! grep -rlE 'vulkan|Vk[A-Z]|VK_' "$inc" || fail "a public header exposes Vulkan (above)"
 [ ! -e "$inc/gpu" ] || fail "the GPU backend's headers were installed"
 ls "$dir"/prefix/lib*/cmake/motorka/motorkaConfig.cmake >/dev/null || fail "no CMake package"
+[ -x "$dir/prefix/bin/motorka" ] || fail "the motorka executable was not installed"
+[ -s "$dir/prefix/share/man/man1/motorka.1" ] || fail "the manual page was not installed"
 
 # find_package(motorka), with nothing from the build tree.
 cmake -S "$source/examples/hello_scene" -B "$dir/hello" -DCMAKE_PREFIX_PATH="$dir/prefix" >"$dir/configure.log" 2>&1 ||

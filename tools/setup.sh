@@ -15,6 +15,7 @@ packages=(
   python3-jsonschema  # the scene schema's test
   python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
   parallel  # the sharding test runs shards through GNU parallel
+  help2man man-db  # the manual page, from the commands' --help; its test reads it with man
   clang libclang-rt-14-dev
   xvfb xauth openbox  # openbox: a window manager, so that the demo test can really minimize
   libxrandr2 libxinerama1 libxcursor1 libxi6 libx11-xcb1  # GLFW loads these at run time
