@@ -102,6 +102,7 @@ add_library(motorka_render STATIC
   render/renderer.cpp
   render/pipeline_cache.cpp
   render/shadow_maps.cpp
+  render/shadow_plan.cpp
   render/offscreen_renderer.cpp)
 target_include_directories(motorka_render PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
 target_link_libraries(motorka_render PUBLIC motorka_scene motorka_gpu PRIVATE ${MOTORKA_WARNINGS})

@@ -76,97 +76,6 @@ gi::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3&
   return p;
 }
 
-ShadowPlan planShadows(const Scene& scene, const std::vector<Light>& lights) {
-  ShadowPlan plan;
-  for (const Light& light : lights) {
-    glm::uvec4 info(0);
-    if (light.shadow == ShadowTechnique::Map) {
-      plan.shadowLights |= 1u << plan.perLight.size();
-      if (!light.hasCone()) plan.cubeLights |= 1u << plan.perLight.size();
-      std::vector<glm::dmat4> views = shadowViews(light);
-      // Row 0 of P * V has length 1 / tan(half fov).
-      for (const glm::dmat4& m : views) plan.tanHalf.push_back(1.0 / glm::length(glm::dvec3(m[0][0], m[1][0], m[2][0])));
-      info = glm::uvec4(uint32_t(plan.views.size()), uint32_t(views.size()), light.hasCone() ? 1u : 0u, 0u);
-      plan.views.insert(plan.views.end(), views.begin(), views.end());
-    } else if (light.shadow == ShadowTechnique::Planar) {
-      if (plan.planar) throw std::invalid_argument("only one light can cast planar shadows");
-      plan.planar = planarShadowMatrix(scene.shadowPlane, light.position);
-    }
-    plan.perLight.push_back(info);
-  }
-  if (plan.views.size() > MOTORKA_MAX_SHADOW_VIEWS) {
-    throw std::invalid_argument("too many shadow views (" + std::to_string(plan.views.size()) + ", at most " +
-                                std::to_string(MOTORKA_MAX_SHADOW_VIEWS) + ": a point light takes 6, a cone light 1)");
-  }
-  return plan;
-}
-
-// A point light whose casters fit in one view gets that view instead of its cube (see
-// enclosingView): each caster is drawn once, and its lookups need no face.
-void encloseCasters(ShadowPlan& plan, const std::vector<Light>& lights, const std::vector<glm::dvec3>& casterCorners) {
-  ShadowPlan out;
-  out.planar = plan.planar;
-  out.shadowLights = plan.shadowLights;
-  for (size_t i = 0; i < plan.perLight.size(); ++i) {
-    glm::uvec4 info = plan.perLight[i];
-    const uint32_t first = info.x, count = info.y;
-    std::optional<EnclosingView> one;
-    if ((plan.cubeLights >> i) & 1u) {
-      one = enclosingView(glm::dvec3(lights[i].position) / double(lights[i].position.w), casterCorners);
-    }
-    info.x = uint32_t(out.views.size());
-    if (one) {
-      info.y = 1;
-      out.views.push_back(one->viewProj);
-      out.tanHalf.push_back(one->tanHalf);
-    } else {
-      out.cubeLights |= plan.cubeLights & (1u << i);
-      for (uint32_t v = first; v < first + count; ++v) {
-        out.views.push_back(plan.views[v]);
-        out.tanHalf.push_back(plan.tanHalf[v]);
-      }
-    }
-    out.perLight.push_back(info);
-  }
-  plan = std::move(out);
-}
-
-// The order the shaders want (see MOTORKA_FOR_EACH_LIGHT): lights with a cube of shadow maps
-// first, then those with one view, then the rest; `order[k]` is the scene's index of light k.
-std::vector<uint32_t> shaderLightOrder(const ShadowPlan& plan) {
-  std::vector<uint32_t> order(plan.perLight.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto rank = [&](uint32_t i) { return plan.perLight[i].y == 6 ? 0 : plan.perLight[i].y > 0 ? 1 : 2; };
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return rank(a) < rank(b); });
-  return order;
-}
-
-// The plan with its lights in `order`, their views laid out in that order.
-ShadowPlan reorder(const ShadowPlan& plan, const std::vector<uint32_t>& order) {
-  ShadowPlan out;
-  out.planar = plan.planar;
-  for (uint32_t k = 0; k < order.size(); ++k) {
-    glm::uvec4 info = plan.perLight[order[k]];
-    const uint32_t first = info.x;
-    info.x = uint32_t(out.views.size());
-    for (uint32_t v = first; v < first + info.y; ++v) {
-      out.views.push_back(plan.views[v]);
-      out.tanHalf.push_back(plan.tanHalf[v]);
-    }
-    if (info.y > 0) out.shadowLights |= 1u << k;
-    if (info.y == 6) out.cubeLights |= 1u << k;
-    out.perLight.push_back(info);
-  }
-  return out;
-}
-
-// A mask over the scene's lights as a mask over the shaders' order.
-uint32_t reorderMask(uint32_t mask, const std::vector<uint32_t>& order) {
-  uint32_t out = 0;
-  for (uint32_t k = 0; k < order.size(); ++k) out |= ((mask >> order[k]) & 1u) << k;
-  return out;
-}
-
 bool finite(const glm::vec4& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
 
 // NaN or infinity anywhere in what the user gave is refused with one clear error.
@@ -390,7 +299,7 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
   shadowMaps->beginWriting(cmd);
   VkPipeline bound = VK_NULL_HANDLE;
   VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (uint32_t view = 0; view < frame.shadowViews.size(); ++view) {
+  for (uint32_t view = 0; view < frame.shadow.views.size(); ++view) {
     if (frame.viewCasters[view].empty()) continue;  // skipped: the lookups take it as lit
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = shadowMaps->layerView(frame.viewLayer[view]);
@@ -407,7 +316,7 @@ void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
     for (size_t k = 0; k < frame.viewCasters[view].size(); ++k) {
       const Draw& d = frame.casters[frame.viewCasters[view][k]];
       const CasterLevel* level = frame.viewCasterLevels[view][k];
-      draw(cmd, d, pipelines->get(shadowDepthKey(d)), frame.shadowViews[view] * d.item->M, bound, boundTexture, level);
+      draw(cmd, d, pipelines->get(shadowDepthKey(d)), frame.shadow.views[view] * d.item->M, bound, boundTexture, level);
       ++stats.shadowDraws;
       stats.shadowTriangles += level ? level->level.triangles : d.mesh->triangleCount;
     }
@@ -426,7 +335,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   frame.items = scene.collectDraws();
   std::vector<Light> lights = scene.resolveLights();
   checkFinite(scene, lights, frame.items);
-  ShadowPlan plan = planShadows(scene, lights);
+  ShadowPlan plan = planShadows(scene, lights, MOTORKA_MAX_SHADOW_VIEWS);
   frame.planar = plan.planar.has_value();
   frame.lights = uint32_t(lights.size());
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
@@ -463,7 +372,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     if (item.castsShadow) frame.casters.push_back(d);
   }
   if (plan.planar) frame.planarClip = cameraClip * glm::dmat4(*plan.planar);
-  if (plan.cubeLights != 0) {
+  if (plan.cubeLightMask != 0) {
     std::vector<glm::dvec3> corners;
     for (const Draw& d : frame.casters) {
       for (int k = 0; k < 8; ++k) {
@@ -489,10 +398,10 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
     frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
   }
-  frame.shadowViews = plan.views;
-  frame.shadowLights = uint32_t(std::popcount(plan.shadowLights));  // lights 0 .. n-1 in this order
-  frame.cubeLights = uint32_t(std::popcount(plan.cubeLights));
-  planShadowViews(plan, options);
+  frame.shadowLights = uint32_t(std::popcount(plan.shadowLightMask));  // lights 0 .. n-1 in this order
+  frame.cubeLights = uint32_t(std::popcount(plan.cubeLightMask));
+  frame.shadow = std::move(plan);
+  planShadowViews(options);
   ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
   const bool mapped = frame.shadowLayers > 0;
   const ShadowMaps& maps = mapped ? *shadowMaps : *shadowStandIn;
@@ -502,7 +411,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     slot.shadowGeneration = shadowGeneration;
   }
 
-  gi::FrameData data = frameData(scene, lights, plan, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
+  gi::FrameData data = frameData(scene, lights, frame.shadow, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
                                  float(mapped ? shadowMaps->size() : 1u));
   std::memcpy(slot.frameBuffer.mapped, &data, sizeof data);
   gpu::flush(ctx, slot.frameBuffer);
@@ -524,11 +433,12 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   stats.transparentDraws = frame.transparent.size();
   stats.texturedDraws = size_t(std::count_if(frame.items.begin(), frame.items.end(), [](const DrawItem& i) { return i.texture != nullptr; }));
   stats.shadowMapSize = frame.shadowLayers > 0 ? frame.shadowSize : 0;
-  stats.shadowViewsSkipped = frame.shadowViews.size() - frame.shadowLayers;
+  stats.shadowViewsSkipped = frame.shadow.views.size() - frame.shadowLayers;
 }
 
-void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& options) {
-  const size_t views = frame.shadowViews.size();
+void Renderer::Impl::planShadowViews(const RenderOptions& options) {
+  ShadowPlan& plan = frame.shadow;
+  const size_t views = plan.views.size();
   frame.viewCasters.assign(views, {});
   if (views == 0) return;
   // The receivers: the drawn objects whose box reaches into the camera's view volume.
@@ -551,7 +461,7 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
     frame.viewCasters[v].clear();
     for (uint32_t c = 0; c < frame.casters.size(); ++c) {
       const Draw& d = frame.casters[c];
-      if (!outsideView(frame.shadowViews[v] * d.item->M, d.bounds)) frame.viewCasters[v].push_back(c);
+      if (!outsideView(frame.shadow.views[v] * d.item->M, d.bounds)) frame.viewCasters[v].push_back(c);
     }
   };
   std::vector<double> sizes;
@@ -561,13 +471,13 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
     NdcRect casters;
     for (uint32_t c : frame.viewCasters[v]) {
       const Draw& d = frame.casters[c];
-      casters.add(footprint(frame.shadowViews[v] * d.item->M, d.bounds));
+      casters.add(footprint(frame.shadow.views[v] * d.item->M, d.bounds));
     }
     // The part of each receiver that the camera and this view both see and that lies where the
     // casters are: its rectangle on screen against its rectangle in the view.
     NdcRect inView, onScreen;
     for (const Receiver& r : receivers) {
-      const glm::dmat4 lightClip = frame.shadowViews[v] * r.draw->item->M;
+      const glm::dmat4 lightClip = frame.shadow.views[v] * r.draw->item->M;
       std::vector<glm::dvec4> planes = r.planes;
       for (const glm::dvec4& p : viewVolume(lightClip)) planes.push_back(p);
       for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
@@ -583,7 +493,7 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
     // A margin of 3% keeps the PCF taps and the normal offset at the square's rim on the map.
     NdcRect square = squareAround(inView, 0.03);
     const double viewArea = square.area(), half = (square.x1 - square.x0) / 2;
-    frame.shadowViews[v] = plan.views[v] = cropTo(square) * frame.shadowViews[v];
+    plan.views[v] = cropTo(square) * plan.views[v];
     plan.tanHalf[v] *= half;
     plan.crop[v] = glm::vec4(float((square.x0 + square.x1) / 2), float((square.y0 + square.y1) / 2), float(half), 0.0f);
     cull(v);
@@ -600,7 +510,7 @@ void Renderer::Impl::planShadowViews(ShadowPlan& plan, const RenderOptions& opti
   frame.viewCasterLevels.assign(views, {});
   for (size_t v = 0; v < views; ++v) {
     for (uint32_t c : frame.viewCasters[v]) {
-      frame.viewCasterLevels[v].push_back(options.coarseCasters ? casterLevel(frame.casters[c], frame.shadowViews[v], frame.shadowSize) : nullptr);
+      frame.viewCasterLevels[v].push_back(options.coarseCasters ? casterLevel(frame.casters[c], frame.shadow.views[v], frame.shadowSize) : nullptr);
     }
   }
   // Only the drawn views get layers of the maps.

@@ -9,6 +9,7 @@
 #include "render/pipeline_cache.hpp"
 #include "render/renderer.hpp"
 #include "render/shadow_maps.hpp"
+#include "render/shadow_plan.hpp"
 #include "scene/shadow_resolution.hpp"
 #include "interface.h"
 
@@ -27,18 +28,6 @@ struct TextureBinding {
   std::shared_ptr<const Texture> source;  // keeps the address from being reused while cached
   gpu::GpuTexture texture;
   VkDescriptorSet set;
-};
-
-// What the frame needs from its lights: the shadow views of map-shadowed lights and the planar
-// shadow, if any.
-struct ShadowPlan {
-  std::vector<glm::dmat4> views;     // world to light clip space
-  std::vector<double> tanHalf;       // per view: tan of half its field of view (narrowed by a crop)
-  std::vector<glm::vec4> crop;       // per view: its crop's centre (xy) and half side (z) in the whole view
-  std::vector<glm::uvec4> perLight;  // LightData.shadow
-  std::optional<glm::mat4> planar;
-  uint32_t shadowLights = 0;  // bit i: light i has shadow maps
-  uint32_t cubeLights = 0;    // bit i: they are a cube (six views)
 };
 
 struct Renderer::Impl {
@@ -69,7 +58,7 @@ struct Renderer::Impl {
     uint32_t slot = 0;
     std::vector<DrawItem> items;
     std::vector<Draw> opaque, transparent, casters;
-    std::vector<glm::dmat4> shadowViews;            // world to each shadow view's clip space
+    ShadowPlan shadow;  // the lights' shadow views (world to each view's clip space), in the shaders' order
     std::vector<std::vector<uint32_t>> viewCasters;  // per view: the casters (into `casters`) it can see
     // per view, beside viewCasters: the coarser level each caster is drawn with (null: its whole mesh)
     std::vector<std::vector<const CasterLevel*>> viewCasterLevels;
@@ -124,9 +113,9 @@ struct Renderer::Impl {
   void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
             VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
   // Sizes the frame's shadow views to the image (scene/shadow_resolution.hpp), culls the casters
-  // against each view and marks the views that see none in plan.perLight[i].w: those are skipped
-  // (no clear, no draw).
-  void planShadowViews(ShadowPlan& plan, const RenderOptions& options);
+  // against each view and marks the views that see none in frame.shadow.perLight[i].w: those are
+  // skipped (no clear, no draw).
+  void planShadowViews(const RenderOptions& options);
   void recordShadowPass(VkCommandBuffer cmd);
 
   gpu::Context& ctx;
