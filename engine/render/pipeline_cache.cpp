@@ -1,5 +1,7 @@
 #include "render/pipeline_cache.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 
 #include "gpu/offscreen_target.hpp"
@@ -27,7 +29,7 @@ std::pair<std::string, std::string> variants(const PipelineKey& key) {
   if (key.textured) base += "_textured";
   // Per pixel, the lights with one shadow view get their looked-up points from the vertex stage:
   // the variant with exactly that many varyings.
-  const uint32_t oneView = key.shadowLights - key.cubeLights;
+  const uint32_t oneView = key.shadowLightCount - key.cubeLightCount;
   if (key.shading != ShadingMode::Gouraud && oneView > 0) base += "_shadows" + std::to_string(oneView);
   return {base + ".vert", base + (key.countFragments ? "_counting.frag" : ".frag")};
 }
@@ -61,13 +63,22 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   desc.vertex = module(vertexName);
   desc.fragment = module(fragmentName);
   desc.layout = layout_;
-  // In the order of the MOTORKA_SPEC_* ids.
-  static_assert(MOTORKA_SPEC_SHADING == 0 && MOTORKA_SPEC_DEFORM == 1 && MOTORKA_SPEC_LIGHTS == 2 &&
-                MOTORKA_SPEC_SHADOW_LIGHTS == 3 && MOTORKA_SPEC_CONE_LIGHTS == 4 && MOTORKA_SPEC_EXEMPT_LIGHTS == 5 &&
-                MOTORKA_SPEC_TWO_SIDED == 6 && MOTORKA_SPEC_DIRECTIONAL_LIGHTS == 7 &&
-                MOTORKA_SPEC_CUBE_LIGHTS == 8);
-  desc.specialization.values = {shadingConstant(key.shading), key.deform ? 1u : 0u, key.lights, key.shadowLights, key.coneLights, key.exemptLights,
-                                key.twoSided ? 1u : 0u, key.directionalLights, key.cubeLights};
+  // Each value at its MOTORKA_SPEC_* id (the shaders' constant_id).
+  constexpr uint32_t kSpecCount =
+      1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
+                    MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
+                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS});
+  std::vector<uint32_t>& spec = desc.specialization.values;
+  spec.assign(kSpecCount, 0u);
+  spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
+  spec[MOTORKA_SPEC_DEFORM] = key.deform ? 1u : 0u;
+  spec[MOTORKA_SPEC_LIGHTS] = key.lights;
+  spec[MOTORKA_SPEC_SHADOW_LIGHTS] = key.shadowLightCount;
+  spec[MOTORKA_SPEC_CONE_LIGHTS] = key.coneLights;
+  spec[MOTORKA_SPEC_EXEMPT_LIGHTS] = key.exemptLights;
+  spec[MOTORKA_SPEC_TWO_SIDED] = key.twoSided ? 1u : 0u;
+  spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
+  spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
   desc.vertexBindings = {vertexBinding()};
   desc.vertexAttributes = vertexAttributes();
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST

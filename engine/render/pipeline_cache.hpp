@@ -28,11 +28,11 @@ struct PipelineKey {
   bool deform = false;      // the vertex stage evaluates the course's flag
   bool twoSided = false;    // an open surface: the normal turns toward the viewer
   bool countFragments = false;
-  uint32_t shadowLights = 0;  // lights 0 .. n-1 look up shadow maps (the others' lookups are compiled out)
+  uint32_t shadowLightCount = 0;  // lights 0 .. n-1 look up shadow maps (the others' lookups are compiled out)
   uint32_t coneLights = 0;    // bit i: light i has the angle test (else it is compiled out)
   uint32_t exemptLights = 0;  // bit i: light i's angle test is "faces the light" on this object (its housing)
   uint32_t directionalLights = 0;  // bit i: light i is directional (its direction is the same everywhere)
-  uint32_t cubeLights = 0;    // of those, lights 0 .. n-1 have a cube of them
+  uint32_t cubeLightCount = 0;    // of those, lights 0 .. n-1 have a cube of them
   uint32_t lights = 0;        // the frame's light count, compiled in as the lighting loops' bound
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   auto operator<=>(const PipelineKey&) const = default;

@@ -398,8 +398,8 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
     frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
   }
-  frame.shadowLights = uint32_t(std::popcount(plan.shadowLightMask));  // lights 0 .. n-1 in this order
-  frame.cubeLights = uint32_t(std::popcount(plan.cubeLightMask));
+  frame.shadowLightCount = uint32_t(std::popcount(plan.shadowLightMask));  // lights 0 .. n-1 in this order
+  frame.cubeLightCount = uint32_t(std::popcount(plan.cubeLightMask));
   frame.shadow = std::move(plan);
   planShadowViews(options);
   ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
@@ -531,12 +531,12 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   key.depthFormat = frame.depthFormat;
   key.countFragments = frame.count;
   key.deform = d.item->wave.has_value();
-  key.shadowLights = frame.shadowLights;
+  key.shadowLightCount = frame.shadowLightCount;
   key.coneLights = frame.coneLights;
   key.exemptLights = d.exemptLights;
   key.twoSided = !d.item->geometry->closed();
   key.directionalLights = frame.directionalLights;
-  key.cubeLights = frame.cubeLights;
+  key.cubeLightCount = frame.cubeLightCount;
   key.lights = frame.lights;
   return key;
 }
@@ -551,6 +551,17 @@ PipelineKey Renderer::Impl::transparentKey(const Draw& d) const {
   PipelineKey key = colorKey(d);
   key.blend = true;
   key.cullBack = false;  // the far side of a transparent solid shows through its near side
+  return key;
+}
+
+PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
+  PipelineKey key;
+  key.pass = Pass::PlanarShadow;
+  key.topology = caster.mesh->topology;
+  key.depthGreater = frame.depthGreater;
+  key.stencil = Stencil::Once;  // each pixel of the receiver darkened once, however many casters cover it
+  key.depthFormat = frame.depthFormat;
+  key.deform = caster.item->wave.has_value();
   return key;
 }
 
@@ -630,14 +641,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
     // The seed's ShadowShader: every caster flattened onto the plane from the light, dark, only
     // where the plane was drawn, each pixel once.
     for (const Draw& d : frame.casters) {
-      PipelineKey key;
-      key.pass = Pass::PlanarShadow;
-      key.topology = d.mesh->topology;
-      key.depthGreater = frame.depthGreater;
-      key.stencil = Stencil::Once;
-      key.depthFormat = frame.depthFormat;
-      key.deform = d.item->wave.has_value();
-      draw(cmd, d, pipelines->get(key), frame.planarClip * d.item->M, bound, boundTexture);
+      draw(cmd, d, pipelines->get(planarShadowKey(d)), frame.planarClip * d.item->M, bound, boundTexture);
       ++stats.planarShadows;
     }
   }

@@ -66,7 +66,7 @@ struct Renderer::Impl {
     std::vector<uint32_t> viewLayer;                // per view: its layer of the maps (drawn views only)
     uint32_t shadowLayers = 0;                      // layers in use: the views drawn
     // The lights are in the shaders' order (cube-mapped, single-view mapped, the rest):
-    uint32_t shadowLights = 0, cubeLights = 0;      // lights 0 .. n-1 have maps / a cube of them
+    uint32_t shadowLightCount = 0, cubeLightCount = 0;      // lights 0 .. n-1 have maps / a cube of them
     uint32_t coneLights = 0, directionalLights = 0; // bit i: light i has the angle test / is directional
     glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
@@ -107,6 +107,7 @@ struct Renderer::Impl {
   PipelineKey opaqueKey(const Draw& d) const;       // colorKey, marking planar shadows' receivers
   PipelineKey transparentKey(const Draw& d) const;  // colorKey, blended, both sides
   PipelineKey shadowDepthKey(const Draw& caster) const;
+  PipelineKey planarShadowKey(const Draw& caster) const;  // flattened onto the receiver, dark, stencilled
   // The pipeline of the frame's first draw (null: it draws nothing).
   VkPipeline firstPipeline();
   // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
