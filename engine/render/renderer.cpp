@@ -116,7 +116,7 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
                         const std::vector<uint32_t>& layers, float viewSize, float allocatedSize) {
   const glm::dvec3 eye(scene.camera.eye);
   const glm::dmat4 fromEye = glm::translate(glm::dmat4(1.0), eye);  // eye-relative back to world
-  if (lights.size() > MOTORKA_MAX_LIGHTS) throw std::invalid_argument("a scene has at most 8 lights");
+  static_assert(kMaxLights == MOTORKA_MAX_LIGHTS, "the scene's light limit is the shaders'");  // checked by Scene::collectDraws
   gi::FrameData f{};
   f.eye = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   f.counts = glm::uvec4(uint32_t(lights.size()), 0, 0, 0);

@@ -1,10 +1,14 @@
 #pragma once
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace motorka {
 
 class Object;
+
+// The most lights a scene has (the shaders' MOTORKA_MAX_LIGHTS; the renderer checks they agree).
+inline constexpr size_t kMaxLights = 8;
 
 // How a light's shadows are made: not at all, by a shadow map (a perspective map for a cone light,
 // six cube faces for a point light), or by the seed's planar projection onto the scene's shadow

@@ -2,7 +2,7 @@
 
 namespace motorka {
 
-void Object::draw(RenderState state, std::vector<DrawItem>& out) const {
+void Object::collectDraws(RenderState state, std::vector<DrawItem>& out) const {
   // Column vectors: world = M_parent * M_own * v; the inverse composes the other way round.
   state.M = state.M * transform.matrix();
   state.Minv = transform.inverse() * state.Minv;
@@ -12,7 +12,7 @@ void Object::draw(RenderState state, std::vector<DrawItem>& out) const {
     out.push_back({geometry, state.M, state.Minv, state.material, state.texture, shading, wave,
                    castsShadow && material.alpha >= 1.0f, planarShadowReceiver, this, name});
   }
-  for (const auto& child : children) child->draw(state, out);
+  for (const auto& child : children) child->collectDraws(state, out);
 }
 
 void Object::animateTree(double t0, double t1) {

@@ -24,11 +24,10 @@ struct FlagWave {
   double phase = 0.0;
 };
 
+// What the walk down the tree carries (the course's RenderState less what the renderer takes from
+// the scene itself: the camera's V, P and eye, the lights).
 struct RenderState {
   glm::dmat4 M{1.0}, Minv{1.0};  // double: see Transform
-  glm::mat4 V{1.0f}, P{1.0f};
-  glm::vec3 eye{0.0f};
-  const std::vector<Light>* lights = nullptr;  // the scene's lights as given (mounted ones unplaced)
   Material material;
   std::shared_ptr<const Texture> texture;
 };
@@ -67,8 +66,9 @@ class Object {
   // Advance the object's own animation from time t0 to t1 (seconds); children animate themselves.
   virtual void animate(double /*t0*/, double /*t1*/) {}
 
-  // Composes this object's transform into `state` and appends itself and its children to `out`.
-  void draw(RenderState state, std::vector<DrawItem>& out) const;
+  // Composes this object's transform into `state` and appends itself and its children to `out`
+  // (the course's Draw(RenderState), which draws as it goes; the renderer draws the list later).
+  void collectDraws(RenderState state, std::vector<DrawItem>& out) const;
   void animateTree(double t0, double t1);
   template <class F>
   void forEach(F&& f) {

@@ -1,5 +1,7 @@
 #include "scene/scene.hpp"
 
+#include <string>
+
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <stdexcept>
@@ -31,14 +33,10 @@ Object* findIn(Object& node, const std::string& name) {
 }  // namespace
 
 std::vector<DrawItem> Scene::collectDraws() const {
-  if (lights.size() > 8) throw std::invalid_argument("a scene has at most 8 lights");
+  if (lights.size() > kMaxLights) throw std::invalid_argument("a scene has at most " + std::to_string(kMaxLights) + " lights");
   RenderState state;
-  state.V = camera.view();
-  state.P = camera.projection();
-  state.eye = camera.eye;
-  state.lights = &lights;
   std::vector<DrawItem> draws;
-  for (const auto& object : objects) object->draw(state, draws);
+  for (const auto& object : objects) object->collectDraws(state, draws);
   return draws;
 }
 

@@ -28,7 +28,7 @@ class GltfError : public std::runtime_error {
   explicit GltfError(const std::string& what) : std::runtime_error(oneLine(what)) {}
 };
 
-inline constexpr size_t kMaxLightsInGltf = 8;  // as many as a scene has (scene_description.hpp)
+inline constexpr size_t kMaxLightsInGltf = kMaxLights;  // as many as a scene has (scene/light.hpp)
 
 struct GltfContent {
   std::vector<std::unique_ptr<Object>> roots;  // the default scene's root nodes

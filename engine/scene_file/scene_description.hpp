@@ -139,7 +139,7 @@ struct SceneDescription {
   bool operator==(const SceneDescription&) const = default;
 };
 
-inline constexpr size_t kMaxLights = 8;
+using motorka::kMaxLights;  // scene/light.hpp
 
 const char* surfaceName(SurfaceKind kind);
 const char* shadingName(ShadingMode mode);

@@ -533,7 +533,7 @@ SceneDescription Reader::scene() {
   for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(objectNode(objects[i], childPath("objects", i), s));
   if (const json* v = find(root, "lights")) {
     if (!v->is_array()) fail("lights", "expected a list of lights, got " + typeName(*v));
-    if (v->size() > kMaxLights) fail(childPath("lights", kMaxLights), "more than 8 lights (the shaders take at most 8)");
+    if (v->size() > kMaxLights) fail(childPath("lights", kMaxLights), "more than " + std::to_string(kMaxLights) + " lights (the shaders take at most " + std::to_string(kMaxLights) + ")");
     std::vector<std::string> names;
     for (const auto& [name, where] : names_) names.push_back(name);
     for (size_t i = 0; i < v->size(); ++i) {
