@@ -7,7 +7,7 @@
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/adaptive_tessellation.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_source.hpp"
 
 #include <algorithm>

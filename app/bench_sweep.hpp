@@ -4,7 +4,7 @@
 // the CPU ray-cast reference of the same frame.
 #include "bench/statistics.hpp"
 #include "options.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene/scene.hpp"
 
 #include <filesystem>

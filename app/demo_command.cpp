@@ -11,8 +11,8 @@
 #include "render/presenter.hpp"
 #include "scene/adaptive_tessellation.hpp"
 #include "render/renderer.hpp"
-#include "scene/gallery_scene.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_file/scene_reader.hpp"
 #include "scene_source.hpp"
 

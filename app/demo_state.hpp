@@ -1,7 +1,7 @@
 #pragma once
 // What the user changes while the demo runs: by keys, the mouse, or the overlay's controls.
 #include "scene/light.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene/shading_model.hpp"
 
 #include <optional>

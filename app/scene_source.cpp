@@ -1,6 +1,6 @@
 #include "scene_source.hpp"
 
-#include "scene/gallery_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"
 

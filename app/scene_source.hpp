@@ -1,7 +1,7 @@
 #pragma once
 // Which scene a command draws: a built-in one by name (luxo, gallery, slice) or a scene file
 // (docs/scenes.md), with the command line's overrides applied.
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene/scene.hpp"
 #include "scene_file/scene_description.hpp"
 

@@ -45,8 +45,6 @@ add_library(motorka_scene STATIC
   scene/object.cpp
   scene/scene.cpp
   scene/slice_scene.cpp
-  scene/luxo_scene.cpp
-  scene/gallery_scene.cpp
   scene/shadow_views.cpp
   scene/shadow_resolution.cpp
   scene/adaptive_tessellation.cpp
@@ -54,6 +52,8 @@ add_library(motorka_scene STATIC
   scene/animated_object.cpp
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
+  scene_file/luxo_scene.cpp
+  scene_file/gallery_scene.cpp
   ${MOTORKA_GLTF_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp)
 target_include_directories(motorka_scene PUBLIC ${MOTORKA_ENGINE_INCLUDES})

@@ -1,6 +1,6 @@
 // The adaptive tessellation's formulas: the smallest N that keeps the error under the target.
 #include "scene/adaptive_tessellation.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include "reference/ray_caster.hpp"
 #include "reference/surface_refinement.hpp"
 #include "reference/traced_scene.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"

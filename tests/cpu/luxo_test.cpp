@@ -1,6 +1,6 @@
 // LuxoGrandpa's hierarchy: the lamp's focus and axis, its angle test, and its determinism.
 #include "geometry/surfaces.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>

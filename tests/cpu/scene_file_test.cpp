@@ -2,8 +2,8 @@
 // the scenes in scenes/, and what the built scene holds (tracks, mounts, shared meshes).
 #include "geometry/polygon_mesh.hpp"
 #include "scene/animated_object.hpp"
-#include "scene/gallery_scene.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_file/builtin_scenes.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"

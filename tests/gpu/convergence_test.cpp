@@ -1,6 +1,6 @@
 // Phong at a growing tessellation converges to the ray-cast reference of LuxoGrandpa (exact
 // surfaces, exact shadows): the share of pixels off by more than 5/255 falls as N grows.
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/reference_check.hpp"
 

@@ -1,7 +1,7 @@
 // The flag waved by the vertex stage equals the flag tessellated on the CPU at the same phase:
 // the GLSL equation and Flag::eval agree.
 #include "geometry/surfaces.hpp"
-#include "scene/gallery_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace motorka::test {

@@ -4,8 +4,8 @@
 // reference traces the very triangles the GPU draws and only silhouette pixels can differ.
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
-#include "scene/gallery_scene.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "support/gpu_fixture.hpp"

@@ -3,7 +3,7 @@
 // texture sampling.
 #include "geometry/surfaces.hpp"
 #include "reference/ray_caster.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
 
 #include <cmath>

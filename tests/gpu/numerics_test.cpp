@@ -5,7 +5,7 @@
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "render/gpu_mesh.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/reference_check.hpp"
 

@@ -1,7 +1,7 @@
 // Scene files on the device: the file and the built-in LuxoGrandpa give the same pixels, the
 // orrery (a scene no C++ knows) renders validation-clean and moves, and a scene builds only the
 // passes it needs.
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"
 #include "support/gpu_fixture.hpp"

@@ -2,7 +2,7 @@
 // in turn) with the validation layer on. Resident memory and live Vulkan objects must not grow,
 // and the layer must report nothing, leaked objects at device destruction included.
 #include "gpu/unique.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "support/gpu_fixture.hpp"
 
 #include <cstdio>

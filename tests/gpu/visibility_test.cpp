@@ -1,7 +1,7 @@
 // Visibility and blending: culling, the depth modes, and the blended pass against the analytic
 // composite of overlapping transparent quads.
 #include "gpu/scene_builders.hpp"
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 #include "reference/ray_caster.hpp"
 #include "support/gpu_fixture.hpp"
 

@@ -1,4 +1,4 @@
-#include "scene/gallery_scene.hpp"
+#include "scene_file/gallery_scene.hpp"
 
 #include "geometry/polygon_mesh.hpp"
 #include "geometry/surfaces.hpp"

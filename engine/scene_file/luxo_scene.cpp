@@ -1,4 +1,4 @@
-#include "scene/luxo_scene.hpp"
+#include "scene_file/luxo_scene.hpp"
 
 #include "scene_file/builtin_scenes.hpp"
 #include "scene_file/scene_builder.hpp"
