@@ -133,62 +133,11 @@ void onScroll(GLFWwindow* window, double, double dy) {
   s.zoom = std::clamp(s.zoom * std::pow(0.9, dy), 0.2, 5.0);
 }
 
-// The scene the demo shows. A scene file is watched: when it changes on disk it is read again; a
-// bad version leaves the last good scene on screen and its error in the title bar and on stderr.
-struct SceneSource {
-  std::string name;
-  bool file = false;
-  scenefile::SceneDescription description;  // the last good read of the file
-  std::filesystem::file_time_type modified{};
-  uintmax_t bytes = 0;
-  std::string error;  // the last reload's error; empty once a reload succeeds
-  std::chrono::steady_clock::time_point lastCheck{};
-
-  SceneRequest request(const DemoState& s) const {
-    SceneRequest r;
-    r.scene = name;
-    if (s.tessellationChosen || !file) r.tessellation = s.tessellation;
-    r.shadows = file ? s.shadows : std::optional(s.shadows.value_or(ShadowTechnique::Map));
-    if (name == "luxo") r.lampShadow = s.lampShadow, r.glass = s.glass;
-    return r;
-  }
-  Scene build(const DemoState& s) const {
-    Scene scene = file ? makeScene(request(s), description, name) : makeScene(request(s));
-    if (s.targetError) {
-      for (auto& root : scene.objects) root->forEach([&](Object& o) { if (o.geometry) o.targetError = *s.targetError; });
-    }
-    return scene;
-  }
-
-  // Reads the file again when its time or size changed (checked at most four times a second).
-  // Returns true when a new description was read and built into `scene`.
-  bool reloadIfChanged(const DemoState& s, Scene& scene) {
-    auto now = std::chrono::steady_clock::now();
-    if (!file || now - lastCheck < std::chrono::milliseconds(250)) return false;
-    lastCheck = now;
-    std::error_code ec;
-    auto time = std::filesystem::last_write_time(name, ec);
-    uintmax_t size = ec ? 0 : std::filesystem::file_size(name, ec);
-    if (ec || (time == modified && size == bytes)) return false;
-    modified = time;
-    bytes = size;
-    try {
-      scenefile::SceneDescription next = scenefile::readSceneFile(name);
-      SceneRequest r = request(s);
-      Scene built = makeScene(r, next, name);
-      description = std::move(next);
-      scene = std::move(built);
-      error.clear();
-      std::printf("motorka: reloaded %s\n", name.c_str());
-      std::fflush(stdout);
-      return true;
-    } catch (const std::exception& e) {
-      error = e.what();
-      std::fprintf(stderr, "%s (keeping the last good scene)\n", error.c_str());
-      return false;
-    }
-  }
-};
+// What the demo's keys and options ask of the scene it rebuilds.
+SceneChoices choices(const DemoState& s) {
+  return {s.tessellationChosen ? std::optional(s.tessellation) : std::nullopt, s.tessellation, s.shadows, s.lampShadow, s.glass,
+          s.targetError};
+}
 
 // The scene at time t seen through the user's orbit changes.
 void pose(Scene& scene, const std::optional<CameraOrbit>& base, const DemoState& s, bool file, double t) {
@@ -282,7 +231,7 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
     if (state.split.size() < 2) throw std::invalid_argument("--split needs two or three modes, e.g. gouraud,phong");
   }
   checkSceneName(options.scene);
-  SceneSource source;
+  WatchedScene source;
   source.name = options.scene;
   source.file = !isBuiltinScene(options.scene);
   if (source.file) {
@@ -343,12 +292,12 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
       continue;
     }
     if (state.rebuild) {
-      scene = source.build(state);
+      scene = source.build(choices(state));
       baseOrbit = scene.orbit;
       renderer.releaseUnused();
       state.rebuild = false;
       if (global.verbose) std::fprintf(stderr, "motorka: scene %s built\n", source.name.c_str());
-    } else if (source.reloadIfChanged(state, scene)) {
+    } else if (source.reloadIfChanged(choices(state), scene)) {
       baseOrbit = scene.orbit;
       renderer.releaseUnused();
     }
@@ -368,7 +317,7 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
       } else if (!errorJob.running()) {
         // The frame as the window shows it, drawn headless, and the same scene posed anew for the
         // ray caster's thread (the demo goes on animating its own).
-        Scene posed = source.build(state);
+        Scene posed = source.build(choices(state));
         pose(posed, posed.orbit, state, source.file, t);
         posed.camera.aspect = scene.camera.aspect;
         if (state.targetError) applyTargetErrors(posed, uint32_t(fbh));

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.footer("Environment: MOTORKA_DEVICE=NAME forces a device, MOTORKA_VALIDATION=1 enables validation.\n"
              "Run 'motorka SUBCOMMAND --help' for a subcommand's options.");
 
-  RenderOptions render;
+  RenderCommandOptions render;
   addRenderCommand(app, render);
   DemoOptions demo;
   addDemoCommand(app, demo);

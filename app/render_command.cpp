@@ -34,7 +34,7 @@ ShadowTechnique parseShadows(const std::string& text) {
 
 }  // namespace
 
-void addRenderCommand(CLI::App& app, RenderOptions& options) {
+void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
   CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
   render->add_option("--scene", options.scene,
                      "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ), slice (a sphere over a plane) "
@@ -89,7 +89,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& options) {
                      "sequence over machines (README: GNU parallel, Slurm)");
 }
 
-int runRender(const GlobalOptions& global, const RenderOptions& options) {
+int runRender(const GlobalOptions& global, const RenderCommandOptions& options) {
   // Check every input before touching the device.
   Size size = parseSize(options.size);
   ShadingMode shading = parseShading(options.shading);

@@ -7,7 +7,7 @@
 
 namespace motorka::app {
 
-struct RenderOptions {
+struct RenderCommandOptions {
   std::string scene = "luxo";
   std::string out;               // default: <scene>.png, or <scene>_%04d.png for --frames
   std::string size = "600x600";  // the course's default window
@@ -30,7 +30,7 @@ struct RenderOptions {
   double fps = 30.0;
 };
 
-void addRenderCommand(CLI::App& app, RenderOptions& options);
-int runRender(const GlobalOptions& global, const RenderOptions& options);
+void addRenderCommand(CLI::App& app, RenderCommandOptions& options);
+int runRender(const GlobalOptions& global, const RenderCommandOptions& options);
 
 }  // namespace motorka::app

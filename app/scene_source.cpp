@@ -4,6 +4,7 @@
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -55,6 +56,49 @@ Scene makeScene(const SceneRequest& r) {
   if (r.scene == "gallery") return makeGalleryScene({n, 0.0, r.mesh, r.texture});
   if (r.scene == "slice") return makeSliceScene(n);
   return makeScene(r, scenefile::readSceneFile(r.scene), r.scene);
+}
+
+SceneRequest WatchedScene::request(const SceneChoices& c) const {
+  SceneRequest r;
+  r.scene = name;
+  if (c.tessellation || !file) r.tessellation = c.tessellation.value_or(c.builtinTessellation);
+  r.shadows = file ? c.shadows : std::optional(c.shadows.value_or(ShadowTechnique::Map));
+  if (name == "luxo") r.lampShadow = c.lampShadow, r.glass = c.glass;
+  return r;
+}
+
+Scene WatchedScene::build(const SceneChoices& c) const {
+  Scene scene = file ? makeScene(request(c), description, name) : makeScene(request(c));
+  if (c.targetError) {
+    for (auto& root : scene.objects) root->forEach([&](Object& o) { if (o.geometry) o.targetError = *c.targetError; });
+  }
+  return scene;
+}
+
+bool WatchedScene::reloadIfChanged(const SceneChoices& c, Scene& scene) {
+  auto now = std::chrono::steady_clock::now();
+  if (!file || now - lastCheck < std::chrono::milliseconds(250)) return false;
+  lastCheck = now;
+  std::error_code ec;
+  auto time = std::filesystem::last_write_time(name, ec);
+  uintmax_t size = ec ? 0 : std::filesystem::file_size(name, ec);
+  if (ec || (time == modified && size == bytes)) return false;
+  modified = time;
+  bytes = size;
+  try {
+    scenefile::SceneDescription next = scenefile::readSceneFile(name);
+    Scene built = makeScene(request(c), next, name);
+    description = std::move(next);
+    scene = std::move(built);
+    error.clear();
+    std::printf("motorka: reloaded %s\n", name.c_str());
+    std::fflush(stdout);
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    std::fprintf(stderr, "%s (keeping the last good scene)\n", error.c_str());
+    return false;
+  }
 }
 
 }  // namespace motorka::app
