@@ -66,7 +66,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
   render->add_flag("--glass", options.glass, "luxo: add a translucent glass pane (blended pass)");
   render->add_option("--shadow-density", options.shadowDensity,
                      "Shadow map texels per screen pixel, along a line, where the casters' shadows fall (more: closer to the "
-                     "exact shadow, slower; the README's rule, floor 384 and cap 1024 texels)")
+                     "exact shadow, slower; the rule of docs/shadows.md, floor 384 and cap 1024 texels)")
       ->check(CLI::Range(0.0625, 16.0))
       ->capture_default_str();
   render->add_option("--shadow-map-size", options.shadowMapSize,
@@ -86,7 +86,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
                      "magma colour map (black: no visible difference, pale yellow: the largest); prints the mean FLIP");
   render->add_option("--shard", options.shard,
                      "With --frames: render only part K of N (K/N; N consecutive blocks of the range), to spread a "
-                     "sequence over machines (README: GNU parallel, Slurm)");
+                     "sequence over machines (docs/many-machines.md: GNU parallel, Slurm)");
 }
 
 int runRender(const GlobalOptions& global, const RenderCommandOptions& options) {

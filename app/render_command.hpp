@@ -23,7 +23,7 @@ struct RenderCommandOptions {
   bool glass = false;
   bool shadingGiven = false, tessellationGiven = false, shadowsGiven = false;  // on the command line
   int tessellation = 32;
-  double shadowDensity = 1.0;  // shadow texels per screen pixel along a line (the README's rule)
+  double shadowDensity = 1.0;  // shadow texels per screen pixel along a line (docs/shadows.md's rule)
   int shadowMapSize = 0;       // texels per side of every shadow view; 0: by the rule
   bool fullCasters = false;    // casters keep their whole tessellation in the depth pass
   double time = 0.0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs spread over machines, here over local cores with GNU parallel as the README's recipe does:
+# Runs spread over machines, here over local cores with GNU parallel as docs/many-machines.md's recipe does:
 # a sequence in three shards is every frame once and the same frames as one run; a sweep in three
 # shards, merged, has exactly the unsharded run's configurations in its order, plots included;
 # and merging what is not one plan's shards, each once, is one line and a non-zero exit.
