@@ -331,13 +331,25 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   if (width == 0 || height == 0) throw std::invalid_argument("image size must be at least 1x1");
   Slot& slot = frames[slotIndex];
   frame = {};
-  frame.slot = slotIndex;
   frame.items = scene.collectDraws();
   std::vector<Light> lights = scene.resolveLights();
   checkFinite(scene, lights, frame.items);
   ShadowPlan plan = planShadows(scene, lights, MOTORKA_MAX_SHADOW_VIEWS);
-  frame.planar = plan.planar.has_value();
-  frame.lights = uint32_t(lights.size());
+  setUpFrame(scene, width, height, options, slotIndex, plan.planar.has_value(), uint32_t(lights.size()));
+  collectFrameDraws(scene, lights);
+  if (plan.planar) frame.planarClip = cameraClipFromWorld(scene.camera) * glm::dmat4(*plan.planar);
+  orderLights(plan, lights);
+  frame.shadow = std::move(plan);
+  planShadowViews(options);
+  bindShadowMaps(slot);
+  upload(scene, lights, slot);
+}
+
+void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options,
+                                uint32_t slotIndex, bool planar, uint32_t lightCount) {
+  frame.slot = slotIndex;
+  frame.planar = planar;
+  frame.lights = lightCount;
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
   frame.height = height;
@@ -357,9 +369,11 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     timestampPeriodNs = ctx.properties().limits.timestampPeriod;
   }
   ensureTarget(width, height, frame.depthFormat);
-  reserveObjects(slot, frame.items.size());
+  reserveObjects(frames[slotIndex], frame.items.size());
+}
 
-  // Opaque objects in tree order; transparent ones back to front by the view depth of their origin.
+void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Light>& lights) {
+  // Opaque objects in tree order; transparent ones back to front (sorted in upload()).
   const glm::dmat4 cameraClip = cameraClipFromWorld(scene.camera);
   glm::vec3 ambientLight(0.0f);  // the ambient term is the same at every point: summed once here
   for (const Light& l : lights) ambientLight += l.La;
@@ -371,7 +385,9 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
     (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
   }
-  if (plan.planar) frame.planarClip = cameraClip * glm::dmat4(*plan.planar);
+}
+
+void Renderer::Impl::orderLights(ShadowPlan& plan, std::vector<Light>& lights) {
   if (plan.cubeLightMask != 0) {
     std::vector<glm::dvec3> corners;
     for (const Draw& d : frame.casters) {
@@ -386,11 +402,9 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   // The lights in the shaders' order, and the masks that name them by index with them.
   const std::vector<uint32_t> order = shaderLightOrder(plan);
   plan = reorder(plan, order);
-  {
-    std::vector<Light> ordered;
-    for (uint32_t i : order) ordered.push_back(lights[i]);
-    lights = std::move(ordered);
-  }
+  std::vector<Light> ordered;
+  for (uint32_t i : order) ordered.push_back(lights[i]);
+  lights = std::move(ordered);
   for (std::vector<Draw>* list : {&frame.opaque, &frame.transparent, &frame.casters}) {
     for (Draw& d : *list) d.exemptLights = reorderMask(d.exemptLights, order);
   }
@@ -400,17 +414,20 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   frame.shadowLightCount = uint32_t(std::popcount(plan.shadowLightMask));  // lights 0 .. n-1 in this order
   frame.cubeLightCount = uint32_t(std::popcount(plan.cubeLightMask));
-  frame.shadow = std::move(plan);
-  planShadowViews(options);
+}
+
+void Renderer::Impl::bindShadowMaps(Slot& slot) {
   ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
-  const bool mapped = frame.shadowLayers > 0;
-  const ShadowMaps& maps = mapped ? *shadowMaps : *shadowStandIn;
+  const ShadowMaps& maps = frame.shadowLayers > 0 ? *shadowMaps : *shadowStandIn;
   if (slot.boundShadows != &maps || slot.shadowGeneration != shadowGeneration) {
     gpu::writeImageDescriptor(ctx, slot.shadowSet, 0, maps.arrayView(), maps.sampler());
     slot.boundShadows = &maps;
     slot.shadowGeneration = shadowGeneration;
   }
+}
 
+void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights, Slot& slot) {
+  const bool mapped = frame.shadowLayers > 0;
   gi::FrameData data = frameData(scene, lights, frame.shadow, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
                                  float(mapped ? shadowMaps->size() : 1u));
   std::memcpy(slot.frameBuffer.mapped, &data, sizeof data);

@@ -81,8 +81,21 @@ struct Renderer::Impl {
   ~Impl();
 
   // Host work for a frame: draw lists, uploads on first use, the slot's buffers. The slot's
-  // previous frame must have finished.
+  // previous frame must have finished. Its steps, in order:
   void prepare(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options, uint32_t slot);
+  // The frame's settings, the timestamp pool on first use, the target and the slot's object buffer.
+  void setUpFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options, uint32_t slot,
+                  bool planar, uint32_t lightCount);
+  // The opaque, transparent and caster draws (meshes and textures uploaded on first use).
+  void collectFrameDraws(const Scene& scene, const std::vector<Light>& lights);
+  // Point lights narrowed to one view where their casters fit, then the lights and the plan in the
+  // shaders' order (the draws' housing masks renamed with them).
+  void orderLights(ShadowPlan& plan, std::vector<Light>& lights);
+  // The shadow maps the views need (or the stand-in) bound in the slot's set.
+  void bindShadowMaps(Slot& slot);
+  // The frame's and objects' data into the slot's buffers, the transparent draws sorted back to
+  // front, the counters cleared, the frame's statistics begun.
+  void upload(const Scene& scene, const std::vector<Light>& lights, Slot& slot);
   // Records the prepared frame into the offscreen target (and, with readback, copies it out).
   // `beforeReadback` records more over the finished colour target (the demo's overlay).
   void record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback = {});
