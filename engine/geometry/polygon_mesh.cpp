@@ -103,6 +103,39 @@ void checkNumbers(const std::string& text, const std::string& name) {
   }
 }
 
+// Smooth normals where the file gave none: sum the face normals at each position, weighted by
+// the face's angle there (independent of how polygons were split into triangles), so vertices
+// that differ only in texture coordinate still get one normal.
+void fillMissingNormals(MeshData& mesh, const std::vector<int>& positionOf, size_t positionCount) {
+  bool anyMissing = false;
+  for (const Vertex& v : mesh.vertices) anyMissing |= v.normal == glm::vec3(0);
+  if (!anyMissing) return;
+  std::vector<glm::vec3> sum(positionCount, glm::vec3(0));
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const Vertex& a = mesh.vertices[mesh.indices[t]];
+    const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+    const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+    glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
+    float area = glm::length(face);
+    if (!(area > 0)) continue;
+    const glm::vec3* corners[3] = {&a.position, &b.position, &c.position};
+    for (size_t k = 0; k < 3; ++k) {
+      glm::vec3 e1 = *corners[(k + 1) % 3] - *corners[k], e2 = *corners[(k + 2) % 3] - *corners[k];
+      float l1 = glm::length(e1), l2 = glm::length(e2);
+      if (!(l1 > 0 && l2 > 0)) continue;
+      float angle = std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
+      sum[size_t(positionOf[mesh.indices[t + k]])] += face / area * angle;
+    }
+  }
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    Vertex& v = mesh.vertices[i];
+    if (v.normal != glm::vec3(0)) continue;
+    glm::vec3 n = sum[size_t(positionOf[i])];
+    float length = glm::length(n);
+    v.normal = length > 0 ? n / length : glm::vec3(0, 0, 1);  // an isolated degenerate face
+  }
+}
+
 MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (float x : attrib.vertices) {
@@ -155,37 +188,7 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
   }
   if (mesh.indices.empty()) throw std::runtime_error(name + ": no faces");
 
-  // Smooth normals where the file gave none: sum the face normals at each position, weighted by
-  // the face's angle there (independent of how polygons were split into triangles), so vertices
-  // that differ only in texture coordinate still get one normal.
-  bool anyMissing = false;
-  for (const Vertex& v : mesh.vertices) anyMissing |= v.normal == glm::vec3(0);
-  if (anyMissing) {
-    std::vector<glm::vec3> sum(attrib.vertices.size() / 3, glm::vec3(0));
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      const Vertex& a = mesh.vertices[mesh.indices[t]];
-      const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
-      const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
-      glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-      float area = glm::length(face);
-      if (!(area > 0)) continue;
-      const glm::vec3* corners[3] = {&a.position, &b.position, &c.position};
-      for (size_t k = 0; k < 3; ++k) {
-        glm::vec3 e1 = *corners[(k + 1) % 3] - *corners[k], e2 = *corners[(k + 2) % 3] - *corners[k];
-        float l1 = glm::length(e1), l2 = glm::length(e2);
-        if (!(l1 > 0 && l2 > 0)) continue;
-        float angle = std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0f, 1.0f));
-        sum[size_t(positionOf[mesh.indices[t + k]])] += face / area * angle;
-      }
-    }
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-      Vertex& v = mesh.vertices[i];
-      if (v.normal != glm::vec3(0)) continue;
-      glm::vec3 n = sum[size_t(positionOf[i])];
-      float length = glm::length(n);
-      v.normal = length > 0 ? n / length : glm::vec3(0, 0, 1);  // an isolated degenerate face
-    }
-  }
+  fillMissingNormals(mesh, positionOf, attrib.vertices.size() / 3);
   return mesh;
 }
 

@@ -32,6 +32,50 @@ UniqueShaderModule createShaderModule(const Context& ctx, std::string_view embed
   return UniqueShaderModule(ctx.device(), handle);
 }
 
+namespace {
+
+VkPipelineRasterizationStateCreateInfo rasterState(const GraphicsPipelineDesc& desc) {
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.cullMode;
+  raster.frontFace = desc.frontFace;
+  raster.depthBiasEnable = (desc.depthBiasConstant != 0.0f || desc.depthBiasSlope != 0.0f) ? VK_TRUE : VK_FALSE;
+  raster.depthBiasConstantFactor = desc.depthBiasConstant;
+  raster.depthBiasSlopeFactor = desc.depthBiasSlope;
+  raster.lineWidth = 1.0f;
+  return raster;
+}
+
+VkPipelineDepthStencilStateCreateInfo depthStencilState(const GraphicsPipelineDesc& desc) {
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = desc.depthCompare;
+  depth.stencilTestEnable = desc.stencilTest ? VK_TRUE : VK_FALSE;
+  depth.front = depth.back = desc.stencil;
+  return depth;
+}
+
+// Straight (not premultiplied) alpha over: transparent objects, drawn back to front, and planar shadows
+// darken what lies beneath them.
+VkPipelineColorBlendAttachmentState blendAttachment(const GraphicsPipelineDesc& desc) {
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                         VK_COLOR_COMPONENT_A_BIT;
+  if (desc.alphaBlend) {
+    blend.blendEnable = VK_TRUE;
+    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.colorBlendOp = VK_BLEND_OP_ADD;
+    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  return blend;
+}
+
+}  // namespace
+
 UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipelineDesc& desc, VkPipelineCache cache) {
   std::vector<VkSpecializationMapEntry> entries;
   for (uint32_t i = 0; i < desc.specialization.values.size(); ++i) {
@@ -67,37 +111,14 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipeline
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
 
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = desc.cullMode;
-  raster.frontFace = desc.frontFace;
-  raster.depthBiasEnable = (desc.depthBiasConstant != 0.0f || desc.depthBiasSlope != 0.0f) ? VK_TRUE : VK_FALSE;
-  raster.depthBiasConstantFactor = desc.depthBiasConstant;
-  raster.depthBiasSlopeFactor = desc.depthBiasSlope;
-  raster.lineWidth = 1.0f;
+  const VkPipelineRasterizationStateCreateInfo raster = rasterState(desc);
 
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
 
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
-  depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
-  depth.depthCompareOp = desc.depthCompare;
-  depth.stencilTestEnable = desc.stencilTest ? VK_TRUE : VK_FALSE;
-  depth.front = depth.back = desc.stencil;
+  const VkPipelineDepthStencilStateCreateInfo depth = depthStencilState(desc);
 
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                         VK_COLOR_COMPONENT_A_BIT;
-  if (desc.alphaBlend) {
-    blend.blendEnable = VK_TRUE;
-    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.colorBlendOp = VK_BLEND_OP_ADD;
-    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
+  const VkPipelineColorBlendAttachmentState blend = blendAttachment(desc);
   const bool hasColor = desc.colorFormat != VK_FORMAT_UNDEFINED;
   VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   colorBlend.attachmentCount = hasColor ? 1 : 0;
