@@ -100,6 +100,8 @@ target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_sh
 add_library(motorka_render STATIC
   render/gpu_mesh.cpp
   render/renderer.cpp
+  render/frame_recording.cpp
+  render/frame_shadows.cpp
   render/pipeline_cache.cpp
   render/shadow_maps.cpp
   render/shadow_plan.cpp

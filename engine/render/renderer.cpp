@@ -2,7 +2,6 @@
 
 #include "render/renderer_impl.hpp"
 
-#include "gpu/barriers.hpp"
 #include "gpu/context.hpp"
 #include "gpu/descriptors.hpp"
 #include "gpu/error.hpp"
@@ -12,10 +11,8 @@
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
 #include "render/shadow_maps.hpp"
-#include "scene/shadow_views.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -209,23 +206,6 @@ const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geome
   return it->second.second;
 }
 
-const CasterLevel* Renderer::Impl::casterLevel(const Draw& caster, const glm::dmat4& view, uint32_t size) {
-  // A wave moves the vertices in the vertex stage: the grid's straight lines are not straight there.
-  if (caster.item->wave.has_value()) return nullptr;
-  GpuMesh& gpuMesh = meshes.at(caster.item->geometry.get()).second;
-  makeCasterLevels(ctx, gpuMesh, *caster.item->geometry);
-  size_t best = gpuMesh.casterLevels.size();
-  for (size_t l = 0; l < gpuMesh.casterLevels.size(); ++l) {
-    const GridLevel& level = gpuMesh.casterLevels[l].level;
-    if ((best == gpuMesh.casterLevels.size() || level.triangles < gpuMesh.casterLevels[best].level.triangles) &&
-        deviationInTexels(view, caster.item->M, caster.bounds, level.deviation, level.distance, size) <=
-            kCasterDeviationTexels) {
-      best = l;
-    }
-  }
-  return best < gpuMesh.casterLevels.size() ? &gpuMesh.casterLevels[best] : nullptr;
-}
-
 void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat) {
   const auto& limits = ctx.properties().limits;
   if (width > limits.maxImageDimension2D || height > limits.maxImageDimension2D) {
@@ -241,17 +221,6 @@ void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat dept
   target.emplace(ctx, VkExtent2D{width, height}, depthFormat);
 }
 
-void Renderer::Impl::ensureShadowMaps(uint32_t views, uint32_t size) {
-  // The maps grow and never shrink: a frame draws into the first size x size texels of each layer,
-  // so an animation or a resized window does not reallocate them frame after frame.
-  if (views == 0 || (shadowMaps && shadowMaps->layers() >= views && shadowMaps->size() >= size)) return;
-  if (shadowMaps) views = std::max(views, shadowMaps->layers()), size = std::max(size, shadowMaps->size());
-  vkDeviceWaitIdle(ctx.device());  // a frame in flight may still sample the old maps
-  shadowMaps.reset();
-  shadowMaps.emplace(ctx, size, views);
-  ++shadowGeneration;
-}
-
 void Renderer::Impl::reserveObjects(Slot& slot, size_t count) {
   if (count <= slot.objectCapacity && slot.objectBuffer.get()) return;
   slot.objectCapacity = std::max<size_t>(count, 16);
@@ -259,71 +228,6 @@ void Renderer::Impl::reserveObjects(Slot& slot, size_t count) {
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "object data");
   gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                              slot.objectBuffer.get());
-}
-
-void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip,
-                          VkPipeline& bound, VkDescriptorSet& boundTexture, const CasterLevel* level) {
-  if (pipeline != bound) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    bound = pipeline;
-  }
-  if (d.texture != boundTexture) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_TEXTURE, 1,
-                            &d.texture, 0, nullptr);
-    boundTexture = d.texture;
-  }
-  gi::PushData push = d.push;
-  push.clip = glm::mat4(clip);
-  vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
-  VkDeviceSize offset = 0;
-  VkBuffer vb = d.mesh->vertices.get();
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-  vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
-  ++stats.drawCalls;
-  stats.triangles += level ? level->level.triangles : d.mesh->triangleCount;
-}
-
-namespace {
-
-void setViewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
-  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-  VkRect2D scissor{{0, 0}, {width, height}};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
-
-}  // namespace
-
-void Renderer::Impl::recordShadowPass(VkCommandBuffer cmd) {
-  shadowMaps->beginWriting(cmd);
-  VkPipeline bound = VK_NULL_HANDLE;
-  VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (uint32_t view = 0; view < frame.shadow.views.size(); ++view) {
-    if (frame.viewCasters[view].empty()) continue;  // skipped: the lookups take it as lit
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadowMaps->layerView(frame.viewLayer[view]);
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: far
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {frame.shadowSize, frame.shadowSize}};
-    rendering.layerCount = 1;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
-    setViewport(cmd, frame.shadowSize, frame.shadowSize);
-    for (size_t k = 0; k < frame.viewCasters[view].size(); ++k) {
-      const Draw& d = frame.casters[frame.viewCasters[view][k]];
-      const CasterLevel* level = frame.viewCasterLevels[view][k];
-      draw(cmd, d, pipelines->get(shadowDepthKey(d)), frame.shadow.views[view] * d.item->M, bound, boundTexture, level);
-      ++stats.shadowDraws;
-      stats.shadowTriangles += level ? level->level.triangles : d.mesh->triangleCount;
-    }
-    vkCmdEndRendering(cmd);
-    ++stats.shadowViews;
-  }
-  shadowMaps->beginReading(cmd);
 }
 
 void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options,
@@ -387,45 +291,6 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   }
 }
 
-void Renderer::Impl::orderLights(ShadowPlan& plan, std::vector<Light>& lights) {
-  if (plan.cubeLightMask != 0) {
-    std::vector<glm::dvec3> corners;
-    for (const Draw& d : frame.casters) {
-      for (int k = 0; k < 8; ++k) {
-        glm::dvec3 p((k & 1) ? d.bounds.hi.x : d.bounds.lo.x, (k & 2) ? d.bounds.hi.y : d.bounds.lo.y,
-                     (k & 4) ? d.bounds.hi.z : d.bounds.lo.z);
-        corners.push_back(glm::dvec3(d.item->M * glm::dvec4(p, 1.0)));
-      }
-    }
-    encloseCasters(plan, lights, corners);
-  }
-  // The lights in the shaders' order, and the masks that name them by index with them.
-  const std::vector<uint32_t> order = shaderLightOrder(plan);
-  plan = reorder(plan, order);
-  std::vector<Light> ordered;
-  for (uint32_t i : order) ordered.push_back(lights[i]);
-  lights = std::move(ordered);
-  for (std::vector<Draw>* list : {&frame.opaque, &frame.transparent, &frame.casters}) {
-    for (Draw& d : *list) d.exemptLights = reorderMask(d.exemptLights, order);
-  }
-  for (size_t i = 0; i < lights.size(); ++i) {
-    frame.coneLights |= lights[i].testsCone() ? 1u << i : 0u;
-    frame.directionalLights |= lights[i].position.w == 0.0f ? 1u << i : 0u;
-  }
-  frame.shadowLightCount = uint32_t(std::popcount(plan.shadowLightMask));  // lights 0 .. n-1 in this order
-  frame.cubeLightCount = uint32_t(std::popcount(plan.cubeLightMask));
-}
-
-void Renderer::Impl::bindShadowMaps(Slot& slot) {
-  ensureShadowMaps(frame.shadowLayers, frame.shadowSize);
-  const ShadowMaps& maps = frame.shadowLayers > 0 ? *shadowMaps : *shadowStandIn;
-  if (slot.boundShadows != &maps || slot.shadowGeneration != shadowGeneration) {
-    gpu::writeImageDescriptor(ctx, slot.shadowSet, 0, maps.arrayView(), maps.sampler());
-    slot.boundShadows = &maps;
-    slot.shadowGeneration = shadowGeneration;
-  }
-}
-
 void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights, Slot& slot) {
   const bool mapped = frame.shadowLayers > 0;
   gi::FrameData data = frameData(scene, lights, frame.shadow, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
@@ -451,228 +316,6 @@ void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights
   stats.texturedDraws = size_t(std::count_if(frame.items.begin(), frame.items.end(), [](const DrawItem& i) { return i.texture != nullptr; }));
   stats.shadowMapSize = frame.shadowLayers > 0 ? frame.shadowSize : 0;
   stats.shadowViewsSkipped = frame.shadow.views.size() - frame.shadowLayers;
-}
-
-void Renderer::Impl::planShadowViews(const RenderOptions& options) {
-  ShadowPlan& plan = frame.shadow;
-  const size_t views = plan.views.size();
-  frame.viewCasters.assign(views, {});
-  if (views == 0) return;
-  // The receivers: the drawn objects whose box reaches into the camera's view volume.
-  struct Receiver {
-    const Draw* draw;
-    std::vector<glm::dvec4> planes;  // the camera's view volume in the object's space
-  };
-  std::vector<Receiver> receivers;
-  for (const std::vector<Draw>* list : {&frame.opaque, &frame.transparent}) {
-    for (const Draw& d : *list) {
-      if (!outsideView(d.cameraClip, d.bounds)) receivers.push_back({&d, viewVolume(d.cameraClip)});
-    }
-  }
-  const double pixelsPerNdcArea = double(frame.width) * double(frame.height) / 4.0;
-  ShadowResolutionRule rule;
-  rule.density = options.shadowDensity;
-  rule.cap = std::min(kMaxShadowMapSize, ctx.properties().limits.maxImageDimension2D);
-  plan.crop.assign(views, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
-  auto cull = [&](size_t v) {
-    frame.viewCasters[v].clear();
-    for (uint32_t c = 0; c < frame.casters.size(); ++c) {
-      const Draw& d = frame.casters[c];
-      if (!outsideView(frame.shadow.views[v] * d.item->M, d.bounds)) frame.viewCasters[v].push_back(c);
-    }
-  };
-  std::vector<double> sizes;
-  for (size_t v = 0; v < views; ++v) {
-    cull(v);
-    if (frame.viewCasters[v].empty()) continue;
-    NdcRect casters;
-    for (uint32_t c : frame.viewCasters[v]) {
-      const Draw& d = frame.casters[c];
-      casters.add(footprint(frame.shadow.views[v] * d.item->M, d.bounds));
-    }
-    // The part of each receiver that the camera and this view both see and that lies where the
-    // casters are: its rectangle on screen against its rectangle in the view.
-    NdcRect inView, onScreen;
-    for (const Receiver& r : receivers) {
-      const glm::dmat4 lightClip = frame.shadow.views[v] * r.draw->item->M;
-      std::vector<glm::dvec4> planes = r.planes;
-      for (const glm::dvec4& p : viewVolume(lightClip)) planes.push_back(p);
-      for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
-      std::vector<glm::dvec3> both = clipBox(r.draw->bounds, planes);
-      if (both.empty()) continue;
-      inView.add(footprint(lightClip, both));
-      onScreen.add(footprint(r.draw->cameraClip, both));
-    }
-    if (inView.empty()) {  // its casters shadow nothing that the camera sees
-      frame.viewCasters[v].clear();
-      continue;
-    }
-    // A margin of 3% keeps the PCF taps and the normal offset at the square's rim on the map.
-    NdcRect square = squareAround(inView, 0.03);
-    const double viewArea = square.area(), half = (square.x1 - square.x0) / 2;
-    plan.views[v] = cropTo(square) * plan.views[v];
-    plan.tanHalf[v] *= half;
-    plan.crop[v] = glm::vec4(float((square.x0 + square.x1) / 2), float((square.y0 + square.y1) / 2), float(half), 0.0f);
-    cull(v);
-    sizes.push_back(shadowViewSize(onScreen.area() * pixelsPerNdcArea, inView.area() / viewArea, rule));
-  }
-  // A size the caller fixes is bounded by the device alone; the rule's by its cap.
-  frame.shadowSize = options.shadowMapSize > 0 ? std::min(options.shadowMapSize, ctx.properties().limits.maxImageDimension2D)
-                                               : shadowMapSize(sizes, rule);
-  // Each light's views that see no caster: skipped, and lit wherever the lookups land in them.
-  for (glm::uvec4& info : plan.perLight) {
-    for (uint32_t f = 0; f < info.y; ++f) info.w |= frame.viewCasters[info.x + f].empty() ? 1u << f : 0u;
-  }
-  // Each caster as coarse as the view's texels allow.
-  frame.viewCasterLevels.assign(views, {});
-  for (size_t v = 0; v < views; ++v) {
-    for (uint32_t c : frame.viewCasters[v]) {
-      frame.viewCasterLevels[v].push_back(options.coarseCasters ? casterLevel(frame.casters[c], frame.shadow.views[v], frame.shadowSize) : nullptr);
-    }
-  }
-  // Only the drawn views get layers of the maps.
-  frame.viewLayer.assign(views, 0);
-  for (size_t v = 0; v < views; ++v) {
-    if (!frame.viewCasters[v].empty()) frame.viewLayer[v] = frame.shadowLayers++;
-  }
-}
-
-PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
-  PipelineKey key;
-  key.shading = d.item->shading;
-  key.textured = d.item->texture != nullptr;
-  key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
-  key.mirrored = key.cullBack && mirrors(d.item->M);
-  key.topology = d.mesh->topology;
-  key.depthGreater = frame.depthGreater;
-  key.depthFormat = frame.depthFormat;
-  key.countFragments = frame.count;
-  key.deform = d.item->wave.has_value();
-  key.shadowLightCount = frame.shadowLightCount;
-  key.coneLights = frame.coneLights;
-  key.exemptLights = d.exemptLights;
-  key.twoSided = !d.item->geometry->closed();
-  key.directionalLights = frame.directionalLights;
-  key.cubeLightCount = frame.cubeLightCount;
-  key.lights = frame.lights;
-  return key;
-}
-
-PipelineKey Renderer::Impl::opaqueKey(const Draw& d) const {
-  PipelineKey key = colorKey(d);
-  if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
-  return key;
-}
-
-PipelineKey Renderer::Impl::transparentKey(const Draw& d) const {
-  PipelineKey key = colorKey(d);
-  key.blend = true;
-  key.cullBack = false;  // the far side of a transparent solid shows through its near side
-  return key;
-}
-
-PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
-  PipelineKey key;
-  key.pass = Pass::PlanarShadow;
-  key.topology = caster.mesh->topology;
-  key.depthGreater = frame.depthGreater;
-  key.stencil = Stencil::Once;  // each pixel of the receiver darkened once, however many casters cover it
-  key.depthFormat = frame.depthFormat;
-  key.deform = caster.item->wave.has_value();
-  return key;
-}
-
-PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
-  PipelineKey key;
-  key.pass = Pass::ShadowDepth;
-  key.topology = caster.mesh->topology;
-  key.depthFormat = kShadowFormat;
-  key.deform = caster.item->wave.has_value();
-  // A closed solid's nearest surface seen from the light is a front face, so its back faces
-  // cannot change the map: culled, they cost no binning or rasterization.
-  key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
-  key.mirrored = key.cullBack && mirrors(caster.item->M);
-  return key;
-}
-
-VkPipeline Renderer::Impl::firstPipeline() {
-  if (frame.shadowLayers > 0) {
-    for (size_t view = 0; view < frame.viewCasters.size(); ++view) {
-      if (!frame.viewCasters[view].empty()) return pipelines->get(shadowDepthKey(frame.casters[frame.viewCasters[view][0]]));
-    }
-  }
-  if (!frame.opaque.empty()) return pipelines->get(opaqueKey(frame.opaque.front()));
-  if (!frame.transparent.empty()) return pipelines->get(transparentKey(frame.transparent.front()));
-  return VK_NULL_HANDLE;
-}
-
-void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback) {
-  Slot& slot = frames[frame.slot];
-  const uint32_t firstQuery = 2 * frame.slot;
-  // lavapipe (Mesa 22.3) begins each command buffer with no sample count and sets the framebuffer
-  // again at the first pipeline bind, which hands the clears of a pass begun before it to the
-  // rasterizer as a scene of their own: every tile cleared, then every tile drawn. With the first
-  // pipeline bound before the first pass begins, each tile is cleared and drawn in one visit
-  // (docs/performance.md, seventh session). Binding it again later changes nothing.
-  if (VkPipeline first = firstPipeline()) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
-  if (frame.timed) {
-    vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, 2);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
-  }
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
-  if (frame.shadowLayers > 0) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
-                            &standInSet, 0, nullptr);
-    recordShadowPass(cmd);
-  }
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
-                          &slot.shadowSet, 0, nullptr);
-
-  target->beginFrame(cmd);
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = target->color().view.get();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = target->depth().view.get();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {frame.clearDepth, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, {frame.width, frame.height}};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  rendering.pDepthAttachment = &depth;
-  rendering.pStencilAttachment = target->hasStencil() ? &depth : nullptr;
-  vkCmdBeginRendering(cmd, &rendering);
-  setViewport(cmd, frame.width, frame.height);
-
-  VkPipeline bound = VK_NULL_HANDLE;
-  VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (const Draw& d : frame.opaque) draw(cmd, d, pipelines->get(opaqueKey(d)), d.cameraClip, bound, boundTexture);
-  if (frame.planar) {
-    // The seed's ShadowShader: every caster flattened onto the plane from the light, dark, only
-    // where the plane was drawn, each pixel once.
-    for (const Draw& d : frame.casters) {
-      draw(cmd, d, pipelines->get(planarShadowKey(d)), frame.planarClip * d.item->M, bound, boundTexture);
-      ++stats.planarShadows;
-    }
-  }
-  for (const Draw& d : frame.transparent) draw(cmd, d, pipelines->get(transparentKey(d)), d.cameraClip, bound, boundTexture);
-  vkCmdEndRendering(cmd);
-  if (beforeReadback) beforeReadback(cmd);
-  if (readback) target->recordReadback(cmd);
-  if (frame.timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 1);
-  if (frame.count) {
-    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  }
-  stats.pipelines = pipelines->size();
-  stats.pipelineMilliseconds = pipelines->creationMilliseconds();
 }
 
 void Renderer::Impl::finish() {

@@ -121,8 +121,29 @@ struct Renderer::Impl {
   PipelineKey transparentKey(const Draw& d) const;  // colorKey, blended, both sides
   PipelineKey shadowDepthKey(const Draw& caster) const;
   PipelineKey planarShadowKey(const Draw& caster) const;  // flattened onto the receiver, dark, stencilled
-  // The pipeline of the frame's first draw (null: it draws nothing).
-  VkPipeline firstPipeline();
+  // The frame's passes in recording order: each shadow view that has casters (its depth), then the
+  // colour pass in three parts (opaque objects, planar shadows, transparent objects). record() walks
+  // them, and firstPipeline() takes the first draw's pipeline from the same list.
+  enum class FramePass { ShadowView, Opaque, PlanarShadow, Transparent };
+  struct PassRef {
+    FramePass kind;
+    uint32_t view = 0;  // the shadow view's index
+  };
+  // One draw of a pass: what it draws, with which pipeline, through which clip matrix, with which
+  // coarser caster level (null: the whole mesh).
+  struct PassDraw {
+    const Draw* draw;
+    PipelineKey key;
+    glm::dmat4 clip;
+    const CasterLevel* level = nullptr;
+  };
+  std::vector<PassRef> passes() const;
+  size_t drawCount(const PassRef& pass) const;
+  PassDraw passDraw(const PassRef& pass, size_t k) const;
+  // The pipeline of the first draw in `list` (null: the frame draws nothing).
+  VkPipeline firstPipeline(const std::vector<PassRef>& list);
+  void beginShadowView(VkCommandBuffer cmd, uint32_t view);
+  void beginColorPass(VkCommandBuffer cmd);
   // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
   void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
             VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
@@ -130,7 +151,10 @@ struct Renderer::Impl {
   // against each view and marks the views that see none in frame.shadow.perLight[i].w: those are
   // skipped (no clear, no draw).
   void planShadowViews(const RenderOptions& options);
-  void recordShadowPass(VkCommandBuffer cmd);
+  // frame.viewCasters[view]: the casters whose box reaches into the view.
+  void cullCasters(size_t view);
+  // The views' skipped bits, their casters' levels and their layers of the maps.
+  void assignShadowLayers(bool coarseCasters);
 
   gpu::Context& ctx;
   gpu::UniqueDescriptorSetLayout setLayout, textureLayout, shadowLayout;

@@ -93,4 +93,34 @@ uint32_t reorderMask(uint32_t mask, const std::vector<uint32_t>& order) {
   return out;
 }
 
+std::optional<ShadowReceiver> shadowReceiver(const glm::dmat4& model, const glm::dmat4& cameraClip, const Box& bounds) {
+  if (outsideView(cameraClip, bounds)) return std::nullopt;
+  return ShadowReceiver{model, cameraClip, bounds, viewVolume(cameraClip)};
+}
+
+ShadowCoverage shadowCoverage(const glm::dmat4& view, const NdcRect& casters, const std::vector<ShadowReceiver>& receivers) {
+  ShadowCoverage coverage;
+  for (const ShadowReceiver& r : receivers) {
+    const glm::dmat4 lightClip = view * r.model;
+    std::vector<glm::dvec4> planes = r.planes;
+    for (const glm::dvec4& p : viewVolume(lightClip)) planes.push_back(p);
+    for (const glm::dvec4& p : rectPlanes(lightClip, casters)) planes.push_back(p);
+    const std::vector<glm::dvec3> both = clipBox(r.bounds, planes);
+    if (both.empty()) continue;
+    coverage.inView.add(footprint(lightClip, both));
+    coverage.onScreen.add(footprint(r.cameraClip, both));
+  }
+  return coverage;
+}
+
+ShadowCrop cropShadowView(const ShadowCoverage& coverage, double pixelsPerNdcArea, const ShadowResolutionRule& rule) {
+  const NdcRect square = squareAround(coverage.inView, 0.03);
+  ShadowCrop crop;
+  crop.half = (square.x1 - square.x0) / 2;
+  crop.cropFromView = cropTo(square);
+  crop.rect = glm::vec4(float((square.x0 + square.x1) / 2), float((square.y0 + square.y1) / 2), float(crop.half), 0.0f);
+  crop.size = shadowViewSize(coverage.onScreen.area() * pixelsPerNdcArea, coverage.inView.area() / square.area(), rule);
+  return crop;
+}
+
 }  // namespace motorka::render

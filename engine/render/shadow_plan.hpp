@@ -3,8 +3,10 @@
 // which lights have shadow maps (a cube of six views for a point light, one for a cone light, or
 // one view that encloses a point light's casters), the planar projection if a light casts planar
 // shadows, and the order the shaders take the lights in. Plain C++ and GLM, tested without a
-// device (tests/cpu/shadow_plan_test.cpp); the renderer sizes and crops the views afterwards.
+// device (tests/cpu/shadow_plan_test.cpp). Once the draws are known, each view is cropped to what
+// it must cover and sized to the image (scene/shadow_resolution.hpp has the rule).
 #include "scene/scene.hpp"
+#include "scene/shadow_resolution.hpp"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -44,5 +46,37 @@ ShadowPlan reorder(const ShadowPlan& plan, const std::vector<uint32_t>& order);
 
 // A mask over the scene's lights as a mask over `order`.
 uint32_t reorderMask(uint32_t mask, const std::vector<uint32_t>& order);
+
+// A drawn object that may receive shadows.
+struct ShadowReceiver {
+  glm::dmat4 model{1.0};           // object to world
+  glm::dmat4 cameraClip{1.0};      // object to the camera's clip space
+  Box bounds;                      // object space
+  std::vector<glm::dvec4> planes;  // the camera's view volume in the object's space
+};
+
+// The receiver as the camera sees it (null: its box lies outside the camera's view volume).
+std::optional<ShadowReceiver> shadowReceiver(const glm::dmat4& model, const glm::dmat4& cameraClip, const Box& bounds);
+
+// What one shadow view must cover: the part of each receiver that the camera and the view both see
+// and that lies where the view's casters are (`casters`, their rectangle in the view), as one
+// rectangle in the view and one on screen. Empty: the casters shadow nothing the camera sees.
+struct ShadowCoverage {
+  NdcRect inView, onScreen;
+};
+ShadowCoverage shadowCoverage(const glm::dmat4& view, const NdcRect& casters, const std::vector<ShadowReceiver>& receivers);
+
+// A view cropped to the square around its coverage (a margin of 3% keeps the PCF taps and the
+// normal offset at the square's rim on the map): `cropFromView` times the view is the new view, its
+// tan(half fov) shrinks by `half`, `rect` is the crop as the shaders read it (centre xy, half side
+// z), and `size` the texels per side the rule gives it (`pixelsPerNdcArea`: the image's pixels per
+// unit of NDC area).
+struct ShadowCrop {
+  glm::dmat4 cropFromView{1.0};
+  double half = 1.0;
+  glm::vec4 rect{0.0f, 0.0f, 1.0f, 0.0f};
+  double size = 0.0;
+};
+ShadowCrop cropShadowView(const ShadowCoverage& coverage, double pixelsPerNdcArea, const ShadowResolutionRule& rule);
 
 }  // namespace motorka::render

@@ -1,0 +1,252 @@
+// Recording a prepared frame: its passes in one ordered list (each shadow view's depth, then the
+// colour pass's opaque objects, planar shadows and transparent objects), the pipeline key of each
+// draw, and the commands.
+#include "render/renderer_impl.hpp"
+
+#include "gpu/barriers.hpp"
+#include "scene/transform.hpp"
+
+namespace motorka::render {
+
+namespace gi = gpu_interface;
+
+namespace {
+
+void setViewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
+  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, {width, height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+}  // namespace
+
+PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
+  PipelineKey key;
+  key.shading = d.item->shading;
+  key.textured = d.item->texture != nullptr;
+  key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
+  key.mirrored = key.cullBack && mirrors(d.item->M);
+  key.topology = d.mesh->topology;
+  key.depthGreater = frame.depthGreater;
+  key.depthFormat = frame.depthFormat;
+  key.countFragments = frame.count;
+  key.deform = d.item->wave.has_value();
+  key.shadowLightCount = frame.shadowLightCount;
+  key.coneLights = frame.coneLights;
+  key.exemptLights = d.exemptLights;
+  key.twoSided = !d.item->geometry->closed();
+  key.directionalLights = frame.directionalLights;
+  key.cubeLightCount = frame.cubeLightCount;
+  key.lights = frame.lights;
+  return key;
+}
+
+PipelineKey Renderer::Impl::opaqueKey(const Draw& d) const {
+  PipelineKey key = colorKey(d);
+  if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
+  return key;
+}
+
+PipelineKey Renderer::Impl::transparentKey(const Draw& d) const {
+  PipelineKey key = colorKey(d);
+  key.blend = true;
+  key.cullBack = false;  // the far side of a transparent solid shows through its near side
+  return key;
+}
+
+PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
+  PipelineKey key;
+  key.pass = Pass::PlanarShadow;
+  key.topology = caster.mesh->topology;
+  key.depthGreater = frame.depthGreater;
+  key.stencil = Stencil::Once;  // each pixel of the receiver darkened once, however many casters cover it
+  key.depthFormat = frame.depthFormat;
+  key.deform = caster.item->wave.has_value();
+  return key;
+}
+
+PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
+  PipelineKey key;
+  key.pass = Pass::ShadowDepth;
+  key.topology = caster.mesh->topology;
+  key.depthFormat = kShadowFormat;
+  key.deform = caster.item->wave.has_value();
+  // A closed solid's nearest surface seen from the light is a front face, so its back faces
+  // cannot change the map: culled, they cost no binning or rasterization.
+  key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
+  key.mirrored = key.cullBack && mirrors(caster.item->M);
+  return key;
+}
+
+std::vector<Renderer::Impl::PassRef> Renderer::Impl::passes() const {
+  std::vector<PassRef> list;
+  for (uint32_t view = 0; view < frame.viewCasters.size(); ++view) {
+    if (!frame.viewCasters[view].empty()) list.push_back({FramePass::ShadowView, view});  // skipped: read as lit
+  }
+  list.push_back({FramePass::Opaque});
+  if (frame.planar) list.push_back({FramePass::PlanarShadow});
+  list.push_back({FramePass::Transparent});
+  return list;
+}
+
+size_t Renderer::Impl::drawCount(const PassRef& pass) const {
+  switch (pass.kind) {
+    case FramePass::ShadowView: return frame.viewCasters[pass.view].size();
+    case FramePass::Opaque: return frame.opaque.size();
+    case FramePass::PlanarShadow: return frame.casters.size();
+    case FramePass::Transparent: return frame.transparent.size();
+  }
+  return 0;
+}
+
+Renderer::Impl::PassDraw Renderer::Impl::passDraw(const PassRef& pass, size_t k) const {
+  switch (pass.kind) {
+    case FramePass::ShadowView: {
+      const Draw& d = frame.casters[frame.viewCasters[pass.view][k]];
+      return {&d, shadowDepthKey(d), frame.shadow.views[pass.view] * d.item->M, frame.viewCasterLevels[pass.view][k]};
+    }
+    case FramePass::Opaque: return {&frame.opaque[k], opaqueKey(frame.opaque[k]), frame.opaque[k].cameraClip};
+    // The course's ShadowShader: every caster flattened onto the plane from the light, dark, only
+    // where the plane was drawn, each pixel once.
+    case FramePass::PlanarShadow: {
+      const Draw& d = frame.casters[k];
+      return {&d, planarShadowKey(d), frame.planarClip * d.item->M};
+    }
+    case FramePass::Transparent: return {&frame.transparent[k], transparentKey(frame.transparent[k]), frame.transparent[k].cameraClip};
+  }
+  throw std::logic_error("unknown pass");
+}
+
+VkPipeline Renderer::Impl::firstPipeline(const std::vector<PassRef>& list) {
+  for (const PassRef& pass : list) {
+    if (drawCount(pass) > 0) return pipelines->get(passDraw(pass, 0).key);
+  }
+  return VK_NULL_HANDLE;
+}
+
+void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip,
+                          VkPipeline& bound, VkDescriptorSet& boundTexture, const CasterLevel* level) {
+  if (pipeline != bound) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    bound = pipeline;
+  }
+  if (d.texture != boundTexture) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_TEXTURE, 1,
+                            &d.texture, 0, nullptr);
+    boundTexture = d.texture;
+  }
+  gi::PushData push = d.push;
+  push.clip = glm::mat4(clip);
+  vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
+  VkDeviceSize offset = 0;
+  VkBuffer vb = d.mesh->vertices.get();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
+  ++stats.drawCalls;
+  stats.triangles += level ? level->level.triangles : d.mesh->triangleCount;
+}
+
+void Renderer::Impl::beginShadowView(VkCommandBuffer cmd, uint32_t view) {
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = shadowMaps->layerView(frame.viewLayer[view]);
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: far
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {frame.shadowSize, frame.shadowSize}};
+  rendering.layerCount = 1;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &rendering);
+  setViewport(cmd, frame.shadowSize, frame.shadowSize);
+}
+
+void Renderer::Impl::beginColorPass(VkCommandBuffer cmd) {
+  target->beginFrame(cmd);
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = target->color().view.get();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = target->depth().view.get();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {frame.clearDepth, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, {frame.width, frame.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  rendering.pStencilAttachment = target->hasStencil() ? &depth : nullptr;
+  vkCmdBeginRendering(cmd, &rendering);
+  setViewport(cmd, frame.width, frame.height);
+}
+
+void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback) {
+  Slot& slot = frames[frame.slot];
+  const uint32_t firstQuery = 2 * frame.slot;
+  const std::vector<PassRef> list = passes();
+  // lavapipe (Mesa 22.3) begins each command buffer with no sample count and sets the framebuffer
+  // again at the first pipeline bind, which hands the clears of a pass begun before it to the
+  // rasterizer as a scene of their own: every tile cleared, then every tile drawn. With the first
+  // pipeline bound before the first pass begins, each tile is cleared and drawn in one visit
+  // (docs/performance.md). Binding it again later changes nothing.
+  if (VkPipeline first = firstPipeline(list)) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
+  if (frame.timed) {
+    vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
+  }
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
+  const bool shadowViews = list.front().kind == FramePass::ShadowView;
+  if (shadowViews) {
+    // The depth pass's vertex stage declares set 2 too: the stand-in while the maps are written.
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
+                            &standInSet, 0, nullptr);
+    shadowMaps->beginWriting(cmd);
+  }
+  VkPipeline bound = VK_NULL_HANDLE;
+  VkDescriptorSet boundTexture = VK_NULL_HANDLE;
+  for (const PassRef& pass : list) {
+    if (pass.kind == FramePass::ShadowView) {
+      beginShadowView(cmd, pass.view);
+    } else if (pass.kind == FramePass::Opaque) {  // the colour pass begins
+      if (shadowViews) shadowMaps->beginReading(cmd);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
+                              &slot.shadowSet, 0, nullptr);
+      beginColorPass(cmd);
+      bound = VK_NULL_HANDLE;
+      boundTexture = VK_NULL_HANDLE;
+    }
+    for (size_t k = 0, n = drawCount(pass); k < n; ++k) {
+      const PassDraw p = passDraw(pass, k);
+      draw(cmd, *p.draw, pipelines->get(p.key), p.clip, bound, boundTexture, p.level);
+      if (pass.kind == FramePass::ShadowView) {
+        ++stats.shadowDraws;
+        stats.shadowTriangles += p.level ? p.level->level.triangles : p.draw->mesh->triangleCount;
+      }
+      stats.planarShadows += pass.kind == FramePass::PlanarShadow ? 1 : 0;
+    }
+    if (pass.kind == FramePass::ShadowView) {
+      vkCmdEndRendering(cmd);
+      ++stats.shadowViews;
+    }
+  }
+  vkCmdEndRendering(cmd);  // the colour pass
+  if (beforeReadback) beforeReadback(cmd);
+  if (readback) target->recordReadback(cmd);
+  if (frame.timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 1);
+  if (frame.count) {
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  }
+  stats.pipelines = pipelines->size();
+  stats.pipelineMilliseconds = pipelines->creationMilliseconds();
+}
+
+}  // namespace motorka::render
