@@ -2,6 +2,8 @@ add_executable(motorka
   main.cpp
   render_command.cpp
   demo_command.cpp
+  demo_session.cpp
+  demo_input.cpp
   demo_scenario.cpp
   demo_hud.cpp
   demo_views.cpp

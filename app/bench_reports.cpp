@@ -108,8 +108,10 @@ EngineCosts engineCostsFromJson(const nlohmann::json& j) {
   return c;
 }
 
-void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where,
-                  const EngineCosts& costs) {
+namespace {
+
+// results.csv and results.json: a row per configuration.
+void writeRowTables(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where) {
   const std::string device = where.name, driver = where.driver, threads = where.threads;
   std::ostringstream csv;  // each report is written whole (image/output_file.hpp)
   // The device and driver (which hold commas) come last, quoted.
@@ -143,11 +145,15 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   writeTextOutput((dir / "results.csv").string(), csv.str());
   writeTextOutput((dir / "results.json").string(), json.dump(2) + "\n");
 
+}
+
+void writeEngineCosts(const std::filesystem::path& dir, const ReportDevice& where, const EngineCosts& costs) {
+  const std::string device = where.name, driver = where.driver, threads = where.threads;
   auto captureJson = [](const CaptureCost& c) {
     return nlohmann::json{{"render_only_fps", c.renderOnlyFps}, {"capture_fps_overlapped", c.captureFps},
                           {"capture_fps_inline", c.inlineFps}, {"capture_share_of_render_only", c.share}, {"at", c.at}};
   };
-  if (costs.measured) writeTextOutput((dir / "engine_costs.json").string(),
+  writeTextOutput((dir / "engine_costs.json").string(),
                   nlohmann::json{{"device", device}, {"driver", driver}, {"lp_num_threads", threads},
                         {"cpu_share_of_frame", costs.cpuShare}, {"cpu_share_at", costs.cpuShareAt},
                         {"first_frame_ms_cold_pipeline_cache", costs.coldFirstFrameMs},
@@ -160,7 +166,13 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                                           {"at", costs.groundTruth.at}}}}
                           .dump(2) +
                       "\n");
-  std::ostringstream md;
+}
+
+// results.md's first section.
+std::string engineCostsMarkdown(const EngineCosts& costs) {
+  if (!costs.measured) {
+    return "## Engine costs\n\nNot measured in this shard: shard 1 measures them, and `bench --merge` reports its figures.\n\n";
+  }
   auto captureLine = [](const CaptureCost& c, const char* what) {
     char text[512];
     std::snprintf(text, sizeof text,
@@ -189,9 +201,14 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
                 captureLine(costs.lightCapture, "a light frame").c_str(), costs.coldFirstFrameMs, costs.coldPipelineMs,
                 costs.warmFirstFrameMs, costs.warmPipelineMs, costs.cacheBytes, costs.groundTruth.at.c_str(),
                 costs.groundTruth.traceMs, costs.groundTruth.buildMs, costs.groundTruth.triangles, costs.groundTruth.flipMs);
-  const std::string costText = costs.measured ? std::string(costLine)
-                                            : "## Engine costs\n\nNot measured in this shard: shard 1 measures them, and "
-                                              "`bench --merge` reports its figures.\n\n";
+  return costLine;
+}
+
+void writeMarkdown(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where,
+                   const EngineCosts& costs) {
+  const std::string device = where.name, driver = where.driver, threads = where.threads;
+  std::ostringstream md;
+  const std::string costText = engineCostsMarkdown(costs);
   md << "Device: " << device << " (" << driver << "), LP_NUM_THREADS=" << threads << ".\n\n" << costText << "## Sweep\n\n"
      << "N = 'E=0.5' is the adaptive tessellation for a target error E (chord error in pixels and, for Gouraud, "
         "highlight loss), chosen per object.\n\n"
@@ -214,6 +231,9 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   }
   writeTextOutput((dir / "results.md").string(), md.str());
 
+}
+
+void writeParetoPlots(const std::filesystem::path& dir, const std::vector<Row>& rows, const std::string& device) {
   // One plot per scene at the first size: error against GPU time, a curve per shading mode.
   if (rows.empty()) return;  // a shard with no configurations
   const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},
@@ -243,6 +263,16 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
     spec.yLabel = "mean FLIP against the ray-cast reference";
     writePng((dir / ("pareto_" + scene + ".png")).string(), bench::plot(series, spec));
   }
+}
+
+}  // namespace
+
+void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where,
+                  const EngineCosts& costs) {
+  writeRowTables(dir, rows, where);
+  if (costs.measured) writeEngineCosts(dir, where, costs);
+  writeMarkdown(dir, rows, where, costs);
+  writeParetoPlots(dir, rows, where.name);
 }
 
 }  // namespace motorka::app

@@ -199,6 +199,46 @@ std::string groupKey(const Config& c) {
   return key.str();
 }
 
+// A configuration's ground truth, once per scene, size, shadows and lamp (and toon rule).
+struct Reference {
+  reference::ReferenceImage exact;
+  Image8 image;
+  FlipReference flip;
+};
+
+// The row's error: its frame at kErrorTime against the reference of the same frame (made on first
+// use and written beside the reports), with its error map when asked.
+void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<std::string, Reference>& references,
+                  const std::filesystem::path& dir, bool errorMaps) {
+  const Config& c = row.config;
+  scene.animate(0.0, kErrorTime);
+  // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
+  std::string key = sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
+                    (c.mode == ShadingMode::Npr ? "_toon" : "");
+  auto ref = references.find(key);
+  if (ref == references.end()) {
+    reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
+    Image8 image = reference::toImage(exact);
+    writePng((dir / ("reference_" + key + ".png")).string(), image);
+    FlipReference prepared(image);
+    ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
+  }
+  const Reference& truth = ref->second;
+  render::RenderOptions errorOptions;
+  if (c.shadowDensity > 0) errorOptions.shadowDensity = c.shadowDensity;
+  Image8 frame = renderer.render(scene, c.size.width, c.size.height, errorOptions);
+  row.error = bench::measureError(truth.image, truth.flip, frame);
+  if (errorMaps) {
+    writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
+  }
+  if (c.scene == "sphere") {
+    std::vector<bool> mask(truth.exact.item.size());
+    for (size_t p = 0; p < mask.size(); ++p) mask[p] = truth.exact.item[p] == 0;
+    row.peakLoss = bench::peakLoss(truth.image, frame, mask);
+    if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
+  }
+}
+
 }  // namespace
 
 std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs, const SweepTiming& timing,
@@ -213,11 +253,6 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
   }
 
   render::Renderer renderer(ctx);
-  struct Reference {
-    reference::ReferenceImage exact;
-    Image8 image;
-    FlipReference flip;
-  };
   std::map<std::string, Reference> references;
   std::vector<Row> rows(configs.size());
   std::vector<std::vector<double>> gpuMs(configs.size()), cpuMs(configs.size()), wallMs(configs.size());
@@ -244,33 +279,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         if (round == 0) {
           row.config = c;
           row.choice = choice;
-          // The error of the frame at kErrorTime against the ray-cast reference of the same frame.
-          scene.animate(0.0, kErrorTime);
-          // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
-          std::string key = sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
-                            (c.mode == ShadingMode::Npr ? "_toon" : "");
-          auto ref = references.find(key);
-          if (ref == references.end()) {
-            reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
-            Image8 image = reference::toImage(exact);
-            writePng((dir / ("reference_" + key + ".png")).string(), image);
-            FlipReference prepared(image);
-            ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
-          }
-          const Reference& truth = ref->second;
-          render::RenderOptions errorOptions;
-          if (c.shadowDensity > 0) errorOptions.shadowDensity = c.shadowDensity;
-          Image8 frame = renderer.render(scene, c.size.width, c.size.height, errorOptions);
-          row.error = bench::measureError(truth.image, truth.flip, frame);
-          if (timing.errorMaps) {
-            writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
-          }
-          if (c.scene == "sphere") {
-            std::vector<bool> mask(truth.exact.item.size());
-            for (size_t p = 0; p < mask.size(); ++p) mask[p] = truth.exact.item[p] == 0;
-            row.peakLoss = bench::peakLoss(truth.image, frame, mask);
-            if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
-          }
+          measureError(row, scene, renderer, references, dir, timing.errorMaps);
         }
 
         // Timing: warm-up (the full count in the first round; one frame after each switch later),

@@ -38,6 +38,63 @@ void graph(const char* label, const std::deque<float>& samples) {
   ImGui::PlotLines(label, values.data(), int(values.size()), 0, overlay, 0.0f, top, ImVec2(240, 48));
 }
 
+constexpr ImGuiWindowFlags kLabelFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                         ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+
+// The shading mode and the split view's modes.
+void shadingControls(DemoState& s) {
+  int mode = int(s.shading);
+  const char* names[] = {"Gouraud", "Phong", "NPR"};
+  const ShadingMode modes[] = {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr};
+  for (int i = 0; i < 3; ++i) {
+    if (i) ImGui::SameLine();
+    if (ImGui::RadioButton(names[i], int(modes[i]) == mode)) s.shading = modes[i], s.shadingChosen = true;
+  }
+  ImGui::TextUnformatted("split view:");
+  for (int i = 0; i < 3; ++i) {
+    ImGui::SameLine();
+    bool on = std::find(s.split.begin(), s.split.end(), modes[i]) != s.split.end();
+    const std::string id = std::string(names[i]) + "##split";
+    if (ImGui::Checkbox(id.c_str(), &on)) {
+      std::vector<ShadingMode> next;
+      for (ShadingMode m : modes)
+        if ((m == modes[i]) ? on : std::find(s.split.begin(), s.split.end(), m) != s.split.end()) next.push_back(m);
+      s.split = next;
+    }
+  }
+}
+
+// The tessellation (N or a target error), the shadows and, for LuxoGrandpa, its lamp and glass.
+void sceneControls(DemoState& s, bool luxo) {
+  bool adaptive = s.targetError.has_value();
+  if (ImGui::Checkbox("target error", &adaptive)) {
+    s.targetError = adaptive ? std::optional<double>(0.5) : std::nullopt;
+    s.rebuild = true;
+  }
+  if (adaptive) {
+    float e = float(*s.targetError);
+    if (ImGui::SliderFloat("pixels", &e, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) s.targetError = e, s.rebuild = true;
+  } else if (ImGui::SliderInt("N", &s.tessellation, 2, 512, "%d", ImGuiSliderFlags_Logarithmic)) {
+    s.tessellationChosen = s.rebuild = true;
+  }
+  const char* shadowNames[] = {"the scene's", "none", "planar", "map"};
+  const ShadowTechnique techniques[] = {ShadowTechnique::None, ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map};
+  int shadow = 0;
+  for (int i = 1; i < 4; ++i)
+    if (s.shadows && *s.shadows == techniques[i]) shadow = i;
+  if (ImGui::Combo("shadows", &shadow, shadowNames, 4)) {
+    s.shadows = shadow == 0 ? std::nullopt : std::optional(techniques[shadow]);
+    s.rebuild = true;
+  }
+  if (luxo) {
+    bool lampMap = s.lampShadow == LampShadow::Map;
+    if (ImGui::Checkbox("lamp's shadow map", &lampMap)) s.lampShadow = lampMap ? LampShadow::Map : LampShadow::Cone, s.rebuild = true;
+    ImGui::SameLine();
+    if (ImGui::Checkbox("glass", &s.glass)) s.rebuild = true;
+  }
+}
+
 }  // namespace
 
 DemoHud::DemoHud(GLFWwindow* window, gpu::Context& ctx) {
@@ -65,113 +122,76 @@ void DemoHud::build(DemoState& s, const HudFrame& frame, double& time) {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   rectangles_.clear();
-  auto remember = [&] {
-    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-    char rect[64];
-    std::snprintf(rect, sizeof rect, "%s%d,%d,%d,%d", rectangles_.empty() ? "" : ";", int(at.x), int(at.y),
-                  int(size.x + 0.999f), int(size.y + 0.999f));
-    rectangles_ += rect;
-  };
-  constexpr ImGuiWindowFlags kLabel = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                      ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
-                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+  drawLabels(frame);
+  if (frame.errorProgress >= 0 || (!frame.errorStatus.empty() && !s.hud)) drawErrorStatus(frame);
+  if (s.hud) drawPanel(s, frame, time);
+  ImGui::Render();
+}
+
+void DemoHud::remember() {
+  const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  char rect[64];
+  std::snprintf(rect, sizeof rect, "%s%d,%d,%d,%d", rectangles_.empty() ? "" : ";", int(at.x), int(at.y),
+                int(size.x + 0.999f), int(size.y + 0.999f));
+  rectangles_ += rect;
+}
+
+void DemoHud::drawLabels(const HudFrame& frame) {
   for (size_t i = 0; i < frame.labels.size(); ++i) {
     ImGui::SetNextWindowPos(ImVec2(float(frame.labels[i].x + 8), ImGui::GetIO().DisplaySize.y - 40.0f));
     ImGui::SetNextWindowBgAlpha(0.6f);
     const std::string id = "##part" + std::to_string(i);
-    ImGui::Begin(id.c_str(), nullptr, kLabel);
+    ImGui::Begin(id.c_str(), nullptr, kLabelFlags);
     ImGui::TextUnformatted(frame.labels[i].text.c_str());
     remember();
     ImGui::End();
   }
-  if (frame.errorProgress >= 0 || (!frame.errorStatus.empty() && !s.hud)) {
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 290.0f, 10.0f));
-    ImGui::SetNextWindowBgAlpha(0.7f);
-    ImGui::Begin("##error", nullptr, kLabel);
-    if (frame.errorProgress >= 0) {
-      ImGui::TextUnformatted("ray-casting the reference frame");
-      ImGui::ProgressBar(float(frame.errorProgress), ImVec2(260, 0));
-    } else {
-      ImGui::TextUnformatted(frame.errorStatus.c_str());
-    }
-    remember();
-    ImGui::End();
+}
+
+void DemoHud::drawErrorStatus(const HudFrame& frame) {
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 290.0f, 10.0f));
+  ImGui::SetNextWindowBgAlpha(0.7f);
+  ImGui::Begin("##error", nullptr, kLabelFlags);
+  if (frame.errorProgress >= 0) {
+    ImGui::TextUnformatted("ray-casting the reference frame");
+    ImGui::ProgressBar(float(frame.errorProgress), ImVec2(260, 0));
+  } else {
+    ImGui::TextUnformatted(frame.errorStatus.c_str());
   }
-  if (s.hud) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.8f);
-    ImGui::Begin("motorka", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
-    if (!gpuMs_.empty()) graph("GPU", gpuMs_);
-    graph("frame", frameMs_);
-    const render::FrameStats& f = frame.stats;
-    ImGui::Text("%zu triangles, %zu draws, CPU %.2f ms", f.triangles, f.drawCalls, f.cpuMilliseconds);
-    if (f.shadowViews + f.shadowViewsSkipped > 0) {
-      ImGui::Text("shadow views %zu (%ux%u), %zu skipped", f.shadowViews, f.shadowMapSize, f.shadowMapSize, f.shadowViewsSkipped);
-    } else {
-      ImGui::TextUnformatted("no shadow maps");
-    }
-    ImGui::Separator();
-    int mode = int(s.shading);
-    const char* names[] = {"Gouraud", "Phong", "NPR"};
-    const ShadingMode modes[] = {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr};
-    for (int i = 0; i < 3; ++i) {
-      if (i) ImGui::SameLine();
-      if (ImGui::RadioButton(names[i], int(modes[i]) == mode)) s.shading = modes[i], s.shadingChosen = true;
-    }
-    ImGui::TextUnformatted("split view:");
-    for (int i = 0; i < 3; ++i) {
-      ImGui::SameLine();
-      bool on = std::find(s.split.begin(), s.split.end(), modes[i]) != s.split.end();
-      const std::string id = std::string(names[i]) + "##split";
-      if (ImGui::Checkbox(id.c_str(), &on)) {
-        std::vector<ShadingMode> next;
-        for (ShadingMode m : modes)
-          if ((m == modes[i]) ? on : std::find(s.split.begin(), s.split.end(), m) != s.split.end()) next.push_back(m);
-        s.split = next;
-      }
-    }
-    bool adaptive = s.targetError.has_value();
-    if (ImGui::Checkbox("target error", &adaptive)) {
-      s.targetError = adaptive ? std::optional<double>(0.5) : std::nullopt;
-      s.rebuild = true;
-    }
-    if (adaptive) {
-      float e = float(*s.targetError);
-      if (ImGui::SliderFloat("pixels", &e, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) s.targetError = e, s.rebuild = true;
-    } else if (ImGui::SliderInt("N", &s.tessellation, 2, 512, "%d", ImGuiSliderFlags_Logarithmic)) {
-      s.tessellationChosen = s.rebuild = true;
-    }
-    const char* shadowNames[] = {"the scene's", "none", "planar", "map"};
-    const ShadowTechnique techniques[] = {ShadowTechnique::None, ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map};
-    int shadow = 0;
-    for (int i = 1; i < 4; ++i)
-      if (s.shadows && *s.shadows == techniques[i]) shadow = i;
-    if (ImGui::Combo("shadows", &shadow, shadowNames, 4)) {
-      s.shadows = shadow == 0 ? std::nullopt : std::optional(techniques[shadow]);
-      s.rebuild = true;
-    }
-    if (frame.luxo) {
-      bool lampMap = s.lampShadow == LampShadow::Map;
-      if (ImGui::Checkbox("lamp's shadow map", &lampMap)) s.lampShadow = lampMap ? LampShadow::Map : LampShadow::Cone, s.rebuild = true;
-      ImGui::SameLine();
-      if (ImGui::Checkbox("glass", &s.glass)) s.rebuild = true;
-    }
-    ImGui::Checkbox("reversed-Z depth", &s.reversedDepth);
+  remember();
+  ImGui::End();
+}
+
+void DemoHud::drawPanel(DemoState& s, const HudFrame& frame, double& time) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.8f);
+  ImGui::Begin("motorka", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
+  if (!gpuMs_.empty()) graph("GPU", gpuMs_);
+  graph("frame", frameMs_);
+  const render::FrameStats& f = frame.stats;
+  ImGui::Text("%zu triangles, %zu draws, CPU %.2f ms", f.triangles, f.drawCalls, f.cpuMilliseconds);
+  if (f.shadowViews + f.shadowViewsSkipped > 0) {
+    ImGui::Text("shadow views %zu (%ux%u), %zu skipped", f.shadowViews, f.shadowMapSize, f.shadowMapSize, f.shadowViewsSkipped);
+  } else {
+    ImGui::TextUnformatted("no shadow maps");
+  }
+  ImGui::Separator();
+  shadingControls(s);
+  sceneControls(s, frame.luxo);
+  ImGui::Checkbox("reversed-Z depth", &s.reversedDepth);
+  ImGui::SameLine();
+  ImGui::Checkbox("vsync", &s.vsync);
+  ImGui::Checkbox("pause", &s.paused);
+  float t = float(time);
+  if (ImGui::SliderFloat("time", &t, 0.0f, 60.0f, "%.2f s")) time = t;
+  if (ImGui::Button(s.showErrorMap ? "back to the frame (E)" : "error map (E)")) s.errorMapWanted = true;
+  if (!frame.errorStatus.empty()) {
     ImGui::SameLine();
-    ImGui::Checkbox("vsync", &s.vsync);
-    ImGui::Checkbox("pause", &s.paused);
-    float t = float(time);
-    if (ImGui::SliderFloat("time", &t, 0.0f, 60.0f, "%.2f s")) time = t;
-    if (ImGui::Button(s.showErrorMap ? "back to the frame (E)" : "error map (E)")) s.errorMapWanted = true;
-    if (!frame.errorStatus.empty()) {
-      ImGui::SameLine();
-      ImGui::TextUnformatted(frame.errorStatus.c_str());
-    }
-    ImGui::TextDisabled("H: hide, 1/2/3, +/-, S, P, E, F12, Esc");
-    remember();
-    ImGui::End();
+    ImGui::TextUnformatted(frame.errorStatus.c_str());
   }
-  ImGui::Render();
+  ImGui::TextDisabled("H: hide, 1/2/3, +/-, S, P, E, F12, Esc");
+  remember();
+  ImGui::End();
 }
 
 }  // namespace motorka::app

@@ -50,6 +50,11 @@ class DemoHud {
   std::string rectangles() const { return rectangles_; }
 
  private:
+  void remember();  // the current ImGui window's rectangle into rectangles_
+  void drawLabels(const HudFrame& frame);       // the split view's part names and times
+  void drawErrorStatus(const HudFrame& frame);  // the error map's progress or result
+  void drawPanel(DemoState& state, const HudFrame& frame, double& time);
+
   std::unique_ptr<render::Overlay> overlay_;
   std::deque<float> gpuMs_, frameMs_;
   std::string rectangles_;

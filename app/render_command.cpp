@@ -32,6 +32,62 @@ ShadowTechnique parseShadows(const std::string& text) {
   throw std::invalid_argument("shadows '" + text + "' is not none, planar or map");
 }
 
+// The scene the options ask for, every option checked against the scene it applies to.
+SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
+  const bool luxoOnly = options.glass || options.lampShadow != "cone";
+  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--lamp-shadow and --glass are for --scene luxo");
+  if (options.shadowsGiven && !file && options.scene != "luxo") {
+    throw std::invalid_argument("--shadows is for --scene luxo and scene files");
+  }
+  if ((!options.mesh.empty() || !options.texture.empty()) && options.scene != "gallery") {
+    throw std::invalid_argument("--mesh and --texture are shown by --scene gallery");
+  }
+  SceneRequest request{options.scene, std::nullopt, std::nullopt, options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone,
+                       options.glass, options.mesh, options.texture};
+  if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
+  if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
+  return request;
+}
+
+// The error map's ground truth, the camera set up as for the frame: made before the frame so that
+// a failure here leaves no file written.
+Image8 groundTruth(Scene& scene, Size size, double time, bool verbose) {
+  scene.animate(0.0, time);
+  reference::ReferenceStats cost;
+  Image8 truth;
+  try {
+    truth = reference::toImage(reference::render(scene, size.width, size.height, nullptr, &cost));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--error-map: the reference cannot draw this scene: ") + e.what());
+  }
+  if (verbose) {
+    std::fprintf(stderr, "motorka: reference: %zu triangles traced, built in %.0f ms, traced and shaded in %.0f ms on %u threads\n",
+                 cost.triangles, 1e3 * cost.buildSeconds, 1e3 * cost.traceSeconds, cost.threads);
+  }
+  return truth;
+}
+
+void writeErrorMap(const Image8& truth, const Image8& image, const std::string& path, bool verbose, std::FILE* report) {
+  const auto flipStart = std::chrono::steady_clock::now();
+  const FlipResult error = flip(truth, image);
+  if (verbose) {
+    std::fprintf(stderr, "motorka: FLIP in %.0f ms\n",
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - flipStart).count());
+  }
+  writePng(path, errorMap(error, image.width, image.height));
+  std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
+               double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),
+               isStandardOutput(path) ? "standard output" : std::filesystem::absolute(path).c_str());
+}
+
+void printFrameStats(int64_t frame, const render::FrameStats& f) {
+  std::fprintf(stderr,
+               "motorka: frame %lld: %zu draws, %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
+               "%zu skipped; %zu pipelines so far (%.0f ms creating them)\n",
+               static_cast<long long>(frame), f.drawCalls, f.triangles, f.shadowViews, f.shadowMapSize, f.shadowMapSize,
+               f.shadowDraws, f.shadowTriangles, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
@@ -103,18 +159,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   range = shardFrames(range, shard);
   checkSceneName(options.scene);
   const bool file = !isBuiltinScene(options.scene);
-  const bool luxoOnly = options.glass || options.lampShadow != "cone";
-  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--lamp-shadow and --glass are for --scene luxo");
-  if (options.shadowsGiven && !file && options.scene != "luxo") {
-    throw std::invalid_argument("--shadows is for --scene luxo and scene files");
-  }
-  if ((!options.mesh.empty() || !options.texture.empty()) && options.scene != "gallery") {
-    throw std::invalid_argument("--mesh and --texture are shown by --scene gallery");
-  }
-  SceneRequest request{options.scene, std::nullopt, std::nullopt, options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone,
-                       options.glass, options.mesh, options.texture};
-  if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
-  if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
+  const SceneRequest request = renderRequest(options, file);
   // Read the file before touching the device: a bad one fails fast and writes nothing.
   Scene scene = makeScene(request);
   std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
@@ -144,46 +189,15 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
   // The error map's ground truth first (the camera set up as for the frame), so that a failure
   // there leaves no file written.
-  Image8 truth;
-  if (!options.errorMap.empty()) {
-    scene.animate(0.0, options.time);
-    reference::ReferenceStats cost;
-    try {
-      truth = reference::toImage(reference::render(scene, size.width, size.height, nullptr, &cost));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--error-map: the reference cannot draw this scene: ") + e.what());
-    }
-    if (global.verbose) {
-      std::fprintf(stderr, "motorka: reference: %zu triangles traced, built in %.0f ms, traced and shaded in %.0f ms on %u threads\n",
-                   cost.triangles, 1e3 * cost.buildSeconds, 1e3 * cost.traceSeconds, cost.threads);
-    }
-  }
+  const Image8 truth = options.errorMap.empty() ? Image8() : groundTruth(scene, size, options.time, global.verbose);
   for (int64_t frame = range.first; frame < range.end; ++frame) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
     applyTargetErrors(scene, size.height);
     Image8 image = renderer.render(scene, size.width, size.height, shadowOptions);
-    if (global.verbose) {
-      const render::FrameStats& f = renderer.lastFrame();
-      std::fprintf(stderr,
-                   "motorka: frame %lld: %zu draws, %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
-                   "%zu skipped; %zu pipelines so far (%.0f ms creating them)\n",
-                   static_cast<long long>(frame), f.drawCalls, f.triangles, f.shadowViews, f.shadowMapSize,
-                   f.shadowMapSize, f.shadowDraws, f.shadowTriangles, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
-    }
+    if (global.verbose) printFrameStats(frame, renderer.lastFrame());
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
-    if (!options.errorMap.empty()) {
-      const auto flipStart = std::chrono::steady_clock::now();
-      const FlipResult error = flip(truth, image);
-      if (global.verbose) {
-        std::fprintf(stderr, "motorka: FLIP in %.0f ms\n",
-                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - flipStart).count());
-      }
-      writePng(options.errorMap, errorMap(error, size.width, size.height));
-      std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
-                   double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),
-                   isStandardOutput(options.errorMap) ? "standard output" : std::filesystem::absolute(options.errorMap).c_str());
-    }
+    if (!options.errorMap.empty()) writeErrorMap(truth, image, options.errorMap, global.verbose, report);
     files.push(path, std::move(image));
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
