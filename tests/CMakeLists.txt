@@ -91,6 +91,10 @@ find_program(PYTHON3 python3 REQUIRED)
 add_test(NAME scene_schema COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scene_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 
+# The size limits and a repository that stands alone (docs/architecture.md, "House rules").
+add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_rules_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(house_rules PROPERTIES LABELS cpu)
+
 # The manual page lists every subcommand and option.
 add_test(NAME man_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.sh $<TARGET_FILE:motorka> ${MOTORKA_MAN_PAGE})
 set_tests_properties(man_page PROPERTIES LABELS cpu)

@@ -15,6 +15,7 @@ packages=(
   python3-jsonschema  # the scene schema's test
   python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
   parallel  # the sharding test runs shards through GNU parallel
+  universal-ctags  # tools/code_size.sh counts function lengths with it (the house_rules test)
   help2man man-db  # the manual page, from the commands' --help; its test reads it with man
   clang libclang-rt-14-dev
   xvfb xauth openbox  # openbox: a window manager, so that the demo test can really minimize
