@@ -95,6 +95,14 @@ set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_rules_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(house_rules PROPERTIES LABELS cpu)
 
+# Every command that README.md and docs/ show, run as the page shows it (its header says what it
+# bounds and what it leaves out). Once, in the Release build: the commands are the same under the
+# sanitizers, which the other tests run them under, and the pages' figures are Release's.
+if(NOT MOTORKA_SANITIZE)
+  add_test(NAME docs_commands COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_commands PROPERTIES LABELS gpu TIMEOUT 1200)
+endif()
+
 # The manual page lists every subcommand and option.
 add_test(NAME man_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.sh $<TARGET_FILE:motorka> ${MOTORKA_MAN_PAGE})
 set_tests_properties(man_page PROPERTIES LABELS cpu)
