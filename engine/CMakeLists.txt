@@ -130,7 +130,7 @@ add_library(motorka_reference STATIC reference/ray.cpp reference/surface_refinem
             reference/traced_scene.cpp reference/reference_renderer.cpp reference/ray_caster.cpp)
 target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE embree Threads::Threads ${MOTORKA_WARNINGS})
 
-add_library(motorka_bench STATIC bench/statistics.cpp bench/plot.cpp)
+add_library(motorka_bench STATIC bench/statistics.cpp bench/comparison.cpp bench/plot.cpp)
 target_include_directories(motorka_bench PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::STB ${MOTORKA_WARNINGS})
 

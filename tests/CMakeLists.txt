@@ -25,10 +25,11 @@ add_executable(motorka_cpu_tests
   cpu/scene_file_test.cpp
   cpu/shader_modules_test.cpp
   cpu/shadow_plan_test.cpp
+  cpu/comparison_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render GTest::gtest_main
+target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main
                                                 motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
