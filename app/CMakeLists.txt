@@ -14,6 +14,7 @@ add_executable(motorka
   bench_reports.cpp
   bench_peer.cpp
   bench_merge.cpp
+  bench_compare.cpp
   options.cpp
   scene_source.cpp)
 find_package(nlohmann_json REQUIRED)

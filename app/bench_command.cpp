@@ -1,5 +1,6 @@
 #include "bench_command.hpp"
 
+#include "bench_compare.hpp"
 #include "bench_engine_costs.hpp"
 #include "bench_merge.hpp"
 #include "bench_peer.hpp"
@@ -87,9 +88,25 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_option("--merge", options.merge,
                     "Combine these shard folders (of one plan, each shard once) into one report in --out, plots included")
       ->expected(1, -1);
+  bench->add_option("--compare", options.compare,
+                    "Compare two bench folders BASE NEW: per configuration in both, the GPU-time ratio with its 95% "
+                    "interval, a Mann-Whitney U test and the change in FLIP; rows beyond the noise marked faster or "
+                    "slower; writes compare.md and compare.html into --out (default: NEW)")
+      ->expected(2);
+  bench->add_option("--fail-if-slower", options.failIfSlower,
+                    "With --compare: exit 1 when a configuration is slower beyond the noise by more than PCT percent")
+      ->check(CLI::Range(0.0, 1e6));
 }
 
 int runBench(const GlobalOptions& global, const BenchOptions& options) {
+  if (options.failIfSlower >= 0 && options.compare.empty()) throw std::invalid_argument("--fail-if-slower goes with --compare BASE NEW");
+  if (!options.compare.empty()) {
+    if (!options.merge.empty() || !options.shard.empty() || !options.mesh.empty()) {
+      throw std::invalid_argument("--compare takes two folders, --out and --fail-if-slower");
+    }
+    return compareRuns({options.compare[0], options.compare[1], options.out.empty() ? options.compare[1] : options.out,
+                        options.failIfSlower, global.commandLine});
+  }
   if (!options.merge.empty()) {
     if (!options.shard.empty() || !options.mesh.empty()) throw std::invalid_argument("--merge takes only folders and --out");
     std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;

@@ -33,6 +33,9 @@ struct BenchOptions {
   // Spreading a sweep over machines (bench_merge.hpp).
   std::string shard;               // "K/N"
   std::vector<std::string> merge;  // folders of shards to combine into --out
+  // Comparing two runs (bench_compare.hpp).
+  std::vector<std::string> compare;  // BASE NEW
+  double failIfSlower = -1;          // >= 0: --fail-if-slower PCT
 };
 
 void addBenchCommand(CLI::App& app, BenchOptions& options);

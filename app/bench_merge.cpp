@@ -13,17 +13,6 @@
 namespace motorka::app {
 namespace {
 
-constexpr size_t kMaxReportBytes = size_t(64) << 20;
-
-nlohmann::json readJson(const std::filesystem::path& file) {
-  const std::string text = readInput(file.string(), kMaxReportBytes, "bench file");
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(file.string() + ": not JSON (" + std::string(e.what()) + ")");
-  }
-}
-
 struct ShardFolder {
   std::filesystem::path dir;
   int64_t index = 0, count = 0;
@@ -40,12 +29,12 @@ ShardFolder readFolder(const std::string& name) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(shardFile, ec)) throw std::runtime_error(name + ": no shard.json (not a motorka bench folder?)");
   try {
-    nlohmann::json s = readJson(shardFile);
+    nlohmann::json s = readReportJson(shardFile);
     f.index = s.at("shard").get<int64_t>();
     f.count = s.at("of").get<int64_t>();
     f.plan = s.at("plan").get<std::vector<std::string>>();
     f.indices = s.at("configurations").get<std::vector<size_t>>();
-    nlohmann::json rows = readJson(f.dir / "results.json");
+    nlohmann::json rows = readReportJson(f.dir / "results.json");
     if (!rows.is_array() || rows.size() != f.indices.size()) {
       throw std::runtime_error("results.json has " + std::to_string(rows.is_array() ? rows.size() : 0) + " rows, shard.json names " +
                                std::to_string(f.indices.size()));
@@ -134,7 +123,7 @@ size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::
   const std::filesystem::path costFile = first.dir / "engine_costs.json";
   if (std::filesystem::is_regular_file(costFile, ec)) {
     try {
-      costs = engineCostsFromJson(readJson(costFile));
+      costs = engineCostsFromJson(readReportJson(costFile));
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(costFile.string() + ": " + e.what());
     }

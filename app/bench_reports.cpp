@@ -2,6 +2,7 @@
 
 #include "bench/plot.hpp"
 #include "image/image.hpp"
+#include "image/input_file.hpp"
 #include "image/output_file.hpp"
 #include "render/renderer.hpp"
 
@@ -43,6 +44,11 @@ bench::Summary summaryFromJson(const nlohmann::json& j, size_t count) {
   return s;
 }
 
+// The per-frame times, absent from reports written before they were kept.
+std::vector<double> samplesFromJson(const nlohmann::json& j) {
+  return j.contains("samples") ? j.at("samples").get<std::vector<double>>() : std::vector<double>{};
+}
+
 // The maps' density of a row that has shadow maps (its own, or the renderer's rule); empty otherwise.
 std::string densityColumn(const Config& c) {
   if (c.shadows != ShadowTechnique::Map && c.lamp != LampShadow::Map) return "";
@@ -60,6 +66,16 @@ CaptureCost captureFromJson(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+nlohmann::json readReportJson(const std::filesystem::path& file) {
+  constexpr size_t kMaxReportBytes = size_t(64) << 20;
+  const std::string text = readInput(file.string(), kMaxReportBytes, "bench file");
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": not JSON (" + std::string(e.what()) + ")");
+  }
+}
 
 Row rowFromJson(const nlohmann::json& j) {
   Row r;
@@ -80,6 +96,8 @@ Row rowFromJson(const nlohmann::json& j) {
   r.gpu = summaryFromJson(j.at("gpu_ms"), frames);
   r.cpu = summaryFromJson(j.at("cpu_ms"), frames);
   r.wall = summaryFromJson(j.at("wall_ms"), frames);
+  r.gpuSamples = samplesFromJson(j.at("gpu_ms"));
+  r.wallSamples = samplesFromJson(j.at("wall_ms"));
   r.error.flip = j.at("flip").get<double>();
   r.error.psnr = numberOr(j, "psnr_db", std::numeric_limits<double>::infinity());  // null: identical images
   r.error.mae = j.at("mae").get<double>();
@@ -133,9 +151,9 @@ void writeRowTables(const std::filesystem::path& dir, const std::vector<Row>& ro
                     {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
                     {"adaptive_choice", r.choice},
                     {"shadow_density", c.shadowDensity > 0 ? nlohmann::json(c.shadowDensity) : nlohmann::json(nullptr)},
-                    {"gpu_ms", {{"median", r.gpu.median}, {"p95", r.gpu.p95}, {"p99", r.gpu.p99}}},
+                    {"gpu_ms", {{"median", r.gpu.median}, {"p95", r.gpu.p95}, {"p99", r.gpu.p99}, {"samples", r.gpuSamples}}},
                     {"cpu_ms", {{"median", r.cpu.median}, {"p95", r.cpu.p95}, {"p99", r.cpu.p99}}},
-                    {"wall_ms", {{"median", r.wall.median}, {"p95", r.wall.p95}, {"p99", r.wall.p99}}},
+                    {"wall_ms", {{"median", r.wall.median}, {"p95", r.wall.p95}, {"p99", r.wall.p99}, {"samples", r.wallSamples}}},
                     {"frames", r.wall.count}, {"flip", r.error.flip},
                     {"psnr_db", std::isfinite(r.error.psnr) ? nlohmann::json(r.error.psnr) : nlohmann::json(nullptr)},
                     {"mae", r.error.mae}, {"off_5", r.error.offFraction},

@@ -306,6 +306,8 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
     }
   }
   for (size_t i = 0; i < configs.size(); ++i) {
+    rows[i].gpuSamples = gpuMs[i];
+    rows[i].wallSamples = wallMs[i];
     rows[i].gpu = bench::summarize(gpuMs[i]);
     rows[i].cpu = bench::summarize(cpuMs[i]);
     rows[i].wall = bench::summarize(wallMs[i]);

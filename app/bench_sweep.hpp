@@ -34,6 +34,7 @@ struct Row {
   Config config;
   size_t triangles = 0;
   bench::Summary gpu, cpu, wall;
+  std::vector<double> gpuSamples, wallSamples;  // every measured frame, ms (bench --compare tests them)
   bench::ImageError error;
   double peakLoss = -1, predictedLoss = -1;  // the sphere scene only
   std::string choice;                         // the adaptive tessellation's N per object

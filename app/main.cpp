@@ -9,11 +9,30 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <malloc.h>
 
 #ifndef MOTORKA_VERSION
 #define MOTORKA_VERSION "0"
 #endif
+
+namespace {
+
+// The words of argv quoted where the shell would need it ('...' around any but [A-Za-z0-9_./:,=+-]).
+std::string shellCommandLine(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    const std::string word = argv[i];
+    const bool plain = !word.empty() && word.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                               "0123456789_./:,=+-") == std::string::npos;
+    std::string quoted = "'";
+    for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += (i ? " " : "") + (plain ? word : quoted + "'");
+  }
+  return line;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // lavapipe allocates and frees scratch memory for every draw on its own threads. With glibc's
@@ -30,6 +49,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   GlobalOptions global;
+  global.commandLine = shellCommandLine(argc, argv);
   app.add_flag("--verbose,-v", global.verbose,
                "Print the Vulkan devices found and the one chosen (render: and each frame's statistics)");
   app.add_flag("--validation", global.validation, "Enable the Khronos validation layer (or MOTORKA_VALIDATION=1)");

@@ -11,6 +11,7 @@ struct GlobalOptions {
   bool verbose = false;
   bool validation = false;  // also MOTORKA_VALIDATION=1
   std::string device;       // also MOTORKA_DEVICE
+  std::string commandLine;  // as the shell would take it back, for the reports
 };
 
 struct Size {
