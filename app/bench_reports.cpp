@@ -279,7 +279,7 @@ void writeParetoPlots(const std::filesystem::path& dir, const std::vector<Row>& 
     spec.title = title + ", " + sizeName(first) + ": error against GPU time per frame, coarsest N left";
     spec.xLabel = "GPU time per frame, ms (" + device + ")";
     spec.yLabel = "mean FLIP against the ray-cast reference";
-    writePng((dir / ("pareto_" + scene + ".png")).string(), bench::plot(series, spec));
+    writePng((dir / ("pareto_" + scene + ".png")).string(), bench::plotImage(series, spec));
   }
 }
 

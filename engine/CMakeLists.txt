@@ -132,7 +132,8 @@ target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE embree Thre
 
 add_library(motorka_bench STATIC bench/statistics.cpp bench/comparison.cpp bench/plot.cpp)
 target_include_directories(motorka_bench PUBLIC ${MOTORKA_ENGINE_INCLUDES})
-target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::STB ${MOTORKA_WARNINGS})
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the plots (libcairo2-dev)
+target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::CAIRO ${MOTORKA_WARNINGS})
 
 # The whole engine as one target: what a program of its own links (examples/hello_scene).
 add_library(motorka_engine INTERFACE)

@@ -11,6 +11,7 @@ packages=(
   libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev libtinygltf-dev
   libimgui-dev  # the demo's overlay (its GLFW and Vulkan backends are built from the sources it ships)
   libembree-dev  # the reference renderer's ray tracing (Embree 3)
+  libcairo2-dev fonts-dejavu-core  # the benchmark's plots (PNG and SVG) and their font
   libgtest-dev
   python3-jsonschema  # the scene schema's test
   python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
