@@ -15,6 +15,8 @@ add_executable(motorka
   bench_peer.cpp
   bench_merge.cpp
   bench_compare.cpp
+  bench_plots.cpp
+  bench_html.cpp
   options.cpp
   scene_source.cpp)
 find_package(nlohmann_json REQUIRED)

@@ -41,8 +41,11 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
                     "slow spells of a shared machine)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  bench->add_flag("--error-maps", options.errorMaps,
-                  "Write each configuration's per-pixel FLIP against the ray-cast reference as error_*.png (magma)");
+  bench->add_flag("--no-images", options.noImages,
+                  "Leave out each configuration's frame and FLIP map (frame_*.png, error_*.png; the report's click "
+                  "on a point then shows none)");
+  bench->add_flag("--error-maps", options.errorMaps, "The default now (frames and maps are written unless --no-images); kept for scripts")
+      ->excludes("--no-images");
   bench->add_option("--target-error", options.targetError,
                     "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
       ->capture_default_str();
@@ -114,8 +117,8 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
       std::error_code ec;
       if (std::filesystem::equivalent(d, dir, ec)) throw std::invalid_argument("--out must not be one of the folders merged");
     }
-    const size_t n = mergeShards(options.merge, dir);
-    std::printf("merged %zu shard folders (%zu configurations) into %s: results.csv, results.json, results.md, pareto_*.png\n",
+    const size_t n = mergeShards(options.merge, dir, global.commandLine);
+    std::printf("merged %zu shard folders (%zu configurations) into %s: results.csv, results.json, results.md, pareto_*.png, index.html\n",
                 options.merge.size(), n, std::filesystem::absolute(dir).c_str());
     return 0;
   }
@@ -160,7 +163,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   timing.frames = options.quick ? std::min(options.frames, 10) : options.frames;
   timing.warmUp = options.quick ? std::min(options.warmUp, 2) : options.warmUp;
   timing.rounds = std::min(options.quick ? 1 : options.rounds, timing.frames);
-  timing.errorMaps = options.errorMaps;
+  timing.images = !options.noImages;
   std::filesystem::path dir = options.out.empty() ? defaultOut() : options.out;
   std::filesystem::create_directories(dir);
   const char* lp = std::getenv("LP_NUM_THREADS");
@@ -174,7 +177,12 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   if (shard.index == 1 && !options.noEngineCosts) costs = measureEngineCosts(ctx, dir, options.quick, rows);
   else costs.measured = false;
   std::fprintf(stderr, "\n");
-  writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads}, costs);
+  const auto reportStart = std::chrono::steady_clock::now();
+  writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads, global.commandLine}, costs);
+  if (global.verbose) {
+    std::fprintf(stderr, "motorka: reports written in %.0f ms\n",
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - reportStart).count());
+  }
   writeShardFile(dir, shard, whole, indices);
   const std::string part = shard.whole() ? "" : " (shard " + options.shard + ", of the plan's " + std::to_string(whole.size()) + ")";
   std::string plots;
@@ -183,7 +191,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
     if (plots.find(name) == std::string::npos) plots += name;
   }
   std::printf("wrote %zu configurations%s (%d measured frames each) to %s: results.csv, results.json, results.md, "
-              "%s%sshard.json (%s)\n",
+              "%s%sindex.html, shard.json (%s)\n",
               rows.size(), part.c_str(), timing.frames, std::filesystem::absolute(dir).c_str(), costs.measured ? "engine_costs.json, " : "",
               plots.c_str(), duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str());
   return ctx.validationMessageCount() > 0 ? 3 : 0;

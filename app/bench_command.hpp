@@ -16,7 +16,8 @@ struct BenchOptions {
   int frames = 100;      // measured frames per configuration
   int warmUp = 5;
   int rounds = 4;
-  bool errorMaps = false;  // write each configuration's FLIP error map
+  bool noImages = false;   // leave out each configuration's frame and FLIP map
+  bool errorMaps = false;  // --error-maps: the default, accepted for scripts
   // The sweep's selection (empty: the default set).
   std::vector<std::string> scenes, modes, sizes;
   std::vector<int> tessellations;

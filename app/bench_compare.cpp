@@ -133,6 +133,18 @@ void writeHtml(const std::filesystem::path& file, const std::vector<Pair>& pairs
   writeTextOutput(file.string(), html.str());
 }
 
+// Every figure at full precision, for a program (a user's CI) to read.
+void writeJson(const std::filesystem::path& file, const std::vector<Pair>& pairs) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Pair& p : pairs) {
+    const bench::Change& c = p.change;
+    list.push_back({{"configuration", p.what}, {"times", p.gpu ? "gpu" : "wall"}, {"ratio", c.interval.ratio},
+                    {"ratio_low", c.interval.low}, {"ratio_high", c.interval.high}, {"u", c.test.u}, {"p", c.test.p},
+                    {"change", bench::verdictName(c.verdict)}, {"flip_base", p.base->error.flip}, {"flip_new", p.next->error.flip}});
+  }
+  writeTextOutput(file.string(), list.dump(1) + "\n");
+}
+
 }  // namespace
 
 int compareRuns(const CompareRequest& request) {
@@ -160,6 +172,7 @@ int compareRuns(const CompareRequest& request) {
   std::filesystem::create_directories(request.out);
   writeMarkdown(request.out / "compare.md", pairs, header.str());
   writeHtml(request.out / "compare.html", pairs, header.str());
+  writeJson(request.out / "compare.json", pairs);
 
   std::printf("%s%-58s %10s %10s  %-24s %8s  %s\n", header.str().c_str(), "configuration", "base ms", "new ms", "ratio [95% CI]", "p", "change");
   size_t slower = 0, faster = 0, tooSlow = 0;
@@ -174,7 +187,7 @@ int compareRuns(const CompareRequest& request) {
       ++tooSlow;
     }
   }
-  std::printf("compared %zu configurations: %zu faster, %zu slower, %zu within the noise; wrote %s and %s\n", pairs.size(), faster,
+  std::printf("compared %zu configurations: %zu faster, %zu slower, %zu within the noise; wrote %s, %s and compare.json\n", pairs.size(), faster,
               slower, pairs.size() - faster - slower, std::filesystem::absolute(request.out / "compare.md").c_str(),
               std::filesystem::absolute(request.out / "compare.html").c_str());
   if (tooSlow > 0) {

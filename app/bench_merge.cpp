@@ -72,7 +72,7 @@ void writeShardFile(const std::filesystem::path& dir, Shard shard, const std::ve
   writeTextOutput((dir / "shard.json").string(), j.dump(1) + "\n");
 }
 
-size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::path& out) {
+size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::path& out, const std::string& command) {
   std::vector<ShardFolder> folders;
   for (const std::string& d : dirs) folders.push_back(readFolder(d));
   std::sort(folders.begin(), folders.end(), [](const ShardFolder& a, const ShardFolder& b) { return a.index < b.index; });
@@ -110,7 +110,7 @@ size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::
   if (rows.empty()) throw std::runtime_error("the shards hold no configurations");
 
   std::filesystem::create_directories(out);
-  ReportDevice device{first.device, first.driver, first.threads};
+  ReportDevice device{first.device, first.driver, first.threads, command};
   std::set<std::string> devices;
   for (const ShardFolder& f : folders) devices.insert(f.device + " (" + f.driver + ")");
   if (devices.size() > 1) {  // timings from different machines: say so where the device is named
@@ -135,7 +135,7 @@ size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::
   for (const ShardFolder& f : folders) {
     for (const auto& entry : std::filesystem::directory_iterator(f.dir)) {
       const std::string name = entry.path().filename().string();
-      const bool picture = name.rfind("reference_", 0) == 0 || name.rfind("error_", 0) == 0;  // error maps: --error-maps
+      const bool picture = name.rfind("reference_", 0) == 0 || name.rfind("error_", 0) == 0 || name.rfind("frame_", 0) == 0;
       if (picture && entry.path().extension() == ".png") {
         std::filesystem::copy_file(entry.path(), out / name, std::filesystem::copy_options::overwrite_existing);
       }

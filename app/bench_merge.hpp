@@ -18,6 +18,6 @@ void writeShardFile(const std::filesystem::path& dir, Shard shard, const std::ve
 
 // Throws std::runtime_error with one line when the folders are not one plan's shards, each once.
 // Returns the number of configurations written.
-size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::path& out);
+size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::path& out, const std::string& command);
 
 }  // namespace motorka::app

@@ -1,6 +1,8 @@
 #include "bench_reports.hpp"
 
 #include "bench/plot.hpp"
+#include "bench_html.hpp"
+#include "bench_plots.hpp"
 #include "image/image.hpp"
 #include "image/input_file.hpp"
 #include "image/output_file.hpp"
@@ -252,35 +254,8 @@ void writeMarkdown(const std::filesystem::path& dir, const std::vector<Row>& row
 }
 
 void writeParetoPlots(const std::filesystem::path& dir, const std::vector<Row>& rows, const std::string& device) {
-  // One plot per scene at the first size: error against GPU time, a curve per shading mode.
   if (rows.empty()) return;  // a shard with no configurations
-  const std::map<ShadingMode, std::array<uint8_t, 3>> colours{{ShadingMode::Gouraud, {220, 60, 40}},
-                                                               {ShadingMode::Phong, {40, 90, 220}},
-                                                               {ShadingMode::Npr, {40, 160, 70}}};
-  std::vector<std::string> scenes;  // in the order the rows name them
-  for (const Row& r : rows)
-    if (std::find(scenes.begin(), scenes.end(), sceneLabel(r.config.scene)) == scenes.end()) scenes.push_back(sceneLabel(r.config.scene));
-  for (const std::string& scene : scenes) {
-    std::vector<bench::Series> series;
-    Size first = rows.front().config.size;
-    for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr}) {
-      bench::Series s{modeName(mode), colours.at(mode), {}};
-      for (const Row& r : rows) {
-        const Config& c = r.config;
-        if (sceneLabel(c.scene) == scene && c.mode == mode && c.size.width == first.width && c.shadows == ShadowTechnique::None &&
-            c.lamp == LampShadow::Cone && c.targetError == 0) {
-          s.points.push_back({r.gpu.median > 0 ? r.gpu.median : r.wall.median, r.error.flip});
-        }
-      }
-      series.push_back(s);
-    }
-    bench::PlotSpec spec;
-    const std::string title = scene == "luxo" ? "LuxoGrandpa" : scene == "sphere" ? "Highlight sphere" : scene;
-    spec.title = title + ", " + sizeName(first) + ": error against GPU time per frame, coarsest N left";
-    spec.xLabel = "GPU time per frame, ms (" + device + ")";
-    spec.yLabel = "mean FLIP against the ray-cast reference";
-    writePng((dir / ("pareto_" + scene + ".png")).string(), bench::plotImage(series, spec));
-  }
+  for (const ScenePlot& p : scenePlots(rows, device)) writePng((dir / p.file).string(), bench::plotImage(p.series, p.spec));
 }
 
 }  // namespace
@@ -291,6 +266,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
   if (costs.measured) writeEngineCosts(dir, where, costs);
   writeMarkdown(dir, rows, where, costs);
   writeParetoPlots(dir, rows, where.name);
+  writeHtmlReport(dir, rows, scenePlots(rows, where.name), {where.name, where.driver, where.threads, where.command, engineCostsMarkdown(costs)});
 }
 
 }  // namespace motorka::app

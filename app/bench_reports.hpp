@@ -1,6 +1,6 @@
 #pragma once
 // The benchmark's files: results.csv, results.json, results.md (engine costs and the sweep table),
-// engine_costs.json and a Pareto plot per scene (error against GPU time, a curve per shading mode);
+// engine_costs.json, a trade plot per scene and size (bench_plots.hpp) and index.html (bench_html.hpp);
 // and reading results.json and engine_costs.json back, for merging shards (bench_merge.hpp).
 #include "bench_engine_costs.hpp"
 #include "bench_sweep.hpp"
@@ -14,6 +14,7 @@ namespace motorka::app {
 
 struct ReportDevice {
   std::string name, driver, threads;  // threads: LP_NUM_THREADS, or "default"
+  std::string command;                 // the command line that made the report
 };
 
 void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& device,

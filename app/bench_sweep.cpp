@@ -49,11 +49,25 @@ const char* shadowName(ShadowTechnique t) {
   return t == ShadowTechnique::None ? "none" : t == ShadowTechnique::Planar ? "planar" : "map";
 }
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
-std::string errorMapName(const Config& c) {
+namespace {
+
+// <scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>[_density<D>]
+std::string configName(const Config& c) {
   const std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
   const std::string density = c.shadowDensity > 0 ? "_density" + densityName(c.shadowDensity) : "";
-  return "error_" + sceneLabel(c.scene) + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
-         lampName(c.lamp) + density + ".png";
+  return sceneLabel(c.scene) + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
+         lampName(c.lamp) + density;
+}
+
+}  // namespace
+
+std::string errorMapName(const Config& c) { return "error_" + configName(c) + ".png"; }
+std::string frameName(const Config& c) { return "frame_" + configName(c) + ".png"; }
+
+std::string referenceName(const Config& c) {
+  // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
+  return "reference_" + sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
+         (c.mode == ShadingMode::Npr ? "_toon" : "") + ".png";
 }
 
 std::string sceneLabel(const std::string& scene) { return scene == "sphere" ? scene : sceneStem(scene); }
@@ -209,17 +223,15 @@ struct Reference {
 // The row's error: its frame at kErrorTime against the reference of the same frame (made on first
 // use and written beside the reports), with its error map when asked.
 void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<std::string, Reference>& references,
-                  const std::filesystem::path& dir, bool errorMaps) {
+                  const std::filesystem::path& dir, bool images) {
   const Config& c = row.config;
   scene.animate(0.0, kErrorTime);
-  // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
-  std::string key = sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
-                    (c.mode == ShadingMode::Npr ? "_toon" : "");
+  const std::string key = referenceName(c);
   auto ref = references.find(key);
   if (ref == references.end()) {
     reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
     Image8 image = reference::toImage(exact);
-    writePng((dir / ("reference_" + key + ".png")).string(), image);
+    writePng((dir / key).string(), image);
     FlipReference prepared(image);
     ref = references.emplace(key, Reference{std::move(exact), std::move(image), std::move(prepared)}).first;
   }
@@ -228,7 +240,8 @@ void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<s
   if (c.shadowDensity > 0) errorOptions.shadowDensity = c.shadowDensity;
   Image8 frame = renderer.render(scene, c.size.width, c.size.height, errorOptions);
   row.error = bench::measureError(truth.image, truth.flip, frame);
-  if (errorMaps) {
+  if (images) {
+    writePng((dir / frameName(c)).string(), frame);
     writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
   }
   if (c.scene == "sphere") {
@@ -279,7 +292,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         if (round == 0) {
           row.config = c;
           row.choice = choice;
-          measureError(row, scene, renderer, references, dir, timing.errorMaps);
+          measureError(row, scene, renderer, references, dir, timing.images);
         }
 
         // Timing: warm-up (the full count in the first round; one frame after each switch later),

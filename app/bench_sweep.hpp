@@ -63,7 +63,7 @@ struct SweepTiming {
   int frames = 100;  // measured frames per configuration, over all rounds
   int warmUp = 5;    // frames before measuring, in the first round
   int rounds = 4;    // the sweep is run this many times, each taking a share of every configuration's frames
-  bool errorMaps = false;  // write each configuration's FLIP map (errorMapName) beside the results
+  bool images = true;  // write each configuration's frame and FLIP map (frameName, errorMapName) beside the results
 };
 
 // Runs every configuration, writing the reference images into `dir`, with a progress bar on stderr.
@@ -78,8 +78,12 @@ std::string sceneLabel(const std::string& scene);
 // Throws std::invalid_argument naming the scene unless it is one the bench can sweep.
 void checkBenchScene(const std::string& scene);
 
-// error_<scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>.png
+// The images a configuration leaves beside the reports: its frame at kErrorTime, the FLIP map
+// against the reference (frame_ and error_<scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>.png)
+// and the reference itself, shared by the configurations that see the same exact frame.
+std::string frameName(const Config& c);
 std::string errorMapName(const Config& c);
+std::string referenceName(const Config& c);
 
 const char* modeName(ShadingMode m);
 const char* shadowName(ShadowTechnique t);

@@ -105,6 +105,14 @@ if(NOT MOTORKA_SANITIZE)
   set_tests_properties(docs_commands PROPERTIES LABELS gpu TIMEOUT 1200)
 endif()
 
+# bench --compare's U test and ratio interval against scipy's on synthetic runs.
+add_test(NAME compare_against_scipy COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_stats_test.py $<TARGET_FILE:motorka>)
+set_tests_properties(compare_against_scipy PROPERTIES LABELS cpu ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
+# The benchmark's index.html in headless Chromium (Selenium): points, tooltips, images, sorting.
+add_test(NAME report_in_a_browser COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py $<TARGET_FILE:motorka>)
+set_tests_properties(report_in_a_browser PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
 # The manual page lists every subcommand and option.
 add_test(NAME man_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.sh $<TARGET_FILE:motorka> ${MOTORKA_MAN_PAGE})
 set_tests_properties(man_page PROPERTIES LABELS cpu)

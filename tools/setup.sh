@@ -15,6 +15,8 @@ packages=(
   libgtest-dev
   python3-jsonschema  # the scene schema's test
   python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
+  chromium chromium-driver python3-selenium  # the benchmark's HTML report, tested in a real browser
+  python3-scipy  # checks bench --compare's statistics against scipy's
   parallel  # the sharding test runs shards through GNU parallel
   universal-ctags  # tools/code_size.sh counts function lengths with it (the house_rules test)
   help2man man-db  # the manual page, from the commands' --help; its test reads it with man

@@ -54,6 +54,13 @@ void showText(cairo_t* cr, const std::string& text, double x, double y, double s
   cairo_restore(cr);
 }
 
+// A curve's point is a disc, a loose one a square.
+void marker(cairo_t* cr, double x, double y, bool disc) {
+  if (disc) cairo_arc(cr, x, y, 4.5, 0, 2 * M_PI);
+  else cairo_rectangle(cr, x - 4, y - 4, 8, 8);
+  cairo_fill(cr);
+}
+
 void drawAxes(cairo_t* cr, const PlotLayout& l, const PlotSpec& spec) {
   cairo_set_line_width(cr, 1.0);
   for (double t : l.xTicks) {
@@ -102,7 +109,7 @@ void drawSeries(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& ser
     cairo_set_line_width(cr, 2.0);
     bool first = true;
     for (const PlotLayout::Point& p : l.points) {
-      if (p.series != s) continue;
+      if (p.series != s || !series[s].connected) continue;
       if (first) cairo_move_to(cr, p.x, p.y);
       else cairo_line_to(cr, p.x, p.y);
       first = false;
@@ -110,14 +117,20 @@ void drawSeries(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& ser
     cairo_stroke(cr);
     for (const PlotLayout::Point& p : l.points) {
       if (p.series != s) continue;
-      cairo_arc(cr, p.x, p.y, 4.5, 0, 2 * M_PI);
-      cairo_fill(cr);
+      marker(cr, p.x, p.y, series[s].connected);
     }
   }
 }
 
+// The legend's box: a row per series and one for the front, wide enough for the longest name.
+std::pair<double, double> legendSize(const std::vector<Series>& series) {
+  size_t longest = std::string("Pareto front").size();
+  for (const Series& s : series) longest = std::max(longest, s.name.size());
+  return {44 + 7.5 * double(longest), 12 + 20.0 * double(series.size() + 1)};
+}
+
 void drawLegend(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& series) {
-  const double w = 150, h = 12 + 20.0 * double(series.size() + 1);
+  const auto [w, h] = legendSize(series);
   const bool rightSide = l.legend == PlotLayout::Corner::TopRight || l.legend == PlotLayout::Corner::BottomRight;
   const bool topSide = l.legend == PlotLayout::Corner::TopLeft || l.legend == PlotLayout::Corner::TopRight;
   const double x = rightSide ? l.right - w - 10 : l.left + 10, y = topSide ? l.top + 10 : l.bottom - h - 10;
@@ -131,8 +144,7 @@ void drawLegend(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& ser
     const double row = y + 16 + 20.0 * double(s);
     if (s < series.size()) {
       setColour(cr, series[s].colour);
-      cairo_arc(cr, x + 16, row, 4.5, 0, 2 * M_PI);
-      cairo_fill(cr);
+      marker(cr, x + 16, row, series[s].connected);
     } else {
       cairo_set_source_rgba(cr, 0.1, 0.1, 0.1, 0.6);
       const double dash[] = {6.0, 4.0};
@@ -250,8 +262,9 @@ PlotLayout layoutPlot(const std::vector<Series>& series, const PlotSpec& spec) {
       if (plottable(x, spec.logX) && plottable(y, spec.logY)) l.points.push_back({s, i, l.toX(x), l.toY(y)});
     }
   }
-  // The legend (about 160 x 20 per row) in the corner with the fewest points under it.
-  const double w = 170, h = 32 + 20.0 * double(series.size() + 1);
+  // The legend in the corner with the fewest points under it (or near it).
+  const auto [legendW, legendH] = legendSize(series);
+  const double w = legendW + 20, h = legendH + 20;
   size_t fewest = SIZE_MAX;
   for (PlotLayout::Corner c : {PlotLayout::Corner::TopRight, PlotLayout::Corner::TopLeft, PlotLayout::Corner::BottomRight,
                                PlotLayout::Corner::BottomLeft}) {

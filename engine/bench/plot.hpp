@@ -16,6 +16,7 @@ struct Series {
   std::string name;
   std::array<uint8_t, 3> colour;
   std::vector<std::pair<double, double>> points;  // (x, y), drawn in this order
+  bool connected = true;  // a curve through the points; else squares, unconnected
 };
 
 struct PlotSpec {

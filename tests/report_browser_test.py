@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""The benchmark's index.html in a real browser (headless Chromium through Selenium), opened from
+the file system with no network: one plotted point per configuration, a hovered point's tooltip
+naming its configuration, a clicked point's three images loaded, the table sorted by FLIP and
+filtered by mode, and no console error.
+
+  report_browser_test.py MOTORKA [SCREENSHOT.png]
+
+With SCREENSHOT, the page (a point clicked) is also saved there (the README's picture).
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+try:
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select
+except ImportError:
+    sys.exit("FAIL: python3-selenium is missing (tools/setup.sh installs it)")
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def browser():
+    chromedriver = shutil.which("chromedriver")
+    if not chromedriver:
+        fail("chromedriver is missing (tools/setup.sh installs chromium-driver)")
+    options = webdriver.ChromeOptions()
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1200"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service(chromedriver), options=options)
+
+
+def main():
+    motorka = sys.argv[1]
+    screenshot = sys.argv[2] if len(sys.argv) > 2 else None
+    work = Path(tempfile.mkdtemp(prefix="motorka_report_"))
+    try:
+        env = dict(os.environ, XDG_CACHE_HOME=str(work / "cache"))
+        out = work / "bench"
+        run = subprocess.run([motorka, "bench", "--quick", "--no-engine-costs", "--out", str(out)], env=env,
+                             capture_output=True, text=True, timeout=900)
+        if run.returncode != 0:
+            fail(f"bench --quick: exit {run.returncode}\n{run.stderr[-2000:]}")
+        rows = json.loads((out / "results.json").read_text())
+        driver = browser()
+        try:
+            check_page(driver, out, rows, screenshot)
+        finally:
+            driver.quit()
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    print("report in a browser: all checks passed")
+
+
+def check_page(driver, out, rows, screenshot):
+    driver.get((out / "index.html").as_uri())
+    points = driver.find_elements(By.CSS_SELECTOR, "circle.point")
+    plotted = sorted(int(p.get_attribute("data-row")) for p in points)
+    if plotted != list(range(len(rows))):
+        fail(f"{len(points)} plotted points for {len(rows)} configurations (rows {plotted[:8]}...)")
+    for img in driver.find_elements(By.CSS_SELECTOR, "figure.plot img"):
+        if driver.execute_script("return arguments[0].naturalWidth", img) <= 0:
+            fail(f"the plot {img.get_attribute('src')} did not load")
+
+    # Hover a point of a known row: its tooltip names that row's configuration and measures.
+    point = points[len(points) // 2]
+    row = rows[int(point.get_attribute("data-row"))]
+    ActionChains(driver).move_to_element(point).perform()
+    tooltip = driver.find_element(By.ID, "tooltip")
+    time.sleep(0.2)
+    text = tooltip.text
+    if not tooltip.is_displayed() or row["scene"] not in text or row["shading"] not in text:
+        fail(f"the tooltip of {row['scene']} {row['shading']} reads {text!r}")
+    if f"{row['flip']:.5f}" not in text or f"{row['triangles']} triangles" not in text:
+        fail(f"the tooltip does not give the row's FLIP {row['flip']:.5f} and triangles: {text!r}")
+
+    # Click it: the frame, the reference and the error map, all loaded.
+    ActionChains(driver).click(point).perform()
+    time.sleep(0.5)
+    for image_id in ("img-frame", "img-reference", "img-error"):
+        img = driver.find_element(By.ID, image_id)
+        width = driver.execute_script("return arguments[0].complete && arguments[0].naturalWidth", img)
+        if not width:
+            fail(f"{image_id} did not load after a click ({img.get_attribute('src')})")
+        size = tuple(int(v) for v in row["size"].split("x"))
+        if width != size[0]:
+            fail(f"{image_id} is {width} pixels wide, the configuration's frame {size[0]}")
+    if screenshot:
+        driver.execute_script("arguments[0].scrollIntoView()", point.find_element(By.XPATH, "ancestor::*[local-name()='figure']"))
+        time.sleep(0.2)
+        driver.save_screenshot(screenshot)
+
+    # Sort by FLIP (ascending, then descending) and check the order of the rows' values.
+    headers = driver.find_elements(By.CSS_SELECTOR, "#results th")
+    flip_column = [h.text for h in headers].index("FLIP")
+    for order in ("ascending", "descending"):
+        headers[flip_column].click()
+        values = [float(td.get_attribute("data-value"))
+                  for td in driver.find_elements(By.CSS_SELECTOR, f"#results tbody tr td:nth-child({flip_column + 1})")]
+        expected = sorted(values, reverse=order == "descending")
+        if values != expected or len(values) != len(rows):
+            fail(f"sorted {order} by FLIP: {values[:6]}...")
+
+    # Filter by mode: only Phong's rows stay visible.
+    Select(driver.find_element(By.ID, "filter-mode")).select_by_visible_text("phong")
+    visible = [tr for tr in driver.find_elements(By.CSS_SELECTOR, "#results tbody tr") if tr.is_displayed()]
+    phong = sum(1 for r in rows if r["shading"] == "phong")
+    if len(visible) != phong or any(tr.get_attribute("data-mode") != "phong" for tr in visible):
+        fail(f"filtered by phong: {len(visible)} rows shown, {phong} expected")
+
+    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    if errors:
+        fail(f"console errors: {errors}")
+
+
+if __name__ == "__main__":
+    main()
