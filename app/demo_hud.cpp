@@ -183,7 +183,7 @@ void DemoHud::drawPanel(DemoState& s, const HudFrame& frame, double& time) {
   ImGui::Checkbox("vsync", &s.vsync);
   ImGui::Checkbox("pause", &s.paused);
   float t = float(time);
-  if (ImGui::SliderFloat("time", &t, 0.0f, 60.0f, "%.2f s")) time = t;
+  if (ImGui::SliderFloat("time", &t, 0.0f, float(frame.timeSpan), "%.2f s")) time = t;
   if (ImGui::Button(s.showErrorMap ? "back to the frame (E)" : "error map (E)")) s.errorMapWanted = true;
   if (!frame.errorStatus.empty()) {
     ImGui::SameLine();

@@ -33,7 +33,11 @@ struct HudFrame {
   std::vector<SplitLabel> labels;  // one per part in a split view
   std::string errorStatus;        // the error map: its mean FLIP, or empty
   double errorProgress = -1.0;    // >= 0: the error map is being computed, this far
+  double timeSpan = 60.0;         // the time slider's end: the scene's animation span (kDefaultTimeSpan if none)
 };
+
+// The time slider's end for a scene whose animation never repeats or ends.
+constexpr double kDefaultTimeSpan = 60.0;
 
 class DemoHud {
  public:

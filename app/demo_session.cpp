@@ -240,6 +240,8 @@ void DemoSession::buildOverlay(bool split) {
   frame.labels = labels_;
   frame.errorStatus = shownMap_ ? errorStatus_ + " (E: back)" : errorStatus_;
   frame.errorProgress = errorJob_.running() ? errorJob_.progress() : -1.0;
+  const double span = scene_.animationSpan();
+  frame.timeSpan = span > 0 ? span : kDefaultTimeSpan;
   hud_->build(state_, frame, t_);
   state_.overlayHasMouse = hud_->wantsMouse();
 }

@@ -1,5 +1,7 @@
 #include "scene/animated_object.hpp"
 
+#include <algorithm>
+
 namespace motorka {
 
 void AnimatedObject::animate(double, double t1) {
@@ -7,6 +9,15 @@ void AnimatedObject::animate(double, double t1) {
   if (tracks.translation) transform.translation = tracks.translation->at(t1);
   if (tracks.angle) transform.angle = float(tracks.angle->at(t1));
   if (wavePhase && wave) wave->phase = wavePhase->at(t1);
+}
+
+double AnimatedObject::animationSpan() const {
+  double s = 0.0;
+  if (tracks.scale) s = std::max(s, tracks.scale->span());
+  if (tracks.translation) s = std::max(s, tracks.translation->span());
+  if (tracks.angle) s = std::max(s, tracks.angle->span(true));
+  if (wavePhase) s = std::max(s, wavePhase->span(true));
+  return s;
 }
 
 }  // namespace motorka

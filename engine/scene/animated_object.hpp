@@ -19,6 +19,7 @@ class AnimatedObject final : public Object {
   std::optional<Track<double>> wavePhase;  // radians; needs `wave`
 
   void animate(double t0, double t1) override;
+  double animationSpan() const override;
 };
 
 }  // namespace motorka

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 namespace motorka {
 
@@ -21,6 +22,16 @@ T Track<T>::at(double t) const {
   T v = value + rate * t;
   if (period > 0) v += amplitude * std::sin(2.0 * std::numbers::pi * t / period + phase);
   return v;
+}
+
+template <class T>
+double Track<T>::span(bool angle) const {
+  if (!keys.empty()) return keys.back().time;
+  double s = period > 0 && amplitude != T{} ? period : 0.0;
+  if constexpr (std::is_same_v<T, double>) {
+    if (angle && rate != 0.0) s = std::max(s, 2.0 * std::numbers::pi / std::abs(rate));
+  }
+  return s;
 }
 
 template struct Track<double>;

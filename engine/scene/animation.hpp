@@ -26,6 +26,9 @@ struct Track {
   bool loop = false;              // keys repeat with their span as period
 
   T at(double t) const;
+  // How long the track takes to show all it does: its keys' last time, or its swing's period (0:
+  // it never repeats, or does nothing). `angle`: a rate turns a full circle in 2 pi / rate.
+  double span(bool angle = false) const;
   bool animated() const { return !keys.empty() || rate != T{} || (period > 0 && amplitude != T{}); }
   bool operator==(const Track&) const = default;
 };

@@ -65,6 +65,8 @@ class Object {
   virtual ~Object() = default;
   // Advance the object's own animation from time t0 to t1 (seconds); children animate themselves.
   virtual void animate(double /*t0*/, double /*t1*/) {}
+  // The longest time its own animation takes to repeat or finish (animation.hpp, Track::span); 0: none.
+  virtual double animationSpan() const { return 0.0; }
 
   // Composes this object's transform into `state` and appends itself and its children to `out`
   // (the course's Draw(RenderState), which draws as it goes; the renderer draws the list later).

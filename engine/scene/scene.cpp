@@ -2,7 +2,9 @@
 
 #include <string>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <glm/geometric.hpp>
 #include <stdexcept>
 
@@ -78,6 +80,16 @@ void Scene::animate(double t0, double t1) {
                                            float(double(orbit->radius) * std::sin(a)));
     camera.lookat = orbit->centre;
   }
+}
+
+double Scene::animationSpan() const {
+  double s = orbit && orbit->speed != 0.0f ? 2.0 * std::numbers::pi / std::abs(double(orbit->speed)) : 0.0;
+  auto visit = [&s](const Object& o, auto&& self) -> void {
+    s = std::max(s, o.animationSpan());
+    for (const auto& child : o.children) self(*child, self);
+  };
+  for (const auto& object : objects) visit(*object, visit);
+  return s;
 }
 
 void Scene::setShading(ShadingMode mode) {

@@ -38,6 +38,9 @@ struct Scene {
 
   // Advances every object's animation and the camera's orbit from t0 to t1 (seconds).
   void animate(double t0, double t1);
+  // The longest span of any object's animation or of the camera's orbit (one turn): what a time
+  // slider should cover. 0: nothing in the scene repeats or ends (static, or rates that never return).
+  double animationSpan() const;
   void setShading(ShadingMode mode);
   Object& add(std::unique_ptr<Object> object);
   Object* find(const std::string& name);

@@ -1,8 +1,10 @@
 // LuxoGrandpa's hierarchy: the lamp's focus and axis, its angle test, and its determinism.
 #include "geometry/surfaces.hpp"
+#include "scene/animation.hpp"
 #include "scene_file/luxo_scene.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -117,6 +119,38 @@ TEST(Luxo, FramesAreDeterministicAndIndependent) {
   Scene later = makeLuxoScene({8, 3.0});
   EXPECT_GT(glm::length(later.camera.eye - direct.camera.eye), 0.5f);
   EXPECT_NEAR(glm::length(glm::vec2(later.camera.eye.x, later.camera.eye.z)), 6.5f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace motorka
+
+namespace motorka {
+namespace {
+
+// The demo's time slider spans the scene's animation: LuxoGrandpa's longest period is the camera's
+// orbit (2 pi / 0.3 rad/s); the base turns at 25.8 degrees/s (13.95 s a turn), the joints swing in
+// 7.85 and 4.83 s.
+TEST(AnimationSpan, LuxoGrandpasLongestPeriodAndTracksOfEachKind) {
+  Scene luxo = makeLuxoScene({8, 0.0});
+  ASSERT_TRUE(luxo.orbit);
+  EXPECT_NEAR(luxo.animationSpan(), 2 * std::numbers::pi / double(luxo.orbit->speed), 1e-6);
+  luxo.orbit.reset();
+  EXPECT_NEAR(luxo.animationSpan(), 360.0 / 25.8, 1e-6);
+
+  Track<double> swing;
+  swing.amplitude = 0.3;
+  swing.period = 4.5;
+  EXPECT_DOUBLE_EQ(swing.span(), 4.5);
+  Track<double> turn;
+  turn.rate = std::numbers::pi / 2;  // a quarter turn a second
+  EXPECT_DOUBLE_EQ(turn.span(true), 4.0);
+  EXPECT_DOUBLE_EQ(turn.span(false), 0.0);  // a translation at a rate never comes back
+  Track<glm::dvec3> keys;
+  keys.keys = {{0.5, glm::dvec3(0)}, {2.75, glm::dvec3(1)}};
+  EXPECT_DOUBLE_EQ(keys.span(), 2.75);
+  EXPECT_DOUBLE_EQ(Track<double>{}.span(true), 0.0);
+  Scene still;
+  EXPECT_DOUBLE_EQ(still.animationSpan(), 0.0);
 }
 
 }  // namespace
