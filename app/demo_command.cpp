@@ -68,7 +68,7 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_option("--split", options.split,
                    "Draw the same frame in two or three shading modes side by side, e.g. gouraud,phong (also from the overlay)");
   demo->add_flag("--script", options.script,
-                 "Run a scripted session: three resizes, a minimize and restore, a shading switch (32 frames unless --frames)");
+                 "Run a scripted session: three resizes, a minimize and restore, vsync off and on, a shading switch (32 frames unless --frames)");
 }
 
 int runDemo(const GlobalOptions& global, const DemoOptions& options) {

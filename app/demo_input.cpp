@@ -79,7 +79,9 @@ void scriptStep(GLFWwindow* window, DemoState& s, int64_t frame) {
     case 12: glfwSetWindowSize(window, 500, 376); break;
     case 18: glfwIconifyWindow(window); break;
     case 19: glfwRestoreWindow(window); break;
+    case 22: s.vsync = !s.vsync; break;  // as the overlay's checkbox does: the swapchain's present mode changes
     case 24: s.shading = ShadingMode::Gouraud, s.shadingChosen = true; break;
+    case 26: s.vsync = !s.vsync; break;
     case 28: glfwSetWindowSize(window, 401, 299); break;
     default: break;
   }

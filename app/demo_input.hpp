@@ -13,7 +13,7 @@ namespace motorka::app {
 void attachInput(GLFWwindow* window, DemoState& state);
 
 // The scripted session (--script): what happens before frame `frame` is drawn (resizes, a
-// minimize and restore, a shading switch).
+// minimize and restore, vsync off and on again, a shading switch).
 void scriptStep(GLFWwindow* window, DemoState& state, int64_t frame);
 
 }  // namespace motorka::app

@@ -112,7 +112,6 @@ DemoSession::DemoSession(const GlobalOptions& global, const DemoOptions& options
       height_(framebufferSide(window_.handle, false)),
       presenter_(ctx_, renderer_, uint32_t(std::max(width_, 1)), uint32_t(std::max(height_, 1)), options.vsync == "on") {
   attachInput(window_.handle, state_);
-  if (global.verbose) std::fprintf(stderr, "motorka: swapchain %s\n", presenter_.describe().c_str());
   last_ = lastTitle_ = std::chrono::steady_clock::now();
 }
 
@@ -141,6 +140,10 @@ bool DemoSession::step() {
                          : split   ? presenter_.drawImage(composed_, capture)
                                    : presenter_.drawFrame(scene_, uint32_t(width_), uint32_t(height_), renderOptions, capture);
   if (!presented) return true;
+  if (global_.verbose && presenter_.describe() != swapchain_) {
+    swapchain_ = presenter_.describe();
+    std::fprintf(stderr, "motorka: swapchain %s (vsync %s)\n", swapchain_.c_str(), presenter_.vsync() ? "on" : "off");
+  }
   afterPresent();
   return !lastFrame;
 }

@@ -84,6 +84,7 @@ class DemoSession {
   int64_t drawn_ = 0, minimizedWaits_ = 0;
   double t_ = 0.0, averageMs_ = 0.0, lastT_ = 0.0;
   std::chrono::steady_clock::time_point last_, lastTitle_;
+  std::string swapchain_;  // as last reported (-v): a new present mode or image count is printed
 };
 
 }  // namespace motorka::app

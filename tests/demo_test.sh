@@ -40,6 +40,13 @@ recreations=$(sed -E 's/.* ([0-9]+) swapchain recreations.*/\1/' <<<"$line")
 "$imgdiff" "$dir/demo.png" "$dir/render.png" --per-channel 2 --max-off 0.001 --max-mean 0.1 \
   || fail "the demo's last frame differs from motorka render"
 
+# vsync toggled as the overlay's checkbox toggles it (the script turns it off at frame 22 and on at
+# 26): the swapchain is remade with another present mode and back, validation quiet.
+xvfb "$motorka" -v --validation demo --script --size 320x240 >"$dir/out" 2>"$dir/err" || { cat "$dir/err"; fail "the vsync script"; }
+modes=$(sed -nE 's/^motorka: swapchain [A-Z0-9_]+, ([A-Z_]+), .*\(vsync (on|off)\)$/\1 \2/p' "$dir/err" | tr '\n' ' ')
+[[ "$modes" =~ ^FIFO\ on\ (MAILBOX|IMMEDIATE)\ off\ FIFO\ on\ $ ]] || { cat "$dir/err"; fail "vsync off and on: present modes '$modes'"; }
+grep -q "validation message" "$dir/err" && fail "validation messages while toggling vsync"
+
 # vsync off (MAILBOX or IMMEDIATE) and another scene, briefly.
 xvfb "$motorka" --validation demo --scene gallery --vsync off --frames 5 --size 320x240 >"$dir/out" 2>"$dir/err" \
   || { cat "$dir/err"; fail "demo --vsync off"; }
