@@ -198,13 +198,13 @@ void writeHtmlReport(const std::filesystem::path& dir, const std::vector<Row>& r
           "exact frame and the error map between them.</p>\n";
   html << "<div class=\"trade\"><div class=\"plots\">\n";
   writePlots(html, dir, plots);
+  writeTable(html, rows);  // in the same column, so that the images stay in view beside it too
   html << "</div>\n<aside id=\"images\" hidden><h3 id=\"images-title\"></h3>"
           "<p id=\"images-missing\" hidden>This run wrote no frames (bench --no-images).</p><div class=\"trio\">"
           "<figure><img id=\"img-frame\" alt=\"frame\"><figcaption>motorka's frame</figcaption></figure>"
           "<figure><img id=\"img-reference\" alt=\"reference\"><figcaption>the exact frame (reference)</figcaption></figure>"
           "<figure><img id=\"img-error\" alt=\"error map\"><figcaption>FLIP between them (magma: black none, pale yellow "
           "most)</figcaption></figure></div></aside></div>\n<div id=\"tooltip\" role=\"tooltip\" hidden></div>\n";
-  writeTable(html, rows);
   html << "<h2>Engine costs</h2>\n";
   writeCosts(html, report.engineCosts);
   std::string data = rowsJson(dir, rows).dump();

@@ -10,8 +10,8 @@ test that turns on the validation layer (a message fails the command) and bounds
 would otherwise run until someone stops it:
 
 - `demo` runs under Xvfb and stops after 3 frames (--frames 3);
-- a `bench` sweep runs with --quick --no-engine-costs (the full sweep takes hours; bench --merge
-  and bench --mesh run as written);
+- a `bench` sweep runs with --quick --no-engine-costs (the full sweep takes hours; bench --merge,
+  --compare and --mesh run as written);
 - the README's first command runs without its setup and build (this build is the one under test),
   once under Xvfb and once with no display, where it must fall back to the headless PNG;
 - parallel's remote hosts (`--sshlogin host1,host2,:`) become the local machine (`:`), and a Slurm
@@ -46,7 +46,7 @@ if [ "$1" = demo ]; then
   fi
   exec xvfb-run -a -s "-screen 0 1280x1024x24" "$real" --validation demo "$@" --frames 3
 fi
-if [ "$1" = bench ] && [[ " $* " != *" --merge "* && " $* " != *" --mesh "* ]]; then
+if [ "$1" = bench ] && [[ " $* " != *" --merge "* && " $* " != *" --mesh "* && " $* " != *" --compare "* ]]; then
   extra=(--no-engine-costs)
   [[ " $* " == *" --quick "* ]] || extra+=(--quick)
   exec "$real" --validation "$@" "${extra[@]}"
