@@ -128,16 +128,15 @@ bool DemoSession::step() {
   const bool lastFrame = (frameLimit_ > 0 && drawn_ + 1 >= frameLimit_) || (errorMapScenario_ && shownMap_);
   const bool capture = state_.screenshot || (lastFrame && !options_.screenshot.empty());
   const bool split = state_.split.size() >= 2 && uint32_t(width_) >= state_.split.size() * (kSplitDivider + 1);
-  if (!headless_ && (split || state_.errorMapWanted)) headless_ = std::make_unique<render::Renderer>(ctx_);
+  if (!headless_ && state_.errorMapWanted) headless_ = std::make_unique<render::Renderer>(ctx_);
   updateErrorMap();
   if (shownMap_ && (shownMap_->map.width != uint32_t(width_) || shownMap_->map.height != uint32_t(height_))) shownMap_.reset();
   labels_.clear();
-  if (split && !shownMap_) drawSplit();
-  buildOverlay(split);
   render::RenderOptions renderOptions;
   renderOptions.measureGpuTime = state_.hud;
+  if (split && !shownMap_) renderOptions = splitOptions();
+  buildOverlay();
   const bool presented = shownMap_ ? presenter_.drawImage(shownMap_->map, capture)
-                         : split   ? presenter_.drawImage(composed_, capture)
                                    : presenter_.drawFrame(scene_, uint32_t(width_), uint32_t(height_), renderOptions, capture);
   if (!presented) return true;
   if (global_.verbose && presenter_.describe() != swapchain_) {
@@ -207,25 +206,27 @@ void DemoSession::updateErrorMap() {
   }
 }
 
-void DemoSession::drawSplit() {
+render::RenderOptions DemoSession::splitOptions() {
+  // The parts are drawn by the window's own renderer into one frame (one shadow pass, a colour
+  // pass per part), so they run with the frames in flight the demo has; their times come from the
+  // same timestamps, a frame or two late.
   const SplitLayout layout = splitLayout(uint32_t(width_), state_.split.size());
-  std::vector<Image8> parts;
+  render::RenderOptions options;
+  options.measureGpuTime = true;
+  options.splitWidth = layout.partWidth;
+  for (size_t i = 0; i < state_.split.size(); ++i) options.split.push_back({layout.x[i], state_.split[i]});
   scene_.camera.aspect = float(layout.partWidth) / float(height_);
-  render::RenderOptions timed;
-  timed.measureGpuTime = true;
+  const std::vector<double>& ms = presenter_.lastSplitMilliseconds();
   for (size_t i = 0; i < state_.split.size(); ++i) {
-    scene_.setShading(state_.split[i]);
-    parts.push_back(headless_->render(scene_, layout.partWidth, uint32_t(height_), timed));
-    const render::FrameStats& f = headless_->lastFrame();
     char text[96];
-    std::snprintf(text, sizeof text, "%s  %.2f ms", shadingName(state_.split[i]),
-                  f.gpuMilliseconds >= 0 ? f.gpuMilliseconds : f.cpuMilliseconds);
+    if (ms.size() == state_.split.size()) std::snprintf(text, sizeof text, "%s  %.2f ms", shadingName(state_.split[i]), ms[i]);
+    else std::snprintf(text, sizeof text, "%s", shadingName(state_.split[i]));
     labels_.push_back({int(layout.x[i]), text});
   }
-  composed_ = composeSplit(parts, layout, uint32_t(width_), uint32_t(height_));
+  return options;
 }
 
-void DemoSession::buildOverlay(bool split) {
+void DemoSession::buildOverlay() {
   const bool overlaid = state_.hud || !labels_.empty() || errorJob_.running() || shownMap_;
   if (!hud_ && overlaid) {
     hud_ = std::make_unique<DemoHud>(window_.handle, ctx_);
@@ -233,11 +234,9 @@ void DemoSession::buildOverlay(bool split) {
   }
   if (!hud_) return;
   HudFrame frame;
-  frame.stats = split && !shownMap_ ? headless_->lastFrame() : renderer_.lastFrame();
-  if (!split) {
-    frame.stats.gpuMilliseconds = presenter_.lastGpuMilliseconds();
-    frame.stats.cpuMilliseconds = presenter_.lastCpuMilliseconds();
-  }
+  frame.stats = renderer_.lastFrame();
+  frame.stats.gpuMilliseconds = presenter_.lastGpuMilliseconds();
+  frame.stats.cpuMilliseconds = presenter_.lastCpuMilliseconds();
   frame.frameMs = averageMs_;
   frame.luxo = source_.name == "luxo";
   frame.labels = labels_;

@@ -50,8 +50,9 @@ class DemoSession {
   bool minimized();
   void updateScene();
   void updateErrorMap();
-  void drawSplit();
-  void buildOverlay(bool split);
+  // The split view's options (its parts, the camera's aspect set to a part's) and its labels.
+  render::RenderOptions splitOptions();
+  void buildOverlay();
   void afterPresent();
   void updateTitle(std::chrono::steady_clock::time_point now);
 
@@ -71,12 +72,11 @@ class DemoSession {
   render::Presenter presenter_;
   // The overlay, the split view and the error map are made when first used: a plain demo has none.
   std::unique_ptr<DemoHud> hud_;
-  std::unique_ptr<render::Renderer> headless_;  // the split view's parts and the error map's frame
+  std::unique_ptr<render::Renderer> headless_;  // the error map's frame
   ErrorMapJob errorJob_;
   std::optional<ErrorMapResult> shownMap_;
   std::string errorStatus_;
   std::vector<SplitLabel> labels_;
-  Image8 composed_;  // the split view's picture
   double errorMapTime_ = 0.0;
 
   Scene scene_;

@@ -19,22 +19,6 @@ SplitLayout splitLayout(uint32_t width, size_t parts) {
   return layout;
 }
 
-Image8 composeSplit(const std::vector<Image8>& parts, const SplitLayout& layout, uint32_t width, uint32_t height) {
-  Image8 out(width, height);
-  for (size_t p = 0; p < out.rgba.size(); p += 4) {
-    out.rgba[p] = out.rgba[p + 1] = out.rgba[p + 2] = 230;  // the divider: light grey
-    out.rgba[p + 3] = 255;
-  }
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const Image8& part = parts[i];
-    if (part.width != layout.partWidth || part.height != height) throw std::invalid_argument("a split part has the wrong size");
-    for (uint32_t y = 0; y < height; ++y) {
-      std::memcpy(&out.rgba[(size_t(y) * width + layout.x[i]) * 4], &part.rgba[size_t(y) * part.width * 4], size_t(part.width) * 4);
-    }
-  }
-  return out;
-}
-
 void ErrorMapJob::start(Scene scene, Image8 frame) {
   if (running()) return;
   rows_ = std::make_shared<std::atomic<uint32_t>>(0);

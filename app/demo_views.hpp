@@ -1,7 +1,8 @@
 #pragma once
-// What the demo shows besides the plain frame: the split view (the same frame in two or three
-// shading modes side by side, a divider between them) and the current frame's FLIP error map,
-// whose ray-cast reference is computed on a thread of its own while the demo goes on drawing.
+// What the demo shows besides the plain frame: the split view's layout (the same frame in two or
+// three shading modes side by side, a divider between them; the renderer draws the parts) and the
+// current frame's FLIP error map, whose reference is computed on a thread of its own while the
+// demo goes on drawing.
 #include "image/image.hpp"
 #include "scene/scene.hpp"
 
@@ -21,8 +22,6 @@ struct SplitLayout {
   std::vector<uint32_t> x;  // each part's left edge
 };
 SplitLayout splitLayout(uint32_t width, size_t parts);
-// The parts (each partWidth x height) placed on a divider-coloured picture of width x height.
-Image8 composeSplit(const std::vector<Image8>& parts, const SplitLayout& layout, uint32_t width, uint32_t height);
 
 struct ErrorMapResult {
   Image8 map;

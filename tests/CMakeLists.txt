@@ -42,6 +42,7 @@ add_executable(motorka_gpu_tests
   gpu/luxo_render_test.cpp
   gpu/flag_test.cpp
   gpu/visibility_test.cpp
+  gpu/split_view_test.cpp
   gpu/shadow_test.cpp
   gpu/numerics_test.cpp
   gpu/convergence_test.cpp

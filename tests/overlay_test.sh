@@ -34,7 +34,10 @@ rect=$(overlay_rects hud)
   fail "the overlay's rectangle shows no overlay"
 [ -z "$(overlay_rects plain)" ] || fail "a plain demo made an overlay"
 
-# Split view: each part is the headless render of its mode.
+# Split view: each part is the headless render of its mode. The parts are drawn into one frame at
+# their viewports' offsets, which changes the interpolation's last rounding in a few pixels: one
+# step of 1/255 in at most 0.02% of a part's pixels.
+near=(--per-channel 1 --max-off 0.0002 --max-mean 0.01)
 demo split --split gouraud,phong --frames 6 --tess 8 --size 642x480 --screenshot "$dir/split.png"
 t=$(last_time split)
 IFS=';' read -r -a labels <<<"$(overlay_rects split)"
@@ -45,7 +48,7 @@ for i in 0 1; do
   "$motorka" render --scene luxo --tess 8 --shading $mode --size 320x480 --time "$t" --out "$dir/part_$mode.png" >/dev/null ||
     fail "render of the $mode part"
   IFS=, read -r lx ly lw lh <<<"${labels[$i]}"
-  "$imgdiff" "$dir/split.png" "$dir/part_$mode.png" --crop "$x,0,320,480" --ignore "$((lx - x)),$ly,$lw,$lh" "${exact[@]}" ||
+  "$imgdiff" "$dir/split.png" "$dir/part_$mode.png" --crop "$x,0,320,480" --ignore "$((lx - x)),$ly,$lw,$lh" "${near[@]}" ||
     fail "the $mode part differs from motorka render --shading $mode at 320x480, t = $t"
 done
 "$imgdiff" "$dir/part_gouraud.png" "$dir/part_phong.png" >/dev/null && fail "the two modes drew the same picture"

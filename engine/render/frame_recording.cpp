@@ -21,9 +21,13 @@ void setViewport(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
 
 }  // namespace
 
-PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
+ShadingMode Renderer::Impl::partShading(const Draw& d, uint32_t part) const {
+  return frame.parts.empty() ? d.item->shading : frame.parts[part].shading;
+}
+
+PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   PipelineKey key;
-  key.shading = d.item->shading;
+  key.shading = shading;
   key.textured = d.item->texture != nullptr;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(d.item->M);
@@ -42,14 +46,14 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d) const {
   return key;
 }
 
-PipelineKey Renderer::Impl::opaqueKey(const Draw& d) const {
-  PipelineKey key = colorKey(d);
+PipelineKey Renderer::Impl::opaqueKey(const Draw& d, uint32_t part) const {
+  PipelineKey key = colorKey(d, partShading(d, part));
   if (frame.planar && d.item->planarShadowReceiver) key.stencil = Stencil::Mark;
   return key;
 }
 
-PipelineKey Renderer::Impl::transparentKey(const Draw& d) const {
-  PipelineKey key = colorKey(d);
+PipelineKey Renderer::Impl::transparentKey(const Draw& d, uint32_t part) const {
+  PipelineKey key = colorKey(d, partShading(d, part));
   key.blend = true;
   key.cullBack = false;  // the far side of a transparent solid shows through its near side
   return key;
@@ -84,9 +88,12 @@ std::vector<Renderer::Impl::PassRef> Renderer::Impl::passes() const {
   for (uint32_t view = 0; view < frame.viewCasters.size(); ++view) {
     if (!frame.viewCasters[view].empty()) list.push_back({FramePass::ShadowView, view});  // skipped: read as lit
   }
-  list.push_back({FramePass::Opaque});
-  if (frame.planar) list.push_back({FramePass::PlanarShadow});
-  list.push_back({FramePass::Transparent});
+  // The colour pass once, or once per part of a split view.
+  for (uint32_t part = 0; part < std::max<size_t>(frame.parts.size(), 1); ++part) {
+    list.push_back({FramePass::Opaque, 0, part});
+    if (frame.planar) list.push_back({FramePass::PlanarShadow, 0, part});
+    list.push_back({FramePass::Transparent, 0, part});
+  }
   return list;
 }
 
@@ -106,14 +113,15 @@ Renderer::Impl::PassDraw Renderer::Impl::passDraw(const PassRef& pass, size_t k)
       const Draw& d = frame.casters[frame.viewCasters[pass.view][k]];
       return {&d, shadowDepthKey(d), frame.shadow.views[pass.view] * d.item->M, frame.viewCasterLevels[pass.view][k]};
     }
-    case FramePass::Opaque: return {&frame.opaque[k], opaqueKey(frame.opaque[k]), frame.opaque[k].cameraClip};
+    case FramePass::Opaque: return {&frame.opaque[k], opaqueKey(frame.opaque[k], pass.part), frame.opaque[k].cameraClip};
     // The course's ShadowShader: every caster flattened onto the plane from the light, dark, only
     // where the plane was drawn, each pixel once.
     case FramePass::PlanarShadow: {
       const Draw& d = frame.casters[k];
       return {&d, planarShadowKey(d), frame.planarClip * d.item->M};
     }
-    case FramePass::Transparent: return {&frame.transparent[k], transparentKey(frame.transparent[k]), frame.transparent[k].cameraClip};
+    case FramePass::Transparent:
+      return {&frame.transparent[k], transparentKey(frame.transparent[k], pass.part), frame.transparent[k].cameraClip};
   }
   throw std::logic_error("unknown pass");
 }
@@ -163,14 +171,20 @@ void Renderer::Impl::beginShadowView(VkCommandBuffer cmd, uint32_t view) {
   setViewport(cmd, frame.shadowSize, frame.shadowSize);
 }
 
-void Renderer::Impl::beginColorPass(VkCommandBuffer cmd) {
-  target->beginFrame(cmd);
+void Renderer::Impl::beginColorPass(VkCommandBuffer cmd, uint32_t part) {
+  const bool split = !frame.parts.empty();
+  const uint32_t x = split ? frame.parts[part].x : 0;
+  // The first part's pass covers the whole image, so that the dividers are cleared too; each
+  // later part's covers its own rectangle, cleared as a frame of its own would be.
+  const bool whole = part == 0;
+  if (whole) target->beginFrame(cmd);
+  const glm::vec4 background = split && whole ? frame.divider : frame.clearColor;
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target->color().view.get();
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
+  color.clearValue.color = {{background.r, background.g, background.b, background.a}};
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = target->depth().view.get();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
@@ -178,19 +192,29 @@ void Renderer::Impl::beginColorPass(VkCommandBuffer cmd) {
   depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {frame.clearDepth, 0};
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, {frame.width, frame.height}};
+  rendering.renderArea = whole ? VkRect2D{{0, 0}, {frame.width, frame.height}} : VkRect2D{{int32_t(x), 0}, {frame.partWidth, frame.height}};
   rendering.layerCount = 1;
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &color;
   rendering.pDepthAttachment = &depth;
   rendering.pStencilAttachment = target->hasStencil() ? &depth : nullptr;
   vkCmdBeginRendering(cmd, &rendering);
-  setViewport(cmd, frame.width, frame.height);
+  if (split && whole) {
+    VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+    clear.clearValue.color = {{frame.clearColor.r, frame.clearColor.g, frame.clearColor.b, frame.clearColor.a}};
+    const VkClearRect rect{{{int32_t(x), 0}, {frame.partWidth, frame.height}}, 0, 1};
+    vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+  }
+  VkViewport viewport{float(x), 0.0f, float(frame.partWidth), float(frame.height), 0.0f, 1.0f};
+  VkRect2D scissor{{int32_t(x), 0}, {frame.partWidth, frame.height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
 void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::function<void(VkCommandBuffer)>& beforeReadback) {
   Slot& slot = frames[frame.slot];
-  const uint32_t firstQuery = 2 * frame.slot;
+  const uint32_t firstQuery = kQueriesPerSlot * frame.slot;
+  const uint32_t split = uint32_t(frame.parts.size());
   const std::vector<PassRef> list = passes();
   // lavapipe (Mesa 22.3) begins each command buffer with no sample count and sets the framebuffer
   // again at the first pipeline bind, which hands the clears of a pass begun before it to the
@@ -199,7 +223,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
   // (docs/performance.md). Binding it again later changes nothing.
   if (VkPipeline first = firstPipeline(list)) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
   if (frame.timed) {
-    vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, 2);
+    vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, kQueriesPerSlot);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
   }
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
@@ -215,11 +239,14 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
   for (const PassRef& pass : list) {
     if (pass.kind == FramePass::ShadowView) {
       beginShadowView(cmd, pass.view);
-    } else if (pass.kind == FramePass::Opaque) {  // the colour pass begins
-      if (shadowViews) shadowMaps->beginReading(cmd);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
-                              &slot.shadowSet, 0, nullptr);
-      beginColorPass(cmd);
+    } else if (pass.kind == FramePass::Opaque) {  // a colour pass begins (the first: the maps are done)
+      if (pass.part == 0) {
+        if (shadowViews) shadowMaps->beginReading(cmd);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
+                                &slot.shadowSet, 0, nullptr);
+        if (frame.timed && split) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 2);
+      }
+      beginColorPass(cmd, pass.part);
       bound = VK_NULL_HANDLE;
       boundTexture = VK_NULL_HANDLE;
     }
@@ -236,8 +263,14 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
       vkCmdEndRendering(cmd);
       ++stats.shadowViews;
     }
+    if (pass.kind == FramePass::Transparent) {  // a colour pass ends
+      vkCmdEndRendering(cmd);
+      if (frame.timed && split) {
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 3 + pass.part);
+      }
+    }
   }
-  vkCmdEndRendering(cmd);  // the colour pass
+  slot.timedParts = frame.timed ? split : 0;
   if (beforeReadback) beforeReadback(cmd);
   if (readback) target->recordReadback(cmd);
   if (frame.timed) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 1);

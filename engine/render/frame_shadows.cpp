@@ -61,7 +61,8 @@ void Renderer::Impl::planShadowViews(const RenderOptions& options) {
       if (auto r = shadowReceiver(d.item->M, d.cameraClip, d.bounds)) receivers.push_back(std::move(*r));
     }
   }
-  const double pixelsPerNdcArea = double(frame.width) * double(frame.height) / 4.0;
+  // A split view's parts each see the whole view volume: the rule sizes the maps for one part.
+  const double pixelsPerNdcArea = double(frame.partWidth) * double(frame.height) / 4.0;
   ShadowResolutionRule rule;
   rule.density = options.shadowDensity;
   rule.cap = std::min(kMaxShadowMapSize, ctx.properties().limits.maxImageDimension2D);

@@ -186,6 +186,7 @@ bool Presenter::drawFrame(const Scene& scene, uint32_t width, uint32_t height, c
   // The slot's previous frame has finished (begin waited for it): its GPU time is there.
   if (f.timed) {
     if (auto ms = p.renderer.slotGpuMilliseconds(p.next)) gpuMs_ = *ms;
+    if (std::vector<double> parts = p.renderer.slotSplitMilliseconds(p.next); !parts.empty()) splitMs_ = std::move(parts);
   }
   f.timed = options.measureGpuTime && p.ctx.timestampBits() > 0;
   const auto start = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 #include "render/renderer.hpp"
 
 #include <memory>
+#include <vector>
 #include <string>
 
 namespace motorka::render {
@@ -41,6 +42,8 @@ class Presenter {
   // CPU's preparing and recording.
   double lastGpuMilliseconds() const { return gpuMs_; }
   double lastCpuMilliseconds() const { return cpuMs_; }
+  // A split view's parts' GPU times (RenderOptions::split), as of the last frame whose results are in.
+  const std::vector<double>& lastSplitMilliseconds() const { return splitMs_; }
 
   const Image8& capture() const { return capture_; }
   std::string describe() const;       // surface format, present mode, images
@@ -53,6 +56,7 @@ class Presenter {
   Image8 capture_;
   Overlay* overlay_ = nullptr;
   double gpuMs_ = -1.0, cpuMs_ = 0.0;
+  std::vector<double> splitMs_;
   uint32_t recreations_ = 0;
 };
 

@@ -257,6 +257,13 @@ void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t hei
   frame.depthFormat = frame.planar ? gpu::kDepthStencilFormat : gpu::kDepthFormat;
   frame.width = width;
   frame.height = height;
+  frame.parts = options.split;
+  frame.partWidth = frame.parts.empty() ? width : options.splitWidth;
+  frame.divider = options.splitDivider;
+  if (frame.parts.size() > kMaxSplitParts) throw std::invalid_argument("a split view has at most 3 parts");
+  for (const RenderOptions::SplitPart& part : frame.parts) {
+    if (frame.partWidth == 0 || part.x + frame.partWidth > width) throw std::invalid_argument("a split view's part lies outside the image");
+  }
   frame.clearColor = scene.clearColor;
   frame.clearDepth = scene.camera.clearDepth();
   frame.depthGreater = scene.camera.depthGreater();
@@ -266,7 +273,7 @@ void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t hei
   if (frame.timed && !timestamps) {
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 2 * kFramesInFlight;
+    info.queryCount = kQueriesPerSlot * kFramesInFlight;
     VkQueryPool queries;
     MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &queries));
     timestamps = gpu::UniqueQueryPool(ctx.device(), queries);
@@ -320,12 +327,14 @@ void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights
 
 void Renderer::Impl::finish() {
   if (frame.timed) {
-    uint64_t ticks[2] = {};
-    MOTORKA_VK(vkGetQueryPoolResults(ctx.device(), timestamps.get(), 2 * frame.slot, 2, sizeof ticks, ticks,
-                                     sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-    const uint32_t bits = ctx.timestampBits();
-    const uint64_t mask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
-    stats.gpuMilliseconds = double((ticks[1] - ticks[0]) & mask) * timestampPeriodNs * 1e-6;
+    const uint32_t parts = uint32_t(frame.parts.size());
+    const std::vector<uint64_t> ticks = *slotTicks(frame.slot, parts ? 3 + parts : 2, true);
+    stats.gpuMilliseconds = ticksToMs(ticks[0], ticks[1]);
+    stats.splitGpuMilliseconds.clear();
+    // Each part: the shared shadow pass and its own colour pass.
+    for (uint32_t k = 0; k < parts; ++k) {
+      stats.splitGpuMilliseconds.push_back(ticksToMs(ticks[0], ticks[2]) + ticksToMs(ticks[k == 0 ? 2 : 2 + k], ticks[3 + k]));
+    }
   }
   if (frame.count) {
     gpu::invalidate(ctx, counterBuffer);
@@ -333,16 +342,36 @@ void Renderer::Impl::finish() {
   }
 }
 
-std::optional<double> Renderer::Impl::slotGpuMilliseconds(uint32_t slot) {
+std::optional<std::vector<uint64_t>> Renderer::Impl::slotTicks(uint32_t slot, uint32_t count, bool wait) {
   if (!timestamps) return std::nullopt;
-  uint64_t ticks[2] = {};
-  if (vkGetQueryPoolResults(ctx.device(), timestamps.get(), 2 * slot, 2, sizeof ticks, ticks, sizeof(uint64_t),
-                            VK_QUERY_RESULT_64_BIT) != VK_SUCCESS) {
-    return std::nullopt;
-  }
+  std::vector<uint64_t> ticks(count);
+  const VkQueryResultFlags flags = VK_QUERY_RESULT_64_BIT | (wait ? VK_QUERY_RESULT_WAIT_BIT : 0);
+  const VkResult r = vkGetQueryPoolResults(ctx.device(), timestamps.get(), kQueriesPerSlot * slot, count, count * sizeof(uint64_t),
+                                           ticks.data(), sizeof(uint64_t), flags);
+  if (r == VK_NOT_READY) return std::nullopt;
+  MOTORKA_VK(r);
+  return ticks;
+}
+
+double Renderer::Impl::ticksToMs(uint64_t from, uint64_t to) const {
   const uint32_t bits = ctx.timestampBits();
   const uint64_t mask = bits >= 64 ? ~uint64_t(0) : (uint64_t(1) << bits) - 1;
-  return double((ticks[1] - ticks[0]) & mask) * timestampPeriodNs * 1e-6;
+  return double((to - from) & mask) * timestampPeriodNs * 1e-6;
+}
+
+std::optional<double> Renderer::Impl::slotGpuMilliseconds(uint32_t slot) {
+  const auto ticks = slotTicks(slot, 2, false);
+  return ticks ? std::optional(ticksToMs((*ticks)[0], (*ticks)[1])) : std::nullopt;
+}
+
+std::vector<double> Renderer::Impl::slotSplitMilliseconds(uint32_t slot) {
+  const uint32_t parts = frames[slot].timedParts;
+  const auto ticks = parts ? slotTicks(slot, 3 + parts, false) : std::nullopt;
+  std::vector<double> ms;
+  for (uint32_t k = 0; ticks && k < parts; ++k) {
+    ms.push_back(ticksToMs((*ticks)[0], (*ticks)[2]) + ticksToMs((*ticks)[k == 0 ? 2 : 2 + k], (*ticks)[3 + k]));
+  }
+  return ms;
 }
 
 Image8 Renderer::Impl::render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {

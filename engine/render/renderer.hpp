@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace motorka::gpu {
 class Context;
@@ -27,7 +28,21 @@ struct RenderOptions {
   bool coarseCasters = true;     // false: casters keep their whole tessellation in the depth pass (to compare)
   bool measureGpuTime = false;   // timestamp queries around the frame's commands
   bool readBack = true;          // false: render() returns an empty image (for timing the rendering alone)
+  // The split view: the frame drawn once per part, side by side in one pass over the shadow maps,
+  // each part splitWidth wide at its x with every object in the part's shading mode (the camera's
+  // aspect should be the part's); what lies between the parts is splitDivider's colour. Each part
+  // is the frame rendered alone at splitWidth x height, but for the interpolation's last rounding
+  // at the viewport's offset (one step of 1/255 in a few pixels).
+  struct SplitPart {
+    uint32_t x = 0;
+    ShadingMode shading = ShadingMode::Phong;
+  };
+  std::vector<SplitPart> split;  // empty: one frame, each object in its own mode
+  uint32_t splitWidth = 0;
+  glm::vec4 splitDivider{230 / 255.0f, 230 / 255.0f, 230 / 255.0f, 1.0f};
 };
+
+constexpr size_t kMaxSplitParts = 3;
 
 struct FrameStats {
   size_t drawCalls = 0;
@@ -44,6 +59,8 @@ struct FrameStats {
   size_t texturedDraws = 0;     // objects drawn by a pipeline that samples a texture
   uint64_t fragmentInvocations = 0;  // with countFragments, on a device that can count
   double gpuMilliseconds = -1.0;     // with measureGpuTime, where the queue has timestamps; else < 0
+  // With a split view and gpuMilliseconds: each part's time, its colour pass and the shared shadow pass.
+  std::vector<double> splitGpuMilliseconds;
   double cpuMilliseconds = 0.0;      // motorka's own work for the frame: preparing and recording it
 };
 

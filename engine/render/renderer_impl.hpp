@@ -22,6 +22,9 @@
 namespace motorka::render {
 
 constexpr uint32_t kFramesInFlight = 2;
+// Timestamps per frame slot: the frame's start and end, then (a split view) the end of the shadow
+// pass and of each part.
+constexpr uint32_t kQueriesPerSlot = 3 + uint32_t(kMaxSplitParts);
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 struct TextureBinding {
@@ -40,6 +43,7 @@ struct Renderer::Impl {
     VkDescriptorSet shadowSet = VK_NULL_HANDLE;  // set 2: the shadow maps (or the stand-in)
     const ShadowMaps* boundShadows = nullptr;
     uint64_t shadowGeneration = 0;
+    uint32_t timedParts = 0;  // the split parts its last timed frame wrote timestamps for
   };
 
   struct Draw {
@@ -73,6 +77,9 @@ struct Renderer::Impl {
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;
+    std::vector<RenderOptions::SplitPart> parts;  // a split view's parts (empty: one frame)
+    uint32_t partWidth = 0;                       // each part's width; the frame's width when not split
+    glm::vec4 divider{0.0f};
     glm::vec4 clearColor{0.0f};
     float clearDepth = 0.0f;
   };
@@ -104,6 +111,11 @@ struct Renderer::Impl {
   // The GPU time of the last frame recorded in `slot`, once its submission has finished (no wait);
   // nothing when it was not timed or its results are not there.
   std::optional<double> slotGpuMilliseconds(uint32_t slot);
+  // The same for each part of a split view (empty: not split, not timed or not there).
+  std::vector<double> slotSplitMilliseconds(uint32_t slot);
+  // The slot's timestamps (`count` of them), waiting for them or not; nothing when not there.
+  std::optional<std::vector<uint64_t>> slotTicks(uint32_t slot, uint32_t count, bool wait);
+  double ticksToMs(uint64_t from, uint64_t to) const;
   Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options);
 
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
@@ -116,9 +128,11 @@ struct Renderer::Impl {
   void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
-  PipelineKey colorKey(const Draw& d) const;
-  PipelineKey opaqueKey(const Draw& d) const;       // colorKey, marking planar shadows' receivers
-  PipelineKey transparentKey(const Draw& d) const;  // colorKey, blended, both sides
+  // The shading of a draw in a part of the frame: the part's mode in a split view, else its own.
+  ShadingMode partShading(const Draw& d, uint32_t part) const;
+  PipelineKey colorKey(const Draw& d, ShadingMode shading) const;
+  PipelineKey opaqueKey(const Draw& d, uint32_t part) const;       // colorKey, marking planar shadows' receivers
+  PipelineKey transparentKey(const Draw& d, uint32_t part) const;  // colorKey, blended, both sides
   PipelineKey shadowDepthKey(const Draw& caster) const;
   PipelineKey planarShadowKey(const Draw& caster) const;  // flattened onto the receiver, dark, stencilled
   // The frame's passes in recording order: each shadow view that has casters (its depth), then the
@@ -128,6 +142,7 @@ struct Renderer::Impl {
   struct PassRef {
     FramePass kind;
     uint32_t view = 0;  // the shadow view's index
+    uint32_t part = 0;  // the split view's part
   };
   // One draw of a pass: what it draws, with which pipeline, through which clip matrix, with which
   // coarser caster level (null: the whole mesh).
@@ -143,7 +158,9 @@ struct Renderer::Impl {
   // The pipeline of the first draw in `list` (null: the frame draws nothing).
   VkPipeline firstPipeline(const std::vector<PassRef>& list);
   void beginShadowView(VkCommandBuffer cmd, uint32_t view);
-  void beginColorPass(VkCommandBuffer cmd);
+  // The colour pass of the whole frame, or of a split view's part (the first one clears the
+  // dividers too).
+  void beginColorPass(VkCommandBuffer cmd, uint32_t part);
   // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
   void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
             VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
@@ -163,7 +180,7 @@ struct Renderer::Impl {
   std::array<Slot, kFramesInFlight> frames;
   VkDescriptorSet standInSet = VK_NULL_HANDLE;  // set 2 while drawing shadow maps: their vertex stage declares it too
   gpu::Buffer counterBuffer;
-  gpu::UniqueQueryPool timestamps;  // two per frame slot, made on first use
+  gpu::UniqueQueryPool timestamps;  // kQueriesPerSlot per frame slot, made on first use
   double timestampPeriodNs = 0.0;   // 0: the queue has no timestamps
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
