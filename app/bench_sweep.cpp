@@ -1,5 +1,7 @@
 #include "bench_sweep.hpp"
 
+#include "image/png_queue.hpp"
+
 #include "image/error_map.hpp"
 
 #include "gpu/context.hpp"
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -221,9 +224,9 @@ struct Reference {
 };
 
 // The row's error: its frame at kErrorTime against the reference of the same frame (made on first
-// use and written beside the reports), with its error map when asked.
+// use and written beside the reports); with `images`, its frame and error map are queued for writing.
 void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<std::string, Reference>& references,
-                  const std::filesystem::path& dir, bool images) {
+                  const std::filesystem::path& dir, PngQueue* images) {
   const Config& c = row.config;
   scene.animate(0.0, kErrorTime);
   const std::string key = referenceName(c);
@@ -239,16 +242,17 @@ void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<s
   render::RenderOptions errorOptions;
   if (c.shadowDensity > 0) errorOptions.shadowDensity = c.shadowDensity;
   Image8 frame = renderer.render(scene, c.size.width, c.size.height, errorOptions);
-  row.error = bench::measureError(truth.image, truth.flip, frame);
-  if (images) {
-    writePng((dir / frameName(c)).string(), frame);
-    writePng((dir / errorMapName(c)).string(), errorMap(truth.flip.compare(frame), c.size.width, c.size.height));
-  }
+  FlipResult flip;
+  row.error = bench::measureError(truth.image, truth.flip, frame, &flip);
   if (c.scene == "sphere") {
     std::vector<bool> mask(truth.exact.item.size());
     for (size_t p = 0; p < mask.size(); ++p) mask[p] = truth.exact.item[p] == 0;
     row.peakLoss = bench::peakLoss(truth.image, frame, mask);
     if (c.n > 0) row.predictedLoss = 1.0 - std::pow(std::cos(std::numbers::pi / c.n), kSphereShininess);
+  }
+  if (images) {  // encoded on the queue's thread while the sweep goes on
+    images->push((dir / errorMapName(c)).string(), errorMap(flip, c.size.width, c.size.height));
+    images->push((dir / frameName(c)).string(), std::move(frame));
   }
 }
 
@@ -267,6 +271,8 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
 
   render::Renderer renderer(ctx);
   std::map<std::string, Reference> references;
+  std::optional<PngQueue> images;
+  if (timing.images) images.emplace(8);
   std::vector<Row> rows(configs.size());
   std::vector<std::vector<double>> gpuMs(configs.size()), cpuMs(configs.size()), wallMs(configs.size());
   std::vector<int> framesDone(configs.size(), 0);  // each configuration's animation runs on across rounds
@@ -292,7 +298,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         if (round == 0) {
           row.config = c;
           row.choice = choice;
-          measureError(row, scene, renderer, references, dir, timing.images);
+          measureError(row, scene, renderer, references, dir, images ? &*images : nullptr);
         }
 
         // Timing: warm-up (the full count in the first round; one frame after each switch later),
@@ -303,6 +309,8 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         if (c.shadowDensity > 0) options.shadowDensity = c.shadowDensity;
         const int warmUp = round == 0 ? timing.warmUp : std::min(timing.warmUp, 1);
         for (int f = -warmUp; f < measured; ++f) {
+          // The error frame's images are encoded during the warm-up, never beside a measured frame.
+          if (f == 0 && images) images->finish();
           scene.animate(0.0, framesDone[i]++ * kTimeStep);
           auto f0 = Clock::now();
           renderer.render(scene, c.size.width, c.size.height, options);
@@ -318,6 +326,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
       renderer.releaseUnused();
     }
   }
+  if (images) images->finish();
   for (size_t i = 0; i < configs.size(); ++i) {
     rows[i].gpuSamples = gpuMs[i];
     rows[i].wallSamples = wallMs[i];

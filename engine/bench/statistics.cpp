@@ -26,7 +26,7 @@ Summary summarize(std::vector<double> samples) {
 
 ImageError measureError(const Image8& reference, const Image8& test) { return measureError(reference, FlipReference(reference), test); }
 
-ImageError measureError(const Image8& reference, const FlipReference& flipReference, const Image8& test) {
+ImageError measureError(const Image8& reference, const FlipReference& flipReference, const Image8& test, FlipResult* flip) {
   if (reference.width != test.width || reference.height != test.height) throw std::invalid_argument("image sizes differ");
   ImageError e;
   const size_t pixels = size_t(reference.width) * reference.height;
@@ -46,7 +46,9 @@ ImageError measureError(const Image8& reference, const FlipReference& flipRefere
   e.psnr = mse == 0 ? std::numeric_limits<double>::infinity() : 10 * std::log10(255.0 * 255.0 / mse);
   e.mae = absolute / double(pixels * 3) / 255.0;
   e.offFraction = double(off) / double(pixels);
-  e.flip = flipReference.compare(test).mean;
+  FlipResult result = flipReference.compare(test);
+  e.flip = result.mean;
+  if (flip) *flip = std::move(result);
   return e;
 }
 

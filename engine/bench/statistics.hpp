@@ -23,8 +23,10 @@ struct ImageError {
 };
 
 ImageError measureError(const Image8& reference, const Image8& test);
-// The same, with the reference prepared for FLIP once (`flipReference` must be of `reference`).
-ImageError measureError(const Image8& reference, const FlipReference& flipReference, const Image8& test);
+// The same, with the reference prepared for FLIP once (`flipReference` must be of `reference`);
+// `flip`, when given, receives the per-pixel FLIP (for an error map) that the mean came from.
+ImageError measureError(const Image8& reference, const FlipReference& flipReference, const Image8& test,
+                        FlipResult* flip = nullptr);
 
 // The peak luminance that `test` loses against `reference` where `mask` is set (the pixels of the
 // highlighted object): 1 - peak(test) / peak(reference), 0 when nothing is lost.
