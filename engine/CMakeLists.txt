@@ -32,6 +32,7 @@ set(MOTORKA_SCENE_READER_SOURCES
 # glTF scenes (scene_file/gltf_loader.hpp), tinygltf's implementation compiled from Debian's header.
 set(MOTORKA_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/default_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp
   CACHE INTERNAL "")
 # The built-in LuxoGrandpa and gallery are scenes/luxo.json and gallery.json, compiled in (configure_file re-runs when it changes).

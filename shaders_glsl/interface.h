@@ -79,7 +79,7 @@ struct FrameData {
 // lavapipe reads them once per draw instead of gathering a storage buffer record per lane.
 struct PushData {
   mat4 clip;
-  vec4 ambient;    // rgb: ka * the sum of the lights' La
+  vec4 ambient;    // rgb: ka * the sum of the lights' La; a: the material's specular tint
   vec4 kd;         // rgb, a: alpha
   vec4 ks;         // rgb, w: shininess
   uvec4 object;    // x: index into the object records

@@ -5,8 +5,9 @@
 // lamp) adds Le only inside it: the angle test. On the light's own housing (the shade) the test is
 // replaced by "the point faces the light" (N.L > 0): the inside of the shade is lit, the outside
 // is not. Where L + V = 0, H is taken as 0 (no highlight) instead of normalize(0) = NaN.
-// With a texture, its colour multiplies ka and kd (the course's textured shaders); so the result is
-// split into the part the texture multiplies and the specular part it does not.
+// With a texture, its colour multiplies ka and kd (the course's textured shaders), and the specular
+// part by the material's tint (a metal's highlight has its base colour): so the result is split
+// into the part the texture multiplies and the specular part it tints.
 #include "shadows.glsl"
 
 // The material terms lighting reads, from the draw's push constants.
@@ -14,10 +15,16 @@ struct Surface {
   vec3 ambient;  // ka * (the sum of the lights' La): the same for every point, summed on the CPU
   vec3 kd, ks;
   float shininess;
+  float tint;  // how much of the specular part the texture tints (Material::specularTint)
 };
 
 Surface objectSurface() {
-  return Surface(push.draw.ambient.rgb, push.draw.kd.rgb, push.draw.ks.rgb, push.draw.ks.w);
+  return Surface(push.draw.ambient.rgb, push.draw.kd.rgb, push.draw.ks.rgb, push.draw.ks.w, push.draw.ambient.w);
+}
+
+// The texture's colour as the specular part takes it.
+vec3 specularTexColor(vec3 texColor, float tint) {
+  return mix(vec3(1.0), texColor, tint);
 }
 
 struct Radiance {
@@ -111,7 +118,7 @@ vec3 toon(vec3 N, vec3 V, vec3 worldPos, Surface s, vec3 texColor) {
   float lit = 0.0;
 #define MOTORKA_TOON_STEP(i, shadow) lit = max(lit, toonLit(i, shadow, N, worldPos))
   MOTORKA_FOR_EACH_LIGHT(MOTORKA_TOON_STEP);
-  return mix(0.5, 1.0, lit) * s.kd * texColor;
+  return mix(0.5, 1.0, lit) * (s.kd + s.tint * s.ks) * texColor;
 }
 
 // Open surfaces are seen from both sides: turn the normal toward the viewer (compiled in only

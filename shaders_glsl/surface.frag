@@ -42,7 +42,9 @@ void main() {
 #if defined(MOTORKA_PLANAR_SHADOW)
   outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);
 #elif defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
-  outColor = vec4(texColor * gouraudModulated.rgb + gouraudSpecular, gouraudModulated.a);
+  // The specular part tinted by the texture as much as the material says (lighting.glsl's specularTexColor).
+  outColor = vec4(texColor * gouraudModulated.rgb + mix(vec3(1.0), texColor, push.draw.ambient.w) * gouraudSpecular,
+                  gouraudModulated.a);
 #elif defined(MOTORKA_GOURAUD)
   outColor = gouraudColor;
 #else
@@ -54,7 +56,7 @@ void main() {
     color = toon(N, V, wPos, s, texColor);
   } else {
     Radiance r = blinnPhong(N, V, wPos, s);
-    color = texColor * r.modulated + r.specular;
+    color = texColor * r.modulated + specularTexColor(texColor, s.tint) * r.specular;
   }
   outColor = vec4(color, push.draw.kd.a);
 #endif

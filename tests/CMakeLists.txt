@@ -91,6 +91,17 @@ add_test(NAME spirv_val_all_modules
 
 # docs/scene.schema.json agrees with the loader on scenes/, docs/scenes.md and bad files.
 find_program(PYTHON3 python3 REQUIRED)
+# The browser and scipy tests need Debian's python3-selenium and python3-scipy. A python3 ahead of
+# Debian's on the PATH (a virtual environment, pyenv) may lack them; then Debian's is used, and
+# without either the tests say what is missing.
+set(MOTORKA_TEST_PYTHON ${PYTHON3})
+execute_process(COMMAND ${PYTHON3} -c "import selenium, scipy" RESULT_VARIABLE motorka_python_lacks OUTPUT_QUIET ERROR_QUIET)
+if(motorka_python_lacks)
+  find_program(MOTORKA_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(MOTORKA_DEBIAN_PYTHON3)
+    set(MOTORKA_TEST_PYTHON ${MOTORKA_DEBIAN_PYTHON3})
+  endif()
+endif()
 add_test(NAME scene_schema COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scene_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 
@@ -107,11 +118,11 @@ if(NOT MOTORKA_SANITIZE)
 endif()
 
 # bench --compare's U test and ratio interval against scipy's on synthetic runs.
-add_test(NAME compare_against_scipy COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_stats_test.py $<TARGET_FILE:motorka>)
+add_test(NAME compare_against_scipy COMMAND ${MOTORKA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_stats_test.py $<TARGET_FILE:motorka>)
 set_tests_properties(compare_against_scipy PROPERTIES LABELS cpu ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The benchmark's index.html in headless Chromium (Selenium): points, tooltips, images, sorting.
-add_test(NAME report_in_a_browser COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py $<TARGET_FILE:motorka>)
+add_test(NAME report_in_a_browser COMMAND ${MOTORKA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py $<TARGET_FILE:motorka>)
 set_tests_properties(report_in_a_browser PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The manual page lists every subcommand and option.

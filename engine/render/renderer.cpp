@@ -66,7 +66,7 @@ gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
 // The per-draw push constants but for the clip matrix, which depends on the view.
 gi::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight) {
   gi::PushData p{};
-  p.ambient = glm::vec4(item.material.ka * ambientLight, 1.0f);
+  p.ambient = glm::vec4(item.material.ka * ambientLight, item.material.specularTint);
   p.kd = glm::vec4(item.material.kd, item.material.alpha);
   p.ks = glm::vec4(item.material.ks, item.material.shininess);
   p.object = glm::uvec4(index, 0u, 0u, 0u);

@@ -37,11 +37,13 @@ inline bool lightReaches(const Light& light, const glm::dvec3& worldPos, const g
 
 // Blinn-Phong summed over the lights: L = sum ka*La + (kd*max(N.L,0) + ks*max(N.H,0)^s)*Le, with
 // Le only where the light reaches. N and V unit length; texColor multiplies ka and kd, as the
-// course's textured shaders do. Where L + V = 0, H is 0 (no highlight) rather than NaN.
+// course's textured shaders do, and the specular term by the material's specularTint. Where
+// L + V = 0, H is 0 (no highlight) rather than NaN.
 inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos, const Material& m,
                              std::span<const Light> lights, unsigned coneExempt = 0,
                              glm::dvec3 texColor = glm::dvec3(1.0)) {
   glm::dvec3 radiance(0.0);
+  const glm::dvec3 specular = glm::dvec3(m.ks) * glm::mix(glm::dvec3(1.0), texColor, double(m.specularTint));
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
     radiance += glm::dvec3(m.ka) * texColor * glm::dvec3(light.La);
@@ -54,13 +56,14 @@ inline glm::dvec3 blinnPhong(const glm::dvec3& N, const glm::dvec3& V, const glm
     glm::dvec3 H = length > 0 ? halfway / length : glm::dvec3(0.0);
     double cost = std::max(glm::dot(N, L), 0.0);
     double cosd = std::max(glm::dot(N, H), 0.0);
-    radiance += (glm::dvec3(m.kd) * texColor * cost + glm::dvec3(m.ks) * std::pow(cosd, double(m.shininess))) *
+    radiance += (glm::dvec3(m.kd) * texColor * cost + specular * std::pow(cosd, double(m.shininess))) *
                 glm::dvec3(light.Le);
   }
   return radiance;
 }
 
-// The course's toon shading (NPR): black where |N.V| < 0.2 (the silhouette); else kd * texColor,
+// The course's toon shading (NPR): black where |N.V| < 0.2 (the silhouette); else (kd +
+// specularTint * ks) * texColor,
 // at full strength where some light whose Le is not zero reaches the point (its angle test or
 // housing rule, and not shadowed: such a light arrives here with Le = 0) with N.L > 0.5, at half
 // strength elsewhere. No ambient term, as in the shaders.
@@ -75,7 +78,7 @@ inline glm::dvec3 toon(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec
     if (glm::dot(toLight, toLight) == 0.0) continue;
     lit = glm::dot(N, glm::normalize(toLight)) > 0.5 && lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0);
   }
-  return (lit ? 1.0 : 0.5) * glm::dvec3(m.kd) * texColor;
+  return (lit ? 1.0 : 0.5) * (glm::dvec3(m.kd) + double(m.specularTint) * glm::dvec3(m.ks)) * texColor;
 }
 
 }  // namespace motorka

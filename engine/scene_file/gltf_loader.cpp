@@ -1,5 +1,7 @@
 #include "scene_file/gltf_loader.hpp"
 
+#include "scene_file/default_view.hpp"
+
 #include "geometry/polygon_mesh.hpp"
 #include "image/input_file.hpp"
 #include "scene/texture.hpp"
@@ -306,10 +308,14 @@ std::shared_ptr<const Texture> Converter::texture(int index) {
   return made;
 }
 
-// glTF's metallic-roughness material on the course's diffuse-specular one: the base colour is the
-// diffuse (and ambient) reflectance, less what a metal reflects specularly; the specular colour is
-// 4% for a dielectric and the base colour for a metal; roughness r gives the Blinn-Phong exponent
-// 2 / r^4 - 2 (the usual equivalence with alpha = r^2), kept within [1, 1000].
+// glTF's metallic-roughness material on the course's diffuse-specular one, keeping what the author
+// meant on metals too (the specification's default metallic factor is 1): with base colour C
+// (factor x texture) and metallic m, kd = C (1 - m), the diffuse a metal does not have;
+// ks = mix(0.04, C, m), 4% for a dielectric and the base colour for a metal, and the texture tints
+// the highlight by m (Material::specularTint), so a textured metal shows its texture in its
+// highlights; ka = C, so that a metal under point lights shows its colour in the ambient light
+// instead of going black. Roughness r gives the Blinn-Phong exponent 2 / r^4 - 2 (the usual
+// equivalence with alpha = r^2), kept within [1, 1000].
 Material Converter::material(int index, std::shared_ptr<const Texture>& tex, bool& closed, int& texcoord) {
   Material out;
   closed = true;
@@ -327,8 +333,9 @@ Material Converter::material(int index, std::shared_ptr<const Texture>& tex, boo
   const double roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);
   const glm::dvec3 colour(base);
   out.kd = glm::vec3(colour * (1.0 - metallic));
-  out.ka = out.kd;
+  out.ka = glm::vec3(colour);
   out.ks = glm::vec3(glm::mix(glm::dvec3(0.04), colour, metallic));
+  out.specularTint = float(metallic);
   const double r4 = std::pow(std::max(roughness, 0.01), 4.0);
   out.shininess = float(std::clamp(2.0 / r4 - 2.0, 1.0, 1000.0));
   out.alpha = m.alphaMode == "BLEND" ? float(base.a) : 1.0f;
@@ -542,28 +549,13 @@ Scene gltfScene(GltfContent content) {
   for (auto& root : content.roots) scene.add(std::move(root));
   scene.lights = std::move(content.lights);
   if (scene.lights.empty()) {
-    scene.lights.push_back({glm::vec3(0.25f), glm::vec3(0.9f), glm::vec4(glm::normalize(glm::vec3(0.5f, 1.0f, 0.8f)), 0.0f)});
+    scene.lights.push_back(defaultLight());
   }
   if (content.camera) {
     scene.camera = *content.camera;
     return scene;
   }
-  // Frame the content: its world-space bounding box seen along -z, the whole sphere around it in view.
-  glm::dvec3 low(std::numeric_limits<double>::max()), high(-std::numeric_limits<double>::max());
-  for (const DrawItem& item : scene.collectDraws()) {
-    for (const Vertex& v : item.geometry->mesh().vertices) {
-      glm::dvec3 p(item.M * glm::dvec4(glm::dvec3(v.position), 1.0));
-      low = glm::min(low, p);
-      high = glm::max(high, p);
-    }
-  }
-  const glm::dvec3 centre = (low + high) * 0.5;
-  const double radius = std::max(glm::length(high - low) * 0.5, 1e-6);
-  const double distance = radius / std::sin(double(scene.camera.fov) * 0.5) * 1.05;
-  scene.camera.lookat = centre;
-  scene.camera.eye = centre + glm::dvec3(0.0, 0.0, distance);
-  scene.camera.nearPlane = float(std::max(distance - radius * 1.5, distance * 1e-3));
-  scene.camera.farPlane = float(distance + radius * 1.5);
+  frameScene(scene);
   return scene;
 }
 

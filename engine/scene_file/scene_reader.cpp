@@ -263,13 +263,14 @@ Track<T> Reader::track(const json& j, const std::string& path, ValueFn value) co
 }
 
 Material Reader::material(const json& j, const std::string& path) const {
-  object(j, path, {"ka", "kd", "ks", "shininess", "alpha"});
+  object(j, path, {"ka", "kd", "ks", "shininess", "alpha", "specularTint"});
   Material m;
   if (const json* v = find(j, "ka")) m.ka = glm::vec3(colour(*v, childPath(path, "ka")));
   if (const json* v = find(j, "kd")) m.kd = glm::vec3(colour(*v, childPath(path, "kd")));
   if (const json* v = find(j, "ks")) m.ks = glm::vec3(colour(*v, childPath(path, "ks")));
   if (const json* v = find(j, "shininess")) m.shininess = float(number(*v, childPath(path, "shininess"), 0.0, 1e4));
   if (const json* v = find(j, "alpha")) m.alpha = float(number(*v, childPath(path, "alpha"), 0.0, 1.0));
+  if (const json* v = find(j, "specularTint")) m.specularTint = float(number(*v, childPath(path, "specularTint"), 0.0, 1.0));
   return m;
 }
 

@@ -42,6 +42,7 @@ json material(const Material& m) {
   if (m.ks != d.ks) j["ks"] = colour(m.ks);
   if (m.shininess != d.shininess) j["shininess"] = m.shininess;
   if (m.alpha != d.alpha) j["alpha"] = m.alpha;
+  if (m.specularTint != d.specularTint) j["specularTint"] = m.specularTint;
   return j;
 }
 

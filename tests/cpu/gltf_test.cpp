@@ -243,6 +243,11 @@ TEST_F(Gltf, TheFirstCameraIsTakenAndWithoutOneTheContentIsFramed) {
     EXPECT_LT(clip.z / clip.w, 1.0);
   }
   EXPECT_EQ(framed.lights.size(), 1u);  // no lights in the file: one directional light
+  // Seen from above and to the side: a box shows its +x, +y and +z faces.
+  const glm::dvec3 toEye = framed.camera.eye - framed.camera.lookat;
+  EXPECT_GT(toEye.x, 0.3 * glm::length(toEye));
+  EXPECT_GT(toEye.y, 0.3 * glm::length(toEye));
+  EXPECT_GT(toEye.z, 0.3 * glm::length(toEye));
 }
 
 TEST_F(Gltf, EmbeddedExternalAndBinaryBuffersGiveTheSameScene) {

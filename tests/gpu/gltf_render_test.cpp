@@ -1,6 +1,8 @@
 // glTF on the device: a textured, lit, turned cube seen by a glTF camera renders to the same
 // pixels as the same scene said in a scene file (an OBJ of the loaded mesh, the material's
 // numbers, the light, the camera), validation clean; and --shadows gives its light a shadow map.
+#include "image/flip.hpp"
+#include "reference/reference_renderer.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "support/gltf_builder.hpp"
@@ -81,11 +83,12 @@ TEST_F(GltfRender, ACubeRendersAsTheSameSceneFromAFile) {
     "camera": {"eye": [0, 1, 6], "lookat": [0, 1, 5], "fov": %.17g, "near": 0.5, "far": 30},
     "lights": [{"ambient": [%.9g, %.9g, %.9g], "emission": [%.9g, %.9g, %.9g], "position": [2, 4, 3, 1]}],
     "objects": [{"name": "cube", "geometry": {"surface": "mesh", "path": "cube.obj", "closed": true},
-      "material": {"ka": [%.9g, %.9g, %.9g], "kd": [%.9g, %.9g, %.9g], "ks": [%.9g, %.9g, %.9g], "shininess": %.9g},
+      "material": {"ka": [%.9g, %.9g, %.9g], "kd": [%.9g, %.9g, %.9g], "ks": [%.9g, %.9g, %.9g], "shininess": %.9g,
+                   "specularTint": %.9g},
       "texture": {"image": "checker.png", "filter": "nearest"},
       "transform": {"axis": [%.17g, %.17g, %.17g], "angle": %.17g, "translation": [0, 0.5, 0]}}]})",
                 0.8 * 180.0 / glm::pi<double>(), l.La.r, l.La.g, l.La.b, l.Le.r, l.Le.g, l.Le.b, m.ka.r, m.ka.g, m.ka.b,
-                m.kd.r, m.kd.g, m.kd.b, m.ks.r, m.ks.g, m.ks.b, m.shininess, axis.x, axis.y, axis.z, angle);
+                m.kd.r, m.kd.g, m.kd.b, m.ks.r, m.ks.g, m.ks.b, m.shininess, m.specularTint, axis.x, axis.y, axis.z, angle);
   std::ofstream(dir_ / "cube.json") << text;
   Scene fromFile = scenefile::loadSceneFile((dir_ / "cube.json").string());
 
@@ -114,6 +117,62 @@ TEST_F(GltfRender, ACubeRendersAsTheSameSceneFromAFile) {
   fromGltf.lights[0].shadow = ShadowTechnique::Map;
   renderer().render(fromGltf, 160, 120);
   EXPECT_GE(renderer().lastFrame().shadowViews, 1u);
+}
+
+// A textured cube whose material gives no metallicFactor, as BoxTextured's does: by the
+// specification it is a metal (factor 1). Its face must show the texture's colours where the
+// texture puts them (a red texel left, a blue one right), in the ambient light and in the highlight,
+// in every shading mode, and the reference must agree.
+TEST_F(GltfRender, ATexturedMetalKeepsItsTexturesColours) {
+  Image8 halves(2, 1);
+  halves.set(0, 0, {220, 30, 30, 255});
+  halves.set(1, 0, {30, 40, 220, 255});
+  writePng((dir_ / "halves.png").string(), halves);
+  test::GltfBuilder b;
+  b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"color", {1, 1, 1}}, {"intensity", 1.0}}};
+  b.add("images", {{"uri", "halves.png"}});
+  b.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}});
+  b.add("textures", {{"source", 0}, {"sampler", 0}});
+  json cube = test::cubePrimitive(b);
+  cube["material"] = b.add("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"roughnessFactor", 0.4}}}});
+  b.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.5}, {"zfar", 30}}}});
+  b.scene({b.add("nodes", {{"name", "cube"}, {"mesh", b.add("meshes", {{"primitives", {cube}}})}}),
+           b.add("nodes", {{"camera", 0}, {"translation", {0, 0, 6}}}),
+           b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 0, 4}}})});
+  const std::string path = (dir_ / "metal.gltf").string();
+  std::ofstream(path) << b.external("metal.bin");
+  b.writeBin((dir_ / "metal.bin").string());
+  Scene scene = scenefile::loadSceneFile(path);
+  scene.camera.aspect = 4.0f / 3.0f;
+  const Material m = scene.collectDraws().at(0).material;
+  EXPECT_FLOAT_EQ(m.specularTint, 1.0f);
+  EXPECT_EQ(m.kd, glm::vec3(0.0f));  // a metal has no diffuse
+  EXPECT_EQ(m.ka, glm::vec3(1.0f));  // its base colour in the ambient light
+  for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr}) {
+    scene.setShading(mode);
+    const Image8 image = renderer().render(scene, 160, 120);
+    writePng(test::testOutputPath("gltf_metal_" + std::to_string(int(mode)) + ".png"), image);
+    // The front face spans x in [-1, 1] at distance 5: the left and right quarters of the image's
+    // middle third are its red and blue halves, in the dim ambient light and in the highlight.
+    for (uint32_t y : {50u, 60u, 70u}) {
+      for (uint32_t x : {62u, 70u}) {
+        const auto p = image.at(x, y);
+        EXPECT_GT(int(p[0]), int(p[2]) + 8) << "left half, mode " << int(mode) << " at " << x << "," << y;
+      }
+      for (uint32_t x : {90u, 98u}) {
+        const auto p = image.at(x, y);
+        EXPECT_GT(int(p[2]), int(p[0]) + 8) << "right half, mode " << int(mode) << " at " << x << "," << y;
+      }
+    }
+    if (mode == ShadingMode::Gouraud) continue;  // a face of four vertices has no highlight per vertex
+    // The highlight (the light sits on the axis) takes the texture's colour: bright red left of
+    // the centre, bright blue right of it (NPR: the lit tone, kd + specularTint ks).
+    EXPECT_GT(int(image.at(75, 60)[0]), 120) << "mode " << int(mode);
+    EXPECT_GT(int(image.at(85, 60)[2]), 120) << "mode " << int(mode);
+    const Image8 exact = reference::toImage(reference::render(scene, 160, 120));
+    EXPECT_LT(flip(exact, image).mean, 0.002) << "mode " << int(mode);
+  }
 }
 
 }  // namespace

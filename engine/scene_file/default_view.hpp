@@ -1,0 +1,17 @@
+#pragma once
+// The view a model file gets when it brings none (a glTF without camera or lights, an OBJ): one
+// directional light from above and in front, and the camera framing the whole model from above
+// and to the side, so that a box shows three of its faces.
+#include "scene/scene.hpp"
+
+namespace motorka::scenefile {
+
+// A light from above, right and in front of the default view (white, 0.9; ambient 0.25).
+Light defaultLight();
+
+// The camera looks at the centre of the drawn geometry's world bounding box from the direction
+// kDefaultViewDirection, far enough that the sphere around the box fills the vertical field of
+// view (with 5% to spare), near and far planes around that sphere.
+void frameScene(Scene& scene);
+
+}  // namespace motorka::scenefile
