@@ -42,7 +42,7 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   CLI::App* demo = app.add_subcommand("demo", "Show a scene in a window");
   demo->footer(std::string("Controls: ") + kDemoControls +
                "\nWithout a display it says so and exits non-zero: use 'motorka render' then.");
-  demo->add_option("--scene", options.scene, "luxo, gallery, slice, a scene file (.json) or a glTF file (.gltf, .glb); reloaded when it changes on disk")
+  demo->add_option("--scene", options.scene, "luxo, gallery, slice, a scene file (.json), a glTF file (.gltf, .glb) or an OBJ (.obj, with its MTL); reloaded when it changes on disk")
       ->capture_default_str();
   demo->add_option("--size", options.size, "Window size WxH")->capture_default_str();
   demo->add_option("--vsync", options.vsync, "on: FIFO; off: MAILBOX or IMMEDIATE")

@@ -2,6 +2,7 @@
 
 #include "image/error_map.hpp"
 #include "scene_file/gltf_loader.hpp"
+#include "scene_file/obj_scene.hpp"
 #include "reference/reference_renderer.hpp"
 
 #include "context_options.hpp"
@@ -94,7 +95,8 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
   CLI::App* render = app.add_subcommand("render", "Render frames headless and write them as PNG files");
   render->add_option("--scene", options.scene,
                      "Scene: luxo (LuxoGrandpa), gallery (every surface, --mesh adds an OBJ), slice (a sphere over a plane) "
-                     "a scene file (docs/scenes.md) or a glTF 2.0 file (.gltf, .glb)")
+                     "a scene file (docs/scenes.md), a glTF 2.0 file (.gltf, .glb) or a Wavefront OBJ (.obj, its MTL materials "
+                     "read; framed and lit as a glTF without camera or lights)")
       ->capture_default_str();
   render->add_option("--out,-o", options.out,
                      "Output PNG (default <scene>.png, a file's name without .json; '-': standard output); with --frames a pattern like "
@@ -204,6 +206,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       std::string n = request.tessellation         ? "N = " + std::to_string(*request.tessellation)
                       : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
+                      : scenefile::isObjPath(options.scene)  ? "the OBJ's mesh"
                                                              : "the file's N";
       std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
                   toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,

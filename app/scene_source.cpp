@@ -16,7 +16,7 @@ void checkSceneName(const std::string& scene) {
   if (isBuiltinScene(scene)) return;
   std::error_code ec;
   if (!std::filesystem::exists(scene, ec)) {
-    throw std::invalid_argument("unknown scene '" + scene + "' (luxo, gallery, slice, a scene file such as scenes/luxo.json or a glTF file)");
+    throw std::invalid_argument("unknown scene '" + scene + "' (luxo, gallery, slice, a scene file such as scenes/luxo.json, a glTF file or an OBJ)");
   }
 }
 

@@ -29,9 +29,11 @@ set(MOTORKA_SCENE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/animation.cpp
   CACHE INTERNAL "")
-# glTF scenes (scene_file/gltf_loader.hpp), tinygltf's implementation compiled from Debian's header.
+# Model files as scenes: glTF (scene_file/gltf_loader.hpp; tinygltf's implementation compiled from
+# Debian's header) and OBJ (obj_scene.hpp), with the view they get when they bring none.
 set(MOTORKA_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/obj_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/default_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp
   CACHE INTERNAL "")

@@ -4,9 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -136,7 +138,10 @@ void fillMissingNormals(MeshData& mesh, const std::vector<int>& positionOf, size
   }
 }
 
-MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
+// The faces whose material is `material` (all of them with kAllMaterials).
+constexpr int kAllMaterials = -2;
+
+MeshData build(const tinyobj::ObjReader& reader, const std::string& name, int material = kAllMaterials) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   for (float x : attrib.vertices) {
     if (!finite(x)) throw std::runtime_error(name + ": a vertex position is not a finite number");
@@ -150,8 +155,13 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name) {
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     const auto& indices = shape.mesh.indices;
     size_t offset = 0;
-    for (unsigned char faceSize : shape.mesh.num_face_vertices) {
-      if (faceSize != 3) throw std::runtime_error(name + ": a face could not be triangulated");
+    for (size_t face = 0; face < shape.mesh.num_face_vertices.size(); ++face) {
+      if (shape.mesh.num_face_vertices[face] != 3) throw std::runtime_error(name + ": a face could not be triangulated");
+      const int faceMaterial = face < shape.mesh.material_ids.size() ? shape.mesh.material_ids[face] : -1;
+      if (material != kAllMaterials && faceMaterial != material) {
+        offset += 3;
+        continue;
+      }
       for (size_t k = 0; k < 3; ++k) {
         const tinyobj::index_t& idx = indices[offset + k];
         // tinyobjloader passes some out-of-range (e.g. relative) indices through: refuse them here.
@@ -229,6 +239,71 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("cannot load mesh " + std::string(e.what()));
   }
+}
+
+std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot open mesh " + path);
+  std::stringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw std::runtime_error("cannot read mesh " + path);
+  const std::string objText = text.str();
+  try {
+    checkNumbers(objText, path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot load mesh " + std::string(e.what()));
+  }
+  // The material libraries it names, beside it; one that is missing leaves its faces the default.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::string mtlText;
+  size_t position = 0;
+  std::string_view line;
+  while (nextObjLine(objText, position, line)) {
+    std::istringstream words{std::string(line)};
+    std::string keyword, library;
+    words >> keyword;
+    if (keyword != "mtllib") continue;
+    while (words >> library) {
+      std::ifstream mtl(folder / library, std::ios::binary);
+      if (!mtl) continue;
+      std::stringstream content;
+      content << mtl.rdbuf();
+      if (mtlText.size() + content.str().size() > kMaxMaterialLibraryBytes) throw std::runtime_error("cannot load mesh " + path + ": its material libraries exceed 16 MiB");
+      mtlText += content.str() + "\n";
+    }
+  }
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  const bool ok = reader.ParseFromString(objText, mtlText, config);
+  finish(reader, ok, path);
+  std::vector<ObjPart> parts;
+  try {
+    const auto& materials = reader.GetMaterials();
+    std::set<int> used;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) used.insert(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end());
+    if (materials.empty() || used.empty()) used = {kAllMaterials};
+    for (int id : used) {
+      ObjPart part;
+      part.mesh = std::shared_ptr<PolygonMesh>(new PolygonMesh(build(reader, path, id), closed));
+      if (id >= 0 && size_t(id) < materials.size()) {
+        const tinyobj::material_t& m = materials[size_t(id)];
+        ObjMaterial out;
+        out.name = m.name;
+        out.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
+        out.ks = {m.specular[0], m.specular[1], m.specular[2]};
+        out.shininess = float(m.shininess);
+        out.dissolve = float(m.dissolve);
+        if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string();
+        part.material = out;
+      }
+      parts.push_back(std::move(part));
+    }
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot load mesh " + std::string(e.what()));
+  }
+  return parts;
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::fromTriangles(MeshData mesh, bool closed, const std::string& name) {

@@ -2,10 +2,33 @@
 // A mesh read from a Wavefront OBJ file (tinyobjloader), kept as an indexed triangle list.
 #include "geometry/geometry.hpp"
 
+#include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace motorka {
+
+class PolygonMesh;
+
+// A material of an OBJ's MTL library, as the file gives it.
+struct ObjMaterial {
+  std::string name;
+  glm::vec3 kd{0.8f}, ks{0.0f};
+  float shininess = 1.0f;  // Ns
+  float dissolve = 1.0f;   // d: 1 opaque
+  std::string diffuseMap;  // map_Kd, beside the OBJ (empty: none)
+};
+
+// The faces of an OBJ that share a material, and that material (none: the file gives none).
+struct ObjPart {
+  std::shared_ptr<PolygonMesh> mesh;
+  std::optional<ObjMaterial> material;
+};
+
+// An OBJ's material libraries together may be this large (a bound on what one file claims).
+constexpr size_t kMaxMaterialLibraryBytes = size_t(16) << 20;
 
 class PolygonMesh final : public Geometry {
  public:
@@ -15,6 +38,10 @@ class PolygonMesh final : public Geometry {
   // texture coordinate are shared. Throws std::runtime_error naming the file (and the line, where
   // the parser reports one) if the file is missing, malformed, or has no faces.
   static std::shared_ptr<PolygonMesh> load(const std::string& path, bool closed = false);
+  // The file split by material: a part per MTL material its faces use (the libraries it names with
+  // mtllib, read from its folder; a library that is missing leaves its faces without a material),
+  // or one part of every face when it uses none. Errors as load's.
+  static std::vector<ObjPart> loadParts(const std::string& path, bool closed = false);
   // The same from OBJ text in memory; `name` is used in error messages.
   static std::shared_ptr<PolygonMesh> parse(const std::string& objText, const std::string& name, bool closed = false);
 

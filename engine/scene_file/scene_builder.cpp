@@ -1,6 +1,7 @@
 #include "scene_file/scene_builder.hpp"
 
 #include "scene_file/gltf_loader.hpp"
+#include "scene_file/obj_scene.hpp"
 
 #include "geometry/polygon_mesh.hpp"
 #include "geometry/surfaces.hpp"
@@ -216,6 +217,11 @@ Light Builder::light(const LightDesc& l) {
 }
 
 Scene Builder::build() {
+  if (!d_.obj.empty()) {
+    Scene scene = objScene((base_ / d_.obj).string());
+    scene.setShading(d_.shading);
+    return scene;
+  }
   if (!d_.gltf.empty()) {
     const std::string path = (base_ / d_.gltf).string();
     GltfContent content = loadGltf(path);

@@ -136,6 +136,7 @@ struct SceneDescription {
   // Set: the whole scene is this glTF file (what reading a .gltf or .glb gives), lights and
   // camera included; the fields above are not used. Relative to the folder buildScene is given.
   std::string gltf;
+  std::string obj;  // the same for an OBJ file (obj_scene.hpp)
   bool operator==(const SceneDescription&) const = default;
 };
 

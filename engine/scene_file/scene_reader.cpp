@@ -1,6 +1,7 @@
 #include "scene_file/scene_reader.hpp"
 
 #include "scene_file/gltf_loader.hpp"
+#include "scene_file/obj_scene.hpp"
 
 #include "image/input_file.hpp"
 #include "scene_file/located_json.hpp"
@@ -573,12 +574,12 @@ SceneDescription readSceneText(const std::string& text, const std::string& file,
 }
 
 SceneDescription readSceneFile(const std::string& path, const ReadOptions& options) {
-  if (isGltfPath(path)) {  // a whole glTF scene: read when it is built
+  if (isGltfPath(path) || isObjPath(path)) {  // a whole model as the scene: read when it is built
     std::error_code ec;
     if (options.checkFiles && !std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path, 0, 0, "", "no such file");
-    SceneDescription gltf;
-    gltf.gltf = std::filesystem::path(path).filename().string();
-    return gltf;
+    SceneDescription model;
+    (isObjPath(path) ? model.obj : model.gltf) = std::filesystem::path(path).filename().string();
+    return model;
   }
   std::string text;
   try {

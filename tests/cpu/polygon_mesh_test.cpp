@@ -5,6 +5,7 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace motorka {
 namespace {
@@ -173,3 +174,55 @@ TEST(PolygonMesh, LoadsFromAFile) {
 }  // namespace
 }  // namespace motorka
 
+
+namespace motorka {
+namespace {
+
+// Two unit squares side by side, a material each from the library beside the file.
+const char* kTwoMaterials = R"(mtllib two.mtl
+v -1 -1 0
+v 0 -1 0
+v 0 1 0
+v -1 1 0
+v 1 -1 0
+v 1 1 0
+usemtl red
+f 1 2 3 4
+usemtl blue
+f 2 5 6 3
+)";
+
+TEST(PolygonMesh, AnObjSplitsIntoAPartPerMtlMaterial) {
+  const auto dir = std::filesystem::temp_directory_path() / ("motorka_obj_parts_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "two.obj") << kTwoMaterials;
+  std::ofstream(dir / "two.mtl") << "newmtl red\nKd 0.9 0.1 0.1\nKs 0.2 0.3 0.4\nNs 20\nd 0.5\nmap_Kd bricks.png\n"
+                                     "newmtl blue\nKd 0.1 0.2 0.9\n";
+  const std::vector<ObjPart> parts = PolygonMesh::loadParts((dir / "two.obj").string());
+  ASSERT_EQ(parts.size(), 2u);
+  ASSERT_TRUE(parts[0].material && parts[1].material);
+  EXPECT_EQ(parts[0].material->name, "red");
+  EXPECT_EQ(parts[0].material->kd, glm::vec3(0.9f, 0.1f, 0.1f));
+  EXPECT_EQ(parts[0].material->ks, glm::vec3(0.2f, 0.3f, 0.4f));
+  EXPECT_FLOAT_EQ(parts[0].material->shininess, 20.0f);
+  EXPECT_FLOAT_EQ(parts[0].material->dissolve, 0.5f);
+  EXPECT_EQ(parts[0].material->diffuseMap, (dir / "bricks.png").string());
+  EXPECT_EQ(parts[1].material->name, "blue");
+  EXPECT_TRUE(parts[1].material->diffuseMap.empty());
+  // Each part holds its own square: two triangles, all on its side of x = 0.
+  for (size_t p = 0; p < 2; ++p) {
+    const MeshData& d = parts[p].mesh->data();
+    EXPECT_EQ(d.indices.size(), 6u);
+    for (const Vertex& v : d.vertices) EXPECT_TRUE(p == 0 ? v.position.x <= 0.0f : v.position.x >= 0.0f);
+  }
+  // Without its library the faces keep no material: one part of every face.
+  std::filesystem::remove(dir / "two.mtl");
+  const std::vector<ObjPart> bare = PolygonMesh::loadParts((dir / "two.obj").string());
+  ASSERT_EQ(bare.size(), 1u);
+  EXPECT_FALSE(bare[0].material);
+  EXPECT_EQ(bare[0].mesh->data().indices.size(), 12u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace motorka

@@ -1,12 +1,17 @@
 // Scene files on the device: the file and the built-in LuxoGrandpa give the same pixels, the
 // orrery (a scene no C++ knows) renders validation-clean and moves, and a scene builds only the
 // passes it needs.
+#include "image/flip.hpp"
+#include "reference/reference_renderer.hpp"
 #include "scene_file/luxo_scene.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "scene_file/scene_reader.hpp"
 #include "support/gpu_fixture.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace motorka {
 namespace {
@@ -82,6 +87,39 @@ TEST_F(SceneFileRender, ASceneBuildsOnlyThePassesItUses) {
   EXPECT_GE(full.shadowViews, 1u);
   EXPECT_EQ(full.transparentDraws, 1u);
   EXPECT_EQ(full.texturedDraws, 1u);
+}
+
+}  // namespace
+}  // namespace motorka
+
+namespace motorka {
+namespace {
+
+// `--scene model.obj`: an OBJ of two squares with a red and a blue MTL material renders framed and
+// lit, each square in its colour where it lies, and as the reference draws it.
+TEST_F(SceneFileRender, AnObjIsASceneWithItsMtlColours) {
+  const auto dir = std::filesystem::temp_directory_path() / ("motorka_obj_scene_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "two.obj") << "mtllib two.mtl\nv -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 0\nv 1 1 0\n"
+                                     "usemtl red\nf 1 2 3 4\nusemtl blue\nf 2 5 6 3\n";
+  std::ofstream(dir / "two.mtl") << "newmtl red\nKd 0.9 0.1 0.1\nKs 0.3 0.3 0.3\nNs 30\nnewmtl blue\nKd 0.1 0.2 0.9\n";
+  Scene scene = scenefile::loadSceneFile((dir / "two.obj").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(scene.collectDraws().size(), 2u);
+  ASSERT_EQ(scene.lights.size(), 1u);
+  scene.camera.aspect = 4.0f / 3.0f;
+  const Image8 image = renderer().render(scene, 160, 120);
+  // The squares' centres, (-0.5, 0, 0) and (0.5, 0, 0), where the camera puts them.
+  const glm::dmat4 VP = glm::dmat4(scene.camera.projection()) * scene.camera.viewDouble();
+  for (const auto& [x, red] : {std::pair{-0.5, true}, std::pair{0.5, false}}) {
+    const glm::dvec4 clip = VP * glm::dvec4(x, 0.0, 0.0, 1.0);
+    const uint32_t px = uint32_t((clip.x / clip.w * 0.5 + 0.5) * 160), py = uint32_t((clip.y / clip.w * 0.5 + 0.5) * 120);
+    const auto p = image.at(px, py);
+    if (red) EXPECT_GT(int(p[0]), int(p[2]) + 60) << px << "," << py;
+    else EXPECT_GT(int(p[2]), int(p[0]) + 60) << px << "," << py;
+  }
+  const Image8 exact = reference::toImage(reference::render(scene, 160, 120));
+  EXPECT_LT(flip(exact, image).mean, 0.002);
 }
 
 }  // namespace

@@ -1,0 +1,49 @@
+#include "scene_file/obj_scene.hpp"
+
+#include "scene/texture.hpp"
+#include "scene_file/default_view.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace motorka::scenefile {
+
+Material objMaterial(const ObjMaterial& m) {
+  Material out;
+  out.kd = glm::clamp(m.kd, glm::vec3(0.0f), glm::vec3(1.0f));
+  out.ka = out.kd;
+  out.ks = glm::clamp(m.ks, glm::vec3(0.0f), glm::vec3(1.0f));
+  out.shininess = std::clamp(std::isfinite(m.shininess) ? m.shininess : 1.0f, 1.0f, 1000.0f);
+  out.alpha = std::clamp(std::isfinite(m.dissolve) ? m.dissolve : 1.0f, 0.0f, 1.0f);
+  return out;
+}
+
+Scene objScene(const std::string& path) {
+  Scene scene;
+  scene.clearColor = {0.05f, 0.05f, 0.07f, 1.0f};
+  const std::string stem = std::filesystem::path(path).stem().string();
+  for (ObjPart& part : PolygonMesh::loadParts(path, false)) {
+    auto object = std::make_unique<Object>();
+    object->name = part.material ? stem + "/" + part.material->name : stem;
+    object->geometry = part.mesh;
+    if (part.material) {
+      object->material = objMaterial(*part.material);
+      if (!part.material->diffuseMap.empty()) {
+        try {
+          object->texture = loadTexture(part.material->diffuseMap);
+        } catch (const std::exception& e) {
+          throw std::runtime_error(path + ": material " + part.material->name + ": map_Kd: " + e.what());
+        }
+      }
+    } else {
+      object->material.ka = object->material.kd = glm::vec3(0.7f);
+    }
+    scene.add(std::move(object));
+  }
+  scene.lights.push_back(defaultLight());
+  frameScene(scene);
+  return scene;
+}
+
+}  // namespace motorka::scenefile

@@ -1,0 +1,24 @@
+#pragma once
+// A Wavefront OBJ as a whole scene (`--scene model.obj`): an object per MTL material its faces
+// use, lit and framed as a glTF without camera or lights is (default_view.hpp).
+#include "geometry/polygon_mesh.hpp"
+#include "scene/scene.hpp"
+
+#include <string>
+
+namespace motorka::scenefile {
+
+inline bool isObjPath(const std::string& path) {
+  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 || path.compare(path.size() - 4, 4, ".OBJ") == 0);
+}
+
+// An MTL material on the course's: kd = Kd, ka = Kd (so that what the lights miss still shows its
+// colour, as a glTF's base colour does), ks = Ks, shininess = Ns within [1, 1000], alpha = d;
+// map_Kd is the texture. A part without a material gets the course's default grey.
+Material objMaterial(const ObjMaterial& m);
+
+// Throws std::runtime_error naming the file for what PolygonMesh::loadParts refuses, and for a
+// map_Kd that does not load.
+Scene objScene(const std::string& path);
+
+}  // namespace motorka::scenefile
