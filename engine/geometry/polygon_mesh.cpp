@@ -211,23 +211,67 @@ std::shared_ptr<PolygonMesh> finish(tinyobj::ObjReader& reader, bool ok, const s
   return nullptr;
 }
 
-}  // namespace
-
-std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
+std::string readObjFile(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot open mesh " + path);
   std::stringstream text;
   text << file.rdbuf();
   if (file.bad()) throw std::runtime_error("cannot read mesh " + path);
-  return parse(text.str(), path, closed);
+  return text.str();
 }
 
-std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
+void checkObjText(const std::string& objText, const std::string& name) {
   try {
     checkNumbers(objText, name);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error("cannot load mesh " + std::string(e.what()));
   }
+}
+
+// The material libraries the OBJ names with mtllib, read from its folder; one that is missing
+// leaves its faces the default.
+std::string readMaterialLibraries(const std::string& objText, const std::filesystem::path& folder, const std::string& path) {
+  std::string mtlText;
+  size_t position = 0;
+  std::string_view line;
+  while (nextObjLine(objText, position, line)) {
+    std::istringstream words{std::string(line)};
+    std::string keyword, library;
+    words >> keyword;
+    if (keyword != "mtllib") continue;
+    while (words >> library) {
+      std::ifstream mtl(folder / library, std::ios::binary);
+      if (!mtl) continue;
+      std::stringstream content;
+      content << mtl.rdbuf();
+      if (mtlText.size() + content.str().size() > kMaxMaterialLibraryBytes) {
+        throw std::runtime_error("cannot load mesh " + path + ": its material libraries exceed 16 MiB");
+      }
+      mtlText += content.str() + "\n";
+    }
+  }
+  return mtlText;
+}
+
+ObjMaterial objMaterial(const tinyobj::material_t& m, const std::filesystem::path& folder) {
+  ObjMaterial out;
+  out.name = m.name;
+  out.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
+  out.ks = {m.specular[0], m.specular[1], m.specular[2]};
+  out.shininess = float(m.shininess);
+  out.dissolve = float(m.dissolve);
+  if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string();
+  return out;
+}
+
+}  // namespace
+
+std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
+  return parse(readObjFile(path), path, closed);
+}
+
+std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
+  checkObjText(objText, name);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -242,36 +286,10 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
 }
 
 std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error("cannot open mesh " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw std::runtime_error("cannot read mesh " + path);
-  const std::string objText = text.str();
-  try {
-    checkNumbers(objText, path);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error("cannot load mesh " + std::string(e.what()));
-  }
-  // The material libraries it names, beside it; one that is missing leaves its faces the default.
+  const std::string objText = readObjFile(path);
+  checkObjText(objText, path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  std::string mtlText;
-  size_t position = 0;
-  std::string_view line;
-  while (nextObjLine(objText, position, line)) {
-    std::istringstream words{std::string(line)};
-    std::string keyword, library;
-    words >> keyword;
-    if (keyword != "mtllib") continue;
-    while (words >> library) {
-      std::ifstream mtl(folder / library, std::ios::binary);
-      if (!mtl) continue;
-      std::stringstream content;
-      content << mtl.rdbuf();
-      if (mtlText.size() + content.str().size() > kMaxMaterialLibraryBytes) throw std::runtime_error("cannot load mesh " + path + ": its material libraries exceed 16 MiB");
-      mtlText += content.str() + "\n";
-    }
-  }
+  const std::string mtlText = readMaterialLibraries(objText, folder, path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -288,15 +306,7 @@ std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed
       ObjPart part;
       part.mesh = std::shared_ptr<PolygonMesh>(new PolygonMesh(build(reader, path, id), closed));
       if (id >= 0 && size_t(id) < materials.size()) {
-        const tinyobj::material_t& m = materials[size_t(id)];
-        ObjMaterial out;
-        out.name = m.name;
-        out.kd = {m.diffuse[0], m.diffuse[1], m.diffuse[2]};
-        out.ks = {m.specular[0], m.specular[1], m.specular[2]};
-        out.shininess = float(m.shininess);
-        out.dissolve = float(m.dissolve);
-        if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string();
-        part.material = out;
+        part.material = objMaterial(materials[size_t(id)], folder);
       }
       parts.push_back(std::move(part));
     }
