@@ -33,6 +33,10 @@ set(MOTORKA_SCENE_READER_SOURCES
 # Debian's header) and OBJ (obj_scene.hpp), with the view they get when they bring none.
 set(MOTORKA_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_accessors.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_materials.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_primitive.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_draco.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/obj_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/default_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp
@@ -63,7 +67,10 @@ target_include_directories(motorka_scene PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(nlohmann_json REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # libtinygltf-dev
 target_include_directories(motorka_scene SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE ${MOTORKA_WARNINGS})
+# KHR_draco_mesh_compression (libdraco-dev), linked statically: libdraco.so exports a tinygltf of
+# its own, which would stand in for the one compiled here wherever it comes first in a link.
+find_package(draco REQUIRED)
+target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE draco::draco_static ${MOTORKA_WARNINGS})
 
 # The magma colour map of the error maps, from Debian's python3-matplotlib (cmake/magma_table.py).
 find_program(MOTORKA_PYTHON3 python3 REQUIRED)

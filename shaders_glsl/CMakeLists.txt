@@ -4,21 +4,33 @@
 # of them, since lavapipe sets up every varying a stage declares for every triangle, used or not.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/interface.h" max_lights REGEX "^#define MOTORKA_MAX_LIGHTS [0-9]+")
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" max_lights "${max_lights}")
-set(vertex_shadow_variants "")
-foreach(k RANGE 1 ${max_lights})
-  foreach(stage vert frag)
-    list(APPEND vertex_shadow_variants
-      per_pixel_shadows${k}.${stage}=surface.${stage}:MOTORKA_PER_PIXEL,MOTORKA_VERTEX_SHADOWS=${k}
-      per_pixel_textured_shadows${k}.${stage}=surface.${stage}:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED,MOTORKA_VERTEX_SHADOWS=${k})
-  endforeach()
-endforeach()
-
+# Vertex colours (MOTORKA_VERTEX_COLOURS) double the variants: *_coloured, with and without a texture.
+# Gouraud takes them in the vertex stage only, so its fragment stages stay as they are.
+set(colour_vertex_variants "")
 set(colour_variants
   gouraud.frag=surface.frag:MOTORKA_GOURAUD
-  gouraud_textured.frag=surface.frag:MOTORKA_GOURAUD,MOTORKA_TEXTURED
-  per_pixel.frag=surface.frag:MOTORKA_PER_PIXEL
-  per_pixel_textured.frag=surface.frag:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED
-  ${vertex_shadow_variants})
+  gouraud_textured.frag=surface.frag:MOTORKA_GOURAUD,MOTORKA_TEXTURED)
+foreach(textured "" "_textured")
+  foreach(coloured "" "_coloured")
+    set(defines "")
+    if(textured)
+      string(APPEND defines ",MOTORKA_TEXTURED")
+    endif()
+    if(coloured)
+      string(APPEND defines ",MOTORKA_VERTEX_COLOURS")
+    endif()
+    list(APPEND colour_vertex_variants
+      gouraud${textured}${coloured}.vert=surface.vert:MOTORKA_GOURAUD${defines}
+      per_pixel${textured}${coloured}.vert=surface.vert:MOTORKA_PER_PIXEL${defines})
+    list(APPEND colour_variants per_pixel${textured}${coloured}.frag=surface.frag:MOTORKA_PER_PIXEL${defines})
+    foreach(k RANGE 1 ${max_lights})
+      list(APPEND colour_vertex_variants
+        per_pixel${textured}${coloured}_shadows${k}.vert=surface.vert:MOTORKA_PER_PIXEL${defines},MOTORKA_VERTEX_SHADOWS=${k})
+      list(APPEND colour_variants
+        per_pixel${textured}${coloured}_shadows${k}.frag=surface.frag:MOTORKA_PER_PIXEL${defines},MOTORKA_VERTEX_SHADOWS=${k})
+    endforeach()
+  endforeach()
+endforeach()
 # Every colour pass's fragment stage has a twin that counts its invocations (<name>_counting.frag):
 # the count's store is left out of the SPIR-V of the others, not compiled out by a constant (see
 # MOTORKA_COUNT_FRAGMENTS in interface.h).
@@ -29,12 +41,24 @@ foreach(entry IN LISTS colour_variants)
   endif()
 endforeach()
 
+# Alpha-masked casters cast their cut-out shadows: a depth pass and a planar shadow through the mask
+# (the texture is always bound: a white texel where there is none), with or without vertex colours.
+set(masked_variants "")
+foreach(coloured "" "_coloured")
+  set(defines "MOTORKA_ALPHA_MASKED")
+  if(coloured)
+    string(APPEND defines ",MOTORKA_VERTEX_COLOURS")
+  endif()
+  list(APPEND masked_variants
+    depth_masked${coloured}.vert=surface.vert:MOTORKA_DEPTH_ONLY,${defines}
+    depth_masked${coloured}.frag=surface.frag:MOTORKA_DEPTH_MASK,${defines}
+    planar_shadow_masked${coloured}.frag=surface.frag:MOTORKA_PLANAR_SHADOW,${defines})
+endforeach()
+
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY
-  gouraud.vert=surface.vert:MOTORKA_GOURAUD
-  gouraud_textured.vert=surface.vert:MOTORKA_GOURAUD,MOTORKA_TEXTURED
-  per_pixel.vert=surface.vert:MOTORKA_PER_PIXEL
-  per_pixel_textured.vert=surface.vert:MOTORKA_PER_PIXEL,MOTORKA_TEXTURED
+  ${masked_variants}
+  ${colour_vertex_variants}
   planar_shadow.frag=surface.frag:MOTORKA_PLANAR_SHADOW
   ${colour_variants}
   ${counting_variants}

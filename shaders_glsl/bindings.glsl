@@ -30,6 +30,7 @@ layout(push_constant) uniform Push {
 layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_PHONG;
 layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
 layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
+layout(constant_id = MOTORKA_SPEC_ALPHA) const int kAlphaMode = MOTORKA_ALPHA_OPAQUE;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14). So how many lights look up maps (they come first, see
@@ -45,5 +46,8 @@ layout(constant_id = MOTORKA_SPEC_CUBE_LIGHTS) const uint kCubeShadowLights = 0u
 // buffer, it rebuilt the Gouraud vertex shader on every frame (65 ms a frame without Mesa's disk
 // cache, 1-2 ms with it). So no branch or loop here depends on uniform values alone.
 layout(constant_id = MOTORKA_SPEC_LIGHTS) const uint kLightCount = 1u;
+
+// The material's emitted colour (PushData.object.yzw).
+vec3 emission() { return uintBitsToFloat(push.draw.object.yzw); }
 
 bool hasBit(uint mask, uint i) { return (mask & (1u << i)) != 0u; }

@@ -32,6 +32,12 @@
 #define MOTORKA_SPEC_TWO_SIDED 6     // 1: an open surface, shaded on both sides
 #define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 7  // bit i: light i is directional (w = 0; its xyz is unit)
 #define MOTORKA_SPEC_CUBE_LIGHTS 8         // of those, lights 0 .. n-1 have a cube (six views)
+#define MOTORKA_SPEC_ALPHA 9               // how the fragment's alpha is used (MOTORKA_ALPHA_*)
+#define MOTORKA_ALPHA_OPAQUE 0             // written as 1
+#define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
+#define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque
+// Vertex colours (glTF's COLOR_0) are a variant of their own (*_coloured.vert, and per pixel
+// *_coloured.frag): a vec4 per vertex at location 3 from binding 1, which meshes without them lack.
 // Counting fragments is a variant of its own (<name>_counting.frag, MOTORKA_COUNT_FRAGMENTS), not a
 // specialization constant: lavapipe (Mesa 22.3) marks a storage buffer written when the SPIR-V has
 // any store to it, even one that a constant compiles out, and binding a written buffer that earlier
@@ -80,9 +86,10 @@ struct FrameData {
 struct PushData {
   mat4 clip;
   vec4 ambient;    // rgb: ka * the sum of the lights' La; a: the material's specular tint
-  vec4 kd;         // rgb, a: alpha
+  vec4 kd;         // rgb, a: alpha (MOTORKA_ALPHA_MASK: alpha / cutoff)
   vec4 ks;         // rgb, w: shininess
-  uvec4 object;    // x: index into the object records
+  uvec4 object;    // x: index into the object records; yzw: the emitted colour's rgb as float bits,
+                   // added after lighting and texturing
 };
 
 // One per drawn object, indexed by PushData.object.x: what the vertex stage needs per vertex.

@@ -2,9 +2,13 @@
 #extension GL_GOOGLE_include_directive : require
 // Every fragment stage, one variant per interface (see surface.vert):
 //   MOTORKA_PLANAR_SHADOW  the seed's ShadowShader: dark, with the planar shadow's opacity;
+//   MOTORKA_DEPTH_MASK     a shadow map's alpha-masked caster: no colour, only the mask;
+//   MOTORKA_ALPHA_MASKED   with either of the last two: cut by the mask as the colour pass is;
 //   MOTORKA_GOURAUD        the interpolated colours;
 //   MOTORKA_PER_PIXEL      Phong or NPR (kShading), shaded here;
-//   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd.
+//   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd;
+//   MOTORKA_VERTEX_COLOURS per pixel: so does the interpolated vertex colour.
+// Then the material's emission is added, and the alpha is used as kAlphaMode says.
 #include "bindings.glsl"
 
 #if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
@@ -16,8 +20,11 @@ layout(location = 0) in vec4 gouraudColor;
 layout(location = 0) in vec3 wPos;
 layout(location = 1) in vec3 wNormal;
 #endif
-#if defined(MOTORKA_TEXTURED)
+#if defined(MOTORKA_TEXTURED) || defined(MOTORKA_ALPHA_MASKED)
 layout(location = 2) in vec2 texcoord;
+#endif
+#if defined(MOTORKA_VERTEX_COLOURS) && (defined(MOTORKA_PER_PIXEL) || defined(MOTORKA_ALPHA_MASKED))
+layout(location = 11) in vec4 vertexColour;
 #endif
 #if defined(MOTORKA_VERTEX_SHADOWS)
 layout(location = 3) in vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];  // see surface.vert
@@ -26,7 +33,20 @@ layout(location = 3) in vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];  // see surfac
 #include "lighting.glsl"
 #endif
 
+#if !defined(MOTORKA_DEPTH_MASK)
 layout(location = 0) out vec4 outColor;
+#endif
+
+// The colour with its alpha as the pipeline uses it: opaque, blended, or masked (kd.a holds
+// alpha / cutoff, so at least 1 passes).
+vec4 finish(vec3 color, float alpha) {
+  color += emission();
+  if (kAlphaMode == MOTORKA_ALPHA_MASK) {
+    if (alpha < 1.0) discard;
+    return vec4(color, 1.0);
+  }
+  return vec4(color, kAlphaMode == MOTORKA_ALPHA_BLEND ? alpha : 1.0);
+}
 
 void main() {
   // The counter's store makes depth testing happen after shading in counting pipelines, so they
@@ -34,19 +54,27 @@ void main() {
 #if defined(MOTORKA_COUNT_FRAGMENTS)
   atomicAdd(counters.fragments, 1u);
 #endif
-#if defined(MOTORKA_TEXTURED)
-  vec3 texColor = texture(diffuseTexture, texcoord).rgb;
+#if defined(MOTORKA_TEXTURED) || defined(MOTORKA_ALPHA_MASKED)
+  vec4 texel = texture(diffuseTexture, texcoord);
 #else
-  vec3 texColor = vec3(1.0);
+  vec4 texel = vec4(1.0);
 #endif
-#if defined(MOTORKA_PLANAR_SHADOW)
+#if defined(MOTORKA_VERTEX_COLOURS) && (defined(MOTORKA_PER_PIXEL) || defined(MOTORKA_ALPHA_MASKED))
+  texel *= vertexColour;
+#endif
+  vec3 texColor = texel.rgb;
+#if defined(MOTORKA_ALPHA_MASKED)
+  if (push.draw.kd.a * texel.a < 1.0) discard;
+#endif
+#if defined(MOTORKA_DEPTH_MASK)
+#elif defined(MOTORKA_PLANAR_SHADOW)
   outColor = vec4(0.0, 0.0, 0.0, frame.shadowParams.y);
 #elif defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
   // The specular part tinted by the texture as much as the material says (lighting.glsl's specularTexColor).
-  outColor = vec4(texColor * gouraudModulated.rgb + mix(vec3(1.0), texColor, push.draw.ambient.w) * gouraudSpecular,
-                  gouraudModulated.a);
+  outColor = finish(texColor * gouraudModulated.rgb + mix(vec3(1.0), texColor, push.draw.ambient.w) * gouraudSpecular,
+                    gouraudModulated.a * texel.a);
 #elif defined(MOTORKA_GOURAUD)
-  outColor = gouraudColor;
+  outColor = finish(gouraudColor.rgb, gouraudColor.a);
 #else
   vec3 V = normalize(frame.eye.xyz - wPos);
   vec3 N = facing(normalize(wNormal), V);
@@ -58,6 +86,6 @@ void main() {
     Radiance r = blinnPhong(N, V, wPos, s);
     color = texColor * r.modulated + specularTexColor(texColor, s.tint) * r.specular;
   }
-  outColor = vec4(color, push.draw.kd.a);
+  outColor = finish(color, push.draw.kd.a * texel.a);
 #endif
 }

@@ -2,11 +2,15 @@
 #extension GL_GOOGLE_include_directive : require
 // Every vertex stage, one variant per interface (see interface.h), so that each writes only what
 // its fragment stage reads:
-//   MOTORKA_DEPTH_ONLY  the clip position only (shadow maps, planar shadows);
+//   MOTORKA_DEPTH_ONLY  the clip position only (shadow maps, planar shadows); with
+//                       MOTORKA_ALPHA_MASKED the texture coordinates (and vertex colours) too,
+//                       for an alpha-masked caster's mask;
 //   MOTORKA_GOURAUD     shaded here, per vertex: the lit colour (with a texture, the part it
 //                       multiplies and the specular part apart);
 //   MOTORKA_PER_PIXEL   world position and normal, shaded per pixel (Phong, NPR);
-//   MOTORKA_TEXTURED    with either of the last two: the texture coordinates too.
+//   MOTORKA_TEXTURED    with either of the last two: the texture coordinates too;
+//   MOTORKA_VERTEX_COLOURS  with either: the vertex's colour multiplies the material's (Gouraud:
+//                       here; per pixel: handed on).
 // The object-to-clip matrix comes composed from the CPU (push.draw.clip); world positions are
 // camera-relative (the eye at the origin), as the lights in the frame's data are.
 #include "bindings.glsl"
@@ -19,6 +23,9 @@
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
+#if defined(MOTORKA_VERTEX_COLOURS)
+layout(location = 3) in vec4 inColour;
+#endif
 
 #if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) out vec4 gouraudModulated;  // rgb: what the texture multiplies; a: alpha
@@ -29,8 +36,11 @@ layout(location = 0) out vec4 gouraudColor;  // untextured: the whole colour, on
 layout(location = 0) out vec3 wPos;
 layout(location = 1) out vec3 wNormal;
 #endif
-#if defined(MOTORKA_TEXTURED)
+#if defined(MOTORKA_TEXTURED) || defined(MOTORKA_ALPHA_MASKED)
 layout(location = 2) out vec2 texcoord;
+#endif
+#if defined(MOTORKA_VERTEX_COLOURS) && (defined(MOTORKA_PER_PIXEL) || defined(MOTORKA_ALPHA_MASKED))
+layout(location = 11) out vec4 vertexColour;  // after the most shadowClips (3 .. 3 + MOTORKA_MAX_LIGHTS - 1)
 #endif
 #if defined(MOTORKA_VERTEX_SHADOWS)
 // Per light with one shadow view (lights kCubeShadowLights .. kShadowLights - 1, as many as the
@@ -62,12 +72,20 @@ void main() {
 #if defined(MOTORKA_GOURAUD)
   vec3 V = normalize(frame.eye.xyz - worldPos);
   vec3 N = facing(normalize(worldNormal), V);
-  Radiance r = blinnPhong(N, V, worldPos, objectSurface());
+  Surface s = objectSurface();
+  Radiance r = blinnPhong(N, V, worldPos, s);
+  float alpha = push.draw.kd.a;
+#if defined(MOTORKA_VERTEX_COLOURS)
+  // As a texture's colour is taken (lighting.glsl): it multiplies ka and kd, and tints ks.
+  r.modulated *= inColour.rgb;
+  r.specular *= specularTexColor(inColour.rgb, s.tint);
+  alpha *= inColour.a;
+#endif
 #if defined(MOTORKA_TEXTURED)
-  gouraudModulated = vec4(r.modulated, push.draw.kd.a);
+  gouraudModulated = vec4(r.modulated, alpha);
   gouraudSpecular = r.specular;
 #else
-  gouraudColor = vec4(r.modulated + r.specular, push.draw.kd.a);
+  gouraudColor = vec4(r.modulated + r.specular, alpha);
 #endif
 #elif defined(MOTORKA_PER_PIXEL)
   wPos = worldPos;
@@ -78,7 +96,10 @@ void main() {
     shadowClips[i - kCubeShadowLights] = shadowClip(i, oneViewShadowView(i), worldPos, unitNormal);
 #endif
 #endif
-#if defined(MOTORKA_TEXTURED)
+#if defined(MOTORKA_TEXTURED) || defined(MOTORKA_ALPHA_MASKED)
   texcoord = inTexcoord;
+#endif
+#if defined(MOTORKA_VERTEX_COLOURS) && (defined(MOTORKA_PER_PIXEL) || defined(MOTORKA_ALPHA_MASKED))
+  vertexColour = inColour;
 #endif
 }

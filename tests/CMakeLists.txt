@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(draco REQUIRED)  # the tests write Draco-compressed glTF files (support/draco_encode.hpp)
 include(GoogleTest)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
@@ -18,6 +19,7 @@ add_executable(motorka_cpu_tests
   cpu/flip_test.cpp
   cpu/adaptive_test.cpp
   cpu/gltf_test.cpp
+  cpu/gltf_features_test.cpp
   cpu/error_map_colour_test.cpp
   cpu/vertex_reuse_test.cpp
   cpu/coarse_grids_test.cpp
@@ -30,7 +32,7 @@ add_executable(motorka_cpu_tests
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main
+target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main draco::draco_static
                                                 motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
@@ -49,12 +51,13 @@ add_executable(motorka_gpu_tests
   gpu/backend_test.cpp
   gpu/scene_file_render_test.cpp
   gpu/gltf_render_test.cpp
+  gpu/gltf_features_render_test.cpp
   gpu/error_map_test.cpp
   gpu/ground_truth_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings)
+target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings draco::draco_static)
 # In the sanitizer build LeakSanitizer runs on the device tests too. The Vulkan loader unloads the
 # driver and the validation layer before the leak check, which leaves their allocations as
 # '<unknown module>' that no suppression can name; preloading both keeps them mapped, so that

@@ -30,6 +30,11 @@ void MeshData::append(const MeshData& other) {
     indices.push_back(kPrimitiveRestart);
   }
   for (uint32_t index : other.indices) indices.push_back(index == kPrimitiveRestart ? index : index + base);
+  if (!colours.empty() || !other.colours.empty()) {
+    colours.resize(vertices.size(), glm::vec4(1.0f));
+    if (other.colours.empty()) colours.resize(vertices.size() + other.vertices.size(), glm::vec4(1.0f));
+    else colours.insert(colours.end(), other.colours.begin(), other.colours.end());
+  }
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <vector>
 
 namespace motorka {
@@ -27,13 +28,17 @@ struct MeshData {
   static constexpr uint32_t kPrimitiveRestart = 0xFFFFFFFFu;
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
+  // Per-vertex RGBA colours (glTF's COLOR_0, linear), multiplying the material's colour; empty for
+  // a mesh without them. Apart from `vertices` so that a mesh without them carries none.
+  std::vector<glm::vec4> colours;
   Topology topology = Topology::TriangleStrips;
 
   // Indices that name a vertex (everything but the restart markers): the seed's strip vertex count.
   size_t stripVertexCount() const;
   // Triangles described: each strip of k vertices gives k - 2; a list gives a third of its indices.
   size_t triangleCount() const;
-  // Appends `other` (of the same topology) after a restart, renumbering its indices.
+  // Appends `other` (of the same topology) after a restart, renumbering its indices (where only one
+  // of the two has colours, the other's vertices are white).
   void append(const MeshData& other);
 };
 

@@ -39,6 +39,12 @@ MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapO
   out.vertices.resize(mesh.vertices.size());
   meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex), remap.data());
   out.vertices.resize(used);  // vertices no triangle uses are dropped
+  if (!mesh.colours.empty()) {
+    if (mesh.colours.size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's colours are not one per vertex");
+    out.colours.resize(mesh.vertices.size());
+    meshopt_remapVertexBuffer(out.colours.data(), mesh.colours.data(), mesh.colours.size(), sizeof(glm::vec4), remap.data());
+    out.colours.resize(used);
+  }
   static_assert(kUnusedVertex == ~0u, "meshoptimizer marks unused vertices ~0u");
   if (remapOut) *remapOut = std::move(remap);
   return out;

@@ -93,7 +93,8 @@ GpuTexture createTexture(Context& ctx, const Image8& pixels, bool mipmaps, const
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = info.minFilter = samplerDesc.filter;
   info.mipmapMode = samplerDesc.mipmapMode;
-  info.addressModeU = info.addressModeV = info.addressModeW = samplerDesc.addressMode;
+  info.addressModeU = info.addressModeW = samplerDesc.addressMode;
+  info.addressModeV = samplerDesc.addressModeV;
   info.maxLod = float(levels);
   VkSampler sampler;
   MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));

@@ -13,7 +13,8 @@ constexpr VkFormat kTextureFormat = VK_FORMAT_R8G8B8A8_UNORM;  // unencoded, lik
 struct SamplerDesc {
   VkFilter filter = VK_FILTER_NEAREST;                      // magnification and minification
   VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;    // u (and w)
+  VkSamplerAddressMode addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
 };
 
 struct GpuTexture {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace motorka::reference {
 
@@ -22,6 +23,7 @@ struct Hit {
   glm::dvec3 normal;    // world space, unit, on the side the surface's normal points to
   int item;             // index into the draw list
   glm::dvec2 uv;        // the surface's parameters there (texture coordinates)
+  glm::dvec4 colour{1.0};  // a mesh's vertex colour there (interpolated), else white
 };
 
 }  // namespace motorka::reference

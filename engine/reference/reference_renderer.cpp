@@ -59,7 +59,7 @@ struct Tracer {
     // Back to front, as blending composites them: each fragment and each result clamped to [0, 1].
     glm::dvec3 behind = glm::clamp(image.radiance[i], 0.0, 1.0);
     for (auto pane = panes.rbegin(); pane != panes.rend(); ++pane) {
-      const double alpha = std::clamp(double(draws[size_t(pane->item)].material.alpha), 0.0, 1.0);
+      const double alpha = std::clamp(surfaceAlpha(draws[size_t(pane->item)], *pane), 0.0, 1.0);
       behind = glm::clamp(alpha * glm::clamp(shade(ray, *pane), 0.0, 1.0) + (1 - alpha) * behind, 0.0, 1.0);
     }
     image.radiance[i] = behind;

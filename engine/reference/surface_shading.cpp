@@ -2,30 +2,59 @@
 
 #include "scene/shading_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
 namespace motorka::reference {
 namespace {
 
-glm::dvec3 texel(const Image8& image, long x, long y) {
-  auto wrap = [](long i, uint32_t n) { return uint32_t(((i % long(n)) + long(n)) % long(n)); };
-  auto p = image.at(wrap(x, image.width), wrap(y, image.height));
-  return glm::dvec3(p[0], p[1], p[2]) / 255.0;
+// Texel i of n along an axis, as Vulkan's address modes find it.
+uint32_t address(long i, uint32_t n, TextureWrap wrap) {
+  const long size = long(n);
+  switch (wrap) {
+    case TextureWrap::ClampToEdge: return uint32_t(std::clamp(i, 0L, size - 1));
+    case TextureWrap::MirroredRepeat: {
+      const long period = ((i % (2 * size)) + 2 * size) % (2 * size);
+      return uint32_t(period < size ? period : 2 * size - 1 - period);
+    }
+    case TextureWrap::Repeat: break;
+  }
+  return uint32_t(((i % size) + size) % size);
+}
+
+glm::dvec4 texel(const Texture& texture, long x, long y) {
+  const Image8& image = texture.image;
+  auto p = image.at(address(x, image.width, texture.wrapU), address(y, image.height, texture.wrapV));
+  return glm::dvec4(p[0], p[1], p[2], p[3]) / 255.0;
 }
 
 }  // namespace
 
-glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv) {
+glm::dvec3 sampleTexture(const Texture& texture, glm::dvec2 uv) { return glm::dvec3(sampleTexel(texture, uv)); }
+
+glm::dvec4 baseColour(const DrawItem& item, const Hit& hit) {
+  return (item.texture ? sampleTexel(*item.texture, hit.uv) : glm::dvec4(1.0)) * hit.colour;
+}
+
+double surfaceAlpha(const DrawItem& item, const Hit& hit) { return double(item.material.alpha) * baseColour(item, hit).a; }
+
+bool maskKeeps(const DrawItem& item, const Hit& hit) {
+  // As the shader tests it: alpha / cutoff against 1, in float.
+  const float cutoff = item.material.alphaCutoff;
+  return !(cutoff > 0.0f) || float(item.material.alpha / cutoff) * float(baseColour(item, hit).a) >= 1.0f;
+}
+
+glm::dvec4 sampleTexel(const Texture& texture, glm::dvec2 uv) {
   const Image8& image = texture.image;
   const double x = uv.x * image.width, y = uv.y * image.height;
-  if (texture.filter == TextureFilter::Nearest) return texel(image, long(std::floor(x)), long(std::floor(y)));
+  if (texture.filter == TextureFilter::Nearest) return texel(texture, long(std::floor(x)), long(std::floor(y)));
   // Bilinear between the four texel centres around (x, y).
   const double fx = x - 0.5, fy = y - 0.5;
   const long x0 = long(std::floor(fx)), y0 = long(std::floor(fy));
   const double ax = fx - double(x0), ay = fy - double(y0);
-  return (1 - ay) * ((1 - ax) * texel(image, x0, y0) + ax * texel(image, x0 + 1, y0)) +
-         ay * ((1 - ax) * texel(image, x0, y0 + 1) + ax * texel(image, x0 + 1, y0 + 1));
+  return (1 - ay) * ((1 - ax) * texel(texture, x0, y0) + ax * texel(texture, x0 + 1, y0)) +
+         ay * ((1 - ax) * texel(texture, x0, y0 + 1) + ax * texel(texture, x0 + 1, y0 + 1));
 }
 
 glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const Ray& ray,
@@ -33,9 +62,17 @@ glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std:
   const glm::dvec3 V = glm::normalize(ray.origin - hit.position);
   glm::dvec3 N = hit.normal;
   if (!item.geometry->closed() && glm::dot(N, V) < 0) N = -N;  // open surfaces: two-sided, as the shaders
-  const glm::dvec3 texColor = item.texture ? sampleTexture(*item.texture, hit.uv) : glm::dvec3(1.0);
-  if (item.shading == ShadingMode::Npr) return toon(N, V, hit.position, item.material, lights, coneExempt, texColor);
-  return blinnPhong(N, V, hit.position, item.material, lights, coneExempt, texColor);
+  const Material& m = item.material;
+  const glm::dvec3 texColor(baseColour(item, hit));
+  const glm::dvec3 emitted(m.emission);
+  if (m.unlit) {  // as the renderer draws it: ambient = ka, kd = ks = 0
+    Material dark = m;
+    dark.kd = dark.ks = glm::vec3(0.0f);
+    if (item.shading == ShadingMode::Npr) return toon(N, V, hit.position, dark, lights, coneExempt, texColor) + emitted;
+    return glm::dvec3(m.ka) * texColor + emitted;
+  }
+  if (item.shading == ShadingMode::Npr) return toon(N, V, hit.position, m, lights, coneExempt, texColor) + emitted;
+  return blinnPhong(N, V, hit.position, m, lights, coneExempt, texColor) + emitted;
 }
 
 }  // namespace motorka::reference

@@ -1,5 +1,7 @@
 #include "reference/traced_scene.hpp"
 
+#include "reference/surface_shading.hpp"
+
 #include "reference/surface_refinement.hpp"
 #include "scene/transform.hpp"
 
@@ -215,7 +217,12 @@ struct TracedScene::Impl {
     if (!(glm::length(n) > 0)) n = glm::cross(e1, e2);  // no usable vertex normals: the face's
     if (!(glm::length(n) > 0)) return std::nullopt;
     const glm::dvec2 uv = alpha * glm::dvec2(A.texcoord) + beta * glm::dvec2(B.texcoord) + gamma * glm::dvec2(C.texcoord);
-    return Hit{tt, o + tt * d, glm::normalize(n), part.item, uv};
+    Hit hit{tt, o + tt * d, glm::normalize(n), part.item, uv};
+    if (!part.mesh.colours.empty()) {
+      const auto& c = part.mesh.colours;
+      hit.colour = alpha * glm::dvec4(c[tri[0]]) + beta * glm::dvec4(c[tri[1]]) + gamma * glm::dvec4(c[tri[2]]);
+    }
+    return hit;
   }
 
   // One Embree query with `excluded` passed over; nullopt on a miss, else the part, primitive and
@@ -246,6 +253,9 @@ struct TracedScene::Impl {
     const Part& part = parts[rh.hit.geomID];
     std::optional<Hit> hit = refine(part, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, o, d);
     if (hit && (hit->t >= tMax || glm::length(hit->position - o) <= 1e-7 * part.size)) hit.reset();
+    // An alpha-masked surface is not there where the mask cuts it, for any ray (the shadow maps
+    // are drawn through the mask too).
+    if (hit && !maskKeeps(draws[size_t(part.item)], *hit)) hit.reset();
     // The GPU culls a closed solid's back faces: seen from the eye, and in the shadow maps seen from
     // the light. So the eye sees only the faces toward it (none from inside the solid), and a
     // shadow ray is blocked only by faces toward the light (not by a solid the light is inside).
@@ -271,7 +281,7 @@ TracedScene::TracedScene(const std::vector<DrawItem>& draws, const Camera& camer
     const DrawItem& item = draws[i];
     Impl::Part base;
     base.item = int(i);
-    base.transparent = item.material.alpha < 1.0f;
+    base.transparent = item.material.transparent();
     base.caster = item.castsShadow;
     base.closed = item.geometry->closed();
     auto addSurface = [&](std::shared_ptr<const ParamSurface> surface, const glm::dmat4& placement) {

@@ -29,6 +29,8 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   PipelineKey key;
   key.shading = shading;
   key.textured = d.item->texture != nullptr;
+  key.vertexColours = d.mesh->hasColours;
+  key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(d.item->M);
   key.topology = d.mesh->topology;
@@ -55,6 +57,7 @@ PipelineKey Renderer::Impl::opaqueKey(const Draw& d, uint32_t part) const {
 PipelineKey Renderer::Impl::transparentKey(const Draw& d, uint32_t part) const {
   PipelineKey key = colorKey(d, partShading(d, part));
   key.blend = true;
+  key.alpha = AlphaUse::Blend;
   key.cullBack = false;  // the far side of a transparent solid shows through its near side
   return key;
 }
@@ -67,7 +70,16 @@ PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
   key.stencil = Stencil::Once;  // each pixel of the receiver darkened once, however many casters cover it
   key.depthFormat = frame.depthFormat;
   key.deform = caster.item->wave.has_value();
+  maskedCaster(caster, key);
   return key;
+}
+
+// An alpha-masked caster is drawn through its mask (vertex colours only where the mask reads them).
+void Renderer::Impl::maskedCaster(const Draw& caster, PipelineKey& key) {
+  if (caster.item->material.alphaCutoff > 0.0f) {
+    key.alpha = AlphaUse::Mask;
+    key.vertexColours = caster.mesh->hasColours;
+  }
 }
 
 PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
@@ -80,6 +92,7 @@ PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
   // cannot change the map: culled, they cost no binning or rasterization.
   key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(caster.item->M);
+  maskedCaster(caster, key);
   return key;
 }
 
@@ -147,9 +160,9 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
   gi::PushData push = d.push;
   push.clip = glm::mat4(clip);
   vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
-  VkDeviceSize offset = 0;
-  VkBuffer vb = d.mesh->vertices.get();
-  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+  const VkDeviceSize offsets[2] = {0, 0};
+  const VkBuffer buffers[2] = {d.mesh->vertices.get(), d.mesh->colours.get()};
+  vkCmdBindVertexBuffers(cmd, 0, d.mesh->hasColours ? 2 : 1, buffers, offsets);
   vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
   ++stats.drawCalls;

@@ -17,6 +17,12 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "vertices");
   gpuMesh.indices = gpu::uploadBuffer(ctx, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t),
                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "indices");
+  if (!mesh.colours.empty()) {
+    if (mesh.colours.size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's colours are not one per vertex");
+    gpuMesh.colours = gpu::uploadBuffer(ctx, mesh.colours.data(), mesh.colours.size() * sizeof(glm::vec4),
+                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "vertex colours");
+    gpuMesh.hasColours = true;
+  }
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
@@ -82,14 +88,20 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
   }
 }
 
-VkVertexInputBindingDescription vertexBinding() { return {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}; }
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours) {
+  std::vector<VkVertexInputBindingDescription> out{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  if (colours) out.push_back({1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
+  return out;
+}
 
-std::vector<VkVertexInputAttributeDescription> vertexAttributes() {
-  return {
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours) {
+  std::vector<VkVertexInputAttributeDescription> out{
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
       {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, texcoord))},
   };
+  if (colours) out.push_back({3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
+  return out;
 }
 
 }  // namespace motorka::render

@@ -19,6 +19,8 @@ struct CasterLevel {
 struct GpuMesh {
   gpu::Buffer vertices;
   gpu::Buffer indices;
+  gpu::Buffer colours;  // binding 1, one vec4 per vertex; only for a mesh with vertex colours
+  bool hasColours = false;
   uint32_t indexCount = 0;
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
@@ -51,8 +53,9 @@ MeshLimits meshLimits(const gpu::Context& ctx);
 // before it is built, so nothing is allocated for it.
 void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::string& name);
 
-// The vertex layout of motorka::Vertex, binding 0.
-VkVertexInputBindingDescription vertexBinding();
-std::vector<VkVertexInputAttributeDescription> vertexAttributes();
+// The vertex layout of motorka::Vertex, binding 0; with `colours`, binding 1 too: a vec4 per vertex
+// at location 3 (the pipelines of meshes with vertex colours).
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours);
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours);
 
 }  // namespace motorka::render

@@ -23,14 +23,23 @@ uint32_t shadingConstant(ShadingMode mode) {
 // The shader variants a key draws with (see shaders_glsl/CMakeLists.txt): each mode's vertex
 // stage writes only what its fragment stage reads.
 std::pair<std::string, std::string> variants(const PipelineKey& key) {
+  if (key.pass != Pass::Color && key.alpha == AlphaUse::Mask) {  // cut by the caster's mask
+    const std::string coloured = key.vertexColours ? "_coloured" : "";
+    return {"depth_masked" + coloured + ".vert",
+            (key.pass == Pass::ShadowDepth ? "depth_masked" : "planar_shadow_masked") + coloured + ".frag"};
+  }
   if (key.pass == Pass::ShadowDepth) return {"depth.vert", ""};
   if (key.pass == Pass::PlanarShadow) return {"depth.vert", "planar_shadow.frag"};
   std::string base = key.shading == ShadingMode::Gouraud ? "gouraud" : "per_pixel";
   if (key.textured) base += "_textured";
+  if (key.shading == ShadingMode::Gouraud) {  // vertex colours are taken in its vertex stage only
+    return {base + (key.vertexColours ? "_coloured.vert" : ".vert"), base + (key.countFragments ? "_counting.frag" : ".frag")};
+  }
+  if (key.vertexColours) base += "_coloured";
   // Per pixel, the lights with one shadow view get their looked-up points from the vertex stage:
   // the variant with exactly that many varyings.
   const uint32_t oneView = key.shadowLightCount - key.cubeLightCount;
-  if (key.shading != ShadingMode::Gouraud && oneView > 0) base += "_shadows" + std::to_string(oneView);
+  if (oneView > 0) base += "_shadows" + std::to_string(oneView);
   return {base + ".vert", base + (key.countFragments ? "_counting.frag" : ".frag")};
 }
 
@@ -67,7 +76,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   constexpr uint32_t kSpecCount =
       1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
                     MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
-                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS});
+                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA});
   std::vector<uint32_t>& spec = desc.specialization.values;
   spec.assign(kSpecCount, 0u);
   spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
@@ -79,8 +88,10 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   spec[MOTORKA_SPEC_TWO_SIDED] = key.twoSided ? 1u : 0u;
   spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
   spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
-  desc.vertexBindings = {vertexBinding()};
-  desc.vertexAttributes = vertexAttributes();
+  spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
+  const bool colours = key.vertexColours;
+  desc.vertexBindings = vertexBindings(colours);
+  desc.vertexAttributes = vertexAttributes(colours);
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
                                                       : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   desc.primitiveRestart = key.topology == Topology::TriangleStrips;

@@ -15,10 +15,15 @@ enum class Stencil {
   Once,  // draw only where 1, then bump it to 2: each pixel darkened once (planar shadows)
 };
 
+// How a colour pass uses the fragment's alpha (MOTORKA_ALPHA_* in interface.h).
+enum class AlphaUse { Opaque, Blend, Mask };
+
 struct PipelineKey {
   Pass pass = Pass::Color;
   ShadingMode shading = ShadingMode::Phong;
   bool textured = false;
+  bool vertexColours = false;  // the mesh has them: binding 1, the *_coloured variants
+  AlphaUse alpha = AlphaUse::Opaque;
   bool cullBack = false;
   bool mirrored = false;  // the object's transform mirrors: its front faces wind clockwise
   Topology topology = Topology::TriangleStrips;

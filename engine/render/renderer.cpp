@@ -28,13 +28,22 @@ namespace gi = gpu_interface;
 namespace {
 
 
-gpu::SamplerDesc samplerFor(TextureFilter filter) {
-  switch (filter) {
-    case TextureFilter::Nearest: return {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST};
-    case TextureFilter::Linear: return {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST};
-    case TextureFilter::Trilinear: return {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR};
+VkSamplerAddressMode addressMode(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    case TextureWrap::Repeat: break;
   }
-  return {};
+  return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+gpu::SamplerDesc samplerFor(TextureFilter filter, TextureWrap wrapU, TextureWrap wrapV) {
+  gpu::SamplerDesc d;
+  d.filter = filter == TextureFilter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+  d.mipmapMode = filter == TextureFilter::Trilinear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  d.addressMode = addressMode(wrapU);
+  d.addressModeV = addressMode(wrapV);
+  return d;
 }
 
 bool finite(const glm::dmat4& m) {
@@ -66,10 +75,12 @@ gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
 // The per-draw push constants but for the clip matrix, which depends on the view.
 gi::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight) {
   gi::PushData p{};
-  p.ambient = glm::vec4(item.material.ka * ambientLight, item.material.specularTint);
-  p.kd = glm::vec4(item.material.kd, item.material.alpha);
-  p.ks = glm::vec4(item.material.ks, item.material.shininess);
-  p.object = glm::uvec4(index, 0u, 0u, 0u);
+  const Material& m = item.material;
+  p.ambient = glm::vec4(m.unlit ? m.ka : m.ka * ambientLight, m.specularTint);
+  p.kd = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.kd, m.alphaCutoff > 0.0f ? m.alpha / m.alphaCutoff : m.alpha);
+  p.ks = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.ks, m.shininess);
+  const glm::uvec3 emitted = glm::floatBitsToUint(m.emission);
+  p.object = glm::uvec4(index, emitted);
   return p;
 }
 
@@ -90,7 +101,8 @@ void checkFinite(const Scene& scene, const std::vector<Light>& lights, const std
   }
   for (const DrawItem& d : items) {
     const Material& m = d.material;
-    if (!finite(glm::vec4(m.ka, m.alpha)) || !finite(glm::vec4(m.kd, m.shininess)) || !finite(glm::vec4(m.ks, 1))) {
+    if (!finite(glm::vec4(m.ka, m.alpha)) || !finite(glm::vec4(m.kd, m.shininess)) || !finite(glm::vec4(m.ks, 1)) ||
+        !finite(glm::vec4(m.emission, m.alphaCutoff))) {
       throw std::invalid_argument("object '" + d.name + "' has a material value that is not finite");
     }
   }
@@ -182,7 +194,9 @@ TextureBinding Renderer::Impl::makeBinding(std::shared_ptr<const Texture> source
     texturePoolFree = kSetsPerPool;
   }
   --texturePoolFree;
-  TextureBinding b{std::move(source), gpu::createTexture(ctx, pixels, mipmaps, samplerFor(filter), "texture"),
+  const gpu::SamplerDesc sampler = samplerFor(filter, source ? source->wrapU : TextureWrap::Repeat,
+                                              source ? source->wrapV : TextureWrap::Repeat);
+  TextureBinding b{std::move(source), gpu::createTexture(ctx, pixels, mipmaps, sampler, "texture"),
                    gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get())};
   gpu::writeImageDescriptor(ctx, b.set, 0, b.texture.image.view.get(), b.texture.sampler.get());
   return b;
@@ -293,7 +307,7 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
     Draw d{i, &gpuMesh, textureSet(item.texture), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
            materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
-    (item.material.alpha < 1.0f ? frame.transparent : frame.opaque).push_back(d);
+    (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
   }
 }

@@ -135,6 +135,7 @@ struct Renderer::Impl {
   PipelineKey transparentKey(const Draw& d, uint32_t part) const;  // colorKey, blended, both sides
   PipelineKey shadowDepthKey(const Draw& caster) const;
   PipelineKey planarShadowKey(const Draw& caster) const;  // flattened onto the receiver, dark, stencilled
+  static void maskedCaster(const Draw& caster, PipelineKey& key);
   // The frame's passes in recording order: each shadow view that has casters (its depth), then the
   // colour pass in three parts (opaque objects, planar shadows, transparent objects). record() walks
   // them, and firstPipeline() takes the first draw's pipeline from the same list.

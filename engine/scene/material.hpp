@@ -14,6 +14,20 @@ struct Material {
   // (glTF's metallic factor); 0 is the course's rule, the texture multiplies ka and kd alone. NPR
   // draws kd + specularTint * ks: a metal's toon colour is its base colour too.
   float specularTint = 0.0f;
+  // Light the surface gives off, added to what it reflects, lit or not and untextured (glTF's
+  // emissive factor).
+  glm::vec3 emission{0.0f};
+  // Above 0: alpha-masked (glTF's MASK): drawn opaque where alpha (x texture x vertex colour
+  // alpha) is at least the cutoff, not at all elsewhere.
+  float alphaCutoff = 0.0f;
+  // Blended even at alpha 1: the texture's or the vertices' alpha says how much (glTF's BLEND).
+  bool blended = false;
+  // The colour as it is, without lights (KHR_materials_unlit): ka, times the texture and vertex
+  // colours; kd and ks are not used.
+  bool unlit = false;
+  // Drawn in the blended pass, back to front, and no shadow caster: alpha below 1 (unless masked:
+  // a masked alpha only decides what is cut) or blended.
+  bool transparent() const { return blended || (alpha < 1.0f && !(alphaCutoff > 0.0f)); }
   bool operator==(const Material&) const = default;
 };
 

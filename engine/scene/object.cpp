@@ -10,7 +10,7 @@ void Object::collectDraws(RenderState state, std::vector<DrawItem>& out) const {
   state.texture = texture;
   if (geometry && visible) {
     out.push_back({geometry, state.M, state.Minv, state.material, state.texture, shading, wave,
-                   castsShadow && material.alpha >= 1.0f, planarShadowReceiver, this, name});
+                   castsShadow && !material.transparent(), planarShadowReceiver, this, name});
   }
   for (const auto& child : children) child->collectDraws(state, out);
 }

@@ -15,10 +15,14 @@ enum class TextureFilter {
   Trilinear,  // bilinear within and linear between mip levels
 };
 
+// What a texture coordinate outside [0, 1] reads (glTF's sampler wrapS / wrapT).
+enum class TextureWrap { Repeat, ClampToEdge, MirroredRepeat };
+
 struct Texture {
   std::string name;
   Image8 image;  // stored unencoded, like the colour target (see gpu/offscreen_target.hpp)
   TextureFilter filter = TextureFilter::Nearest;
+  TextureWrap wrapU = TextureWrap::Repeat, wrapV = TextureWrap::Repeat;
   bool mipmaps = false;  // build the full mip chain on upload
 };
 

@@ -1,5 +1,7 @@
 #include "scene/transform.hpp"
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -27,6 +29,21 @@ glm::dmat4 Transform::inverse() const {
   const glm::dmat4 I(1.0);
   return glm::translate(I, pivot) * glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
          glm::translate(I, -(translation + pivot));
+}
+
+void Transform::setRotation(const glm::dquat& rotation) {
+  const double length = glm::length(rotation);
+  glm::dquat q = length > 0 && std::isfinite(length) ? rotation / length : glm::dquat(1.0, 0.0, 0.0, 0.0);
+  if (q.w < 0) q = -q;
+  const glm::dvec3 v(q.x, q.y, q.z);
+  const double sinHalf = glm::length(v);
+  if (sinHalf > 1e-12) {
+    axis = glm::vec3(v / sinHalf);
+    angle = float(2.0 * std::atan2(sinHalf, q.w));
+  } else {
+    axis = {0.0f, 0.0f, 1.0f};
+    angle = 0.0f;
+  }
 }
 
 glm::dmat3 normalMatrix(const glm::dmat4& M) {

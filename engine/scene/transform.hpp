@@ -5,6 +5,7 @@
 // A pivot moves the centre of scaling and rotation: M = T * T(pivot) * R * S * T(-pivot).
 // Both are built in double precision: deep trees compose many of them, and M * Minv stays I to
 // about 1e-12; the renderer rounds to float once, at upload.
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -20,6 +21,8 @@ struct Transform {
 
   glm::dmat4 matrix() const;
   glm::dmat4 inverse() const;
+  // The rotation a quaternion (w, x, y, z; normalized here) says, as axis and angle.
+  void setRotation(const glm::dquat& q);
 };
 
 // The matrix normals go through: sign(det) * cofactor of M's upper 3x3. It is the inverse transpose

@@ -1,6 +1,10 @@
 #include "scene_file/gltf_loader.hpp"
 
 #include "scene_file/default_view.hpp"
+#include "scene_file/gltf_accessors.hpp"
+#include "scene_file/gltf_draco.hpp"
+#include "scene_file/gltf_materials.hpp"
+#include "scene_file/gltf_primitive.hpp"
 
 #include "geometry/polygon_mesh.hpp"
 #include "image/input_file.hpp"
@@ -19,9 +23,16 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <numbers>
+#include <string_view>
 
 namespace motorka::scenefile {
 namespace {
+
+// The extensions a file may require (extensionsRequired): any other is refused with one line.
+constexpr std::string_view kSupportedExtensions[] = {
+    "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization",
+    "KHR_draco_mesh_compression",
+};
 
 constexpr size_t kMaxDepth = 256;  // nested nodes; deeper is refused (the tree is walked recursively)
 
@@ -80,28 +91,17 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 
 class Converter {
  public:
-  Converter(const tinygltf::Model& model, std::string name) : m_(model), name_(std::move(name)) {}
+  Converter(const tinygltf::Model& model, std::string name)
+      : m_(model), name_(name), accessors_(model, name), materials_(model, name, out_.warnings),
+        primitives_(model, accessors_, name, out_.warnings) {}
   GltfContent convert();
 
  private:
   [[noreturn]] void fail(const std::string& message) const { throw GltfError(name_ + ": " + message); }
 
-  struct View {  // an accessor's bytes, checked to lie within its buffer
-    const unsigned char* data;
-    size_t count, stride, elementSize;
-    int componentType, components;
-    bool normalized;
-  };
-  View view(int accessor, const std::string& what) const;
-  template <int C>
-  std::vector<glm::vec<C, float>> floats(int accessor, const std::string& what) const;
-  std::vector<uint32_t> indices(const tinygltf::Primitive& p, size_t vertices, const std::string& what) const;
-
   std::unique_ptr<Object> node(int index, size_t depth, const glm::dmat4& parent);
   void primitives(int mesh, Object& object);
-  std::shared_ptr<const Geometry> geometry(int mesh, size_t primitive, bool closed);
-  Material material(int index, std::shared_ptr<const Texture>& texture, bool& closed, int& texcoord);
-  std::shared_ptr<const Texture> texture(int index);
+  std::shared_ptr<const Geometry> geometry(int mesh, size_t primitive, const GltfSurface& surface);
   void light(const tinygltf::Node& n, int index, const Object& object);
   void camera(const tinygltf::Node& n, const glm::dmat4& world);
   static Transform transform(const tinygltf::Node& n);
@@ -109,242 +109,20 @@ class Converter {
   const tinygltf::Model& m_;
   std::string name_;
   GltfContent out_;
+  GltfAccessors accessors_;
+  GltfMaterials materials_;
+  GltfPrimitives primitives_;
   std::vector<bool> visited_;
   std::map<std::pair<int, size_t>, std::shared_ptr<const Geometry>> geometries_;
-  std::map<int, std::shared_ptr<const Texture>> textures_;
 };
 
-size_t componentSize(int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_INT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
-
-Converter::View Converter::view(int index, const std::string& what) const {
-  if (index < 0 || size_t(index) >= m_.accessors.size()) fail(what + ": accessor " + std::to_string(index) + " does not exist");
-  const tinygltf::Accessor& a = m_.accessors[size_t(index)];
-  const std::string where = what + " (accessor " + std::to_string(index) + ")";
-  if (a.sparse.isSparse) fail(where + ": sparse accessors are not supported");
-  if (a.bufferView < 0 || size_t(a.bufferView) >= m_.bufferViews.size()) fail(where + ": no buffer view");
-  const tinygltf::BufferView& bv = m_.bufferViews[size_t(a.bufferView)];
-  if (bv.buffer < 0 || size_t(bv.buffer) >= m_.buffers.size()) fail(where + ": its buffer view names no buffer");
-  const std::vector<unsigned char>& buffer = m_.buffers[size_t(bv.buffer)].data;
-  const size_t component = componentSize(a.componentType);
-  const int components = tinygltf::GetNumComponentsInType(uint32_t(a.type));
-  if (component == 0 || components <= 0) fail(where + ": unknown component type or element type");
-  const size_t element = component * size_t(components);
-  const size_t stride = bv.byteStride == 0 ? element : bv.byteStride;
-  if (stride < element) fail(where + ": byteStride " + std::to_string(stride) + " is smaller than an element");
-  if (a.count == 0) fail(where + ": no elements");
-  // All in 64 bits; each term is bounded by a size_t read from the file, so nothing wraps.
-  const uint64_t viewEnd = uint64_t(bv.byteOffset) + uint64_t(bv.byteLength);
-  const uint64_t first = uint64_t(bv.byteOffset) + uint64_t(a.byteOffset);
-  if (bv.byteOffset > buffer.size() || bv.byteLength > buffer.size() || viewEnd > buffer.size()) {
-    fail(where + ": its buffer view reaches past the buffer's " + std::to_string(buffer.size()) + " bytes");
-  }
-  if (a.count > (viewEnd - std::min(first, viewEnd)) / stride + 1 ||
-      first + uint64_t(stride) * (a.count - 1) + element > viewEnd) {
-    fail(where + ": " + std::to_string(a.count) + " elements reach past its buffer view");
-  }
-  return {buffer.data() + first, a.count, stride, element, a.componentType, components, a.normalized};
-}
-
-template <int C>
-std::vector<glm::vec<C, float>> Converter::floats(int index, const std::string& what) const {
-  View v = view(index, what);
-  if (v.components != C) fail(what + ": expected " + std::to_string(C) + " components, the accessor has " + std::to_string(v.components));
-  std::vector<glm::vec<C, float>> out(v.count);
-  for (size_t i = 0; i < v.count; ++i) {
-    const unsigned char* p = v.data + i * v.stride;
-    for (int c = 0; c < C; ++c) {
-      float value = 0.0f;
-      if (v.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-        std::memcpy(&value, p + 4 * c, 4);
-      } else if (v.normalized && v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-        value = float(p[c]) / 255.0f;
-      } else if (v.normalized && v.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-        uint16_t s;
-        std::memcpy(&s, p + 2 * c, 2);
-        value = float(s) / 65535.0f;
-      } else {
-        fail(what + ": components must be floats (or normalized unsigned bytes or shorts)");
-      }
-      if (!std::isfinite(value)) fail(what + ": element " + std::to_string(i) + " is not finite");
-      out[i][c] = value;
-    }
-  }
-  return out;
-}
-
-std::vector<uint32_t> Converter::indices(const tinygltf::Primitive& p, size_t vertices, const std::string& what) const {
-  std::vector<uint32_t> list;
-  if (p.indices < 0) {
-    list.resize(vertices);
-    for (size_t i = 0; i < vertices; ++i) list[i] = uint32_t(i);
-  } else {
-    View v = view(p.indices, what + " indices");
-    if (v.components != 1) fail(what + " indices: must be scalars");
-    list.resize(v.count);
-    for (size_t i = 0; i < v.count; ++i) {
-      const unsigned char* q = v.data + i * v.stride;
-      uint32_t k = 0;
-      switch (v.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: k = q[0]; break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t s; std::memcpy(&s, q, 2); k = s; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: std::memcpy(&k, q, 4); break;
-        default: fail(what + " indices: must be unsigned bytes, shorts or ints");
-      }
-      if (k >= vertices) fail(what + " indices: index " + std::to_string(k) + " is past the " + std::to_string(vertices) + " vertices");
-      list[i] = k;
-    }
-  }
-  // Strips and fans become lists (winding kept: every other strip triangle is turned back).
-  std::vector<uint32_t> triangles;
-  if (p.mode == TINYGLTF_MODE_TRIANGLES || p.mode == -1) {
-    if (list.size() % 3 != 0) fail(what + ": " + std::to_string(list.size()) + " indices are not whole triangles");
-    return list;
-  }
-  for (size_t i = 2; i < list.size(); ++i) {
-    if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-      if (i % 2 == 0) triangles.insert(triangles.end(), {list[i - 2], list[i - 1], list[i]});
-      else triangles.insert(triangles.end(), {list[i - 1], list[i - 2], list[i]});
-    } else {
-      triangles.insert(triangles.end(), {list[0], list[i - 1], list[i]});
-    }
-  }
-  return triangles;
-}
-
-std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, bool closed) {
+std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, const GltfSurface& surface) {
   auto key = std::make_pair(mesh, index);
   if (auto it = geometries_.find(key); it != geometries_.end()) return it->second;
-  const tinygltf::Primitive& p = m_.meshes[size_t(mesh)].primitives[index];
   const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(index);
-  auto attribute = [&](const char* name) {
-    auto it = p.attributes.find(name);
-    return it == p.attributes.end() ? -1 : it->second;
-  };
-  if (attribute("POSITION") < 0) fail(what + ": no POSITION");
-  const auto positions = floats<3>(attribute("POSITION"), what + " POSITION");
-  for (size_t k = 0; k < positions.size(); ++k) {
-    const glm::vec3 a = glm::abs(positions[k]);
-    if (std::max({a.x, a.y, a.z}) > kMaxCoordinate) {
-      fail(what + " POSITION: vertex " + std::to_string(k) + " is out of range (coordinates up to 1e18)");
-    }
-  }
-  std::vector<glm::vec3> normals;
-  std::vector<glm::vec2> texcoords;
-  if (attribute("NORMAL") >= 0) normals = floats<3>(attribute("NORMAL"), what + " NORMAL");
-  if (attribute("TEXCOORD_0") >= 0) texcoords = floats<2>(attribute("TEXCOORD_0"), what + " TEXCOORD_0");
-  if ((!normals.empty() && normals.size() != positions.size()) || (!texcoords.empty() && texcoords.size() != positions.size())) {
-    fail(what + ": its attributes have different counts");
-  }
-  MeshData data;
-  data.topology = Topology::Triangles;
-  const std::vector<uint32_t> list = indices(p, positions.size(), what);
-  if (list.empty()) fail(what + ": no triangles");
-  auto vertex = [&](uint32_t k) {
-    Vertex v{positions[k], normals.empty() ? glm::vec3(0) : normals[k], texcoords.empty() ? glm::vec2(0) : texcoords[k]};
-    const float length = glm::length(v.normal);
-    v.normal = length > 0 ? v.normal / length : glm::vec3(0, 0, 1);
-    return v;
-  };
-  if (!normals.empty()) {
-    for (size_t k = 0; k < positions.size(); ++k) data.vertices.push_back(vertex(uint32_t(k)));
-    data.indices = list;
-  } else {
-    // No normals: flat shading, each triangle its own three vertices with the face's normal.
-    for (size_t t = 0; t < list.size(); t += 3) {
-      Vertex a = vertex(list[t]), b = vertex(list[t + 1]), c = vertex(list[t + 2]);
-      glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-      const float length = glm::length(face);
-      a.normal = b.normal = c.normal = length > 0 ? face / length : glm::vec3(0, 0, 1);
-      for (const Vertex& v : {a, b, c}) {
-        data.indices.push_back(uint32_t(data.vertices.size()));
-        data.vertices.push_back(v);
-      }
-    }
-  }
-  auto made = PolygonMesh::fromTriangles(std::move(data), closed, name_ + " " + what);
+  auto made = PolygonMesh::fromTriangles(primitives_.read(mesh, index, surface), surface.closed, name_ + " " + what);
   geometries_[key] = made;
   return made;
-}
-
-std::shared_ptr<const Texture> Converter::texture(int index) {
-  if (auto it = textures_.find(index); it != textures_.end()) return it->second;
-  if (index < 0 || size_t(index) >= m_.textures.size()) fail("texture " + std::to_string(index) + " does not exist");
-  const tinygltf::Texture& t = m_.textures[size_t(index)];
-  if (t.source < 0 || size_t(t.source) >= m_.images.size()) fail("texture " + std::to_string(index) + ": no image");
-  const tinygltf::Image& image = m_.images[size_t(t.source)];
-  if (image.component != 4 || image.bits != 8 || image.width <= 0 || image.height <= 0 ||
-      image.image.size() != size_t(image.width) * size_t(image.height) * 4) {
-    fail("image " + std::to_string(t.source) + " was not decoded");
-  }
-  auto made = std::make_shared<Texture>();
-  made->name = name_ + " image " + std::to_string(t.source);
-  made->image.width = uint32_t(image.width);
-  made->image.height = uint32_t(image.height);
-  made->image.rgba = image.image;
-  made->filter = TextureFilter::Trilinear;
-  made->mipmaps = true;
-  if (t.sampler >= 0 && size_t(t.sampler) < m_.samplers.size()) {
-    const tinygltf::Sampler& s = m_.samplers[size_t(t.sampler)];
-    if (s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST && s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) {
-      made->filter = TextureFilter::Nearest;
-      made->mipmaps = false;
-    } else if (s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR || s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) {
-      made->filter = TextureFilter::Linear;
-      made->mipmaps = false;
-    }
-  }
-  textures_[index] = made;
-  return made;
-}
-
-// glTF's metallic-roughness material on the course's diffuse-specular one, keeping what the author
-// meant on metals too (the specification's default metallic factor is 1): with base colour C
-// (factor x texture) and metallic m, kd = C (1 - m), the diffuse a metal does not have;
-// ks = mix(0.04, C, m), 4% for a dielectric and the base colour for a metal, and the texture tints
-// the highlight by m (Material::specularTint), so a textured metal shows its texture in its
-// highlights; ka = C, so that a metal under point lights shows its colour in the ambient light
-// instead of going black. Roughness r gives the Blinn-Phong exponent 2 / r^4 - 2 (the usual
-// equivalence with alpha = r^2), kept within [1, 1000].
-Material Converter::material(int index, std::shared_ptr<const Texture>& tex, bool& closed, int& texcoord) {
-  Material out;
-  closed = true;
-  texcoord = 0;
-  if (index < 0) {  // the specification's default material: white, metallic 1, roughness 1
-    out.kd = out.ka = glm::vec3(0.8f);
-    return out;
-  }
-  if (size_t(index) >= m_.materials.size()) fail("material " + std::to_string(index) + " does not exist");
-  const tinygltf::Material& m = m_.materials[size_t(index)];
-  const auto& pbr = m.pbrMetallicRoughness;
-  glm::dvec4 base(1.0);
-  for (size_t i = 0; i < 4 && i < pbr.baseColorFactor.size(); ++i) base[int(i)] = std::clamp(pbr.baseColorFactor[i], 0.0, 1.0);
-  const double metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
-  const double roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);
-  const glm::dvec3 colour(base);
-  out.kd = glm::vec3(colour * (1.0 - metallic));
-  out.ka = glm::vec3(colour);
-  out.ks = glm::vec3(glm::mix(glm::dvec3(0.04), colour, metallic));
-  out.specularTint = float(metallic);
-  const double r4 = std::pow(std::max(roughness, 0.01), 4.0);
-  out.shininess = float(std::clamp(2.0 / r4 - 2.0, 1.0, 1000.0));
-  out.alpha = m.alphaMode == "BLEND" ? float(base.a) : 1.0f;
-  closed = !m.doubleSided;
-  if (pbr.baseColorTexture.index >= 0) {
-    tex = texture(pbr.baseColorTexture.index);
-    texcoord = pbr.baseColorTexture.texCoord;
-  }
-  return out;
 }
 
 void Converter::primitives(int mesh, Object& object) {
@@ -360,12 +138,11 @@ void Converter::primitives(int mesh, Object& object) {
     }
     auto part = std::make_unique<Object>();
     part->name = object.name + "/" + std::to_string(i);
-    bool closed = true;
-    int texcoord = 0;
-    part->material = material(p.material, part->texture, closed, texcoord);
-    if (texcoord != 0) out_.warnings.push_back(name_ + ": a base colour texture uses TEXCOORD_" + std::to_string(texcoord) + "; TEXCOORD_0 is used");
-    part->geometry = geometry(mesh, i, closed);
-    part->castsShadow = part->material.alpha >= 1.0f;
+    const GltfSurface surface = materials_.surface(p.material);
+    part->material = surface.material;
+    part->texture = surface.texture;
+    part->geometry = geometry(mesh, i, surface);
+    part->castsShadow = !part->material.transparent();
     object.add(std::move(part));
   }
 }
@@ -391,22 +168,11 @@ Transform Converter::transform(const tinygltf::Node& n) {
     if (n.translation.size() == 3) t = {n.translation[0], n.translation[1], n.translation[2]};
     if (n.scale.size() == 3) s = {n.scale[0], n.scale[1], n.scale[2]};
     if (n.rotation.size() == 4) q = glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
-    const double length = glm::length(q);
-    q = length > 0 && std::isfinite(length) ? q / length : glm::dquat(1.0, 0.0, 0.0, 0.0);
   }
   Transform out;
   out.translation = t;
   out.scale = glm::vec3(s);
-  if (q.w < 0) q = -q;
-  const glm::dvec3 v(q.x, q.y, q.z);
-  const double sinHalf = glm::length(v);
-  if (sinHalf > 1e-12) {
-    out.axis = glm::vec3(v / sinHalf);
-    out.angle = float(2.0 * std::atan2(sinHalf, q.w));
-  } else {
-    out.axis = {0.0f, 0.0f, 1.0f};
-    out.angle = 0.0f;
-  }
+  out.setRotation(q);
   return out;
 }
 
@@ -515,7 +281,8 @@ GltfContent Converter::convert() {
 
 }  // namespace
 
-GltfContent parseGltf(const std::string& bytes, const std::string& name, const std::string& baseDir, const GltfReadOptions& options) {
+GltfContent parseGltf(const std::string& file, const std::string& name, const std::string& baseDir, const GltfReadOptions& options) {
+  const std::string bytes = withoutDracoIndexAccessors(file);
   tinygltf::TinyGLTF loader;
   FileAccess access{options.externalFiles};
   loader.SetImageLoader(decodeGltfImage, nullptr);
@@ -528,7 +295,9 @@ GltfContent parseGltf(const std::string& bytes, const std::string& name, const s
                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir);
   if (!ok) throw GltfError(name + ": " + firstLine(err.empty() ? "not a glTF file" : err));
   for (const std::string& required : model.extensionsRequired) {
-    if (required != "KHR_lights_punctual") throw GltfError(name + ": requires the extension " + required + ", which motorka does not support");
+    if (std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), required) == std::end(kSupportedExtensions)) {
+      throw GltfError(name + ": requires the extension " + required + ", which motorka does not support");
+    }
   }
   return Converter(model, name).convert();
 }

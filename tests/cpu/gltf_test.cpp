@@ -294,7 +294,7 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
           b.json["meshes"][0]["primitives"][0]["indices"] = b.indices16(two);
         }), "not whole triangles");
   fails("cycle.gltf", cube([](GltfBuilder& b) { b.json["nodes"][0]["children"] = {0}; }), "reached twice");
-  fails("required.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"KHR_draco_mesh_compression"}; }), "KHR_draco_mesh_compression");
+  fails("required.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"EXT_unheard_of"}; }), "EXT_unheard_of");
   fails("lines.gltf", cube([](GltfBuilder& b) { b.json["meshes"][0]["primitives"][0]["mode"] = 1; }), "no triangles to draw");
   fails("nan.gltf", cube([](GltfBuilder& b) {
           std::vector<glm::vec3> p(24, glm::vec3(std::numeric_limits<float>::quiet_NaN()));

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ class GltfBuilder {
   int vec3s(const std::vector<glm::vec3>& v) { return accessor(v.data(), v.size() * 12, 5126, "VEC3", v.size()); }
   int vec2s(const std::vector<glm::vec2>& v) { return accessor(v.data(), v.size() * 8, 5126, "VEC2", v.size()); }
   int indices(const std::vector<uint32_t>& v) { return accessor(v.data(), v.size() * 4, 5125, "SCALAR", v.size()); }
+  int vec4s(const std::vector<glm::vec4>& v) { return accessor(v.data(), v.size() * 16, 5126, "VEC4", v.size()); }
   int indices16(const std::vector<uint16_t>& v) { return accessor(v.data(), v.size() * 2, 5123, "SCALAR", v.size()); }
 
   int add(const char* list, nlohmann::json item) {
@@ -91,12 +93,15 @@ class GltfBuilder {
   std::vector<uint8_t> bin_;
 };
 
-// A unit cube ([-1, 1]^3) as a glTF mesh primitive: 24 vertices with normals and texture
-// coordinates, 36 indices, outward (counter-clockwise) faces. Returns the primitive's JSON.
-inline nlohmann::json cubePrimitive(GltfBuilder& b, bool normals = true, bool texcoords = true) {
+// A unit cube ([-1, 1]^3): 24 vertices with normals and texture coordinates, 36 indices, outward
+// (counter-clockwise) faces.
+struct CubeArrays {
   std::vector<glm::vec3> p, n;
   std::vector<glm::vec2> uv;
   std::vector<uint32_t> idx;
+};
+inline CubeArrays cubeArrays() {
+  CubeArrays c;
   for (int axis = 0; axis < 3; ++axis) {
     for (int sign : {1, -1}) {
       glm::vec3 normal(0.0f);
@@ -105,19 +110,36 @@ inline nlohmann::json cubePrimitive(GltfBuilder& b, bool normals = true, bool te
       u[(axis + 1) % 3] = 1.0f;
       v[(axis + 2) % 3] = 1.0f;
       if (sign < 0) std::swap(u, v);  // keeps cross(u, v) = normal
-      const uint32_t base = uint32_t(p.size());
-      for (auto [a, c] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-        p.push_back(normal + float(a) * u + float(c) * v);
-        n.push_back(normal);
-        uv.push_back({0.5f * float(a + 1), 0.5f * float(c + 1)});
+      const uint32_t base = uint32_t(c.p.size());
+      for (auto [a, d] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        c.p.push_back(normal + float(a) * u + float(d) * v);
+        c.n.push_back(normal);
+        c.uv.push_back({0.5f * float(a + 1), 0.5f * float(d + 1)});
       }
-      idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+      c.idx.insert(c.idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
   }
-  nlohmann::json attributes = {{"POSITION", b.vec3s(p)}};
-  if (normals) attributes["NORMAL"] = b.vec3s(n);
-  if (texcoords) attributes["TEXCOORD_0"] = b.vec2s(uv);
-  return {{"attributes", attributes}, {"indices", b.indices(idx)}};
+  return c;
+}
+
+// The cube as a glTF mesh primitive. Returns the primitive's JSON.
+inline nlohmann::json cubePrimitive(GltfBuilder& b, bool normals = true, bool texcoords = true) {
+  const CubeArrays c = cubeArrays();
+  nlohmann::json attributes = {{"POSITION", b.vec3s(c.p)}};
+  if (normals) attributes["NORMAL"] = b.vec3s(c.n);
+  if (texcoords) attributes["TEXCOORD_0"] = b.vec2s(c.uv);
+  return {{"attributes", attributes}, {"indices", b.indices(c.idx)}};
+}
+
+// A square facing +z from (x0, y0) to (x1, y1) at depth z, its corners in the order lower left,
+// lower right, upper right, upper left (two counter-clockwise triangles), with normals and the
+// texture coordinates (0, 1), (1, 1), (1, 0), (0, 0) (v down the image, as glTF's run).
+inline nlohmann::json quadPrimitive(GltfBuilder& b, float x0, float y0, float x1, float y1, float z = 0.0f) {
+  const std::vector<glm::vec3> p{{x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}};
+  const std::vector<glm::vec3> n(4, glm::vec3(0, 0, 1));
+  const std::vector<glm::vec2> uv{{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  return {{"attributes", {{"POSITION", b.vec3s(p)}, {"NORMAL", b.vec3s(n)}, {"TEXCOORD_0", b.vec2s(uv)}}},
+          {"indices", b.indices({0, 1, 2, 0, 2, 3})}};
 }
 
 }  // namespace motorka::test

@@ -1,0 +1,108 @@
+#include "scene_file/gltf_draco.hpp"
+
+#include <draco/compression/decode.h>
+#include <draco/core/decoder_buffer.h>
+
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace motorka::scenefile {
+
+// A decoded mesh may claim this many points and faces at most (a bound on what a file makes us
+// allocate; the glTF accessors' own bound is their buffer).
+constexpr size_t kMaxDracoElements = size_t(1) << 26;
+
+DracoMesh decodeDracoMesh(const unsigned char* data, size_t size, const std::map<std::string, int>& ids) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(data), size);
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok()) throw std::runtime_error("the Draco data does not decode: " + decoded.status().error_msg_string());
+  const draco::Mesh& mesh = *decoded.value();
+  DracoMesh out;
+  out.points = mesh.num_points();
+  if (out.points == 0 || mesh.num_faces() == 0) throw std::runtime_error("the Draco mesh has no points or no faces");
+  if (out.points > kMaxDracoElements || mesh.num_faces() > kMaxDracoElements) throw std::runtime_error("the Draco mesh is too large");
+  out.indices.reserve(size_t(mesh.num_faces()) * 3);
+  for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = mesh.face(f)[k].value();
+      if (i >= out.points) throw std::runtime_error("a Draco face names point " + std::to_string(i) + " of " + std::to_string(out.points));
+      out.indices.push_back(i);
+    }
+  }
+  for (const auto& [name, id] : ids) {
+    const draco::PointAttribute* a = id >= 0 ? mesh.GetAttributeByUniqueId(uint32_t(id)) : nullptr;
+    if (!a) throw std::runtime_error(name + ": Draco attribute " + std::to_string(id) + " does not exist");
+    const int n = a->num_components();
+    if (n < 1 || n > 4) throw std::runtime_error(name + ": Draco attribute with " + std::to_string(n) + " components");
+    DracoAttribute& values = out.attributes[name];
+    values.components = n;
+    values.values.resize(out.points * size_t(n));
+    for (draco::PointIndex p(0); p < uint32_t(out.points); ++p) {
+      const draco::AttributeValueIndex v = a->mapped_index(p);
+      if (v.value() >= a->size() || !a->ConvertValue<float>(v, int8_t(n), &values.values[size_t(p.value()) * size_t(n)])) {
+        throw std::runtime_error(name + ": Draco point " + std::to_string(p.value()) + " has no value");
+      }
+    }
+    for (float x : values.values) {
+      if (!std::isfinite(x)) throw std::runtime_error(name + ": a Draco value is not finite");
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Each Draco primitive's `indices` erased; false when there was none to erase.
+bool eraseDracoIndices(nlohmann::json& j) {
+  bool erased = false;
+  if (!j.is_object() || !j.contains("meshes") || !j["meshes"].is_array()) return false;
+  for (auto& mesh : j["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (auto& p : mesh["primitives"]) {
+      if (p.is_object() && p.contains("indices") && p.contains("extensions") && p["extensions"].is_object() &&
+          p["extensions"].contains("KHR_draco_mesh_compression")) {
+        p.erase("indices");
+        erased = true;
+      }
+    }
+  }
+  return erased;
+}
+
+uint32_t u32(const std::string& s, size_t at) {
+  uint32_t v;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+void putU32(std::string& s, uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
+
+}  // namespace
+
+std::string withoutDracoIndexAccessors(const std::string& bytes) {
+  if (bytes.find("KHR_draco_mesh_compression") == std::string::npos) return bytes;
+  const bool binary = bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0;
+  if (!binary) {
+    nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
+    return !j.is_discarded() && eraseDracoIndices(j) ? j.dump() : bytes;
+  }
+  // GLB: a 12-byte header, then the JSON chunk (length, type, text), then the rest as it is.
+  const uint64_t jsonLength = u32(bytes, 12);
+  if (u32(bytes, 16) != 0x4E4F534Au || 20 + jsonLength > bytes.size()) return bytes;
+  nlohmann::json j = nlohmann::json::parse(bytes.substr(20, size_t(jsonLength)), nullptr, false);
+  if (j.is_discarded() || !eraseDracoIndices(j)) return bytes;
+  std::string text = j.dump();
+  while (text.size() % 4) text += ' ';
+  const std::string rest = bytes.substr(size_t(20 + jsonLength));
+  std::string out = bytes.substr(0, 8);
+  putU32(out, uint32_t(12 + 8 + text.size() + rest.size()));
+  putU32(out, uint32_t(text.size()));
+  putU32(out, 0x4E4F534Au);
+  return out + text + rest;
+}
+
+}  // namespace motorka::scenefile
