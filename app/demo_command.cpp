@@ -67,6 +67,7 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_flag("--hud", options.hud, "Show the overlay from the start (frame times, statistics, controls; H toggles it)");
   demo->add_option("--split", options.split,
                    "Draw the same frame in two or three shading modes side by side, e.g. gouraud,phong (also from the overlay)");
+  demo->add_option("--animation", options.animation, "Which of a glTF file's animations plays: its index or name (default: the first)");
   demo->add_flag("--script", options.script,
                  "Run a scripted session: three resizes, a minimize and restore, vsync off and on, a shading switch (32 frames unless --frames)");
 }
@@ -85,6 +86,8 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   WatchedScene source;
   source.name = options.scene;
   source.file = !isBuiltinScene(options.scene);
+  if (!options.animation.empty() && !source.file) throw std::invalid_argument("--animation is for glTF files and the scene files that include them");
+  source.animation = options.animation;
   if (source.file) {
     // A bad file at the start is an error: there is no last good scene to show.
     source.description = scenefile::readSceneFile(source.name);

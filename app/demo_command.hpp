@@ -20,6 +20,7 @@ struct DemoOptions {
   bool script = false;     // a scripted session: resizes, a minimize, a shading switch
   bool hud = false;        // the overlay from the start
   std::string split;       // "gouraud,phong": the same frame in each mode, side by side
+  std::string animation;   // which of a glTF's animations plays (index or name)
 };
 
 // The controls, for --help and the window's title bar.

@@ -45,6 +45,8 @@ SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
   }
   SceneRequest request{options.scene, std::nullopt, std::nullopt, options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone,
                        options.glass, options.mesh, options.texture};
+  if (!options.animation.empty() && !file) throw std::invalid_argument("--animation is for glTF files and the scene files that include them");
+  request.animation = options.animation;
   if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
   if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
   return request;
@@ -112,6 +114,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
       ->capture_default_str();
   render->add_option("--time", options.time, "Animation time in seconds")->capture_default_str();
   render->add_option("--mesh", options.mesh, "An OBJ file to show in the gallery scene");
+  render->add_option("--animation", options.animation, "Which of a glTF file's animations plays: its index or name (default: the first)");
   render->add_option("--texture", options.texture, "A PNG or JPEG image for the gallery's sphere");
   render->add_option("--shadows", options.shadows, "luxo: how the lamp shadows the second light; a file: the technique of every light that has one (none, planar or map)")
       ->check(CLI::IsMember({"none", "planar", "map"}))

@@ -17,6 +17,7 @@ struct RenderCommandOptions {
   std::string shard;             // "K/N": part K of N of the frames (options.hpp, shardFrames)
   std::string mesh;              // an OBJ for the gallery
   std::string texture;           // an image for the gallery's sphere
+  std::string animation;         // which of a glTF's animations plays (index or name)
   std::string shadows = "map";   // luxo: none, planar or map
   std::string lampShadow = "cone";
   std::string depth = "reversed";

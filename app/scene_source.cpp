@@ -34,7 +34,7 @@ void overrideShadows(Scene& scene, const scenefile::SceneDescription& descriptio
 }
 
 Scene makeScene(const SceneRequest& r, const scenefile::SceneDescription& description, const std::string& file) {
-  Scene scene = scenefile::buildScene(description, std::filesystem::path(file).parent_path().string(), {r.tessellation});
+  Scene scene = scenefile::buildScene(description, std::filesystem::path(file).parent_path().string(), {r.tessellation, r.animation});
   if (r.shadows && !description.gltf.empty()) {
     // A glTF light has no technique of its own: --shadows gives every one the technique asked for.
     for (Light& light : scene.lights) {
@@ -64,6 +64,7 @@ SceneRequest WatchedScene::request(const SceneChoices& c) const {
   if (c.tessellation || !file) r.tessellation = c.tessellation.value_or(c.builtinTessellation);
   r.shadows = file ? c.shadows : std::optional(c.shadows.value_or(ShadowTechnique::Map));
   if (name == "luxo") r.lampShadow = c.lampShadow, r.glass = c.glass;
+  r.animation = animation;
   return r;
 }
 

@@ -20,6 +20,7 @@ struct SceneRequest {
   LampShadow lampShadow = LampShadow::Cone;  // luxo only
   bool glass = false;                        // luxo only
   std::string mesh, texture;                 // gallery only
+  std::string animation;                     // a glTF's animation (--animation): empty for its first
 };
 
 bool isBuiltinScene(const std::string& scene);
@@ -52,6 +53,7 @@ struct WatchedScene {
   std::filesystem::file_time_type modified{};
   uintmax_t bytes = 0;
   std::string error;  // the last reload's error; empty once a reload succeeds
+  std::string animation;  // the glTF animation it plays (--animation)
   std::chrono::steady_clock::time_point lastCheck{};
 
   SceneRequest request(const SceneChoices& c) const;

@@ -37,6 +37,7 @@ set(MOTORKA_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_materials.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_primitive.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_draco.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_animation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/obj_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/default_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp

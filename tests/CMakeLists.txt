@@ -20,6 +20,7 @@ add_executable(motorka_cpu_tests
   cpu/adaptive_test.cpp
   cpu/gltf_test.cpp
   cpu/gltf_features_test.cpp
+  cpu/gltf_animation_test.cpp
   cpu/error_map_colour_test.cpp
   cpu/vertex_reuse_test.cpp
   cpu/coarse_grids_test.cpp

@@ -8,6 +8,7 @@ void AnimatedObject::animate(double, double t1) {
   if (tracks.scale) transform.scale = glm::vec3(tracks.scale->at(t1));
   if (tracks.translation) transform.translation = tracks.translation->at(t1);
   if (tracks.angle) transform.angle = float(tracks.angle->at(t1));
+  if (tracks.rotation) transform.setRotation(tracks.rotation->at(t1));
   if (wavePhase && wave) wave->phase = wavePhase->at(t1);
 }
 
@@ -16,6 +17,7 @@ double AnimatedObject::animationSpan() const {
   if (tracks.scale) s = std::max(s, tracks.scale->span());
   if (tracks.translation) s = std::max(s, tracks.translation->span());
   if (tracks.angle) s = std::max(s, tracks.angle->span(true));
+  if (tracks.rotation) s = std::max(s, tracks.rotation->span());
   if (wavePhase) s = std::max(s, wavePhase->span(true));
   return s;
 }

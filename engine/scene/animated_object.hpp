@@ -11,6 +11,7 @@ namespace motorka {
 struct TransformTracks {
   std::optional<Track<glm::dvec3>> scale, translation;
   std::optional<Track<double>> angle;  // radians
+  std::optional<Track<glm::dquat>> rotation;  // instead of `angle`: the whole rotation (glTF's)
 };
 
 class AnimatedObject final : public Object {

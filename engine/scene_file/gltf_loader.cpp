@@ -2,6 +2,7 @@
 
 #include "scene_file/default_view.hpp"
 #include "scene_file/gltf_accessors.hpp"
+#include "scene_file/gltf_animation.hpp"
 #include "scene_file/gltf_draco.hpp"
 #include "scene_file/gltf_materials.hpp"
 #include "scene_file/gltf_primitive.hpp"
@@ -91,8 +92,8 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 
 class Converter {
  public:
-  Converter(const tinygltf::Model& model, std::string name)
-      : m_(model), name_(name), accessors_(model, name), materials_(model, name, out_.warnings),
+  Converter(const tinygltf::Model& model, std::string name, const GltfReadOptions& options)
+      : m_(model), name_(name), options_(options), accessors_(model, name), materials_(model, name, out_.warnings),
         primitives_(model, accessors_, name, out_.warnings) {}
   GltfContent convert();
 
@@ -108,7 +109,9 @@ class Converter {
 
   const tinygltf::Model& m_;
   std::string name_;
+  const GltfReadOptions& options_;
   GltfContent out_;
+  std::optional<GltfAnimation> animation_;
   GltfAccessors accessors_;
   GltfMaterials materials_;
   GltfPrimitives primitives_;
@@ -247,7 +250,12 @@ std::unique_ptr<Object> Converter::node(int index, size_t depth, const glm::dmat
   if (visited_[size_t(index)]) fail("node " + std::to_string(index) + " is reached twice (nodes must form a tree)");
   visited_[size_t(index)] = true;
   const tinygltf::Node& n = m_.nodes[size_t(index)];
-  auto object = std::make_unique<Object>();
+  std::unique_ptr<Object> object = std::make_unique<Object>();
+  if (animation_ && animation_->nodes.count(index)) {  // the animation drives it
+    auto animated = std::make_unique<AnimatedObject>();
+    animated->tracks = animation_->nodes.at(index);
+    object = std::move(animated);
+  }
   object->name = n.name.empty() ? "node " + std::to_string(index) : n.name;
   object->transform = transform(n);
   const glm::dmat4 world = parent * object->transform.matrix();
@@ -260,6 +268,11 @@ std::unique_ptr<Object> Converter::node(int index, size_t depth, const glm::dmat
 
 GltfContent Converter::convert() {
   visited_.assign(m_.nodes.size(), false);
+  animation_ = readAnimation(m_, accessors_, options_.animation, out_.warnings, name_);
+  if (animation_) {
+    out_.animation = animation_->name;
+    out_.animationLength = animation_->length;
+  }
   std::vector<int> roots;
   if (!m_.scenes.empty()) {
     const int scene = m_.defaultScene >= 0 ? m_.defaultScene : 0;
@@ -281,6 +294,25 @@ GltfContent Converter::convert() {
 
 }  // namespace
 
+namespace {
+
+// Debian's tinygltf checks a GLB's BIN chunk against the file's length without the chunk's own
+// 8-byte header, so a chunk that claims up to 8 bytes more than there are is read past the end:
+// the chunks are checked here first.
+void checkGlbChunks(const std::string& bytes, const std::string& name) {
+  auto u32 = [&](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return uint64_t(v);
+  };
+  if (bytes.size() < 20) throw GltfError(name + ": a GLB shorter than its header");
+  const uint64_t length = std::min<uint64_t>(u32(8), bytes.size()), json = 20 + u32(12);
+  if (json > length) throw GltfError(name + ": the GLB's JSON chunk reaches past its end");
+  if (json + 8 <= length && json + 8 + u32(size_t(json)) > length) throw GltfError(name + ": the GLB's BIN chunk reaches past its end");
+}
+
+}  // namespace
+
 GltfContent parseGltf(const std::string& file, const std::string& name, const std::string& baseDir, const GltfReadOptions& options) {
   const std::string bytes = withoutDracoIndexAccessors(file);
   tinygltf::TinyGLTF loader;
@@ -290,6 +322,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  if (binary) checkGlbChunks(bytes, name);
   bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                  unsigned(bytes.size()), baseDir)
                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir);
@@ -299,7 +332,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
       throw GltfError(name + ": requires the extension " + required + ", which motorka does not support");
     }
   }
-  return Converter(model, name).convert();
+  return Converter(model, name, options).convert();
 }
 
 GltfContent loadGltf(const std::string& path, const GltfReadOptions& options) {

@@ -8,7 +8,8 @@
 // - a material's base colour factor and texture (kd, ka, alpha for BLEND), metallic and roughness
 //   mapped onto ks and the shininess, doubleSided -> an open surface (else closed: back faces culled);
 // - KHR_lights_punctual point, spot and directional lights, mounted on their nodes;
-// - the first camera (perspective) a node carries.
+// - the first camera (perspective) a node carries;
+// - one animation (GltfReadOptions::animation): its nodes become AnimatedObjects (gltf_animation.hpp).
 // Every accessor is checked against its buffer before it is read; any problem is one line.
 #include "scene/scene.hpp"
 #include "scene_file/one_line.hpp"
@@ -35,6 +36,8 @@ struct GltfContent {
   std::vector<Light> lights;                   // mounted on objects in `roots`
   std::optional<Camera> camera;                // the first perspective camera
   std::vector<std::string> warnings;           // what was ignored (lines, points, ...), one line each
+  std::string animation;                       // the name of the animation that plays (empty: none)
+  double animationLength = 0.0;                // its length in seconds; the nodes loop with it
 };
 
 inline bool isGltfPath(const std::string& path) {
@@ -51,6 +54,7 @@ inline bool isGltfPath(const std::string& path) {
 
 struct GltfReadOptions {
   bool externalFiles = true;  // false: buffers and images must be embedded (the fuzz target)
+  std::string animation;      // which animation plays: empty for the first, an index or a name
 };
 
 // Throws GltfError.

@@ -19,11 +19,13 @@ Material objMaterial(const ObjMaterial& m) {
   return out;
 }
 
-Scene objScene(const std::string& path) {
-  Scene scene;
-  scene.clearColor = {0.05f, 0.05f, 0.07f, 1.0f};
-  const std::string stem = std::filesystem::path(path).stem().string();
-  for (ObjPart& part : PolygonMesh::loadParts(path, false)) {
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem) {
+  return objParts(PolygonMesh::loadParts(path, closed), path, stem);
+}
+
+std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem) {
+  std::vector<std::unique_ptr<Object>> out;
+  for (ObjPart& part : parts) {
     auto object = std::make_unique<Object>();
     object->name = part.material ? stem + "/" + part.material->name : stem;
     object->geometry = part.mesh;
@@ -39,8 +41,15 @@ Scene objScene(const std::string& path) {
     } else {
       object->material.ka = object->material.kd = glm::vec3(0.7f);
     }
-    scene.add(std::move(object));
+    out.push_back(std::move(object));
   }
+  return out;
+}
+
+Scene objScene(const std::string& path) {
+  Scene scene;
+  scene.clearColor = {0.05f, 0.05f, 0.07f, 1.0f};
+  for (auto& object : objParts(path, false, std::filesystem::path(path).stem().string())) scene.add(std::move(object));
   scene.lights.push_back(defaultLight());
   frameScene(scene);
   return scene;

@@ -17,8 +17,14 @@ inline bool isObjPath(const std::string& path) {
 // map_Kd is the texture. A part without a material gets the course's default grey.
 Material objMaterial(const ObjMaterial& m);
 
-// Throws std::runtime_error naming the file for what PolygonMesh::loadParts refuses, and for a
-// map_Kd that does not load.
+// An object per part of the OBJ (PolygonMesh::loadParts), named `stem`/material, with its MTL
+// material and map_Kd texture. Throws std::runtime_error naming the file for what loadParts
+// refuses, and for a map_Kd that does not load.
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem);
+// The same from parts already read.
+std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem);
+
+// The parts, lit and framed. Throws as objParts.
 Scene objScene(const std::string& path);
 
 }  // namespace motorka::scenefile

@@ -45,12 +45,13 @@ Track<T> phaseInRadians(Track<T> t) {
 class Builder {
  public:
   Builder(const SceneDescription& d, std::filesystem::path base, const BuildOptions& options)
-      : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)) {}
+      : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)), animation_(options.animation) {}
 
   Scene build();
 
  private:
   std::unique_ptr<Object> object(const ObjectDesc& o);
+  bool meshWithItsMaterials(const ObjectDesc& o, Object& object);
   std::shared_ptr<const Geometry> geometry(const GeometryDesc& g);
   std::shared_ptr<const Texture> texture(const TextureDesc& t);
   Light light(const LightDesc& l);
@@ -58,6 +59,7 @@ class Builder {
   const SceneDescription& d_;
   std::filesystem::path base_;
   int n_;
+  std::string animation_;
   std::vector<std::pair<GeometryDesc, std::shared_ptr<const Geometry>>> geometries_;
   std::vector<std::pair<TextureDesc, std::shared_ptr<const Texture>>> textures_;
   std::map<std::string, const Object*> byName_;
@@ -110,6 +112,37 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
   return made;
 }
 
+// A mesh object that gives no material or texture of its own takes its OBJ's MTL materials: a
+// child per material its faces use (true). An OBJ without materials is one geometry, as before,
+// read once (false: geometry() finds it).
+bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
+  const GeometryDesc& g = *o.geometry;
+  if (g.surface != SurfaceKind::Mesh || o.materialGiven || o.texture) return false;
+  GeometryDesc key = g;
+  std::tie(key.n, key.m) = defaultTessellation(g.surface, g.n, g.m, n_);
+  for (const auto& [known, made] : geometries_) {
+    if (known == key) return false;
+  }
+  const std::string path = (base_ / g.mesh).string();
+  try {
+    std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false));
+    if (parts.size() == 1 && !parts[0].material) {
+      geometries_.emplace_back(key, parts[0].mesh);
+      return false;
+    }
+    for (auto& part : objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name)) {
+      part->shading = object.shading;
+      part->castsShadow = object.castsShadow;
+      part->planarShadowReceiver = object.planarShadowReceiver;
+      part->visible = object.visible;
+      object.add(std::move(part));
+    }
+  } catch (const std::exception& e) {
+    failAt(g.meshAt, std::string("cannot load the mesh: ") + e.what());
+  }
+  return true;
+}
+
 std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
   for (const auto& [key, made] : textures_) {
     if (key == t) return made;
@@ -141,7 +174,7 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
   object->castsShadow = o.castsShadow;
   object->planarShadowReceiver = o.receivesPlanarShadow;
   if (o.texture) object->texture = texture(*o.texture);
-  if (o.geometry) {
+  if (o.geometry && !meshWithItsMaterials(o, *object)) {
     object->geometry = geometry(*o.geometry);
     if (o.geometry->error) object->targetError = o.geometry->error;
     else if (d_.targetError && !o.geometry->n && !o.geometry->m) object->targetError = d_.targetError;
@@ -166,7 +199,7 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
   if (!o.gltf.empty()) {
     GltfContent content;
     try {
-      content = loadGltf((base_ / o.gltf).string());
+      content = loadGltf((base_ / o.gltf).string(), {true, animation_});
     } catch (const GltfError& e) {
       failAt(o.gltfAt, e.what());
     }
@@ -224,7 +257,7 @@ Scene Builder::build() {
   }
   if (!d_.gltf.empty()) {
     const std::string path = (base_ / d_.gltf).string();
-    GltfContent content = loadGltf(path);
+    GltfContent content = loadGltf(path, {true, animation_});
     for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
     Scene scene = gltfScene(std::move(content));
     scene.setShading(d_.shading);

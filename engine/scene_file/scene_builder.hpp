@@ -12,6 +12,7 @@ namespace motorka::scenefile {
 
 struct BuildOptions {
   std::optional<int> tessellation;  // replaces the file's scene-wide N (the command line's --tess)
+  std::string animation;            // the animation a glTF plays (--animation): empty for its first
 };
 
 // `baseDir`: the folder that relative mesh and texture paths start from. Throws SceneFileError

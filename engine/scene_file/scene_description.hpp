@@ -70,6 +70,7 @@ struct ObjectDesc {
   std::string name;
   std::optional<GeometryDesc> geometry;  // unset: a joint
   std::variant<std::string, Material> material = Material{};  // a name from `materials`, or inline
+  bool materialGiven = false;  // false: a mesh takes its OBJ's MTL materials
   std::optional<TextureDesc> texture;
   std::optional<ShadingMode> shading;  // unset: the scene's
   bool visible = true;

@@ -264,7 +264,7 @@ Track<T> Reader::track(const json& j, const std::string& path, ValueFn value) co
 }
 
 Material Reader::material(const json& j, const std::string& path) const {
-  object(j, path, {"ka", "kd", "ks", "shininess", "alpha", "specularTint"});
+  object(j, path, {"ka", "kd", "ks", "shininess", "alpha", "specularTint", "emission", "alphaCutoff", "blended", "unlit"});
   Material m;
   if (const json* v = find(j, "ka")) m.ka = glm::vec3(colour(*v, childPath(path, "ka")));
   if (const json* v = find(j, "kd")) m.kd = glm::vec3(colour(*v, childPath(path, "kd")));
@@ -272,6 +272,10 @@ Material Reader::material(const json& j, const std::string& path) const {
   if (const json* v = find(j, "shininess")) m.shininess = float(number(*v, childPath(path, "shininess"), 0.0, 1e4));
   if (const json* v = find(j, "alpha")) m.alpha = float(number(*v, childPath(path, "alpha"), 0.0, 1.0));
   if (const json* v = find(j, "specularTint")) m.specularTint = float(number(*v, childPath(path, "specularTint"), 0.0, 1.0));
+  if (const json* v = find(j, "emission")) m.emission = glm::vec3(colour(*v, childPath(path, "emission")));
+  if (const json* v = find(j, "alphaCutoff")) m.alphaCutoff = float(number(*v, childPath(path, "alphaCutoff"), 0.0, 1.0));
+  if (const json* v = find(j, "blended")) m.blended = boolean(*v, childPath(path, "blended"));
+  if (const json* v = find(j, "unlit")) m.unlit = boolean(*v, childPath(path, "unlit"));
   return m;
 }
 
@@ -384,6 +388,7 @@ ObjectDesc Reader::objectNode(const json& j, const std::string& path, const Scen
   }
   if (const json* v = find(j, "geometry")) o.geometry = geometry(*v, p("geometry"));
   if (const json* v = find(j, "material")) {
+    o.materialGiven = true;
     if (v->is_string()) {
       std::string name = string(*v, p("material"));
       if (!scene.materials.count(name)) {

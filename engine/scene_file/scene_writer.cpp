@@ -43,6 +43,10 @@ json material(const Material& m) {
   if (m.shininess != d.shininess) j["shininess"] = m.shininess;
   if (m.alpha != d.alpha) j["alpha"] = m.alpha;
   if (m.specularTint != d.specularTint) j["specularTint"] = m.specularTint;
+  if (m.emission != d.emission) j["emission"] = colour(m.emission);
+  if (m.alphaCutoff != d.alphaCutoff) j["alphaCutoff"] = m.alphaCutoff;
+  if (m.blended != d.blended) j["blended"] = m.blended;
+  if (m.unlit != d.unlit) j["unlit"] = m.unlit;
   return j;
 }
 
@@ -103,7 +107,7 @@ json object(const ObjectDesc& o) {
   if (!o.name.empty()) j["name"] = o.name;
   if (o.geometry) j["geometry"] = geometry(*o.geometry);
   if (std::holds_alternative<std::string>(o.material)) j["material"] = std::get<std::string>(o.material);
-  else if (o.material != d.material) j["material"] = material(std::get<Material>(o.material));
+  else if (o.material != d.material || o.materialGiven) j["material"] = material(std::get<Material>(o.material));
   if (o.texture) j["texture"] = texture(*o.texture);
   if (o.shading) j["shading"] = shadingName(*o.shading);
   if (!o.visible) j["visible"] = false;

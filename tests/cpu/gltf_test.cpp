@@ -310,6 +310,10 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
   fails("control.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"EXT_a\nb\x7f"}; }), "EXT_a\\nb\\x7f,");
   expectError([&] { scenefile::loadGltf(write("text.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [")); }, "text.gltf", "");
   expectError([&] { scenefile::loadGltf(write("short.glb", "glTF\x02")); }, "short.glb", "");
+  std::string glb = cube([](GltfBuilder&) {}).glb();
+  const size_t bin = 20 + size_t(uint8_t(glb[12])) + 256 * size_t(uint8_t(glb[13]));  // the BIN chunk's length field
+  glb[bin] = char(uint8_t(glb[bin]) + 4);  // claims 4 bytes more than the file has
+  expectError([&] { scenefile::loadGltf(write("long_bin.glb", glb)); }, "long_bin.glb", "the GLB's BIN chunk reaches past its end");
   expectError([&] { scenefile::loadGltf(write("missing.gltf", cube([](GltfBuilder&) {}).external("nowhere.bin"))); }, "missing.gltf", "");
   expectError([&] { scenefile::loadGltf((dir_ / "absent.gltf").string()); }, "absent.gltf", "cannot read");
 }

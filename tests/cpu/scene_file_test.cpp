@@ -139,6 +139,34 @@ TEST(SceneFileErrors, AMeshThatDoesNotLoadIsPlacedAtItsPath) {
   std::filesystem::remove_all(dir);
 }
 
+// A mesh object that gives no material takes its OBJ's MTL materials, a child per material; one
+// that gives a material (or a texture) is one geometry in it, as before.
+TEST(SceneFiles, AMeshObjectTakesItsObjsMtlMaterialsUnlessItGivesOne) {
+  auto dir = std::filesystem::temp_directory_path() / ("motorka_mesh_mtl_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "two.obj") << "mtllib two.mtl\nv -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 0\nv 1 1 0\n"
+                                    "usemtl red\nf 1 2 3 4\nusemtl blue\nf 2 5 6 3\n";
+  std::ofstream(dir / "two.mtl") << "newmtl red\nKd 0.9 0.1 0.1\nNs 20\nnewmtl blue\nKd 0.1 0.2 0.9\nd 0.5\n";
+  std::ofstream(dir / "scene.json") << R"({"objects": [
+    {"name": "plain", "geometry": {"surface": "mesh", "path": "two.obj"}, "castsShadow": false},
+    {"name": "given", "geometry": {"surface": "mesh", "path": "two.obj"}, "material": {"kd": 0.3}}]})";
+  Scene scene = loadSceneFile((dir / "scene.json").string());
+  const Object& plain = *scene.objects.at(0);
+  EXPECT_EQ(plain.geometry, nullptr);
+  ASSERT_EQ(plain.children.size(), 2u);
+  EXPECT_EQ(plain.children[0]->name, "plain/red");
+  EXPECT_EQ(plain.children[0]->material.kd, glm::vec3(0.9f, 0.1f, 0.1f));
+  EXPECT_FLOAT_EQ(plain.children[0]->material.shininess, 20.0f);
+  EXPECT_FLOAT_EQ(plain.children[1]->material.alpha, 0.5f);
+  EXPECT_FALSE(plain.children[1]->castsShadow);  // the object's own settings carry to its parts
+  const Object& given = *scene.objects.at(1);
+  ASSERT_NE(given.geometry, nullptr);
+  EXPECT_TRUE(given.children.empty());
+  EXPECT_EQ(given.material.kd, glm::vec3(0.3f));
+  EXPECT_EQ(given.geometry->mesh().indices.size(), 12u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ClosestMatch, SuggestsOnlyTypos) {
   EXPECT_EQ(closestMatch("shinyness", {"ka", "shininess", "alpha"}), "shininess");
   EXPECT_EQ(closestMatch("CastShadow", {"castsShadow", "visible"}), "castsShadow");

@@ -2,7 +2,8 @@
 // colours, an alpha mask with its cut-out shadow, emission, KHR_materials_unlit, and a texture read
 // through KHR_texture_transform, TEXCOORD_1 and a clamping sampler. Each shows the colours it must
 // where it must, in every shading mode, and its Phong image matches the CPU reference (mean FLIP
-// below 0.002), validation clean. A Draco-compressed cube (.glb) renders as the same cube uncompressed.
+// below 0.002), validation clean. A Draco-compressed cube (.glb) renders as the same cube
+// uncompressed; an animated cube's frame at t is the frame of the pose its keys give at t.
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene_file/scene_builder.hpp"
@@ -69,6 +70,55 @@ class GltfFeatures : public test::GpuTest {
 };
 
 int mesh(test::GltfBuilder& b, json primitive) { return b.add("meshes", {{"primitives", {std::move(primitive)}}}); }
+
+// The loaded glTF said as a scene file: each draw an OBJ of its mesh in world space with the
+// material's numbers (every key), its texture by `textures` (the file beside it, nearest), the
+// lights where they shine from and the camera. Loaded back from `dir`.
+Scene sayAsSceneFile(const Scene& gltf, const std::filesystem::path& dir, const std::vector<std::string>& textures) {
+  json objects = json::array();
+  const std::vector<DrawItem> draws = gltf.collectDraws();
+  for (size_t i = 0; i < draws.size(); ++i) {
+    const DrawItem& d = draws[i];
+    const MeshData m = d.geometry->mesh();
+    std::ofstream obj(dir / ("part" + std::to_string(i) + ".obj"));
+    obj.precision(9);
+    for (const Vertex& v : m.vertices) {
+      const glm::dvec3 p(d.M * glm::dvec4(glm::dvec3(v.position), 1.0));
+      const glm::dvec3 n = glm::normalize(normalMatrix(d.M) * glm::dvec3(v.normal));
+      obj << "v " << p.x << ' ' << p.y << ' ' << p.z << "\nvn " << n.x << ' ' << n.y << ' ' << n.z << "\nvt " << v.texcoord.x << ' '
+          << v.texcoord.y << '\n';
+    }
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+      obj << 'f';
+      for (size_t k = 0; k < 3; ++k) obj << ' ' << m.indices[t + k] + 1 << '/' << m.indices[t + k] + 1 << '/' << m.indices[t + k] + 1;
+      obj << '\n';
+    }
+    const Material& q = d.material;
+    auto rgb = [](const glm::vec3& c) { return json::array({c.r, c.g, c.b}); };
+    json object = {{"name", "part" + std::to_string(i)},
+                   {"geometry", {{"surface", "mesh"}, {"path", "part" + std::to_string(i) + ".obj"}, {"closed", d.geometry->closed()}}},
+                   {"material", {{"ka", rgb(q.ka)}, {"kd", rgb(q.kd)}, {"ks", rgb(q.ks)}, {"shininess", q.shininess}, {"alpha", q.alpha},
+                                 {"specularTint", q.specularTint}, {"emission", rgb(q.emission)}, {"alphaCutoff", q.alphaCutoff},
+                                 {"blended", q.blended}, {"unlit", q.unlit}}}};
+    if (i < textures.size() && !textures[i].empty()) object["texture"] = {{"image", textures[i]}, {"filter", "nearest"}};
+    objects.push_back(object);
+  }
+  json lights = json::array();
+  for (const Light& l : gltf.resolveLights()) {
+    lights.push_back({{"ambient", {l.La.r, l.La.g, l.La.b}}, {"emission", {l.Le.r, l.Le.g, l.Le.b}},
+                      {"position", {l.position.x, l.position.y, l.position.z, l.position.w}}});
+  }
+  const Camera& c = gltf.camera;
+  const json scene = {{"clearColor", {gltf.clearColor.r, gltf.clearColor.g, gltf.clearColor.b}},
+                      {"camera", {{"eye", {c.eye.x, c.eye.y, c.eye.z}}, {"lookat", {c.lookat.x, c.lookat.y, c.lookat.z}},
+                                  {"up", {c.up.x, c.up.y, c.up.z}}, {"fov", double(c.fov) * 180.0 / 3.14159265358979323846},
+                                  {"near", c.nearPlane}, {"far", c.farPlane}}},
+                      {"lights", lights}, {"objects", objects}};
+  std::ofstream(dir / "said.json") << scene.dump(1);
+  Scene out = scenefile::loadSceneFile((dir / "said.json").string());
+  out.camera.aspect = gltf.camera.aspect;
+  return out;
+}
 
 // Facing the camera: a square from (-1.5, -1.5) to (1.5, 1.5) fills the image's middle 0.45 x 0.6.
 // Image pixel of world point (x, y) on the plane z = 0, seen from z = 6 with yfov 0.8.
@@ -145,6 +195,11 @@ TEST_F(GltfFeatures, AnAlphaMaskCutsTheSurfaceAndItsShadow) {
     const auto shadowed = pixelOf(0.6, -1.1, -1.0), lit = pixelOf(1.5, -1.1, -1.0);
     EXPECT_GT(int(image.at(lit.first, lit.second)[2]), int(image.at(shadowed.first, shadowed.second)[2]) + 40) << "mode " << int(mode);
     if (mode == ShadingMode::Phong) expectReferenceAgrees(s, image, "mask");
+    // The same scene said as a scene file (alphaCutoff, the texture's alpha) draws the same pixels.
+    Scene said = sayAsSceneFile(s, dir_, {"halves.png", ""});
+    for (Light& l : said.lights) l.shadow = ShadowTechnique::Map;
+    said.setShading(mode);
+    EXPECT_EQ(test::differingPixels(renderer().render(said, 160, 120), image), 0u) << "mode " << int(mode);
   }
 }
 
@@ -174,6 +229,9 @@ TEST_F(GltfFeatures, EmissionAndUnlitMaterialsShowTheirColoursWhateverTheLight) 
     EXPECT_NEAR(int(unlit[1]), 153, 2);
     EXPECT_NEAR(int(unlit[2]), 64, 2);
     if (mode == ShadingMode::Phong) expectReferenceAgrees(s, image, "emission");
+    Scene said = sayAsSceneFile(s, dir_, {});  // emission and unlit as scene-file keys
+    said.setShading(mode);
+    EXPECT_EQ(test::differingPixels(renderer().render(said, 160, 120), image), 0u) << "mode " << int(mode);
   }
 }
 
@@ -241,6 +299,44 @@ TEST_F(GltfFeatures, ADracoCompressedCubeRendersAsTheCubeItWasMadeFrom) {
   }
   writePng(test::testOutputPath("gltf_draco.png"), images[1]);
   EXPECT_EQ(test::differingPixels(images[0], images[1]), 0u);
+}
+
+TEST_F(GltfFeatures, AnAnimatedCubesFrameAtTIsItsHandComputedPose) {
+  // Translation LINEAR from (-1, 0, 0) to (1, 0.5, 0) over 2 s; rotation LINEAR a half turn about z.
+  auto file = [&](bool animated, glm::dvec3 at, double angle) {
+    test::GltfBuilder b;
+    json p = test::cubePrimitive(b);
+    p["material"] = b.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.5, 0.2, 1}}, {"metallicFactor", 0.0}}}});
+    const glm::dquat q = glm::angleAxis(angle, glm::dvec3(0, 0, 1));
+    json node = {{"mesh", mesh(b, p)}, {"translation", {at.x, at.y, at.z}}, {"rotation", {q.x, q.y, q.z, q.w}}};
+    if (animated) {
+      const std::vector<float> times{0, 2};
+      const int t = b.accessor(times.data(), 8, 5126, "SCALAR", 2);
+      const int moves = b.vec3s({{-1, 0, 0}, {1, 0.5f, 0}});
+      const int turns = b.vec4s({{0, 0, 0, 1}, {0, 0, 1, 0}});
+      b.add("animations", {{"samplers", {{{"input", t}, {"output", moves}}, {{"input", t}, {"output", turns}}}},
+                           {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+                                         {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}});
+    }
+    return scene(b, {b.add("nodes", node)}, animated ? "animated" : "posed", glm::dvec3(-0.3, -0.4, -1));
+  };
+  Scene animated = file(true, glm::dvec3(0), 0.0);
+  EXPECT_DOUBLE_EQ(animated.animationSpan(), 2.0);
+  animated.animate(0.0, 0.0);
+  const Image8 first = renderer().render(animated, 160, 120);
+  animated.animate(0.0, 0.5);
+  const Image8 later = renderer().render(animated, 160, 120);
+  writePng(test::testOutputPath("gltf_animated.png"), later);
+  EXPECT_GT(test::differingPixels(first, later), 500u);
+  // At t = 0.5: a quarter of the way, (-0.5, 0.125, 0), and a quarter of the half turn.
+  Scene posed = file(false, glm::dvec3(-0.5, 0.125, 0), 0.25 * 3.14159265358979);
+  const Image8 expected = renderer().render(posed, 160, 120);
+  EXPECT_LE(test::differingPixels(expected, later), 8u);  // the rotation reaches float by two routes
+  animated.setShading(ShadingMode::Phong);
+  expectReferenceAgrees(animated, later, "animated");
+  // Past its length the animation starts again.
+  animated.animate(0.0, 2.5);
+  EXPECT_EQ(test::differingPixels(renderer().render(animated, 160, 120), later), 0u);
 }
 
 }  // namespace
