@@ -38,6 +38,8 @@ set(MOTORKA_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_primitive.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_draco.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_animation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_json_edit.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/gltf_meshopt.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/obj_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/default_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/tinygltf_implementation.cpp
@@ -71,7 +73,7 @@ target_include_directories(motorka_scene SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # KHR_draco_mesh_compression (libdraco-dev), linked statically: libdraco.so exports a tinygltf of
 # its own, which would stand in for the one compiled here wherever it comes first in a link.
 find_package(draco REQUIRED)
-target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE draco::draco_static ${MOTORKA_WARNINGS})
+target_link_libraries(motorka_scene PUBLIC motorka_geometry motorka_image nlohmann_json::nlohmann_json PRIVATE draco::draco_static meshoptimizer::meshoptimizer ${MOTORKA_WARNINGS})
 
 # The magma colour map of the error maps, from Debian's python3-matplotlib (cmake/magma_table.py).
 find_program(MOTORKA_PYTHON3 python3 REQUIRED)

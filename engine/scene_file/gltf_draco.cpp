@@ -54,9 +54,6 @@ DracoMesh decodeDracoMesh(const unsigned char* data, size_t size, const std::map
   return out;
 }
 
-namespace {
-
-// Each Draco primitive's `indices` erased; false when there was none to erase.
 bool eraseDracoIndices(nlohmann::json& j) {
   bool erased = false;
   if (!j.is_object() || !j.contains("meshes") || !j["meshes"].is_array()) return false;
@@ -71,38 +68,6 @@ bool eraseDracoIndices(nlohmann::json& j) {
     }
   }
   return erased;
-}
-
-uint32_t u32(const std::string& s, size_t at) {
-  uint32_t v;
-  std::memcpy(&v, s.data() + at, 4);
-  return v;
-}
-
-void putU32(std::string& s, uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
-
-}  // namespace
-
-std::string withoutDracoIndexAccessors(const std::string& bytes) {
-  if (bytes.find("KHR_draco_mesh_compression") == std::string::npos) return bytes;
-  const bool binary = bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0;
-  if (!binary) {
-    nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
-    return !j.is_discarded() && eraseDracoIndices(j) ? j.dump() : bytes;
-  }
-  // GLB: a 12-byte header, then the JSON chunk (length, type, text), then the rest as it is.
-  const uint64_t jsonLength = u32(bytes, 12);
-  if (u32(bytes, 16) != 0x4E4F534Au || 20 + jsonLength > bytes.size()) return bytes;
-  nlohmann::json j = nlohmann::json::parse(bytes.substr(20, size_t(jsonLength)), nullptr, false);
-  if (j.is_discarded() || !eraseDracoIndices(j)) return bytes;
-  std::string text = j.dump();
-  while (text.size() % 4) text += ' ';
-  const std::string rest = bytes.substr(size_t(20 + jsonLength));
-  std::string out = bytes.substr(0, 8);
-  putU32(out, uint32_t(12 + 8 + text.size() + rest.size()));
-  putU32(out, uint32_t(text.size()));
-  putU32(out, 0x4E4F534Au);
-  return out + text + rest;
 }
 
 }  // namespace motorka::scenefile

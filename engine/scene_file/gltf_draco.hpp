@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,9 @@ struct DracoMesh {
 // (without the file's name) when the bytes do not decode or an id names no attribute.
 DracoMesh decodeDracoMesh(const unsigned char* data, size_t size, const std::map<std::string, int>& ids);
 
-// The file (.gltf text or .glb bytes) with the `indices` of each Draco-compressed primitive left
-// out: their accessors have no buffer view (the Draco data holds the triangles), which tinygltf
-// refuses unless it decodes Draco itself. Files without the extension, or that do not parse, are
-// returned as they are (tinygltf then says what is wrong).
-std::string withoutDracoIndexAccessors(const std::string& bytes);
+// Each Draco-compressed primitive's `indices` erased from the file's JSON (true if any was): their
+// accessors have no buffer view (the Draco data holds the triangles), which tinygltf refuses
+// unless it decodes Draco itself (see gltf_json_edit.hpp).
+bool eraseDracoIndices(nlohmann::json& gltf);
 
 }  // namespace motorka::scenefile

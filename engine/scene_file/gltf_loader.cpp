@@ -4,6 +4,8 @@
 #include "scene_file/gltf_accessors.hpp"
 #include "scene_file/gltf_animation.hpp"
 #include "scene_file/gltf_draco.hpp"
+#include "scene_file/gltf_json_edit.hpp"
+#include "scene_file/gltf_meshopt.hpp"
 #include "scene_file/gltf_materials.hpp"
 #include "scene_file/gltf_primitive.hpp"
 
@@ -23,6 +25,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string_view>
 
@@ -32,7 +35,7 @@ namespace {
 // The extensions a file may require (extensionsRequired): any other is refused with one line.
 constexpr std::string_view kSupportedExtensions[] = {
     "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform", "KHR_mesh_quantization",
-    "KHR_draco_mesh_compression",
+    "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_meshopt_compression",
 };
 
 constexpr size_t kMaxDepth = 256;  // nested nodes; deeper is refused (the tree is walked recursively)
@@ -314,7 +317,12 @@ void checkGlbChunks(const std::string& bytes, const std::string& name) {
 }  // namespace
 
 GltfContent parseGltf(const std::string& file, const std::string& name, const std::string& baseDir, const GltfReadOptions& options) {
-  const std::string bytes = withoutDracoIndexAccessors(file);
+  // What tinygltf refuses of Draco and meshopt files, edited out of their JSON first.
+  const bool edits = file.find("KHR_draco_mesh_compression") != std::string::npos || file.find("meshopt_compression") != std::string::npos;
+  const std::string bytes = !edits ? file : editGltfJson(file, [](nlohmann::json& j) {
+    const bool draco = eraseDracoIndices(j);
+    return stubMeshoptFallbacks(j) || draco;
+  });
   tinygltf::TinyGLTF loader;
   FileAccess access{options.externalFiles};
   loader.SetImageLoader(decodeGltfImage, nullptr);
@@ -332,6 +340,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
       throw GltfError(name + ": requires the extension " + required + ", which motorka does not support");
     }
   }
+  decodeMeshoptViews(model, name);
   return Converter(model, name, options).convert();
 }
 

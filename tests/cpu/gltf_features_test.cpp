@@ -5,6 +5,7 @@
 #include "image/image.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "support/draco_encode.hpp"
+#include "support/meshopt_encode.hpp"
 #include "support/gltf_builder.hpp"
 
 #include <filesystem>
@@ -200,13 +201,48 @@ TEST_F(GltfFeatures, MorphTargetsAreWarnedOfAndUnknownRequiredExtensionsRefused)
   EXPECT_EQ(meshOf(c).vertices[0].position.z, 0.0f);
 
   GltfBuilder r;
-  r.json["extensionsRequired"] = r.json["extensionsUsed"] = {"EXT_meshopt_compression"};
+  r.json["extensionsRequired"] = r.json["extensionsUsed"] = {"EXT_unheard_of"};
   try {
-    load(r, test::quadPrimitive(r, -1, -1, 1, 1), "meshopt.gltf");
+    load(r, test::quadPrimitive(r, -1, -1, 1, 1), "unheard.gltf");
     ADD_FAILURE() << "no error";
   } catch (const scenefile::GltfError& e) {
-    EXPECT_STREQ(e.what(), (dir_ / "meshopt.gltf").string().append(": requires the extension EXT_meshopt_compression, which motorka does not support").c_str());
+    EXPECT_STREQ(e.what(), (dir_ / "unheard.gltf").string().append(": requires the extension EXT_unheard_of, which motorka does not support").c_str());
   }
+}
+
+TEST_F(GltfFeatures, MeshoptCompressedViewsDecodeToTheSameBytesWithAFallbackBufferWithoutData) {
+  const test::CubeArrays cube = test::cubeArrays();
+  test::MeshoptFile f = test::meshoptCube(cube);
+  f.builder.scene({f.builder.add("nodes", {{"mesh", f.builder.add("meshes", {{"primitives", {f.primitive}}})}})});
+  const std::string path = (dir_ / "meshopt.gltf").string();
+  std::ofstream(path) << f.embedded();
+  const scenefile::GltfContent c = scenefile::loadGltf(path);
+  const MeshData mesh = meshOf(c);
+  ASSERT_EQ(mesh.vertices.size(), cube.p.size());
+  for (size_t i = 0; i < cube.p.size(); ++i) {
+    EXPECT_EQ(mesh.vertices[i].position, cube.p[i]) << i;
+    EXPECT_EQ(mesh.vertices[i].normal, cube.n[i]) << i;
+    EXPECT_EQ(mesh.vertices[i].texcoord, cube.uv[i]) << i;
+  }
+  EXPECT_EQ(mesh.indices, cube.idx);
+
+  // Bytes that are not the codec's, and a count the bytes cannot hold: one line each.
+  auto fails = [&](auto&& edit, const std::string& says) {
+    test::MeshoptFile g = test::meshoptCube(cube);
+    g.builder.scene({g.builder.add("nodes", {{"mesh", g.builder.add("meshes", {{"primitives", {g.primitive}}})}})});
+    edit(g.builder.json["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]);
+    std::ofstream(dir_ / "bad.gltf") << g.embedded();
+    try {
+      scenefile::loadGltf((dir_ / "bad.gltf").string());
+      ADD_FAILURE() << "no error; expected " << says;
+    } catch (const scenefile::GltfError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  fails([](json& e) { e["byteLength"] = 7; }, "buffer view 0 (meshopt): the compressed bytes do not decode");
+  fails([](json& e) { e["count"] = 100000000; }, "elements are more than its compressed bytes can hold");
+  fails([](json& e) { e["byteOffset"] = 1 << 20; }, "its compressed bytes reach past buffer 0");
+  fails([](json& e) { e["filter"] = "QUATERNION"; }, "filter QUATERNION with byteStride 12 is not in the extension");
 }
 
 TEST_F(GltfFeatures, DracoCompressedPrimitivesDecodeToTheSameTriangles) {

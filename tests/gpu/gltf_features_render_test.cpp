@@ -2,17 +2,19 @@
 // colours, an alpha mask with its cut-out shadow, emission, KHR_materials_unlit, and a texture read
 // through KHR_texture_transform, TEXCOORD_1 and a clamping sampler. Each shows the colours it must
 // where it must, in every shading mode, and its Phong image matches the CPU reference (mean FLIP
-// below 0.002), validation clean. A Draco-compressed cube (.glb) renders as the same cube
-// uncompressed; an animated cube's frame at t is the frame of the pose its keys give at t.
+// below 0.002), validation clean. A Draco-compressed cube (.glb) and a meshopt-compressed one
+// render as the same cubes uncompressed; an animated cube's frame at t is the frame of the pose its keys give at t.
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "support/draco_encode.hpp"
+#include "support/meshopt_encode.hpp"
 #include "support/gltf_builder.hpp"
 #include "support/gpu_fixture.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <glm/gtx/quaternion.hpp>
 #include <gtest/gtest.h>
@@ -37,7 +39,7 @@ class GltfFeatures : public test::GpuTest {
   // (or along `lightDirection`; with `pointAt`, a point light there), around `nodes`; written and
   // loaded as a scene.
   Scene scene(test::GltfBuilder& b, std::vector<int> nodes, const std::string& name, glm::dvec3 lightDirection = {0, 0, -1},
-              std::optional<glm::dvec3> pointAt = std::nullopt) {
+              std::optional<glm::dvec3> pointAt = std::nullopt, const std::function<std::string()>& text = nullptr) {
     b.json["extensionsUsed"].push_back("KHR_lights_punctual");
     b.json["extensions"]["KHR_lights_punctual"]["lights"] = {
         {{"type", pointAt ? "point" : "directional"}, {"color", {1, 1, 1}}, {"intensity", 0.9}}};
@@ -49,7 +51,7 @@ class GltfFeatures : public test::GpuTest {
     if (pointAt) b.json["nodes"].back()["translation"] = {pointAt->x, pointAt->y, pointAt->z};
     b.scene(nodes);
     const std::string path = (dir_ / (name + ".gltf")).string();
-    std::ofstream(path) << b.embedded();
+    std::ofstream(path) << (text ? text() : b.embedded());
     Scene s = scenefile::loadSceneFile(path);
     s.camera.aspect = 4.0f / 3.0f;
     return s;
@@ -269,7 +271,7 @@ TEST_F(GltfFeatures, TextureTransformSecondCoordinateSetAndClampingAreApplied) {
   }
 }
 
-TEST_F(GltfFeatures, ADracoCompressedCubeRendersAsTheCubeItWasMadeFrom) {
+TEST_F(GltfFeatures, DracoAndMeshoptCompressedCubesRenderAsTheCubesTheyWereMadeFrom) {
   const test::CubeArrays cube = test::cubeArrays();
   std::vector<glm::vec4> colours;
   for (const glm::vec3& p : cube.p) colours.emplace_back(glm::vec3(0.5f) + 0.4f * p, 1.0f);
@@ -299,6 +301,21 @@ TEST_F(GltfFeatures, ADracoCompressedCubeRendersAsTheCubeItWasMadeFrom) {
   }
   writePng(test::testOutputPath("gltf_draco.png"), images[1]);
   EXPECT_EQ(test::differingPixels(images[0], images[1]), 0u);
+  // The same cube without colours, plain and meshopt-compressed (its fallback buffer has no bytes).
+  Image8 plainAndMeshopt[2];
+  for (int compressed = 0; compressed < 2; ++compressed) {
+    test::MeshoptFile f = test::meshoptCube(cube);
+    test::GltfBuilder& b = f.builder;
+    json p = compressed ? f.primitive : test::cubePrimitive(b);
+    p["material"] = b.add("materials", {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}});
+    const int node = b.add("nodes", {{"mesh", mesh(b, p)}, {"rotation", {turn.x, turn.y, turn.z, turn.w}}});
+    Scene s = scene(b, {node}, "meshopt", {0, 0, -1}, std::nullopt, [&] { return f.embedded(); });
+    s.setShading(ShadingMode::Phong);
+    plainAndMeshopt[compressed] = renderer().render(s, 160, 120);
+    EXPECT_EQ(renderer().lastFrame().triangles, 12u);
+  }
+  EXPECT_EQ(test::differingPixels(plainAndMeshopt[0], plainAndMeshopt[1]), 0u);
+  EXPECT_GT(test::differingPixels(plainAndMeshopt[0], images[0]), 100u) << "without colours the cube differs";
 }
 
 TEST_F(GltfFeatures, AnAnimatedCubesFrameAtTIsItsHandComputedPose) {

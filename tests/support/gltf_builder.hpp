@@ -17,12 +17,17 @@ class GltfBuilder {
  public:
   nlohmann::json json = {{"asset", {{"version", "2.0"}}}};
 
-  // Appends `count` elements of `type` ("VEC3", "SCALAR", ...) and returns the accessor's index.
-  int accessor(const void* data, size_t bytes, int componentType, const char* type, size_t count) {
+  // Appends raw bytes to the buffer (4-byte aligned) and returns their offset.
+  size_t append(const void* data, size_t bytes) {
     while (bin_.size() % 4) bin_.push_back(0);
     const size_t offset = bin_.size();
     bin_.resize(offset + bytes);
     std::memcpy(bin_.data() + offset, data, bytes);
+    return offset;
+  }
+  // Appends `count` elements of `type` ("VEC3", "SCALAR", ...) and returns the accessor's index.
+  int accessor(const void* data, size_t bytes, int componentType, const char* type, size_t count) {
+    const size_t offset = append(data, bytes);
     json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
     json["accessors"].push_back({{"bufferView", json["bufferViews"].size() - 1}, {"componentType", componentType},
                                  {"type", type}, {"count", count}});
