@@ -146,9 +146,16 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name, int ma
   for (float x : attrib.vertices) {
     if (!finite(x)) throw std::runtime_error(name + ": a vertex position is not a finite number");
   }
+  for (float x : attrib.colors) {
+    if (!finite(x)) throw std::runtime_error(name + ": a vertex colour is not a finite number");
+  }
   MeshData mesh;
   mesh.topology = Topology::Triangles;
   const bool hasNormals = !attrib.normals.empty();
+  // Vertex colours (the common "v x y z r g b" extension) only where some vertex is not white: a
+  // mesh without them carries none.
+  const bool hasColours = attrib.colors.size() == attrib.vertices.size() &&
+                          std::any_of(attrib.colors.begin(), attrib.colors.end(), [](float c) { return c != 1.0f; });
   std::map<std::tuple<int, int, int>, uint32_t> shared;
   std::vector<int> positionOf;  // per output vertex: its position index, for smooth normals
 
@@ -190,6 +197,10 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name, int ma
           }
           mesh.vertices.push_back(v);
           positionOf.push_back(idx.vertex_index);
+          if (hasColours) {
+            const float* c = &attrib.colors[3 * size_t(idx.vertex_index)];
+            mesh.colours.push_back(glm::vec4(glm::clamp(glm::vec3(c[0], c[1], c[2]), 0.0f, 1.0f), 1.0f));
+          }
         }
         mesh.indices.push_back(it->second);
       }
@@ -274,7 +285,7 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
   checkObjText(objText, name);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
-  config.vertex_color = false;
+  config.vertex_color = true;  // "v x y z r g b"; white where a line gives no colour
   tinyobj::ObjReader reader;
   bool ok = reader.ParseFromString(objText, "", config);
   finish(reader, ok, name);
@@ -292,7 +303,7 @@ std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed
   const std::string mtlText = readMaterialLibraries(objText, folder, path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
-  config.vertex_color = false;
+  config.vertex_color = true;  // "v x y z r g b"; white where a line gives no colour
   tinyobj::ObjReader reader;
   const bool ok = reader.ParseFromString(objText, mtlText, config);
   finish(reader, ok, path);

@@ -32,7 +32,8 @@ constexpr size_t kMaxMaterialLibraryBytes = size_t(16) << 20;
 
 class PolygonMesh final : public Geometry {
  public:
-  // Reads `path`: its positions, normals and texture coordinates; faces with more than three
+  // Reads `path`: its positions, normals, texture coordinates and vertex colours (r g b after a
+  // vertex's x y z, kept where some vertex is not white); faces with more than three
   // vertices are triangulated; where the file has no normals, smooth normals are computed
   // (area-weighted face normals summed at each position). Vertices that share position, normal and
   // texture coordinate are shared. Throws std::runtime_error naming the file (and the line, where

@@ -192,6 +192,16 @@ usemtl blue
 f 2 5 6 3
 )";
 
+TEST(PolygonMesh, VertexColoursAfterThePositionAreKeptWhereSomeAreNotWhite) {
+  const auto coloured = PolygonMesh::parse("v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 2\nf 1 2 3\n", "rgb.obj");
+  const MeshData& d = coloured->data();
+  ASSERT_EQ(d.colours.size(), 3u);
+  EXPECT_EQ(d.colours[0], glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(d.colours[2], glm::vec4(0, 0, 1, 1));  // clamped to [0, 1]
+  EXPECT_TRUE(PolygonMesh::parse("v 0 0 0 1 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "white.obj")->data().colours.empty());
+  EXPECT_TRUE(PolygonMesh::parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "plain.obj")->data().colours.empty());
+}
+
 TEST(PolygonMesh, AnObjSplitsIntoAPartPerMtlMaterial) {
   const auto dir = std::filesystem::temp_directory_path() / ("motorka_obj_parts_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

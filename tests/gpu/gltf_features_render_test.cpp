@@ -87,7 +87,12 @@ Scene sayAsSceneFile(const Scene& gltf, const std::filesystem::path& dir, const 
     for (const Vertex& v : m.vertices) {
       const glm::dvec3 p(d.M * glm::dvec4(glm::dvec3(v.position), 1.0));
       const glm::dvec3 n = glm::normalize(normalMatrix(d.M) * glm::dvec3(v.normal));
-      obj << "v " << p.x << ' ' << p.y << ' ' << p.z << "\nvn " << n.x << ' ' << n.y << ' ' << n.z << "\nvt " << v.texcoord.x << ' '
+      obj << "v " << p.x << ' ' << p.y << ' ' << p.z;
+      if (!m.colours.empty()) {  // the vertex colour extension (alpha is not in it)
+        const glm::vec4& c = m.colours[size_t(&v - m.vertices.data())];
+        obj << ' ' << c.r << ' ' << c.g << ' ' << c.b;
+      }
+      obj << "\nvn " << n.x << ' ' << n.y << ' ' << n.z << "\nvt " << v.texcoord.x << ' '
           << v.texcoord.y << '\n';
     }
     for (size_t t = 0; t < m.indices.size(); t += 3) {
@@ -159,6 +164,10 @@ TEST_F(GltfFeatures, VertexColoursMultiplyTheBaseColourInEveryMode) {
       EXPECT_LT(std::abs(int(w[0]) - int(w[2])), 40) << "white corner, mode " << int(mode) << " x0 " << x0;
     }
     if (mode == ShadingMode::Phong) expectReferenceAgrees(s, image, "colours");
+    // Said as a scene file, the colours as an OBJ's "v x y z r g b" (opaque: alpha does not count).
+    Scene said = sayAsSceneFile(s, dir_, {});
+    said.setShading(mode);
+    EXPECT_EQ(test::differingPixels(renderer().render(said, 160, 120), image), 0u) << "mode " << int(mode);
   }
 }
 
