@@ -1,5 +1,5 @@
 // libFuzzer target: the OBJ loader must accept a mesh or refuse it with std::runtime_error,
-// never crash, hang or read out of bounds, whatever the bytes.
+// never crash, hang or read out of bounds, whatever the bytes (vertex colours included).
 #include "geometry/polygon_mesh.hpp"
 
 #include <cstddef>
@@ -17,6 +17,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (index >= d.vertices.size()) __builtin_trap();
     }
     if (d.indices.size() % 3 != 0) __builtin_trap();
+    // Vertex colours, if any: one per vertex, within [0, 1].
+    if (!d.colours.empty() && d.colours.size() != d.vertices.size()) __builtin_trap();
+    for (const auto& c : d.colours) {
+      for (int k = 0; k < 4; ++k) {
+        if (!(c[k] >= 0.0f && c[k] <= 1.0f)) __builtin_trap();
+      }
+    }
   } catch (const std::runtime_error&) {
   }
   return 0;
