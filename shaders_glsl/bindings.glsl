@@ -18,6 +18,7 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_COUNTERS) buffer Counters {
 layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow shadowMaps;
 
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
+layout(set = MOTORKA_SET_TEXTURE, binding = 1) uniform sampler2D emissionTexture;
 
 layout(push_constant) uniform Push {
   PushData draw;
@@ -31,6 +32,7 @@ layout(constant_id = MOTORKA_SPEC_SHADING) const int kShading = MOTORKA_SHADING_
 layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
 layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
 layout(constant_id = MOTORKA_SPEC_ALPHA) const int kAlphaMode = MOTORKA_ALPHA_OPAQUE;
+layout(constant_id = MOTORKA_SPEC_EMISSION_MAP) const bool kEmissionMap = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14). So how many lights look up maps (they come first, see

@@ -11,7 +11,8 @@
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
-#define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture (a white texel when it has none)
+#define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture, binding 1: its emission map
+                               // (a white texel for either it lacks)
 
 // Shader variants (motorka_add_shaders builds each from one source with its defines): every
 // mode's vertex stage writes only what its fragment stage reads.
@@ -33,6 +34,7 @@
 #define MOTORKA_SPEC_DIRECTIONAL_LIGHTS 7  // bit i: light i is directional (w = 0; its xyz is unit)
 #define MOTORKA_SPEC_CUBE_LIGHTS 8         // of those, lights 0 .. n-1 have a cube (six views)
 #define MOTORKA_SPEC_ALPHA 9               // how the fragment's alpha is used (MOTORKA_ALPHA_*)
+#define MOTORKA_SPEC_EMISSION_MAP 10       // 1: the emission is multiplied by set 1's binding 1 (textured variants)
 #define MOTORKA_ALPHA_OPAQUE 0             // written as 1
 #define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
 #define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque

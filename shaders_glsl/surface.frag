@@ -40,7 +40,11 @@ layout(location = 0) out vec4 outColor;
 // The colour with its alpha as the pipeline uses it: opaque, blended, or masked (kd.a holds
 // alpha / cutoff, so at least 1 passes).
 vec4 finish(vec3 color, float alpha) {
+#if defined(MOTORKA_TEXTURED)
+  color += kEmissionMap ? emission() * texture(emissionTexture, texcoord).rgb : emission();
+#else
   color += emission();
+#endif
   if (kAlphaMode == MOTORKA_ALPHA_MASK) {
     if (alpha < 1.0) discard;
     return vec4(color, 1.0);

@@ -64,7 +64,7 @@ glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std:
   if (!item.geometry->closed() && glm::dot(N, V) < 0) N = -N;  // open surfaces: two-sided, as the shaders
   const Material& m = item.material;
   const glm::dvec3 texColor(baseColour(item, hit));
-  const glm::dvec3 emitted(m.emission);
+  const glm::dvec3 emitted = glm::dvec3(m.emission) * (m.emissionMap ? sampleTexture(*m.emissionMap, hit.uv) : glm::dvec3(1.0));
   if (m.unlit) {  // as the renderer draws it: ambient = ka, kd = ks = 0
     Material dark = m;
     dark.kd = dark.ks = glm::vec3(0.0f);

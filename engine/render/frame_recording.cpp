@@ -28,7 +28,8 @@ ShadingMode Renderer::Impl::partShading(const Draw& d, uint32_t part) const {
 PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   PipelineKey key;
   key.shading = shading;
-  key.textured = d.item->texture != nullptr;
+  key.emissionMap = d.item->material.emissionMap != nullptr;
+  key.textured = d.item->texture != nullptr || key.emissionMap;  // the map needs the texture coordinates
   key.vertexColours = d.mesh->hasColours;
   key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();

@@ -24,6 +24,7 @@ struct PipelineKey {
   bool textured = false;
   bool vertexColours = false;  // the mesh has them: binding 1, the *_coloured variants
   AlphaUse alpha = AlphaUse::Opaque;
+  bool emissionMap = false;  // textured: the emission is multiplied by the emission map
   bool cullBack = false;
   bool mirrored = false;  // the object's transform mirrors: its front faces wind clockwise
   Topology topology = Topology::TriangleStrips;

@@ -157,7 +157,8 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
             {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
   textureLayout = gpu::createDescriptorSetLayout(
-      ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+      ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
   pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get(), shadowLayout.get()},
                                              {{kStages, 0, sizeof(gi::PushData)}});
   constexpr uint32_t slots = kFramesInFlight;
@@ -187,28 +188,36 @@ Renderer::Impl::~Impl() { vkDeviceWaitIdle(ctx.device()); }
 
 TextureBinding Renderer::Impl::makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
                                            TextureFilter filter) {
-  constexpr uint32_t kSetsPerPool = 64;
-  if (texturePoolFree == 0) {
-    texturePools.push_back(
-        gpu::createDescriptorPool(ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSetsPerPool}}));
-    texturePoolFree = kSetsPerPool;
-  }
-  --texturePoolFree;
   const gpu::SamplerDesc sampler = samplerFor(filter, source ? source->wrapU : TextureWrap::Repeat,
                                               source ? source->wrapV : TextureWrap::Repeat);
-  TextureBinding b{std::move(source), gpu::createTexture(ctx, pixels, mipmaps, sampler, "texture"),
-                   gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get())};
-  gpu::writeImageDescriptor(ctx, b.set, 0, b.texture.image.view.get(), b.texture.sampler.get());
-  return b;
+  return TextureBinding{std::move(source), gpu::createTexture(ctx, pixels, mipmaps, sampler, "texture")};
 }
 
-VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>& texture) {
-  if (!texture) return white->set;
+const gpu::GpuTexture& Renderer::Impl::uploaded(const std::shared_ptr<const Texture>& texture) {
+  if (!texture) return white->texture;
   auto it = textures.find(texture.get());
   if (it == textures.end()) {
     it = textures.emplace(texture.get(), makeBinding(texture, texture->image, texture->mipmaps, texture->filter)).first;
   }
-  return it->second.set;
+  return it->second.texture;
+}
+
+VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>& texture, const std::shared_ptr<const Texture>& emission) {
+  const auto key = std::make_pair(texture.get(), emission.get());
+  if (auto it = textureSets.find(key); it != textureSets.end()) return it->second;
+  constexpr uint32_t kSetsPerPool = 64;
+  if (texturePoolFree == 0) {
+    texturePools.push_back(
+        gpu::createDescriptorPool(ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kSetsPerPool}}));
+    texturePoolFree = kSetsPerPool;
+  }
+  --texturePoolFree;
+  VkDescriptorSet set = gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get());
+  const gpu::GpuTexture& base = uploaded(texture);
+  gpu::writeImageDescriptor(ctx, set, 0, base.image.view.get(), base.sampler.get());
+  const gpu::GpuTexture& glow = uploaded(emission);
+  gpu::writeImageDescriptor(ctx, set, 1, glow.image.view.get(), glow.sampler.get());
+  return textureSets.emplace(key, set).first->second;
 }
 
 const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name) {
@@ -305,7 +314,7 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   for (uint32_t i = 0; i < frame.items.size(); ++i) {
     const DrawItem& item = frame.items[i];
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
-    Draw d{i, &gpuMesh, textureSet(item.texture), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
+    Draw d{i, &gpuMesh, textureSet(item.texture, item.material.emissionMap), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
            materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
     (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
@@ -418,6 +427,11 @@ void Renderer::releaseUnused() {
   vkDeviceWaitIdle(impl_->ctx.device());
   std::erase_if(impl_->meshes, [](const auto& entry) { return entry.second.first.use_count() == 1; });
   std::erase_if(impl_->textures, [](const auto& entry) { return entry.second.source.use_count() == 1; });
+  // A set whose textures went is not drawn with again (its descriptors stay in their pool).
+  std::erase_if(impl_->textureSets, [&](const auto& entry) {
+    auto gone = [&](const Texture* t) { return t && !impl_->textures.count(t); };
+    return gone(entry.first.first) || gone(entry.first.second);
+  });
 }
 
 }  // namespace motorka::render

@@ -16,6 +16,7 @@
 #include <functional>
 
 #include <array>
+#include <map>
 #include <optional>
 #include <unordered_map>
 
@@ -30,7 +31,6 @@ constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_ST
 struct TextureBinding {
   std::shared_ptr<const Texture> source;  // keeps the address from being reused while cached
   gpu::GpuTexture texture;
-  VkDescriptorSet set;
 };
 
 struct Renderer::Impl {
@@ -118,9 +118,12 @@ struct Renderer::Impl {
   double ticksToMs(uint64_t from, uint64_t to) const;
   Image8 render(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options);
 
+  // Set 1 for an object: its texture (binding 0) and its material's emission map (binding 1),
+  // a white texel for either that it lacks.
+  VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture, const std::shared_ptr<const Texture>& emission);
+  const gpu::GpuTexture& uploaded(const std::shared_ptr<const Texture>& texture);
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
                              TextureFilter filter);
-  VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture);
   const GpuMesh& mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name);
   // The coarsest level of the caster's mesh that moves nothing in the view by more than
   // kCasterDeviationTexels (null: none, the whole mesh); the levels are made on first use.
@@ -186,7 +189,8 @@ struct Renderer::Impl {
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
   std::unordered_map<const Texture*, TextureBinding> textures;
-  std::optional<TextureBinding> white;  // bound for untextured objects
+  std::map<std::pair<const Texture*, const Texture*>, VkDescriptorSet> textureSets;  // by (texture, emission map)
+  std::optional<TextureBinding> white;  // what an object without a texture or emission map samples
   std::optional<PipelineCache> pipelines;
   // Holding the geometry keeps its address from being reused by another while the mesh is cached.
   std::unordered_map<const Geometry*, std::pair<std::shared_ptr<const Geometry>, GpuMesh>> meshes;

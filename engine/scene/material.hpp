@@ -1,7 +1,10 @@
 #pragma once
 #include <glm/vec3.hpp>
+#include <memory>
 
 namespace motorka {
+
+struct Texture;
 
 // The course's diffuse-specular material: L = ka*La + (kd*cos(theta) + ks*cos(delta)^shininess)*Le.
 struct Material {
@@ -17,6 +20,9 @@ struct Material {
   // Light the surface gives off, added to what it reflects, lit or not and untextured (glTF's
   // emissive factor).
   glm::vec3 emission{0.0f};
+  // Multiplies the emission where set (glTF's emissiveTexture), read at the object's texture
+  // coordinates.
+  std::shared_ptr<const Texture> emissionMap;
   // Above 0: alpha-masked (glTF's MASK): drawn opaque where alpha (x texture x vertex colour
   // alpha) is at least the cutoff, not at all elsewhere.
   float alphaCutoff = 0.0f;

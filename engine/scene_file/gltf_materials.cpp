@@ -41,6 +41,17 @@ glm::dmat3 uvTransform(const tinygltf::Value& ext) {
   return T * R * S;
 }
 
+// The TEXCOORD_n set a texture reads and its KHR_texture_transform (whose texCoord wins).
+std::pair<int, glm::dmat3> coordinates(const tinygltf::TextureInfo& info) {
+  std::pair<int, glm::dmat3> out{info.texCoord, glm::dmat3(1.0)};
+  if (auto t = info.extensions.find("KHR_texture_transform"); t != info.extensions.end()) {
+    out.second = uvTransform(t->second);
+    const tinygltf::Value& set = t->second.Get("texCoord");
+    if (set.IsInt() || set.IsNumber()) out.first = int(number(set, 0.0));
+  }
+  return out;
+}
+
 }  // namespace
 
 void GltfMaterials::warnOnce(const std::string& line) {
@@ -114,7 +125,6 @@ GltfSurface GltfMaterials::surface(int index) {
   for (size_t i = 0; i < 3 && i < m.emissiveFactor.size(); ++i) {
     mat.emission[int(i)] = float(std::isfinite(m.emissiveFactor[i]) ? std::max(m.emissiveFactor[i], 0.0) : 0.0);
   }
-  if (m.emissiveTexture.index >= 0) warnOnce("emissive textures are not drawn (the emissive factor is)");
   mat.unlit = m.extensions.count("KHR_materials_unlit") > 0;
   if (m.alphaMode == "BLEND") {
     mat.alpha = float(base.a);
@@ -128,11 +138,16 @@ GltfSurface GltfMaterials::surface(int index) {
   out.closed = !m.doubleSided;
   if (pbr.baseColorTexture.index >= 0) {
     out.texture = texture(pbr.baseColorTexture.index);
-    out.texcoord = pbr.baseColorTexture.texCoord;
-    if (auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform"); t != pbr.baseColorTexture.extensions.end()) {
-      out.uvTransform = uvTransform(t->second);
-      const tinygltf::Value& set = t->second.Get("texCoord");
-      if (set.IsInt() || set.IsNumber()) out.texcoord = int(number(set, 0.0));
+    std::tie(out.texcoord, out.uvTransform) = coordinates(pbr.baseColorTexture);
+  }
+  if (m.emissiveTexture.index >= 0) {
+    // One set of coordinates per object: the emission map is read at the base colour texture's.
+    mat.emissionMap = texture(m.emissiveTexture.index);
+    const auto [set, transform] = coordinates(m.emissiveTexture);
+    if (!out.texture) {
+      std::tie(out.texcoord, out.uvTransform) = std::tie(set, transform);
+    } else if (set != out.texcoord || transform != out.uvTransform) {
+      warnOnce("an emissive texture is read at its material's base colour texture coordinates, not its own");
     }
   }
   return out;

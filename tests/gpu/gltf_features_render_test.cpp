@@ -246,6 +246,32 @@ TEST_F(GltfFeatures, EmissionAndUnlitMaterialsShowTheirColoursWhateverTheLight) 
   }
 }
 
+TEST_F(GltfFeatures, AnEmissiveTextureMultipliesTheEmissionWhereItIs) {
+  test::GltfBuilder b;
+  Image8 halves(2, 1);
+  halves.set(0, 0, {255, 0, 0, 255});
+  halves.set(1, 0, {0, 255, 0, 255});
+  const int tex = texture(b, halves, "glow");
+  json quad = test::quadPrimitive(b, -1.5f, -1.0f, 1.5f, 1.0f);
+  quad["material"] = b.add("materials", {{"emissiveFactor", {1.0, 0.5, 1.0}}, {"emissiveTexture", {{"index", tex}}},
+                                         {"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0.0}}}});
+  Scene s = scene(b, {b.add("nodes", {{"mesh", mesh(b, quad)}})}, "glow", glm::dvec3(0, 0, 1));  // unlit from the front
+  for (Light& l : s.lights) l.La = glm::vec3(0.0f);
+  ASSERT_NE(s.collectDraws().at(0).material.emissionMap, nullptr);
+  for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+    s.setShading(mode);
+    const Image8 image = renderer().render(s, 160, 120);
+    writePng(test::testOutputPath("gltf_glow_" + std::to_string(int(mode)) + ".png"), image);
+    const auto l = pixelOf(-0.75, 0.0), r = pixelOf(0.75, 0.0);
+    const auto left = image.at(l.first, l.second), right = image.at(r.first, r.second);
+    EXPECT_EQ(int(left[0]), 255) << "mode " << int(mode);
+    EXPECT_EQ(int(left[1]), 0) << "mode " << int(mode);
+    EXPECT_EQ(int(right[0]), 0) << "mode " << int(mode);
+    EXPECT_NEAR(int(right[1]), 128, 1) << "mode " << int(mode);  // the factor's 0.5 times the texel's 1
+    if (mode == ShadingMode::Phong) expectReferenceAgrees(s, image, "glow");
+  }
+}
+
 TEST_F(GltfFeatures, TextureTransformSecondCoordinateSetAndClampingAreApplied) {
   test::GltfBuilder b;
   // Four texels, red green / blue white; the square reads TEXCOORD_1, scaled by 0.5 in u and
