@@ -60,6 +60,7 @@ add_library(motorka_scene STATIC
   scene/adaptive_tessellation.cpp
   scene/texture.cpp
   scene/animated_object.cpp
+  scene/skin.cpp
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
   scene_file/luxo_scene.cpp

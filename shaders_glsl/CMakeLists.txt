@@ -55,8 +55,18 @@ foreach(coloured "" "_coloured")
     planar_shadow_masked${coloured}.frag=surface.frag:MOTORKA_PLANAR_SHADOW,${defines})
 endforeach()
 
+# Every vertex stage has a skinned twin (<name>_skinned.vert, MOTORKA_SKINNED); fragment stages do
+# not change.
+set(skinned_variants "")
+foreach(entry depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${colour_vertex_variants})
+  if(entry MATCHES "^([^=]+)\\.vert=(.+)$")
+    list(APPEND skinned_variants "${CMAKE_MATCH_1}_skinned.vert=${CMAKE_MATCH_2},MOTORKA_SKINNED")
+  endif()
+endforeach()
+
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY
+  ${skinned_variants}
   ${masked_variants}
   ${colour_vertex_variants}
   planar_shadow.frag=surface.frag:MOTORKA_PLANAR_SHADOW

@@ -9,6 +9,12 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_OBJECTS) readonly buffer Objec
   ObjectData objects[];
 };
 
+#if defined(MOTORKA_SKINNED)
+layout(std430, set = 0, binding = MOTORKA_BINDING_JOINTS) readonly buffer Joints {
+  mat4 joints[];
+};
+#endif
+
 #if defined(MOTORKA_COUNT_FRAGMENTS)
 layout(std430, set = 0, binding = MOTORKA_BINDING_COUNTERS) buffer Counters {
   uint fragments;

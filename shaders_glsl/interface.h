@@ -8,6 +8,7 @@
 #define MOTORKA_BINDING_FRAME 0
 #define MOTORKA_BINDING_OBJECTS 1
 #define MOTORKA_BINDING_COUNTERS 2  // uint counters, written by counting pipelines only
+#define MOTORKA_BINDING_JOINTS 3    // mat4 per joint of the frame's skinned objects (ObjectData.skin)
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
@@ -38,6 +39,8 @@
 #define MOTORKA_ALPHA_OPAQUE 0             // written as 1
 #define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
 #define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque
+// Skinned meshes (glTF's JOINTS_0, WEIGHTS_0) take *_skinned vertex stages: joints (uvec4) at
+// location 4 and weights (vec4) at 5 from binding 2, blended from MOTORKA_BINDING_JOINTS.
 // Vertex colours (glTF's COLOR_0) are a variant of their own (*_coloured.vert, and per pixel
 // *_coloured.frag): a vec4 per vertex at location 3 from binding 1, which meshes without them lack.
 // Counting fragments is a variant of its own (<name>_counting.frag, MOTORKA_COUNT_FRAGMENTS), not a
@@ -101,13 +104,14 @@ struct ObjectData {
                       // factor, and defined for a zero scale too (a flattened solid keeps its normals)
   vec4 deform;     // the flag: W, H, D, K
   vec4 deformPhase;  // x: the flag's phase
+  uvec4 skin;        // x: a skinned object's first joint matrix (the *_skinned vertex stages)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 80);
 static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS +
                                        2 * 16 * MOTORKA_MAX_SHADOW_VIEWS + 16);
-static_assert(sizeof(ObjectData) == 2 * 64 + 2 * 16);
+static_assert(sizeof(ObjectData) == 2 * 64 + 3 * 16);
 static_assert(sizeof(PushData) == 128);
 }  // namespace motorka::gpu_interface
 #endif

@@ -26,6 +26,10 @@ layout(location = 2) in vec2 inTexcoord;
 #if defined(MOTORKA_VERTEX_COLOURS)
 layout(location = 3) in vec4 inColour;
 #endif
+#if defined(MOTORKA_SKINNED)
+layout(location = 4) in uvec4 inJoints;
+layout(location = 5) in vec4 inWeights;
+#endif
 
 #if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) out vec4 gouraudModulated;  // rgb: what the texture multiplies; a: alpha
@@ -62,6 +66,14 @@ void flag(vec2 uv, out vec3 position, out vec3 normal) {
 void main() {
   vec3 position = inPosition, normal = inNormal;
   if (kDeform) flag(inTexcoord, position, normal);
+#if defined(MOTORKA_SKINNED)
+  // Linear-blend skinning (scene/skin.hpp): the weighted sum of the vertex's joint matrices.
+  uint first = OBJECT.skin.x;
+  mat4 skin = inWeights.x * joints[first + inJoints.x] + inWeights.y * joints[first + inJoints.y] +
+              inWeights.z * joints[first + inJoints.z] + inWeights.w * joints[first + inJoints.w];
+  position = (skin * vec4(position, 1.0)).xyz;
+  normal = mat3(skin) * normal;
+#endif
   gl_Position = push.draw.clip * vec4(position, 1.0);
 #if !defined(MOTORKA_DEPTH_ONLY)
   vec4 world = OBJECT.M * vec4(position, 1.0);

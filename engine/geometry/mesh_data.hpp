@@ -31,6 +31,10 @@ struct MeshData {
   // Per-vertex RGBA colours (glTF's COLOR_0, linear), multiplying the material's colour; empty for
   // a mesh without them. Apart from `vertices` so that a mesh without them carries none.
   std::vector<glm::vec4> colours;
+  // Per-vertex skin (scene/skin.hpp): up to four joint indices and their weights (summing to 1);
+  // empty for a mesh that no skin moves.
+  std::vector<glm::uvec4> joints;
+  std::vector<glm::vec4> weights;
   Topology topology = Topology::TriangleStrips;
 
   // Indices that name a vertex (everything but the restart markers): the seed's strip vertex count.

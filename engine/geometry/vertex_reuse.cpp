@@ -39,6 +39,17 @@ MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapO
   out.vertices.resize(mesh.vertices.size());
   meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex), remap.data());
   out.vertices.resize(used);  // vertices no triangle uses are dropped
+  if (!mesh.joints.empty()) {
+    if (mesh.joints.size() != mesh.vertices.size() || mesh.weights.size() != mesh.vertices.size()) {
+      throw std::invalid_argument("a mesh's joints and weights are not one per vertex");
+    }
+    out.joints.resize(mesh.vertices.size());
+    out.weights.resize(mesh.vertices.size());
+    meshopt_remapVertexBuffer(out.joints.data(), mesh.joints.data(), mesh.joints.size(), sizeof(glm::uvec4), remap.data());
+    meshopt_remapVertexBuffer(out.weights.data(), mesh.weights.data(), mesh.weights.size(), sizeof(glm::vec4), remap.data());
+    out.joints.resize(used);
+    out.weights.resize(used);
+  }
   if (!mesh.colours.empty()) {
     if (mesh.colours.size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's colours are not one per vertex");
     out.colours.resize(mesh.vertices.size());

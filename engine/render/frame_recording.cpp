@@ -31,6 +31,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   key.emissionMap = d.item->material.emissionMap != nullptr;
   key.textured = d.item->texture != nullptr || key.emissionMap;  // the map needs the texture coordinates
   key.vertexColours = d.mesh->hasColours;
+  key.skinned = !d.item->jointMatrices.empty() && d.mesh->hasSkin;
   key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(d.item->M);
@@ -71,6 +72,7 @@ PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
   key.stencil = Stencil::Once;  // each pixel of the receiver darkened once, however many casters cover it
   key.depthFormat = frame.depthFormat;
   key.deform = caster.item->wave.has_value();
+  key.skinned = !caster.item->jointMatrices.empty() && caster.mesh->hasSkin;
   maskedCaster(caster, key);
   return key;
 }
@@ -93,6 +95,7 @@ PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
   // cannot change the map: culled, they cost no binning or rasterization.
   key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(caster.item->M);
+  key.skinned = !caster.item->jointMatrices.empty() && caster.mesh->hasSkin;
   maskedCaster(caster, key);
   return key;
 }
@@ -164,6 +167,10 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipelin
   const VkDeviceSize offsets[2] = {0, 0};
   const VkBuffer buffers[2] = {d.mesh->vertices.get(), d.mesh->colours.get()};
   vkCmdBindVertexBuffers(cmd, 0, d.mesh->hasColours ? 2 : 1, buffers, offsets);
+  if (d.mesh->hasSkin) {
+    const VkBuffer skin = d.mesh->skin.get();
+    vkCmdBindVertexBuffers(cmd, 2, 1, &skin, offsets);
+  }
   vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
   ++stats.drawCalls;

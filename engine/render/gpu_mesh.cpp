@@ -23,6 +23,19 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
                                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "vertex colours");
     gpuMesh.hasColours = true;
   }
+  if (!mesh.joints.empty()) {
+    if (mesh.joints.size() != mesh.vertices.size() || mesh.weights.size() != mesh.vertices.size()) {
+      throw std::invalid_argument("a mesh's joints and weights are not one per vertex");
+    }
+    std::vector<glm::vec4> interleaved;  // joints as their bits, then weights: 32 bytes a vertex
+    interleaved.reserve(2 * mesh.vertices.size());
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+      interleaved.push_back(glm::uintBitsToFloat(mesh.joints[i]));
+      interleaved.push_back(mesh.weights[i]);
+    }
+    gpuMesh.skin = gpu::uploadBuffer(ctx, interleaved.data(), interleaved.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "skin");
+    gpuMesh.hasSkin = true;
+  }
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
@@ -88,19 +101,24 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
   }
 }
 
-std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours) {
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin) {
   std::vector<VkVertexInputBindingDescription> out{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   if (colours) out.push_back({1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
+  if (skin) out.push_back({2, 2 * sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
   return out;
 }
 
-std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours) {
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin) {
   std::vector<VkVertexInputAttributeDescription> out{
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
       {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, texcoord))},
   };
   if (colours) out.push_back({3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
+  if (skin) {
+    out.push_back({4, 2, VK_FORMAT_R32G32B32A32_UINT, 0});
+    out.push_back({5, 2, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(sizeof(glm::vec4))});
+  }
   return out;
 }
 

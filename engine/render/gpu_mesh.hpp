@@ -21,6 +21,8 @@ struct GpuMesh {
   gpu::Buffer indices;
   gpu::Buffer colours;  // binding 1, one vec4 per vertex; only for a mesh with vertex colours
   bool hasColours = false;
+  gpu::Buffer skin;     // binding 2: per vertex its uvec4 joints and vec4 weights; only for a skinned mesh
+  bool hasSkin = false;
   uint32_t indexCount = 0;
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
@@ -55,7 +57,8 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
 
 // The vertex layout of motorka::Vertex, binding 0; with `colours`, binding 1 too: a vec4 per vertex
 // at location 3 (the pipelines of meshes with vertex colours).
-std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours);
-std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours);
+// With `skin`, binding 2: the joints at location 4 and the weights at 5.
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin = false);
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin = false);
 
 }  // namespace motorka::render

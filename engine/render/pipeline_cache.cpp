@@ -69,6 +69,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
 
   gpu::GraphicsPipelineDesc desc;
   auto [vertexName, fragmentName] = variants(key);
+  if (key.skinned) vertexName.insert(vertexName.size() - 5, "_skinned");  // before ".vert"
   desc.vertex = module(vertexName);
   desc.fragment = module(fragmentName);
   desc.layout = layout_;
@@ -91,8 +92,8 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   spec[MOTORKA_SPEC_EMISSION_MAP] = key.emissionMap ? 1u : 0u;
   spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
   const bool colours = key.vertexColours;
-  desc.vertexBindings = vertexBindings(colours);
-  desc.vertexAttributes = vertexAttributes(colours);
+  desc.vertexBindings = vertexBindings(colours, key.skinned);
+  desc.vertexAttributes = vertexAttributes(colours, key.skinned);
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
                                                       : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   desc.primitiveRestart = key.topology == Topology::TriangleStrips;

@@ -23,6 +23,7 @@ struct PipelineKey {
   ShadingMode shading = ShadingMode::Phong;
   bool textured = false;
   bool vertexColours = false;  // the mesh has them: binding 1, the *_coloured variants
+  bool skinned = false;        // binding 2 and the *_skinned vertex stages
   AlphaUse alpha = AlphaUse::Opaque;
   bool emissionMap = false;  // textured: the emission is multiplied by the emission map
   bool cullBack = false;

@@ -10,6 +10,7 @@
 #include "interface.h"
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
+#include "scene/skin.hpp"
 #include "render/shadow_maps.hpp"
 
 #include <algorithm>
@@ -115,6 +116,12 @@ glm::dmat4 cameraClipFromWorld(const Camera& camera) {
 
 // The flag's wave moves its vertices in the vertex stage: its box is the wave's, not the mesh's.
 Box drawBounds(const DrawItem& item, const GpuMesh& mesh) {
+  if (!item.jointMatrices.empty()) {  // where the skin puts the vertices this frame (skinned on the CPU)
+    const MeshData posed = skinnedMesh(item.geometry->mesh(), item.jointMatrices);
+    Box box{glm::dvec3(posed.vertices[0].position), glm::dvec3(posed.vertices[0].position)};
+    for (const Vertex& v : posed.vertices) box.lo = glm::min(box.lo, glm::dvec3(v.position)), box.hi = glm::max(box.hi, glm::dvec3(v.position));
+    return box;
+  }
   if (!item.wave) return mesh.bounds;
   const FlagShape& f = item.wave->shape;
   glm::dvec3 a(0.0, 0.0, -std::abs(f.D)), b(f.W, f.H, std::abs(f.D));
@@ -154,7 +161,8 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   setLayout = gpu::createDescriptorSetLayout(
       ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
-            {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+            {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
   textureLayout = gpu::createDescriptorSetLayout(
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -164,7 +172,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * slots},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * slots},
                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}});
   counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
   for (Slot& slot : frames) {
@@ -173,6 +181,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
     slot.frameBuffer = gpu::createHostBuffer(ctx, sizeof(gi::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame data");
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slot.frameBuffer.get());
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
+    reserveJoints(slot, 16);
   }
   standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
   pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
@@ -244,6 +253,13 @@ void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat dept
   target.emplace(ctx, VkExtent2D{width, height}, depthFormat);
 }
 
+void Renderer::Impl::reserveJoints(Slot& slot, size_t count) {
+  if (count <= slot.jointCapacity && slot.jointBuffer.get()) return;
+  slot.jointCapacity = std::max<size_t>(count, 16);
+  slot.jointBuffer = gpu::createHostBuffer(ctx, slot.jointCapacity * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joints");
+  gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot.jointBuffer.get());
+}
+
 void Renderer::Impl::reserveObjects(Slot& slot, size_t count) {
   if (count <= slot.objectCapacity && slot.objectBuffer.get()) return;
   slot.objectCapacity = std::max<size_t>(count, 16);
@@ -304,6 +320,9 @@ void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t hei
   }
   ensureTarget(width, height, frame.depthFormat);
   reserveObjects(frames[slotIndex], frame.items.size());
+  size_t joints = 0;
+  for (const DrawItem& item : frame.items) joints += item.jointMatrices.size();
+  reserveJoints(frames[slotIndex], joints);
 }
 
 void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Light>& lights) {
@@ -328,10 +347,15 @@ void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights
   std::memcpy(slot.frameBuffer.mapped, &data, sizeof data);
   gpu::flush(ctx, slot.frameBuffer);
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
+  auto* joints = static_cast<glm::mat4*>(slot.jointBuffer.mapped);
+  uint32_t joint = 0;
   for (size_t i = 0; i < frame.items.size(); ++i) {
     objects[i] = objectData(frame.items[i], glm::dvec3(scene.camera.eye));
+    objects[i].skin = glm::uvec4(joint, 0u, 0u, 0u);
+    for (const glm::mat4& J : frame.items[i].jointMatrices) joints[joint++] = J;
   }
   gpu::flush(ctx, slot.objectBuffer);
+  if (joint > 0) gpu::flush(ctx, slot.jointBuffer);
 
   const glm::dmat4 V(scene.camera.view());
   auto viewDepth = [&](const Draw& d) { return (V * d.item->M * glm::dvec4(0, 0, 0, 1)).z; };

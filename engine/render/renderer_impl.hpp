@@ -39,6 +39,8 @@ struct Renderer::Impl {
     gpu::Buffer frameBuffer;
     gpu::Buffer objectBuffer;
     size_t objectCapacity = 0;
+    gpu::Buffer jointBuffer;  // the frame's skinned objects' joint matrices
+    size_t jointCapacity = 0;
     VkDescriptorSet set = VK_NULL_HANDLE;        // set 0: frame, objects, counters
     VkDescriptorSet shadowSet = VK_NULL_HANDLE;  // set 2: the shadow maps (or the stand-in)
     const ShadowMaps* boundShadows = nullptr;
@@ -131,6 +133,7 @@ struct Renderer::Impl {
   void ensureTarget(uint32_t width, uint32_t height, VkFormat depthFormat);
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
+  void reserveJoints(Slot& slot, size_t count);
   // The shading of a draw in a part of the frame: the part's mode in a split view, else its own.
   ShadingMode partShading(const Draw& d, uint32_t part) const;
   PipelineKey colorKey(const Draw& d, ShadingMode shading) const;

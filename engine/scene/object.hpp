@@ -33,6 +33,8 @@ struct RenderState {
 };
 
 // One object ready to draw, in the order the tree was walked.
+struct Skin;
+
 struct DrawItem {
   std::shared_ptr<const Geometry> geometry;
   glm::dmat4 M, Minv;
@@ -44,12 +46,14 @@ struct DrawItem {
   bool planarShadowReceiver;
   const class Object* object;
   std::string name;
+  std::vector<glm::mat4> jointMatrices;  // a skinned mesh's joints this frame (scene/skin.hpp); else empty
 };
 
 class Object {
  public:
   std::string name;
   std::shared_ptr<const Geometry> geometry;  // null for a pure transform node (a joint)
+  std::shared_ptr<const Skin> skin;          // set: the geometry's joints follow these objects
   Material material;
   std::shared_ptr<const Texture> texture;
   ShadingMode shading = ShadingMode::Phong;

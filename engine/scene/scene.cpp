@@ -1,5 +1,7 @@
 #include "scene/scene.hpp"
 
+#include "scene/skin.hpp"
+
 #include <string>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <numbers>
 #include <glm/geometric.hpp>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace motorka {
 namespace {
@@ -32,13 +35,38 @@ Object* findIn(Object& node, const std::string& name) {
   return nullptr;
 }
 
+// Every object's world matrix, for the joints of skins.
+void worldMatrices(const Object& node, const glm::dmat4& parent, std::unordered_map<const Object*, glm::dmat4>& out) {
+  const glm::dmat4 M = parent * node.transform.matrix();
+  out[&node] = M;
+  for (const auto& child : node.children) worldMatrices(*child, M, out);
+}
+
 }  // namespace
+
+void Scene::poseSkins(std::vector<DrawItem>& draws) const {
+  std::unordered_map<const Object*, glm::dmat4> world;
+  for (DrawItem& d : draws) {
+    if (!d.object || !d.object->skin) continue;
+    if (world.empty()) {
+      for (const auto& object : objects) worldMatrices(*object, glm::dmat4(1.0), world);
+    }
+    const Skin& skin = *d.object->skin;
+    d.jointMatrices.resize(skin.joints.size());
+    for (size_t j = 0; j < skin.joints.size(); ++j) {
+      auto it = world.find(skin.joints[j]);
+      const glm::dmat4 joint = it == world.end() ? d.M : it->second;  // a joint outside the scene stays put
+      d.jointMatrices[j] = glm::mat4(d.Minv * joint * skin.inverseBind[j]);
+    }
+  }
+}
 
 std::vector<DrawItem> Scene::collectDraws() const {
   if (lights.size() > kMaxLights) throw std::invalid_argument("a scene has at most " + std::to_string(kMaxLights) + " lights");
   RenderState state;
   std::vector<DrawItem> draws;
   for (const auto& object : objects) object->collectDraws(state, draws);
+  poseSkins(draws);
   return draws;
 }
 

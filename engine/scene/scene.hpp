@@ -31,6 +31,8 @@ struct Scene {
 
   // Every visible object to draw this frame, with its composed M and Minv.
   std::vector<DrawItem> collectDraws() const;
+  // Fills each skinned draw's joint matrices from where its joints are this frame (scene/skin.hpp).
+  void poseSkins(std::vector<DrawItem>& draws) const;
   // The lights in world space this frame: mounted lights placed by their object's M.
   std::vector<Light> resolveLights() const;
   // Bit i set: light i skips its angle test on this object (its housing).

@@ -36,6 +36,13 @@ DracoMesh decodeDracoMesh(const unsigned char* data, size_t size, const std::map
   for (const auto& [name, id] : ids) {
     const draco::PointAttribute* a = id >= 0 ? mesh.GetAttributeByUniqueId(uint32_t(id)) : nullptr;
     if (!a) throw std::runtime_error(name + ": Draco attribute " + std::to_string(id) + " does not exist");
+    // glTF's component types only: draco reads its other types (a bool of any byte, 64 bits) as
+    // they are declared, which a hostile file makes undefined.
+    switch (a->data_type()) {
+      case draco::DT_INT8: case draco::DT_UINT8: case draco::DT_INT16: case draco::DT_UINT16:
+      case draco::DT_INT32: case draco::DT_UINT32: case draco::DT_FLOAT32: break;
+      default: throw std::runtime_error(name + ": a Draco attribute of a type glTF does not have");
+    }
     const int n = a->num_components();
     if (n < 1 || n > 4) throw std::runtime_error(name + ": Draco attribute with " + std::to_string(n) + " components");
     DracoAttribute& values = out.attributes[name];

@@ -1,6 +1,7 @@
 #include "scene_file/gltf_loader.hpp"
 
 #include "scene_file/default_view.hpp"
+#include "scene/skin.hpp"
 #include "scene_file/gltf_accessors.hpp"
 #include "scene_file/gltf_animation.hpp"
 #include "scene_file/gltf_draco.hpp"
@@ -104,7 +105,8 @@ class Converter {
   [[noreturn]] void fail(const std::string& message) const { throw GltfError(name_ + ": " + message); }
 
   std::unique_ptr<Object> node(int index, size_t depth, const glm::dmat4& parent);
-  void primitives(int mesh, Object& object);
+  void primitives(int mesh, Object& object, int skin);
+  void makeSkins();
   std::shared_ptr<const Geometry> geometry(int mesh, size_t primitive, const GltfSurface& surface);
   void light(const tinygltf::Node& n, int index, const Object& object);
   void camera(const tinygltf::Node& n, const glm::dmat4& world);
@@ -119,6 +121,8 @@ class Converter {
   GltfMaterials materials_;
   GltfPrimitives primitives_;
   std::vector<bool> visited_;
+  std::vector<Object*> nodeObjects_;                   // by node index, once built
+  std::vector<std::pair<Object*, int>> skinnedParts_;  // a part and its node's skin
   std::map<std::pair<int, size_t>, std::shared_ptr<const Geometry>> geometries_;
 };
 
@@ -131,7 +135,7 @@ std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, cons
   return made;
 }
 
-void Converter::primitives(int mesh, Object& object) {
+void Converter::primitives(int mesh, Object& object, int skin) {
   if (mesh < 0 || size_t(mesh) >= m_.meshes.size()) fail("mesh " + std::to_string(mesh) + " does not exist");
   const auto& list = m_.meshes[size_t(mesh)].primitives;
   for (size_t i = 0; i < list.size(); ++i) {
@@ -149,6 +153,7 @@ void Converter::primitives(int mesh, Object& object) {
     part->texture = surface.texture;
     part->geometry = geometry(mesh, i, surface);
     part->castsShadow = !part->material.transparent();
+    if (skin >= 0) skinnedParts_.emplace_back(part.get(), skin);
     object.add(std::move(part));
   }
 }
@@ -262,15 +267,51 @@ std::unique_ptr<Object> Converter::node(int index, size_t depth, const glm::dmat
   object->name = n.name.empty() ? "node " + std::to_string(index) : n.name;
   object->transform = transform(n);
   const glm::dmat4 world = parent * object->transform.matrix();
-  if (n.mesh >= 0) primitives(n.mesh, *object);
+  nodeObjects_[size_t(index)] = object.get();
+  if (n.skin >= 0 && size_t(n.skin) >= m_.skins.size()) fail("node " + std::to_string(index) + ": skin " + std::to_string(n.skin) + " does not exist");
+  if (n.mesh >= 0) primitives(n.mesh, *object, n.skin);
   light(n, index, *object);
   camera(n, world);
   for (int child : n.children) object->add(node(child, depth + 1, world));
   return object;
 }
 
+// Each skinned part's Skin: its joints as the objects their nodes became, and their inverse bind
+// matrices (identity where the skin gives none). Every vertex's joint index must name one.
+void Converter::makeSkins() {
+  std::map<int, std::shared_ptr<Skin>> made;
+  for (auto [part, index] : skinnedParts_) {
+    const std::string what = "skin " + std::to_string(index);
+    std::shared_ptr<Skin>& skin = made[index];
+    if (!skin) {
+      const tinygltf::Skin& s = m_.skins[size_t(index)];
+      skin = std::make_shared<Skin>();
+      for (int j : s.joints) {
+        if (j < 0 || size_t(j) >= nodeObjects_.size() || !nodeObjects_[size_t(j)]) fail(what + ": joint node " + std::to_string(j) + " is not in the scene");
+        skin->joints.push_back(nodeObjects_[size_t(j)]);
+      }
+      if (skin->joints.empty()) fail(what + ": no joints");
+      skin->inverseBind.assign(skin->joints.size(), glm::dmat4(1.0));
+      if (s.inverseBindMatrices >= 0) {
+        const std::vector<float> v = accessors_.values(s.inverseBindMatrices, what + " inverseBindMatrices", 16);
+        if (v.size() != 16 * skin->joints.size()) fail(what + ": " + std::to_string(v.size() / 16) + " inverse bind matrices for " + std::to_string(skin->joints.size()) + " joints");
+        for (size_t j = 0; j < skin->joints.size(); ++j) skin->inverseBind[j] = glm::dmat4(glm::make_mat4(&v[16 * j]));
+      }
+    }
+    const MeshData mesh = part->geometry->mesh();
+    if (mesh.joints.empty()) continue;  // a skin on a mesh without JOINTS_0: nothing moves
+    for (const glm::uvec4& j : mesh.joints) {
+      if (glm::any(glm::greaterThanEqual(j, glm::uvec4(uint32_t(skin->joints.size()))))) {
+        fail(what + ": a vertex of " + part->name + " names a joint past its " + std::to_string(skin->joints.size()));
+      }
+    }
+    part->skin = skin;
+  }
+}
+
 GltfContent Converter::convert() {
   visited_.assign(m_.nodes.size(), false);
+  nodeObjects_.assign(m_.nodes.size(), nullptr);
   animation_ = readAnimation(m_, accessors_, options_.animation, out_.warnings, name_);
   if (animation_) {
     out_.animation = animation_->name;
@@ -289,6 +330,7 @@ GltfContent Converter::convert() {
     for (size_t i = 0; i < m_.nodes.size(); ++i) if (!child[i]) roots.push_back(int(i));
   }
   for (int r : roots) out_.roots.push_back(node(r, 0, glm::dmat4(1.0)));
+  makeSkins();
   bool drawable = false;
   for (auto& root : out_.roots) root->forEach([&](Object& o) { drawable |= o.geometry != nullptr; });
   if (!drawable) fail("no triangles to draw");

@@ -9,7 +9,9 @@
 //   mapped onto ks and the shininess, doubleSided -> an open surface (else closed: back faces culled);
 // - KHR_lights_punctual point, spot and directional lights, mounted on their nodes;
 // - the first camera (perspective) a node carries;
-// - one animation (GltfReadOptions::animation): its nodes become AnimatedObjects (gltf_animation.hpp).
+// - one animation (GltfReadOptions::animation): its nodes become AnimatedObjects (gltf_animation.hpp);
+// - skins: a skinned node's parts get a Skin whose joints are the objects of the joint nodes
+//   (scene/skin.hpp).
 // Every accessor is checked against its buffer before it is read; any problem is one line.
 #include "scene/scene.hpp"
 #include "scene_file/one_line.hpp"

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <optional>
 
@@ -17,6 +18,8 @@ struct GltfPrimitives::Arrays {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> texcoords;
   std::vector<glm::vec4> colours;
+  std::vector<glm::uvec4> joints;  // JOINTS_0 and WEIGHTS_0 (weights made to sum to 1)
+  std::vector<glm::vec4> weights;
   std::optional<std::vector<uint32_t>> list;  // none: the vertices in order
 };
 
@@ -63,6 +66,23 @@ struct AttributeSource {
   }
 };
 
+// JOINTS_0 as whole joint indices (below 65536) and WEIGHTS_0 scaled to sum to 1 (all zero: the
+// first joint's alone), as the specification asks of them.
+template <class Source, class Arrays>
+void skinAttributes(const Source& source, Arrays& a) {
+  for (const glm::vec4& j : source.template vectors<4>("JOINTS_0")) {
+    for (int k = 0; k < 4; ++k) {
+      if (!(j[k] >= 0.0f && j[k] < 65536.0f) || j[k] != std::floor(j[k])) source.accessors.fail(source.what + " JOINTS_0: not joint indices");
+    }
+    a.joints.emplace_back(j);
+  }
+  for (glm::vec4 w : source.template vectors<4>("WEIGHTS_0")) {
+    w = glm::max(w, glm::vec4(0.0f));
+    const float sum = w.x + w.y + w.z + w.w;
+    a.weights.push_back(sum > 0.0f ? w / sum : glm::vec4(1, 0, 0, 0));
+  }
+}
+
 DracoMesh decodeDraco(const tinygltf::Primitive& p, const tinygltf::Value& ext, const GltfAccessors& accessors, const std::string& what) {
   const tinygltf::Value& view = ext.Get("bufferView");
   const tinygltf::Value& attributes = ext.Get("attributes");
@@ -108,9 +128,10 @@ GltfPrimitives::Arrays GltfPrimitives::arrays(const tinygltf::Primitive& p, cons
     warnings_.push_back(name_ + ": " + what + ": its texture reads " + uvSet + ", which it does not have");
   }
   if (source.has("COLOR_0")) a.colours = source.colours();
+  if (source.has("JOINTS_0") && source.has("WEIGHTS_0")) skinAttributes(source, a);
   const size_t n = a.positions.size();
   if ((!a.normals.empty() && a.normals.size() != n) || (!a.texcoords.empty() && a.texcoords.size() != n) ||
-      (!a.colours.empty() && a.colours.size() != n)) {
+      (!a.colours.empty() && a.colours.size() != n) || (!a.joints.empty() && (a.joints.size() != n || a.weights.size() != n))) {
     fail(what + ": its attributes have different counts");
   }
   if (draco) {
@@ -168,6 +189,8 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
     for (size_t k = 0; k < a.positions.size(); ++k) data.vertices.push_back(vertex(uint32_t(k)));
     data.indices = list;
     data.colours = std::move(a.colours);
+    data.joints = std::move(a.joints);
+    data.weights = std::move(a.weights);
     return data;
   }
   // No normals: flat shading, each triangle its own three vertices with the face's normal.
@@ -180,6 +203,10 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
       data.indices.push_back(uint32_t(data.vertices.size()));
       data.vertices.push_back(v[k]);
       if (!a.colours.empty()) data.colours.push_back(a.colours[list[t + size_t(k)]]);
+      if (!a.joints.empty()) {
+        data.joints.push_back(a.joints[list[t + size_t(k)]]);
+        data.weights.push_back(a.weights[list[t + size_t(k)]]);
+      }
     }
   }
   return data;

@@ -1,10 +1,14 @@
 // glTF animations as the engine's tracks: LINEAR translation, STEP scale and CUBICSPLINE and
 // LINEAR (spherical) rotation, each at hand-computed times; every track loops with the
 // animation's whole length; one animation of several chosen by index or name; the time span the
-// overlay's slider shows; a bad sampler is one line.
+// overlay's slider shows; a bad sampler is one line. A skinned two-bone cylinder bends as
+// linear-blend skinning says, within 1e-5.
 #include "scene/animated_object.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "support/gltf_builder.hpp"
+#include "support/skinned_cylinder.hpp"
+#include "scene/skin.hpp"
+#include "scene_file/gltf_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -129,6 +133,32 @@ TEST_F(GltfAnimation, BadSamplersAreOneClearLine) {
   fails([](GltfBuilder& b) { b.json["animations"][0]["samplers"][0]["interpolation"] = "BOUNCE"; }, "unknown interpolation 'BOUNCE'");
   fails([](GltfBuilder& b) { b.json["animations"][0]["samplers"][0]["output"] = b.vec3s({{0, 0, 0}}); }, "1 output values for 2 key times");
   fails([](GltfBuilder& b) { b.json["animations"][0]["samplers"][0]["input"] = scalars(b, {1, 0.5f}); }, "key times must increase from 0");
+}
+
+TEST_F(GltfAnimation, ASkinnedTwoBoneCylinderBendsAsLinearBlendSkinningSays) {
+  GltfBuilder b;
+  const int node = test::skinnedCylinder(b, 3.14159265358979 / 2);  // the elbow bent a quarter turn
+  b.scene({node, 1});
+  Scene scene = scenefile::gltfScene(load(b));
+  const std::vector<DrawItem> draws = scene.collectDraws();
+  ASSERT_EQ(draws.size(), 1u);
+  ASSERT_EQ(draws[0].jointMatrices.size(), 2u);
+  const MeshData rest = draws[0].geometry->mesh();
+  ASSERT_EQ(rest.joints.size(), rest.vertices.size());
+  const MeshData posed = skinnedMesh(rest, draws[0].jointMatrices);
+  // By hand: the elbow turns about z at (0, 1, 0); each vertex blends the turned point and itself.
+  const test::SkinnedCylinder c = test::skinnedCylinderArrays();
+  ASSERT_EQ(posed.vertices.size(), c.positions.size());
+  for (size_t i = 0; i < c.positions.size(); ++i) {
+    const glm::dvec3 p(c.positions[i]);
+    const glm::dvec3 turned(-(p.y - 1.0), p.x + 1.0, p.z);
+    const double w = c.elbowWeights[i];
+    const glm::dvec3 expected = (1.0 - w) * p + w * turned;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(posed.vertices[i].position[k], expected[k], 1e-5) << "vertex " << i;
+  }
+  // The tip went from (0, 2, 0) to (-1, 1, 0): the cylinder bends.
+  EXPECT_NEAR(posed.vertices[16 * 16].position.x, -1.0 + 0.0, 0.31);
+  EXPECT_NEAR(posed.vertices[16 * 16].position.y, 1.0, 0.31);
 }
 
 }  // namespace

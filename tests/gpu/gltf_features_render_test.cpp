@@ -3,12 +3,15 @@
 // through KHR_texture_transform, TEXCOORD_1 and a clamping sampler. Each shows the colours it must
 // where it must, in every shading mode, and its Phong image matches the CPU reference (mean FLIP
 // below 0.002), validation clean. A Draco-compressed cube (.glb) and a meshopt-compressed one
-// render as the same cubes uncompressed; an animated cube's frame at t is the frame of the pose its keys give at t.
+// render as the same cubes uncompressed; an animated cube's frame at t is the frame of the pose
+// its keys give at t; a skinned cylinder bends on the GPU as the CPU skins it.
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene_file/scene_builder.hpp"
 #include "support/draco_encode.hpp"
 #include "support/meshopt_encode.hpp"
+#include "support/skinned_cylinder.hpp"
+#include "scene/skin.hpp"
 #include "support/gltf_builder.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -81,7 +84,7 @@ Scene sayAsSceneFile(const Scene& gltf, const std::filesystem::path& dir, const 
   const std::vector<DrawItem> draws = gltf.collectDraws();
   for (size_t i = 0; i < draws.size(); ++i) {
     const DrawItem& d = draws[i];
-    const MeshData m = d.geometry->mesh();
+    const MeshData m = skinnedMesh(d.geometry->mesh(), d.jointMatrices);  // posed, if skinned
     std::ofstream obj(dir / ("part" + std::to_string(i) + ".obj"));
     obj.precision(9);
     for (const Vertex& v : m.vertices) {
@@ -389,6 +392,38 @@ TEST_F(GltfFeatures, AnAnimatedCubesFrameAtTIsItsHandComputedPose) {
   // Past its length the animation starts again.
   animated.animate(0.0, 2.5);
   EXPECT_EQ(test::differingPixels(renderer().render(animated, 160, 120), later), 0u);
+}
+
+TEST_F(GltfFeatures, ASkinnedCylinderBendsOnTheGpuAsTheCpuSkinsIt) {
+  test::GltfBuilder b;
+  const int node = test::skinnedCylinder(b, 3.14159265358979 / 2, {{"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.6, 0.3, 1}}, {"metallicFactor", 0.0}}}});
+  Scene s = scene(b, {node, 1}, "skinned", glm::dvec3(-0.3, -0.5, -1), glm::dvec3(2, 3, 4));
+  s.camera.eye = {0, 1, 5};
+  s.camera.lookat = {0, 1, 0};
+  for (Light& l : s.lights) l.shadow = ShadowTechnique::Map;  // the depth pass is skinned too
+  for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+    s.setShading(mode);
+    const Image8 image = renderer().render(s, 160, 120);
+    writePng(test::testOutputPath("gltf_skinned_" + std::to_string(int(mode)) + ".png"), image);
+    EXPECT_EQ(renderer().lastFrame().drawCalls, 2u);  // the colour pass and the light's map
+    // The bent tip, at (-1, 1.3, 0), is drawn; where the unbent tip would be, (0, 1.9, 0), is not.
+    auto at = [&](double x, double y) {
+      const double f = 60.0 / std::tan(0.4) / 5.0;
+      return image.at(uint32_t(80.0 + x * f), uint32_t(60.0 - (y - 1.0) * f));
+    };
+    EXPECT_GT(int(at(-0.8, 1.3)[0]), 40) << "mode " << int(mode);
+    EXPECT_LT(int(at(0.0, 1.9)[0]), 30) << "mode " << int(mode);
+    // The same mesh posed on the CPU, said as a scene file, draws the same picture: the two routes
+    // round in float differently, by a level or two of 255 on a few pixels along the bend.
+    Scene said = sayAsSceneFile(s, dir_, {});
+    for (Light& l : said.lights) l.shadow = ShadowTechnique::Map;
+    said.setShading(mode);
+    const Image8 cpu = renderer().render(said, 160, 120);
+    writePng(test::testOutputPath("gltf_skinned_cpu_" + std::to_string(int(mode)) + ".png"), cpu);
+    EXPECT_LE(test::differingPixels(cpu, image), 300u) << "mode " << int(mode);
+    EXPECT_LT(flip(cpu, image).mean, 0.0005) << "mode " << int(mode);
+    if (mode == ShadingMode::Phong) expectReferenceAgrees(s, image, "skinned");
+  }
 }
 
 }  // namespace
