@@ -150,6 +150,16 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
                      "sequence over machines (docs/many-machines.md: GNU parallel, Slurm)");
 }
 
+namespace {
+// What loading a file cost, per object and per MB (docs/performance.md, "Scaling").
+void printLoad(const std::string& file, const Scene& scene, std::chrono::steady_clock::duration took) {
+  std::error_code ec;
+  const double mb = double(std::filesystem::file_size(file, ec)) / 1e6;
+  const double ms = std::chrono::duration<double, std::milli>(took).count();
+  std::fprintf(stderr, "motorka: loaded %s: %zu objects, %.2f MB in %.0f ms\n", file.c_str(), scene.objectCount(), ec ? 0.0 : mb, ms);
+}
+}  // namespace
+
 int runRender(const GlobalOptions& global, const RenderCommandOptions& options) {
   // Check every input before touching the device.
   Size size = parseSize(options.size);
@@ -166,7 +176,9 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   const bool file = !isBuiltinScene(options.scene);
   const SceneRequest request = renderRequest(options, file);
   // Read the file before touching the device: a bad one fails fast and writes nothing.
+  const auto loadStart = std::chrono::steady_clock::now();
   Scene scene = makeScene(request);
+  if (global.verbose && file) printLoad(options.scene, scene, std::chrono::steady_clock::now() - loadStart);
   std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
   const bool toStdout = isStandardOutput(out);  // every frame's PNG, one after another, on stdout
   if (sequence && !toStdout) checkFramePattern(out);

@@ -129,6 +129,16 @@ Object& Scene::add(std::unique_ptr<Object> object) {
   return *objects.back();
 }
 
+size_t Scene::objectCount() const {
+  size_t n = 0;
+  auto visit = [&n](const Object& o, auto&& self) -> void {
+    ++n;
+    for (const auto& child : o.children) self(*child, self);
+  };
+  for (const auto& object : objects) visit(*object, visit);
+  return n;
+}
+
 Object* Scene::find(const std::string& name) {
   for (auto& object : objects) {
     if (Object* found = findIn(*object, name)) return found;

@@ -46,6 +46,7 @@ struct Scene {
   void setShading(ShadingMode mode);
   Object& add(std::unique_ptr<Object> object);
   Object* find(const std::string& name);
+  size_t objectCount() const;  // every object of the tree, joints and hidden ones too
 };
 
 // The foundation slice: a unit sphere resting on a square ground plane, one point light plus

@@ -62,19 +62,19 @@ class LocatingSax {
   bool binary(json::binary_t& v) { return scalar(json::binary(v)); }
   bool start_object(std::size_t) {
     json* object = place(json::object(), tokenStart());
-    frames_.push_back({object, path_, false, 0, {}});
+    frames_.push_back({object, path_, hash_, false, 0, {}});
     done();
     return true;
   }
   bool key(json::string_t& k) {
     Frame& f = frames_.back();
     const size_t start = tokenStart();
-    std::string path = childPath(f.path, k);
     if (f.node->contains(k)) {
       TextPosition p = out_.positionOf(start);
+      std::string path = childPath(f.path, k);
       throw SceneFileError(out_.file_, p.line, p.column, path, "duplicate key '" + k + "'");
     }
-    out_.keys_[path] = start;
+    out_.keys_.push_back({childHash(f, k), at(start)});
     f.key = k;
     done();
     return true;
@@ -82,7 +82,7 @@ class LocatingSax {
   bool end_object() { return close(); }
   bool start_array(std::size_t) {
     json* array = place(json::array(), tokenStart());
-    frames_.push_back({array, path_, true, 0, {}});
+    frames_.push_back({array, path_, hash_, true, 0, {}});
     done();
     return true;
   }
@@ -109,7 +109,8 @@ class LocatingSax {
  private:
   struct Frame {
     json* node;
-    std::string path;
+    std::string path;  // only containers have their path spelled out: it is what errors name
+    uint64_t hash;     // pathHash(path)
     bool array;
     size_t index;
     std::string key;
@@ -125,17 +126,43 @@ class LocatingSax {
   }
   void done() { lastEnd_ = consumed_; }
 
+  // The line and column of `offset`, counted on from the last one asked for: tokens begin in
+  // the order they are read, so the whole text is counted once.
+  TextPosition at(size_t offset) {
+    const std::string& t = out_.text_;
+    for (offset = std::min(offset, t.size()); counted_ < offset; ++counted_) {
+      if (t[counted_] == '\n') {
+        ++position_.line;
+        position_.column = 1;
+      } else if ((static_cast<unsigned char>(t[counted_]) & 0xC0) != 0x80) {
+        ++position_.column;  // columns count characters, not UTF-8 continuation bytes
+      }
+    }
+    return position_;
+  }
+
+  // The hash of the path of `f`'s next child (childPath's spelling, hashed on from f's).
+  static uint64_t childHash(const Frame& f, const std::string& key) {
+    if (!isIdentifier(key)) return extendPathHash(f.hash, "[" + json(key).dump() + "]");
+    return extendPathHash(f.path.empty() ? f.hash : extendPathHash(f.hash, "."), key);
+  }
+  static uint64_t childHash(const Frame& f, size_t index) { return extendPathHash(f.hash, "[" + std::to_string(index) + "]"); }
+
   json* place(json value, size_t start) {
+    const bool container = value.is_structured();
     if (frames_.empty()) {
       path_.clear();
-      out_.values_[path_] = start;
+      hash_ = pathHash("");
+      out_.values_.push_back({hash_, at(start)});
       out_.root_ = std::move(value);
       return &out_.root_;
     }
     Frame& f = frames_.back();
-    path_ = f.array ? childPath(f.path, f.index++) : childPath(f.path, f.key);
-    out_.values_[path_] = start;
+    hash_ = f.array ? childHash(f, f.index) : childHash(f, f.key);
+    if (container) path_ = f.array ? childPath(f.path, f.index) : childPath(f.path, f.key);
+    out_.values_.push_back({hash_, at(start)});
     if (f.array) {
+      ++f.index;
       f.node->push_back(std::move(value));
       return &f.node->back();
     }
@@ -170,8 +197,11 @@ class LocatingSax {
   LocatedJson& out_;
   const size_t& consumed_;
   size_t lastEnd_ = 0;
+  size_t counted_ = 0;
+  TextPosition position_;
   std::vector<Frame> frames_;
-  std::string path_;
+  std::string path_;  // the last container placed, and its hash
+  uint64_t hash_ = 0;
 };
 
 LocatedJson LocatedJson::parse(const std::string& text, const std::string& file) {
@@ -182,6 +212,9 @@ LocatedJson LocatedJson::parse(const std::string& text, const std::string& file)
   LocatingSax sax(out, consumed);
   CountingIterator first{out.text_.data(), &consumed}, last{out.text_.data() + out.text_.size(), &consumed};
   json::sax_parse(first, last, &sax, nlohmann::detail::input_format_t::json, true, false);
+  auto byHash = [](const Located& a, const Located& b) { return a.hash < b.hash; };
+  std::sort(out.values_.begin(), out.values_.end(), byHash);
+  std::sort(out.keys_.begin(), out.keys_.end(), byHash);
   return out;
 }
 
@@ -199,14 +232,27 @@ TextPosition LocatedJson::positionOf(size_t offset) const {
   return p;
 }
 
+const TextPosition* LocatedJson::lookUp(const std::vector<Located>& list, const std::string& path) {
+  const uint64_t h = pathHash(path);
+  auto it = std::lower_bound(list.begin(), list.end(), h, [](const Located& a, uint64_t b) { return a.hash < b; });
+  return it != list.end() && it->hash == h ? &it->at : nullptr;
+}
+
 TextPosition LocatedJson::valueAt(const std::string& path) const {
-  auto it = values_.find(path);
-  return positionOf(it == values_.end() ? 0 : it->second);
+  const TextPosition* p = lookUp(values_, path);
+  return p ? *p : TextPosition{};
 }
 
 TextPosition LocatedJson::keyAt(const std::string& path) const {
-  auto it = keys_.find(path);
-  return it == keys_.end() ? valueAt(path) : positionOf(it->second);
+  const TextPosition* p = lookUp(keys_, path);
+  return p ? *p : valueAt(path);
 }
+
+uint64_t extendPathHash(uint64_t hash, std::string_view more) {
+  for (unsigned char c : more) hash = (hash ^ c) * 0x100000001b3ull;  // FNV-1a, which hashes on from a prefix's hash
+  return hash;
+}
+
+uint64_t pathHash(std::string_view path) { return extendPathHash(0xcbf29ce484222325ull, path); }
 
 }  // namespace motorka::scenefile

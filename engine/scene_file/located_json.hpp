@@ -6,7 +6,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unordered_map>
+#include <string_view>
+#include <vector>
 
 namespace motorka::scenefile {
 
@@ -31,12 +32,24 @@ class LocatedJson {
  private:
   std::string file_, text_;
   nlohmann::json root_;
-  std::unordered_map<std::string, size_t> values_, keys_;
+  // Positions, not offsets: they are counted once, as the parser reads, so that looking one up
+  // never counts the text again (a lookup per object would make loading quadratic). Paths are
+  // kept as their hashes, sorted: a file of 100,000 objects has millions of values, and a string
+  // and a map node for each cost more than the parse.
+  struct Located {
+    uint64_t hash;
+    TextPosition at;
+  };
+  static const TextPosition* lookUp(const std::vector<Located>& list, const std::string& path);
+  std::vector<Located> values_, keys_;
   friend class LocatingSax;
 };
 
 // "objects" + "[2]" / ".axis"; keys that are not identifiers are quoted: materials["my metal"].
 std::string childPath(const std::string& parent, const std::string& key);
 std::string childPath(const std::string& parent, size_t index);
+// The hash that LocatedJson keeps a path by; extendPathHash(pathHash(a), b) == pathHash(a + b).
+uint64_t pathHash(std::string_view path);
+uint64_t extendPathHash(uint64_t hash, std::string_view more);
 
 }  // namespace motorka::scenefile

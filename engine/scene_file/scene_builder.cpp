@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
+#include <unordered_map>
 
 namespace motorka::scenefile {
 
@@ -32,6 +33,28 @@ Track<double> angleTrack(Track<double> t) {
   t.phase = radians(t.phase);
   return t;
 }
+// What tells geometries apart most often (equal descriptions hash equal; equality decides), so
+// that finding a made one costs the same with 100,000 distinct objects as with ten.
+struct GeometryHash {
+  size_t operator()(const GeometryDesc& g) const {
+    size_t h = std::hash<std::string>{}(g.mesh);
+    auto mix = [&h](size_t v) { h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+    mix(size_t(g.surface));
+    mix(size_t(g.n.value_or(-1)));
+    mix(size_t(g.m.value_or(-1)));
+    for (double v : {g.rim, g.majorRadius, g.minorRadius, g.width, g.height, g.amplitude, g.waveNumber}) mix(std::hash<double>{}(v));
+    return h;
+  }
+};
+
+struct TextureHash {
+  size_t operator()(const TextureDesc& t) const {
+    size_t h = std::hash<std::string>{}(t.image);
+    h ^= size_t(t.cells.x) * 31 + size_t(t.cells.y) * 1009 + size_t(t.kind) * 7919;
+    return h;
+  }
+};
+
 template <class T>
 Track<T> phaseInRadians(Track<T> t) {
   t.phase = radians(t.phase);
@@ -60,8 +83,9 @@ class Builder {
   std::filesystem::path base_;
   int n_;
   std::string animation_;
-  std::vector<std::pair<GeometryDesc, std::shared_ptr<const Geometry>>> geometries_;
-  std::vector<std::pair<TextureDesc, std::shared_ptr<const Texture>>> textures_;
+  // What was made, by its description: identical geometry is one mesh, uploaded once.
+  std::unordered_map<GeometryDesc, std::shared_ptr<const Geometry>, GeometryHash> geometries_;
+  std::unordered_map<TextureDesc, std::shared_ptr<const Texture>, TextureHash> textures_;
   std::map<std::string, const Object*> byName_;
   // The lights that included glTF files bring (mounted on their nodes), after the file's own.
   struct IncludedLight {
@@ -77,9 +101,7 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
   const int n = first, m = second;  // plain names: lambdas below capture them
   g.n = n;
   g.m = m;
-  for (const auto& [key, made] : geometries_) {
-    if (key == g) return made;  // the same surface: one mesh, uploaded once
-  }
+  if (auto it = geometries_.find(g); it != geometries_.end()) return it->second;
   std::shared_ptr<const Geometry> made;
   auto surface = [&](std::shared_ptr<const ParamSurface> s, bool closed) {
     return std::make_shared<SurfaceGeometry>(std::move(s), n, m, g.closed.value_or(closed));
@@ -108,7 +130,7 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
       }
       break;
   }
-  geometries_.emplace_back(g, made);
+  geometries_.emplace(g, made);
   return made;
 }
 
@@ -120,14 +142,12 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
   if (g.surface != SurfaceKind::Mesh || o.materialGiven || o.texture) return false;
   GeometryDesc key = g;
   std::tie(key.n, key.m) = defaultTessellation(g.surface, g.n, g.m, n_);
-  for (const auto& [known, made] : geometries_) {
-    if (known == key) return false;
-  }
+  if (geometries_.count(key)) return false;
   const std::string path = (base_ / g.mesh).string();
   try {
     std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false));
     if (parts.size() == 1 && !parts[0].material) {
-      geometries_.emplace_back(key, parts[0].mesh);
+      geometries_.emplace(key, parts[0].mesh);
       return false;
     }
     for (auto& part : objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name)) {
@@ -144,9 +164,7 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
 }
 
 std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
-  for (const auto& [key, made] : textures_) {
-    if (key == t) return made;
-  }
+  if (auto it = textures_.find(t); it != textures_.end()) return it->second;
   static const TextureFilter filters[] = {TextureFilter::Nearest, TextureFilter::Linear, TextureFilter::Trilinear};
   std::shared_ptr<Texture> made;
   if (t.kind == TextureKind::Checkerboard) {
@@ -160,7 +178,7 @@ std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
       failAt(t.imageAt, std::string("cannot load the texture: ") + e.what());
     }
   }
-  textures_.emplace_back(t, made);
+  textures_.emplace(t, made);
   return made;
 }
 

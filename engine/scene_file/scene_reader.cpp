@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <unordered_map>
 
 namespace motorka::scenefile {
 namespace {
@@ -223,7 +224,8 @@ class Reader {
   const LocatedJson& doc_;
   ReadOptions options_;
   std::filesystem::path base_;
-  std::vector<std::pair<std::string, std::string>> names_;  // object name, its path
+  std::vector<std::pair<std::string, std::string>> names_;  // object name, its path, in file order
+  std::unordered_map<std::string, std::string> namePaths_;  // the same, to look a name up
 };
 
 template <class T, class ValueFn>
@@ -381,8 +383,9 @@ ObjectDesc Reader::objectNode(const json& j, const std::string& path, const Scen
   auto p = [&](const char* key) { return childPath(path, key); };
   if (const json* v = find(j, "name")) {
     o.name = string(*v, p("name"));
-    for (const auto& [name, where] : names_) {
-      if (name == o.name && !o.name.empty()) fail(p("name"), "duplicate object name '" + o.name + "' (first at " + where + ")");
+    if (!o.name.empty()) {
+      auto [first, added] = namePaths_.emplace(o.name, path);
+      if (!added) fail(p("name"), "duplicate object name '" + o.name + "' (first at " + first->second + ")");
     }
     names_.emplace_back(o.name, path);
   }
@@ -537,6 +540,7 @@ SceneDescription Reader::scene() {
   }
   const json& objects = require(root, "", "objects");
   if (!objects.is_array()) fail("objects", "expected a list of objects, got " + typeName(objects));
+  s.objects.reserve(objects.size());
   for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(objectNode(objects[i], childPath("objects", i), s));
   if (const json* v = find(root, "lights")) {
     if (!v->is_array()) fail("lights", "expected a list of lights, got " + typeName(*v));

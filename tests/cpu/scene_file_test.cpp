@@ -6,6 +6,7 @@
 #include "scene_file/luxo_scene.hpp"
 #include "scene_file/builtin_scenes.hpp"
 #include "scene_file/scene_builder.hpp"
+#include "scene_file/located_json.hpp"
 #include "scene_file/scene_reader.hpp"
 #include "scene_file/scene_writer.hpp"
 
@@ -112,6 +113,31 @@ TEST_P(BadSceneFile, GivesItsOneLine) { EXPECT_EQ(errorOf(GetParam().text), GetP
 
 INSTANTIATE_TEST_SUITE_P(Errors, BadSceneFile, testing::ValuesIn(kBadCases),
                          [](const testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
+
+// Positions are counted once, as the parser reads: an error far into a long file, on many lines
+// or on one, still names its exact line and column, and names found far apart still clash.
+TEST(SceneFileErrors, PlacesErrorsFarIntoLongFiles) {
+  constexpr int kObjects = 20000;
+  std::string lines = "{\"objects\": [\n", oneLine = "{\"objects\": [";
+  for (int i = 0; i < kObjects; ++i) {
+    const std::string o = "{\"name\": \"o" + std::to_string(i) + "\", \"geometry\": {\"surface\": \"sphere\", \"n\": 3}}";
+    lines += o + ",\n";
+    oneLine += o + ", ";
+  }
+  const std::string bad = "{\"geometry\": {\"surface\": \"sphere\", \"n\": 0}}]}";
+  const std::string path = "objects[" + std::to_string(kObjects) + "].geometry.n";
+  EXPECT_EQ(errorOf(lines + bad), "dir/scene.json:" + std::to_string(kObjects + 2) + ":41: " + path + ": expected an integer in [1, 4096], got 0");
+  EXPECT_EQ(errorOf(oneLine + bad), "dir/scene.json:1:" + std::to_string(oneLine.size() + 41) + ": " + path +
+                                        ": expected an integer in [1, 4096], got 0");
+  EXPECT_EQ(errorOf(lines + "{\"name\": \"o7\"}]}"),
+            "dir/scene.json:" + std::to_string(kObjects + 2) + ":10: objects[" + std::to_string(kObjects) +
+                "].name: duplicate object name 'o7' (first at objects[7])");
+}
+
+TEST(LocatedJsonPaths, HashOnFromAPrefix) {
+  EXPECT_EQ(extendPathHash(pathHash("objects"), "[2].axis"), pathHash("objects[2].axis"));
+  EXPECT_NE(pathHash("objects[12]"), pathHash("objects[21]"));
+}
 
 TEST(SceneFileErrors, AnUnreadableFileIsNamed) {
   try {
