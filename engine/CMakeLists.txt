@@ -7,6 +7,7 @@ add_library(motorka_geometry STATIC
   geometry/mesh_data.cpp
   geometry/param_surface.cpp
   geometry/surfaces.cpp
+  geometry/box.cpp
   geometry/geometry.cpp
   geometry/polygon_mesh.cpp
   geometry/vertex_reuse.cpp
@@ -61,6 +62,7 @@ add_library(motorka_scene STATIC
   scene/texture.cpp
   scene/animated_object.cpp
   scene/skin.cpp
+  scene/view_culling.cpp
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
   scene_file/luxo_scene.cpp

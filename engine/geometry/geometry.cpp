@@ -39,6 +39,12 @@ std::vector<GridPart> CompositeGeometry::grid() const {
   return grids;
 }
 
+Box CompositeGeometry::bounds() const {
+  Box box = Box::none();
+  for (const Part& part : parts_) box.add(part.surface->bounds().moved(glm::dmat4(part.placement)));
+  return box;
+}
+
 MeshSize CompositeGeometry::size() const {
   MeshSize total;
   for (const Part& part : parts_) {

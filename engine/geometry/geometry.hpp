@@ -26,6 +26,8 @@ class Geometry {
   // The tessellated grids that mesh() is made of (geometry/coarse_grids.hpp); none for a mesh
   // that is not a grid (a loaded one).
   virtual std::vector<GridPart> grid() const { return {}; }
+  // A box (object space) that holds every vertex of mesh(), known without building it.
+  virtual Box bounds() const = 0;
 };
 
 // A parametric surface tessellated into N strips of M quads (the seed's Create(N, M)).
@@ -38,6 +40,7 @@ class SurfaceGeometry final : public Geometry {
   MeshSize size() const override { return tessellatedSize(n_, m_); }
   bool closed() const override { return closed_; }
   std::vector<GridPart> grid() const override { return {{0, n_, m_, surface_->orientation() > 0}}; }
+  Box bounds() const override { return surface_->bounds(); }
   const ParamSurface& surface() const { return *surface_; }
   std::shared_ptr<const ParamSurface> surfacePtr() const { return surface_; }
   int n() const { return n_; }
@@ -64,6 +67,7 @@ class CompositeGeometry final : public Geometry {
   MeshSize size() const override;
   bool closed() const override { return closed_; }
   std::vector<GridPart> grid() const override;
+  Box bounds() const override;
   const std::vector<Part>& parts() const { return parts_; }
 
  private:

@@ -1,6 +1,7 @@
 #pragma once
 // A parametric surface r(u, v), u, v in [0, 1], written once on dual numbers (docs/course.md, "The surfaces"):
 // the value gives the position, the two derivatives give the normal by their cross product.
+#include "geometry/box.hpp"
 #include "geometry/dnum.hpp"
 #include "geometry/mesh_data.hpp"
 
@@ -37,6 +38,10 @@ class ParamSurface {
   // +1 when cross(dr/du, dr/dv) points outward (the front side of an open surface), -1 when the
   // parametrization makes it point inward (the course's sphere); normals and winding follow it.
   virtual double orientation() const { return 1.0; }
+
+  // A box that holds the whole surface (u, v in [0, 1]), so every tessellation of it: a mesh's
+  // vertices lie on the surface and its triangles in their hull. For culling before tessellating.
+  virtual Box bounds() const = 0;
 
   // Position and unit normal at (u, v). Where the cross product vanishes (a sphere's pole, a
   // paraboloid's apex) the normal is the limit normal: the normal at the interior point 1e-7

@@ -277,6 +277,10 @@ ObjMaterial objMaterial(const tinyobj::material_t& m, const std::filesystem::pat
 
 }  // namespace
 
+PolygonMesh::PolygonMesh(MeshData mesh, bool closed) : mesh_(std::move(mesh)), closed_(closed), bounds_(Box::none()) {
+  for (const Vertex& v : mesh_.vertices) bounds_.add(glm::dvec3(v.position));
+}
+
 std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
   return parse(readObjFile(path), path, closed);
 }

@@ -52,12 +52,14 @@ class PolygonMesh final : public Geometry {
   MeshData mesh() const override { return mesh_; }
   MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size()}; }
   bool closed() const override { return closed_; }
+  Box bounds() const override { return bounds_; }
   const MeshData& data() const { return mesh_; }
 
  private:
-  PolygonMesh(MeshData mesh, bool closed) : mesh_(std::move(mesh)), closed_(closed) {}
+  PolygonMesh(MeshData mesh, bool closed);
   MeshData mesh_;
   bool closed_;
+  Box bounds_;
 };
 
 }  // namespace motorka

@@ -1,5 +1,6 @@
 #include "geometry/surfaces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -40,6 +41,17 @@ ParamSurface::Xyz Torus::eval(Dnum2 u, Dnum2 v) const {
   Dnum2 U = u * Dnum2(2 * pi), V = v * Dnum2(2 * pi);
   Dnum2 ring = Dnum2(R_) + Dnum2(r_) * Cos(V);
   return {ring * Cos(U), ring * Sin(U), Dnum2(r_) * Sin(V)};
+}
+
+Box Torus::bounds() const {
+  const double out = std::abs(R_) + std::abs(r_);
+  return {{-out, -out, -std::abs(r_)}, {out, out, std::abs(r_)}};
+}
+
+// Whatever the phase: the vertex stage waves the flag's grid by it every frame.
+Box Flag::bounds() const {
+  const double D = std::abs(shape_.D);
+  return {{std::min(0.0, shape_.W), std::min(0.0, shape_.H), -D}, {std::max(0.0, shape_.W), std::max(0.0, shape_.H), D}};
 }
 
 ParamSurface::Xyz Flag::eval(Dnum2 u, Dnum2 v) const {

@@ -11,6 +11,7 @@ namespace motorka {
 class Sphere final : public ParamSurface {
  public:
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override { return {glm::dvec3(-1.0), glm::dvec3(1.0)}; }
   double orientation() const override { return -1.0; }
 };
 
@@ -18,6 +19,7 @@ class Sphere final : public ParamSurface {
 class Plane final : public ParamSurface {
  public:
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override { return {{-1.0, -1.0, 0.0}, {1.0, 1.0, 0.0}}; }
 };
 
 // Unit disc in the z = 0 plane, normal +z: U = 2*pi*u, V = v; (V cos U, V sin U, 0).
@@ -25,6 +27,7 @@ class Plane final : public ParamSurface {
 class Disc final : public ParamSurface {
  public:
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override { return {{-1.0, -1.0, 0.0}, {1.0, 1.0, 0.0}}; }
   double orientation() const override { return -1.0; }
 };
 
@@ -33,6 +36,7 @@ class Disc final : public ParamSurface {
 class Cylinder final : public ParamSurface {
  public:
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override { return {glm::dvec3(-1.0), glm::dvec3(1.0)}; }
   double orientation() const override { return -1.0; }
 };
 
@@ -43,6 +47,7 @@ class Paraboloid final : public ParamSurface {
  public:
   explicit Paraboloid(double rimRadius = 2.0) : rim_(rimRadius) {}
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override { return {{-rim_, 0.0, -rim_}, {rim_, rim_ * rim_, rim_}}; }
   double orientation() const override { return -1.0; }
 
   double rimRadius() const { return rim_; }
@@ -60,6 +65,7 @@ class Torus final : public ParamSurface {
  public:
   explicit Torus(double R = 1.0, double r = 0.5) : R_(R), r_(r) {}
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override;
 
  private:
   double R_, r_;
@@ -76,6 +82,7 @@ class Flag final : public ParamSurface {
   using Shape = FlagShape;
   explicit Flag(Shape shape = Shape(), double phase = 0.0) : shape_(shape), phase_(phase) {}
   Xyz eval(Dnum2 u, Dnum2 v) const override;
+  Box bounds() const override;
   const Shape& shape() const { return shape_; }
   double phase() const { return phase_; }
 

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "render/renderer_impl.hpp"
+#include "scene/view_culling.hpp"
 
 #include "gpu/context.hpp"
 #include "gpu/descriptors.hpp"
@@ -274,10 +275,21 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   if (width == 0 || height == 0) throw std::invalid_argument("image size must be at least 1x1");
   Slot& slot = frames[slotIndex];
   frame = {};
-  frame.items = scene.collectDraws();
   std::vector<Light> lights = scene.resolveLights();
-  checkFinite(scene, lights, frame.items);
   ShadowPlan plan = planShadows(scene, lights, MOTORKA_MAX_SHADOW_VIEWS);
+  size_t culled = 0;
+  if (options.viewCulling) {
+    ViewCulling culling;
+    culling.cameraClip = cameraClipFromWorld(scene.camera);
+    culling.casterViews = plan.views;
+    if (plan.planar) culling.casterViews.push_back(culling.cameraClip * glm::dmat4(*plan.planar));
+    culling.keepAllCasters = plan.cubeLightMask != 0;  // a point light's one view is fitted to every caster
+    frame.items = collectVisibleDraws(scene, culling);
+    culled = culling.culled;
+  } else {
+    frame.items = scene.collectDraws();
+  }
+  checkFinite(scene, lights, frame.items);
   setUpFrame(scene, width, height, options, slotIndex, plan.planar.has_value(), uint32_t(lights.size()));
   collectFrameDraws(scene, lights);
   if (plan.planar) frame.planarClip = cameraClipFromWorld(scene.camera) * glm::dmat4(*plan.planar);
@@ -286,6 +298,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   planShadowViews(options);
   bindShadowMaps(slot);
   upload(scene, lights, slot);
+  stats.culledDraws = culled;
 }
 
 void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options,
@@ -335,7 +348,7 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
     Draw d{i, &gpuMesh, textureSet(item.texture, item.material.emissionMap), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
            materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
-    (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
+    if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
   }
 }

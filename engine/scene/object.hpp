@@ -47,6 +47,7 @@ struct DrawItem {
   const class Object* object;
   std::string name;
   std::vector<glm::mat4> jointMatrices;  // a skinned mesh's joints this frame (scene/skin.hpp); else empty
+  bool inView = true;  // false: outside the camera's view, kept to cast shadows (scene/view_culling.hpp)
 };
 
 class Object {

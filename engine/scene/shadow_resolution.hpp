@@ -17,15 +17,13 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "geometry/box.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 namespace motorka {
-
-struct Box {
-  glm::dvec3 lo{0.0}, hi{0.0};
-};
 
 // An axis-aligned rectangle in normalized device coordinates, x and y in [-1, 1].
 struct NdcRect {

@@ -224,8 +224,8 @@ class Reader {
   const LocatedJson& doc_;
   ReadOptions options_;
   std::filesystem::path base_;
-  std::vector<std::pair<std::string, std::string>> names_;  // object name, its path, in file order
-  std::unordered_map<std::string, std::string> namePaths_;  // the same, to look a name up
+  std::vector<std::string> names_;                          // object names, in file order
+  std::unordered_map<std::string, std::string> namePaths_;  // the path of each named object
 };
 
 template <class T, class ValueFn>
@@ -383,11 +383,10 @@ ObjectDesc Reader::objectNode(const json& j, const std::string& path, const Scen
   auto p = [&](const char* key) { return childPath(path, key); };
   if (const json* v = find(j, "name")) {
     o.name = string(*v, p("name"));
-    if (!o.name.empty()) {
-      auto [first, added] = namePaths_.emplace(o.name, path);
-      if (!added) fail(p("name"), "duplicate object name '" + o.name + "' (first at " + first->second + ")");
+    if (!o.name.empty() && !namePaths_.emplace(o.name, path).second) {
+      fail(p("name"), "duplicate object name '" + o.name + "' (first at " + namePaths_.at(o.name) + ")");
     }
-    names_.emplace_back(o.name, path);
+    names_.push_back(o.name);
   }
   if (const json* v = find(j, "geometry")) o.geometry = geometry(*v, p("geometry"));
   if (const json* v = find(j, "material")) {
@@ -540,19 +539,16 @@ SceneDescription Reader::scene() {
   }
   const json& objects = require(root, "", "objects");
   if (!objects.is_array()) fail("objects", "expected a list of objects, got " + typeName(objects));
-  s.objects.reserve(objects.size());
   for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(objectNode(objects[i], childPath("objects", i), s));
   if (const json* v = find(root, "lights")) {
     if (!v->is_array()) fail("lights", "expected a list of lights, got " + typeName(*v));
     if (v->size() > kMaxLights) fail(childPath("lights", kMaxLights), "more than " + std::to_string(kMaxLights) + " lights (the shaders take at most " + std::to_string(kMaxLights) + ")");
-    std::vector<std::string> names;
-    for (const auto& [name, where] : names_) names.push_back(name);
     for (size_t i = 0; i < v->size(); ++i) {
       const std::string path = childPath("lights", i);
       LightDesc l = light((*v)[i], path);
       for (auto [field, key] : {std::pair{&l.mount, "mount"}, std::pair{&l.housing, "housing"}}) {
-        if (field->empty() || std::find(names.begin(), names.end(), *field) != names.end()) continue;
-        std::string suggestion = closestMatch(*field, names);
+        if (field->empty() || namePaths_.count(*field)) continue;
+        std::string suggestion = closestMatch(*field, names_);
         fail(childPath(path, key), "no object named '" + *field + "'" + (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
       }
       if (l.cone && l.cone->rim && l.mount.empty() && *l.cone->rim == glm::dvec3(l.position)) {

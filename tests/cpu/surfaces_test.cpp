@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
@@ -126,6 +127,55 @@ TEST(ClosedCylinder, HasOutwardCapsAndConsistentWinding) {
   }
   EXPECT_EQ(top, 17u * 3u);  // 16 segments + seam, 16 / 8 = 2 rings + centre
   EXPECT_EQ(bottom, 17u * 3u);
+}
+
+}  // namespace
+}  // namespace motorka
+
+namespace motorka {
+namespace {
+
+// Culling before tessellating relies on it: every vertex of every tessellation lies in the
+// surface's box, and the box is tight (each face of it is touched, to within the finest grid).
+TEST(SurfaceBounds, HoldEveryTessellationAndAreTight) {
+  for (const Case& c : cases()) {
+    const Box box = c.surface->bounds();
+    for (int n : {1, 3, 7, 64}) {
+      const MeshData mesh = c.surface->tessellate(n, n);
+      Box seen = Box::none();
+      for (const Vertex& v : mesh.vertices) {
+        const glm::dvec3 p(v.position);
+        seen.add(p);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_GE(p[k], box.lo[k] - 1e-6) << c.name << " n = " << n;
+          EXPECT_LE(p[k], box.hi[k] + 1e-6) << c.name << " n = " << n;
+        }
+      }
+      if (n == 64) {
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(seen.lo[k], box.lo[k], 2e-3) << c.name;
+          EXPECT_NEAR(seen.hi[k], box.hi[k], 2e-3) << c.name;
+        }
+      }
+    }
+  }
+}
+
+TEST(Box, MovedHoldsItsMovedCorners) {
+  const Box box{{-1.0, 0.5, -2.0}, {3.0, 1.5, 0.25}};
+  const glm::dmat4 M = glm::translate(glm::dmat4(1.0), glm::dvec3(4, -2, 1)) *
+                       glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, 3))) *
+                       glm::scale(glm::dmat4(1.0), glm::dvec3(2, -0.5, 1));
+  Box corners = Box::none();
+  for (int i = 0; i < 8; ++i) {
+    corners.add(glm::dvec3(M * glm::dvec4(i & 1 ? box.hi.x : box.lo.x, i & 2 ? box.hi.y : box.lo.y, i & 4 ? box.hi.z : box.lo.z, 1.0)));
+  }
+  const Box moved = box.moved(M);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(moved.lo[k], corners.lo[k], 1e-12);
+    EXPECT_NEAR(moved.hi[k], corners.hi[k], 1e-12);
+  }
+  EXPECT_TRUE(Box::none().moved(M).empty());
 }
 
 }  // namespace
