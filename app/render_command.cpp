@@ -85,9 +85,9 @@ void writeErrorMap(const Image8& truth, const Image8& image, const std::string& 
 
 void printFrameStats(int64_t frame, const render::FrameStats& f) {
   std::fprintf(stderr,
-               "motorka: frame %lld: %zu draws (%zu objects culled), %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
+               "motorka: frame %lld: %zu draws (%zu objects drawn as instances, %zu culled), %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
                "%zu skipped; %zu pipelines so far (%.0f ms creating them)\n",
-               static_cast<long long>(frame), f.drawCalls, f.culledDraws, f.triangles, f.shadowViews, f.shadowMapSize, f.shadowMapSize,
+               static_cast<long long>(frame), f.drawCalls, f.instancedObjects, f.culledDraws, f.triangles, f.shadowViews, f.shadowMapSize, f.shadowMapSize,
                f.shadowDraws, f.shadowTriangles, f.shadowViewsSkipped, f.pipelines, f.pipelineMilliseconds);
 }
 

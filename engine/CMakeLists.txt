@@ -116,6 +116,7 @@ target_link_libraries(motorka_gpu PUBLIC Vulkan::Vulkan motorka_image motorka_sh
 add_library(motorka_render STATIC
   render/gpu_mesh.cpp
   render/renderer.cpp
+  render/draw_batches.cpp
   render/frame_recording.cpp
   render/frame_shadows.cpp
   render/pipeline_cache.cpp

@@ -20,6 +20,17 @@
 #include "shadows.glsl"
 #endif
 
+// An instanced draw's instances each have their clip matrix and object record (InstanceData);
+// a specialization constant, so that a single draw's stage reads the push constants alone.
+layout(std430, set = 0, binding = MOTORKA_BINDING_INSTANCES) readonly buffer Instances {
+  InstanceData instances[];
+};
+layout(constant_id = MOTORKA_SPEC_INSTANCED) const bool kInstanced = false;
+uint objectIndex() { return kInstanced ? instances[push.draw.object.x + gl_InstanceIndex].object.x : push.draw.object.x; }
+mat4 clipMatrix() { return kInstanced ? instances[push.draw.object.x + gl_InstanceIndex].clip : push.draw.clip; }
+#undef OBJECT
+#define OBJECT objects[objectIndex()]
+
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inTexcoord;
@@ -74,7 +85,7 @@ void main() {
   position = (skin * vec4(position, 1.0)).xyz;
   normal = mat3(skin) * normal;
 #endif
-  gl_Position = push.draw.clip * vec4(position, 1.0);
+  gl_Position = clipMatrix() * vec4(position, 1.0);
 #if !defined(MOTORKA_DEPTH_ONLY)
   vec4 world = OBJECT.M * vec4(position, 1.0);
   vec3 worldPos = world.xyz / world.w;

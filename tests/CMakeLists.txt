@@ -55,7 +55,8 @@ add_executable(motorka_gpu_tests
   gpu/gltf_features_render_test.cpp
   gpu/error_map_test.cpp
   gpu/ground_truth_test.cpp
-  gpu/view_culling_test.cpp)
+  gpu/view_culling_test.cpp
+  gpu/instancing_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -100,6 +100,18 @@ PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
   return key;
 }
 
+void Renderer::Impl::Frame::reset() {
+  std::vector<DrawItem> keptItems = std::move(items);
+  std::vector<Draw> keptOpaque = std::move(opaque), keptTransparent = std::move(transparent), keptCasters = std::move(casters);
+  *this = Frame{};
+  items = std::move(keptItems);
+  opaque = std::move(keptOpaque);
+  transparent = std::move(keptTransparent);
+  casters = std::move(keptCasters);
+  for (auto* list : {&opaque, &transparent, &casters}) list->clear();
+  items.clear();
+}
+
 std::vector<Renderer::Impl::PassRef> Renderer::Impl::passes() const {
   std::vector<PassRef> list;
   for (uint32_t view = 0; view < frame.viewCasters.size(); ++view) {
@@ -148,33 +160,6 @@ VkPipeline Renderer::Impl::firstPipeline(const std::vector<PassRef>& list) {
     if (drawCount(pass) > 0) return pipelines->get(passDraw(pass, 0).key);
   }
   return VK_NULL_HANDLE;
-}
-
-void Renderer::Impl::draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip,
-                          VkPipeline& bound, VkDescriptorSet& boundTexture, const CasterLevel* level) {
-  if (pipeline != bound) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    bound = pipeline;
-  }
-  if (d.texture != boundTexture) {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_TEXTURE, 1,
-                            &d.texture, 0, nullptr);
-    boundTexture = d.texture;
-  }
-  gi::PushData push = d.push;
-  push.clip = glm::mat4(clip);
-  vkCmdPushConstants(cmd, pipelineLayout.get(), kStages, 0, sizeof push, &push);
-  const VkDeviceSize offsets[2] = {0, 0};
-  const VkBuffer buffers[2] = {d.mesh->vertices.get(), d.mesh->colours.get()};
-  vkCmdBindVertexBuffers(cmd, 0, d.mesh->hasColours ? 2 : 1, buffers, offsets);
-  if (d.mesh->hasSkin) {
-    const VkBuffer skin = d.mesh->skin.get();
-    vkCmdBindVertexBuffers(cmd, 2, 1, &skin, offsets);
-  }
-  vkCmdBindIndexBuffer(cmd, level ? d.mesh->casterIndices.get() : d.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, 1, level ? level->firstIndex : 0, 0, 0);
-  ++stats.drawCalls;
-  stats.triangles += level ? level->level.triangles : d.mesh->triangleCount;
 }
 
 void Renderer::Impl::beginShadowView(VkCommandBuffer cmd, uint32_t view) {
@@ -236,28 +221,31 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
   Slot& slot = frames[frame.slot];
   const uint32_t firstQuery = kQueriesPerSlot * frame.slot;
   const uint32_t split = uint32_t(frame.parts.size());
-  const std::vector<PassRef> list = passes();
+  const std::vector<PassRef> passes = this->passes();
   // lavapipe (Mesa 22.3) begins each command buffer with no sample count and sets the framebuffer
   // again at the first pipeline bind, which hands the clears of a pass begun before it to the
   // rasterizer as a scene of their own: every tile cleared, then every tile drawn. With the first
   // pipeline bound before the first pass begins, each tile is cleared and drawn in one visit
   // (docs/performance.md). Binding it again later changes nothing.
-  if (VkPipeline first = firstPipeline(list)) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
+  if (VkPipeline first = firstPipeline(passes)) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
   if (frame.timed) {
     vkCmdResetQueryPool(cmd, timestamps.get(), firstQuery, kQueriesPerSlot);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_NONE, timestamps.get(), firstQuery);
   }
+  size_t instances = 0;  // at most every draw of every pass (before the set is bound: it may grow)
+  for (const PassRef& pass : passes) instances += drawCount(pass);
+  if (frame.instancing) reserveInstances(slot, instances);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
-  const bool shadowViews = list.front().kind == FramePass::ShadowView;
+  const bool shadowViews = passes.front().kind == FramePass::ShadowView;
   if (shadowViews) {
     // The depth pass's vertex stage declares set 2 too: the stand-in while the maps are written.
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), MOTORKA_SET_SHADOW_MAPS, 1,
                             &standInSet, 0, nullptr);
     shadowMaps->beginWriting(cmd);
   }
-  VkPipeline bound = VK_NULL_HANDLE;
-  VkDescriptorSet boundTexture = VK_NULL_HANDLE;
-  for (const PassRef& pass : list) {
+  DrawState state;
+  std::vector<PassDraw>& list = passList;
+  for (const PassRef& pass : passes) {
     if (pass.kind == FramePass::ShadowView) {
       beginShadowView(cmd, pass.view);
     } else if (pass.kind == FramePass::Opaque) {  // a colour pass begins (the first: the maps are done)
@@ -268,17 +256,21 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
         if (frame.timed && split) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps.get(), firstQuery + 2);
       }
       beginColorPass(cmd, pass.part);
-      bound = VK_NULL_HANDLE;
-      boundTexture = VK_NULL_HANDLE;
+      state = DrawState{VK_NULL_HANDLE, VK_NULL_HANDLE, nullptr, VK_NULL_HANDLE, state.instances};
     }
-    for (size_t k = 0, n = drawCount(pass); k < n; ++k) {
-      const PassDraw p = passDraw(pass, k);
-      draw(cmd, *p.draw, pipelines->get(p.key), p.clip, bound, boundTexture, p.level);
-      if (pass.kind == FramePass::ShadowView) {
-        ++stats.shadowDraws;
-        stats.shadowTriangles += p.level ? p.level->level.triangles : p.draw->mesh->triangleCount;
+    list.clear();
+    for (size_t k = 0, n = drawCount(pass); k < n; ++k) list.push_back(passDraw(pass, k));
+    for (size_t k = 0; k < list.size();) {
+      size_t end = k + 1;
+      while (frame.instancing && end < list.size() && sameBatch(list[k], list[end])) ++end;
+      draw(cmd, &list[k], uint32_t(end - k), state);
+      for (; k < end; ++k) {
+        if (pass.kind == FramePass::ShadowView) {
+          ++stats.shadowDraws;
+          stats.shadowTriangles += list[k].level ? list[k].level->level.triangles : list[k].draw->mesh->triangleCount;
+        }
+        stats.planarShadows += pass.kind == FramePass::PlanarShadow ? 1 : 0;
       }
-      stats.planarShadows += pass.kind == FramePass::PlanarShadow ? 1 : 0;
     }
     if (pass.kind == FramePass::ShadowView) {
       vkCmdEndRendering(cmd);
@@ -291,6 +283,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
       }
     }
   }
+  if (state.instances > 0) gpu::flush(ctx, slot.instanceBuffer);
   slot.timedParts = frame.timed ? split : 0;
   if (beforeReadback) beforeReadback(cmd);
   if (readback) target->recordReadback(cmd);

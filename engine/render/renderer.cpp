@@ -163,7 +163,8 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
       ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
+            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+            {MOTORKA_BINDING_INSTANCES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
   textureLayout = gpu::createDescriptorSetLayout(
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -173,7 +174,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * slots},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * slots},
                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}});
   counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
   for (Slot& slot : frames) {
@@ -183,6 +184,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slot.frameBuffer.get());
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
     reserveJoints(slot, 16);
+    reserveInstances(slot, 16);  // bound whether the frame instances or not: the vertex stages declare it
   }
   standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
   pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
@@ -274,20 +276,18 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
                              uint32_t slotIndex) {
   if (width == 0 || height == 0) throw std::invalid_argument("image size must be at least 1x1");
   Slot& slot = frames[slotIndex];
-  frame = {};
+  frame.reset();
   std::vector<Light> lights = scene.resolveLights();
   ShadowPlan plan = planShadows(scene, lights, MOTORKA_MAX_SHADOW_VIEWS);
-  size_t culled = 0;
   if (options.viewCulling) {
-    ViewCulling culling;
     culling.cameraClip = cameraClipFromWorld(scene.camera);
     culling.casterViews = plan.views;
     if (plan.planar) culling.casterViews.push_back(culling.cameraClip * glm::dmat4(*plan.planar));
     culling.keepAllCasters = plan.cubeLightMask != 0;  // a point light's one view is fitted to every caster
-    frame.items = collectVisibleDraws(scene, culling);
-    culled = culling.culled;
+    collectVisibleDraws(scene, culling, frame.items);
   } else {
     frame.items = scene.collectDraws();
+    culling.culled = 0;
   }
   checkFinite(scene, lights, frame.items);
   setUpFrame(scene, width, height, options, slotIndex, plan.planar.has_value(), uint32_t(lights.size()));
@@ -298,7 +298,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   planShadowViews(options);
   bindShadowMaps(slot);
   upload(scene, lights, slot);
-  stats.culledDraws = culled;
+  stats.culledDraws = culling.culled;
 }
 
 void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options,
@@ -320,6 +320,7 @@ void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t hei
   frame.clearDepth = scene.camera.clearDepth();
   frame.depthGreater = scene.camera.depthGreater();
   frame.cullBackFaces = options.cullBackFaces;
+  frame.instancing = options.instancing;
   frame.count = options.countFragments && ctx.fragmentCounting();
   frame.timed = options.measureGpuTime && ctx.timestampBits() > 0;
   if (frame.timed && !timestamps) {
@@ -350,6 +351,10 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
            materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
     if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow) frame.casters.push_back(d);
+  }
+  if (frame.instancing) {
+    groupDraws(frame.opaque, true);
+    groupDraws(frame.casters, false);
   }
 }
 

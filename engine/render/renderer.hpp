@@ -22,6 +22,7 @@ namespace motorka::render {
 struct RenderOptions {
   bool cullBackFaces = true;     // false: closed solids too are drawn without culling (to compare)
   bool viewCulling = true;       // false: every object is drawn, seen or not (scene/view_culling.hpp; to compare)
+  bool instancing = true;        // false: one draw per object, never one for many that share a mesh (to compare)
   bool countFragments = false;   // count the main pass's fragment shader invocations (slower)
   uint32_t shadowMapSize = 0;    // texels per side of each shadow view; 0: sized to the image (below)
   double shadowDensity = 1.0;    // with shadowMapSize 0: shadow texels per screen pixel, along a line
@@ -49,6 +50,7 @@ struct FrameStats {
   size_t drawCalls = 0;          // draw commands of the frame (an instanced draw counts once)
   size_t triangles = 0;
   size_t culledDraws = 0;        // objects left out: outside the camera's view and every shadow's
+  size_t instancedObjects = 0;   // draws of objects made as instances of a shared draw (all passes)
   size_t pipelines = 0;         // pipelines created so far (one per key the scenes used)
   double pipelineMilliseconds = 0.0;  // time spent creating them so far
   size_t shadowViews = 0;       // depth passes rendered from lights

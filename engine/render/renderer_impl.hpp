@@ -11,6 +11,7 @@
 #include "render/shadow_maps.hpp"
 #include "render/shadow_plan.hpp"
 #include "scene/shadow_resolution.hpp"
+#include "scene/view_culling.hpp"
 #include "interface.h"
 
 #include <functional>
@@ -41,6 +42,8 @@ struct Renderer::Impl {
     size_t objectCapacity = 0;
     gpu::Buffer jointBuffer;  // the frame's skinned objects' joint matrices
     size_t jointCapacity = 0;
+    gpu::Buffer instanceBuffer;  // the frame's instanced draws' InstanceData
+    size_t instanceCapacity = 0;
     VkDescriptorSet set = VK_NULL_HANDLE;        // set 0: frame, objects, counters
     VkDescriptorSet shadowSet = VK_NULL_HANDLE;  // set 2: the shadow maps (or the stand-in)
     const ShadowMaps* boundShadows = nullptr;
@@ -75,7 +78,7 @@ struct Renderer::Impl {
     uint32_t shadowLightCount = 0, cubeLightCount = 0;      // lights 0 .. n-1 have maps / a cube of them
     uint32_t coneLights = 0, directionalLights = 0; // bit i: light i has the angle test / is directional
     glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
-    bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false;
+    bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false, instancing = true;
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;
@@ -84,6 +87,9 @@ struct Renderer::Impl {
     glm::vec4 divider{0.0f};
     glm::vec4 clearColor{0.0f};
     float clearDepth = 0.0f;
+    // A frame like a new one that keeps its lists' memory: a frame of many objects would
+    // otherwise map and fault in megabytes anew each time.
+    void reset();
   };
 
   Impl(gpu::Context& context, const std::string& pipelineCachePath);
@@ -168,9 +174,23 @@ struct Renderer::Impl {
   // The colour pass of the whole frame, or of a split view's part (the first one clears the
   // dividers too).
   void beginColorPass(VkCommandBuffer cmd, uint32_t part);
-  // With `level`, its triangles over the mesh's vertices instead of the mesh's own.
-  void draw(VkCommandBuffer cmd, const Draw& d, VkPipeline pipeline, const glm::dmat4& clip, VkPipeline& bound,
-            VkDescriptorSet& boundTexture, const CasterLevel* level = nullptr);
+  // What the command buffer has bound, so that a draw binds only what changes.
+  struct DrawState {
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkDescriptorSet texture = VK_NULL_HANDLE;
+    const GpuMesh* mesh = nullptr;
+    VkBuffer indices = VK_NULL_HANDLE;
+    uint32_t instances = 0;  // instance records written so far this frame
+  };
+  // Draws batch[0 .. count): one draw, or (count > 1) one instanced draw of them all. A draw with
+  // a caster level draws its triangles over the mesh's vertices instead of the mesh's own.
+  void draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t count, DrawState& state);
+  // Whether b can be another instance of a's draw (draw_batches.cpp).
+  static bool sameBatch(const PassDraw& a, const PassDraw& b);
+  // Reorders `draws` so that those that could share an instanced draw follow each other, each
+  // group where its first draw was (colour: the material counts; else only an alpha mask's).
+  static void groupDraws(std::vector<Draw>& draws, bool colour);
+  void reserveInstances(Slot& slot, size_t count);
   // Sizes the frame's shadow views to the image (scene/shadow_resolution.hpp), culls the casters
   // against each view and marks the views that see none in frame.shadow.perLight[i].w: those are
   // skipped (no clear, no draw).
@@ -203,6 +223,8 @@ struct Renderer::Impl {
   std::optional<gpu::OffscreenTarget> target;
   FrameStats stats;
   Frame frame;
+  ViewCulling culling;          // the frame's, its scratch kept
+  std::vector<PassDraw> passList;  // record()'s, kept likewise
 };
 
 }  // namespace motorka::render

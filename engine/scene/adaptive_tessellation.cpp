@@ -99,6 +99,9 @@ std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uin
 
 std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height) {
   std::vector<AdaptiveChoice> choices;
+  bool any = false;  // most scenes have no target: they pay one walk, not a draw list
+  for (auto& object : scene.objects) object->forEach([&any](Object& o) { any = any || o.targetError.has_value(); });
+  if (!any) return choices;
   for (const DrawItem& d : scene.collectDraws()) {
     auto* object = const_cast<Object*>(d.object);
     int reference = currentTessellation(*d.geometry);

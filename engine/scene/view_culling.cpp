@@ -10,15 +10,6 @@
 namespace motorka {
 namespace {
 
-// One per object, in the order the tree is walked (pre-order).
-struct SubtreeBounds {
-  Box own = Box::none();      // the object's own geometry, its space
-  Box box = Box::none();      // the subtree's, in the same space
-  bool unbounded = false;     // holds a skinned mesh: its joints put it anywhere, never culled
-  bool casters = false;       // holds a shadow caster
-  uint32_t draws = 0, size = 1;  // draws in the subtree, objects in it
-};
-
 Box ownBounds(const Object& o) {
   if (!o.wave) return o.geometry->bounds();
   const FlagShape& f = o.wave->shape;  // the vertex stage waves the (u, v) grid into this
@@ -98,15 +89,15 @@ class Walk {
 
 }  // namespace
 
-std::vector<DrawItem> collectVisibleDraws(const Scene& scene, ViewCulling& culling) {
+void collectVisibleDraws(const Scene& scene, ViewCulling& culling, std::vector<DrawItem>& draws) {
   if (scene.lights.size() > kMaxLights) throw std::invalid_argument("a scene has at most " + std::to_string(kMaxLights) + " lights");
-  std::vector<SubtreeBounds> bounds;
-  for (const auto& object : scene.objects) measure(*object, bounds);
-  std::vector<DrawItem> draws;
-  Walk walk(bounds, culling, draws);
+  culling.culled = culling.castOnly = 0;
+  culling.bounds.clear();
+  for (const auto& object : scene.objects) measure(*object, culling.bounds);
+  draws.clear();
+  Walk walk(culling.bounds, culling, draws);
   for (const auto& object : scene.objects) walk.visit(*object, RenderState{});
   scene.poseSkins(draws);
-  return draws;
 }
 
 }  // namespace motorka
