@@ -13,6 +13,8 @@ add_executable(motorka
   bench_engine_costs.cpp
   bench_reports.cpp
   bench_peer.cpp
+  bench_scaling.cpp
+  process_memory.cpp
   bench_merge.cpp
   bench_compare.cpp
   bench_plots.cpp

@@ -4,6 +4,7 @@
 #include "bench_engine_costs.hpp"
 #include "bench_merge.hpp"
 #include "bench_peer.hpp"
+#include "bench_scaling.hpp"
 #include "bench_reports.hpp"
 #include "bench_sweep.hpp"
 #include "context_options.hpp"
@@ -79,6 +80,10 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_option("--sizes", options.sizes, "Sweep these sizes WxH (default 640x480,1280x720; --quick 320x240)")
       ->delimiter(',')
       ->each([](const std::string& s) { parseSize(s); });
+  bench->add_flag("--scaling", options.scaling,
+                  "What the costs grow with: object count (1 to 100,000 at a fixed total of triangles), triangles in one mesh "
+                  "(10k to 10M) and a view of 1% of 10,000 objects; load, first frame, frame time and memory per point "
+                  "(scaling.json, scaling.md, plots)");
   bench->add_option("--mesh", options.mesh, "Peer workload: spin this OBJ at 36 degrees/s and print ms per frame");
   bench->add_option("--size", options.size, "Peer workload: size WxH")->capture_default_str();
   bench->add_option("--shading", options.shading, "Peer workload: gouraud or phong")
@@ -125,6 +130,10 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   if (!options.mesh.empty()) {
     if (!options.shard.empty()) throw std::invalid_argument("--shard splits the sweep, not the peer workload (--mesh)");
     return runPeer(global, options);
+  }
+  if (options.scaling) {
+    if (!options.shard.empty() || !options.scenes.empty()) throw std::invalid_argument("--scaling takes --out, --quick and --sizes (its first)");
+    return runScaling(global, options);
   }
   const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
   if (!(options.targetError > 0 && options.targetError < 100)) throw std::invalid_argument("--target-error must be in (0, 100)");

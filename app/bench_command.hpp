@@ -27,6 +27,7 @@ struct BenchOptions {
   std::vector<double> shadowDensities;            // more map rows at these densities
   bool noEngineCosts = false;  // skip engine_costs.json's measurements (about 20 s)
   // Peer workload.
+  bool scaling = false;  // the scaling sweeps (bench_scaling.hpp)
   std::string mesh;
   std::string size = "800x600";
   std::string shading = "phong";

@@ -1,6 +1,7 @@
 #include "demo_scenario.hpp"
 
 #include "gpu/unique.hpp"
+#include "process_memory.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -20,13 +21,6 @@ double cpuSeconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
-}
-
-long residentKiB() {
-  std::ifstream statm("/proc/self/statm");
-  long size = 0, resident = 0;
-  statm >> size >> resident;
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
 }  // namespace

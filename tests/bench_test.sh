@@ -132,4 +132,32 @@ grep -qE "ms per frame median" "$dir/peer" || fail "the peer workload does not p
 # the smooth normals keep one vertex per corner).
 grep -qE ", 6 triangles, 5 vertices," "$dir/peer" || fail "the peer workload does not print its triangle and vertex counts"
 cat "$dir/peer"
+
+# The scaling sweeps, quick: every point measured, the files written, and what they say is so:
+# the object sweep holds its triangles near the total, the view draws a few of the grid's objects,
+# and the scene of only those draws as many.
+"$motorka" bench --scaling --quick --out "$dir/scaling" >"$dir/scaling.out" 2>"$dir/scaling.err" \
+  || { cat "$dir/scaling.err"; fail "bench --scaling --quick failed"; }
+for f in scaling.json scaling.md scaling_objects.png scaling_objects_memory.png scaling_triangles.png scaling_triangles_memory.png; do
+  [ -s "$dir/scaling/$f" ] || fail "bench --scaling: $f is missing"
+done
+ls "$dir/scaling"/scaling_*.json >/dev/null 2>&1 && fail "bench --scaling left its scene files behind"
+python3 - "$dir/scaling/scaling.json" <<'PY' || fail "bench --scaling: the points are not what they should be"
+import json, sys
+points = json.load(open(sys.argv[1]))["points"]
+by = {}
+for p in points:
+    by.setdefault(p["sweep"], []).append(p)
+    assert p["load_ms"] > 0 and p["first_frame_ms"] > 0 and p["frame_ms"] > 0, p
+objects = [p for p in by["objects"] if not p["label"].startswith("merged")]
+assert [p["objects"] for p in objects] == [2, 11, 101, 1001], [p["objects"] for p in objects]
+assert all(15000 <= p["triangles"] <= 25000 for p in by["objects"]), [p["triangles"] for p in by["objects"]]
+merged = [p for p in by["objects"] if p["label"].startswith("merged")][0]
+assert merged["objects"] == 2 and merged["triangles"] == objects[-1]["triangles"], merged
+assert [p["triangles"] // 1000 for p in by["triangles"]] == [10, 100], by["triangles"]
+corner, only = by["view"]
+assert corner["objects"] == 1001 and 0 < corner["drawn"] < 100, corner
+assert only["objects"] == only["drawn"] == corner["drawn"] and only["triangles"] == corner["triangles"], (corner, only)
+PY
+grep -q "| view | corner_of_1000 |" "$dir/scaling/scaling.md" || fail "bench --scaling: no table"
 echo "bench: all checks passed"

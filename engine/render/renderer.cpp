@@ -110,10 +110,7 @@ void checkFinite(const Scene& scene, const std::vector<Light>& lights, const std
   }
 }
 
-// The camera's clip space from the world, camera-relative in double: P * Vrot * T(-eye).
-glm::dmat4 cameraClipFromWorld(const Camera& camera) {
-  return glm::dmat4(camera.projection()) * glm::dmat4(camera.viewRotation()) * towardEye(glm::dvec3(camera.eye));
-}
+glm::dmat4 cameraClipFromWorld(const Camera& camera) { return camera.clipFromWorld(); }
 
 // The flag's wave moves its vertices in the vertex stage: its box is the wave's, not the mesh's.
 Box drawBounds(const DrawItem& item, const GpuMesh& mesh) {
@@ -291,6 +288,7 @@ void Renderer::Impl::prepare(const Scene& scene, uint32_t width, uint32_t height
   }
   checkFinite(scene, lights, frame.items);
   setUpFrame(scene, width, height, options, slotIndex, plan.planar.has_value(), uint32_t(lights.size()));
+  frame.shadowed = !plan.views.empty() || plan.planar.has_value();  // else no pass draws casters
   collectFrameDraws(scene, lights);
   if (plan.planar) frame.planarClip = cameraClipFromWorld(scene.camera) * glm::dmat4(*plan.planar);
   orderLights(plan, lights);
@@ -350,7 +348,7 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
     Draw d{i, &gpuMesh, textureSet(item.texture, item.material.emissionMap), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
            materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
     if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
-    if (item.castsShadow) frame.casters.push_back(d);
+    if (item.castsShadow && frame.shadowed) frame.casters.push_back(d);
   }
   if (frame.instancing) {
     groupDraws(frame.opaque, true);

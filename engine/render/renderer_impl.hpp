@@ -79,6 +79,7 @@ struct Renderer::Impl {
     uint32_t coneLights = 0, directionalLights = 0; // bit i: light i has the angle test / is directional
     glm::dmat4 planarClip{1.0};                     // world to clip through the planar shadow
     bool planar = false, depthGreater = true, cullBackFaces = true, count = false, timed = false, instancing = true;
+    bool shadowed = false;  // a shadow view or the planar shadow: the casters are drawn
     uint32_t lights = 0;  // how many the frame has (a specialization constant of its pipelines)
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t width = 0, height = 0;

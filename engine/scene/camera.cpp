@@ -1,5 +1,7 @@
 #include "scene/camera.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <stdexcept>
@@ -62,6 +64,10 @@ glm::mat4 perspectiveVulkan(float fov, float aspect, float n, float f, DepthMode
     P[3][2] = infinite ? -n : n * f / (n - f);
   }
   return P;
+}
+
+glm::dmat4 Camera::clipFromWorld() const {
+  return glm::dmat4(projection()) * glm::dmat4(viewRotation()) * glm::translate(glm::dmat4(1.0), -glm::dvec3(eye));
 }
 
 }  // namespace motorka

@@ -24,6 +24,9 @@ struct Camera {
   glm::mat4 view() const;
   // The view's rotation alone (the eye at the origin), for camera-relative rendering.
   glm::mat4 viewRotation() const;
+  // The clip space from the world, camera-relative in double: P * Vrot * T(-eye) (what the
+  // renderer composes each object's clip matrix from, and what culling tests against).
+  glm::dmat4 clipFromWorld() const;
   glm::dmat4 viewDouble() const;
   glm::mat4 projection() const;
   // The depth test that goes with `depth`: GREATER_OR_EQUAL for reversed, LESS_OR_EQUAL for standard.

@@ -18,9 +18,15 @@ glm::dmat4 rotation(const glm::vec3& axis, float angle) {
 }  // namespace
 
 glm::dmat4 Transform::matrix() const {
-  const glm::dmat4 I(1.0);
-  return glm::translate(I, translation + pivot) * rotation(axis, angle) * glm::scale(I, glm::dvec3(scale)) *
-         glm::translate(I, -pivot);
+  // T(translation + pivot) * R * S * T(-pivot), written out: every product with the identity's
+  // zeros and ones is exact, so this is that product to the bit, at a tenth of its arithmetic
+  // (it runs for every object of every frame).
+  const glm::dmat4 R = rotation(axis, angle);
+  glm::dmat4 M(1.0);
+  for (int c = 0; c < 3; ++c) M[c] = R[c] * double(scale[c]);
+  const glm::dvec4 moved(translation + pivot, 1.0);
+  M[3] = M[0] * -pivot.x + M[1] * -pivot.y + M[2] * -pivot.z + moved;
+  return M;
 }
 
 glm::dmat4 Transform::inverse() const {

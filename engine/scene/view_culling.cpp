@@ -49,13 +49,13 @@ class Walk {
   void visit(const Object& o, RenderState state) {
     const SubtreeBounds& s = bounds_[next_];
     state.M = state.M * o.transform.matrix();
-    state.Minv = o.transform.inverse() * state.Minv;
     if (!s.unbounded && outsideView(culling_.cameraClip * state.M, s.box) && !(s.casters && casts(state.M, s.box))) {
       culling_.culled += s.draws;
       next_ += s.size;
       return;
     }
     ++next_;
+    state.Minv = o.transform.inverse() * state.Minv;  // only for what is drawn
     state.material = o.material;
     state.texture = o.texture;
     if (o.geometry && o.visible) {

@@ -183,7 +183,18 @@ std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
 }
 
 std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
-  auto object = std::make_unique<AnimatedObject>();
+  // Only what moves carries tracks: a still object is a plain Object, a third of the size.
+  const TransformDesc& t = o.transform;
+  const bool waves = o.geometry && o.geometry->surface == SurfaceKind::Flag && o.geometry->phase.animated();
+  AnimatedObject* animated = nullptr;
+  std::unique_ptr<Object> object;
+  if (waves || t.scale.animated() || t.angle.animated() || t.translation.animated()) {
+    auto moving = std::make_unique<AnimatedObject>();
+    animated = moving.get();
+    object = std::move(moving);
+  } else {
+    object = std::make_unique<Object>();
+  }
   object->name = o.name;
   object->material = std::holds_alternative<Material>(o.material) ? std::get<Material>(o.material)
                                                                   : d_.materials.at(std::get<std::string>(o.material));
@@ -200,18 +211,17 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
       const GeometryDesc& g = *o.geometry;
       Track<double> phase = angleTrack(g.phase);
       object->wave = FlagWave{FlagShape{g.width, g.height, g.amplitude, g.waveNumber}, phase.at(0.0)};
-      if (phase.animated()) object->wavePhase = phase;
+      if (phase.animated()) animated->wavePhase = phase;
     }
   }
-  const TransformDesc& t = o.transform;
   object->transform.axis = glm::vec3(t.axis);
   object->transform.pivot = t.pivot;
   object->transform.scale = glm::vec3(t.scale.at(0.0));
   object->transform.angle = float(angleTrack(t.angle).at(0.0));
   object->transform.translation = t.translation.at(0.0);
-  if (t.scale.animated()) object->tracks.scale = phaseInRadians(t.scale);
-  if (t.angle.animated()) object->tracks.angle = angleTrack(t.angle);
-  if (t.translation.animated()) object->tracks.translation = phaseInRadians(t.translation);
+  if (t.scale.animated()) animated->tracks.scale = phaseInRadians(t.scale);
+  if (t.angle.animated()) animated->tracks.angle = angleTrack(t.angle);
+  if (t.translation.animated()) animated->tracks.translation = phaseInRadians(t.translation);
   if (!o.name.empty()) byName_[o.name] = object.get();
   for (const ObjectDesc& child : o.children) object->add(this->object(child));
   if (!o.gltf.empty()) {
