@@ -254,9 +254,9 @@ void plotSweep(const std::filesystem::path& dir, const std::vector<Point>& point
     memory[0].points.emplace_back(x, std::max(p.memoryMb, 0.01));
   }
   writePng((dir / ("scaling_" + sweep + ".png")).string(),
-           bench::plotImage(times, {"Time against " + xLabel, xLabel, "milliseconds", true, true, 960, 600}));
+           bench::plotImage(times, {"Time against " + xLabel, xLabel, "milliseconds", true, true, 960, 600, false}));
   writePng((dir / ("scaling_" + sweep + "_memory.png")).string(),
-           bench::plotImage(memory, {"Resident memory against " + xLabel, xLabel, "MB held", true, true, 960, 600}));
+           bench::plotImage(memory, {"Resident memory against " + xLabel, xLabel, "MB held", true, true, 960, 600, false}));
 }
 
 std::string table(const std::vector<Point>& points) {

@@ -86,11 +86,11 @@ void drawAxes(cairo_t* cr, const PlotLayout& l, const PlotSpec& spec) {
   showText(cr, spec.yLabel + (spec.logY ? " (log)" : ""), 14, (l.top + l.bottom) / 2, 13, 0.5, 0.0, true);
 }
 
-void drawSeries(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& series) {
+void drawSeries(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& series, bool withFront) {
   // The Pareto front over every point: no configuration is both faster and more accurate.
   std::vector<std::pair<double, double>> all;
   for (const PlotLayout::Point& p : l.points) all.push_back(series[p.series].points[p.index]);
-  const auto front = paretoFront(all);
+  const auto front = withFront ? paretoFront(all) : std::vector<std::pair<double, double>>{};
   if (front.size() > 1) {
     cairo_set_source_rgba(cr, 0.1, 0.1, 0.1, 0.6);
     cairo_set_line_width(cr, 1.5);
@@ -123,14 +123,14 @@ void drawSeries(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& ser
 }
 
 // The legend's box: a row per series and one for the front, wide enough for the longest name.
-std::pair<double, double> legendSize(const std::vector<Series>& series) {
-  size_t longest = std::string("Pareto front").size();
+std::pair<double, double> legendSize(const std::vector<Series>& series, bool withFront) {
+  size_t longest = withFront ? std::string("Pareto front").size() : 0;
   for (const Series& s : series) longest = std::max(longest, s.name.size());
-  return {44 + 7.5 * double(longest), 12 + 20.0 * double(series.size() + 1)};
+  return {44 + 7.5 * double(longest), 12 + 20.0 * double(series.size() + (withFront ? 1 : 0))};
 }
 
-void drawLegend(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& series) {
-  const auto [w, h] = legendSize(series);
+void drawLegend(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& series, bool withFront) {
+  const auto [w, h] = legendSize(series, withFront);
   const bool rightSide = l.legend == PlotLayout::Corner::TopRight || l.legend == PlotLayout::Corner::BottomRight;
   const bool topSide = l.legend == PlotLayout::Corner::TopLeft || l.legend == PlotLayout::Corner::TopRight;
   const double x = rightSide ? l.right - w - 10 : l.left + 10, y = topSide ? l.top + 10 : l.bottom - h - 10;
@@ -140,7 +140,7 @@ void drawLegend(cairo_t* cr, const PlotLayout& l, const std::vector<Series>& ser
   cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
-  for (size_t s = 0; s <= series.size(); ++s) {
+  for (size_t s = 0; s < series.size() + (withFront ? 1 : 0); ++s) {
     const double row = y + 16 + 20.0 * double(s);
     if (s < series.size()) {
       setColour(cr, series[s].colour);
@@ -165,9 +165,9 @@ void draw(cairo_t* cr, const std::vector<Series>& series, const PlotSpec& spec) 
   cairo_save(cr);
   cairo_rectangle(cr, l.left, l.top, l.right - l.left, l.bottom - l.top);
   cairo_clip(cr);
-  drawSeries(cr, l, series);
+  drawSeries(cr, l, series, spec.paretoFront);
   cairo_restore(cr);
-  drawLegend(cr, l, series);
+  drawLegend(cr, l, series, spec.paretoFront);
 }
 
 void check(cairo_status_t status, const char* what) {
@@ -263,7 +263,7 @@ PlotLayout layoutPlot(const std::vector<Series>& series, const PlotSpec& spec) {
     }
   }
   // The legend in the corner with the fewest points under it (or near it).
-  const auto [legendW, legendH] = legendSize(series);
+  const auto [legendW, legendH] = legendSize(series, spec.paretoFront);
   const double w = legendW + 20, h = legendH + 20;
   size_t fewest = SIZE_MAX;
   for (PlotLayout::Corner c : {PlotLayout::Corner::TopRight, PlotLayout::Corner::TopLeft, PlotLayout::Corner::BottomRight,

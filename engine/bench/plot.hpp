@@ -23,6 +23,7 @@ struct PlotSpec {
   std::string title, xLabel, yLabel;
   bool logX = true, logY = true;
   uint32_t width = 960, height = 600;
+  bool paretoFront = true;  // the dashed front over every point (for a trade plot; not for costs against work)
 };
 
 // The points no other point beats in both x and y (smaller is better in both), sorted by x.

@@ -123,16 +123,17 @@ class Converter {
   std::vector<bool> visited_;
   std::vector<Object*> nodeObjects_;                   // by node index, once built
   std::vector<std::pair<Object*, int>> skinnedParts_;  // a part and its node's skin
-  std::map<std::pair<int, size_t>, std::shared_ptr<const Geometry>> geometries_;
+  GltfGeometries geometries_;  // without options_.geometries
 };
 
 std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, const GltfSurface& surface) {
+  GltfGeometries& made = options_.geometries ? *options_.geometries : geometries_;
   auto key = std::make_pair(mesh, index);
-  if (auto it = geometries_.find(key); it != geometries_.end()) return it->second;
+  if (auto it = made.find(key); it != made.end()) return it->second;
   const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(index);
-  auto made = PolygonMesh::fromTriangles(primitives_.read(mesh, index, surface), surface.closed, name_ + " " + what);
-  geometries_[key] = made;
-  return made;
+  auto geometry = PolygonMesh::fromTriangles(primitives_.read(mesh, index, surface), surface.closed, name_ + " " + what);
+  made[key] = geometry;
+  return geometry;
 }
 
 void Converter::primitives(int mesh, Object& object, int skin) {

@@ -17,6 +17,7 @@
 #include "scene_file/one_line.hpp"
 
 #include <cctype>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -54,9 +55,14 @@ inline bool isGltfPath(const std::string& path) {
   return ends(".gltf") || ends(".glb");
 }
 
+// A file's meshes by (mesh, primitive), kept by whoever loads the file more than once (a scene
+// file that includes it from many objects), so that each is read and uploaded once.
+using GltfGeometries = std::map<std::pair<int, size_t>, std::shared_ptr<const Geometry>>;
+
 struct GltfReadOptions {
   bool externalFiles = true;  // false: buffers and images must be embedded (the fuzz target)
   std::string animation;      // which animation plays: empty for the first, an index or a name
+  GltfGeometries* geometries = nullptr;  // set: the meshes already read from this file, and where new ones go
 };
 
 // Throws GltfError.

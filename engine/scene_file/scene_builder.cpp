@@ -47,6 +47,13 @@ struct GeometryHash {
   }
 };
 
+// One name for a file however a scene file spells its path (dir/../a.gltf, ./a.gltf).
+std::string canonical(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
+
 struct TextureHash {
   size_t operator()(const TextureDesc& t) const {
     size_t h = std::hash<std::string>{}(t.image);
@@ -76,6 +83,11 @@ class Builder {
   std::unique_ptr<Object> object(const ObjectDesc& o);
   bool meshWithItsMaterials(const ObjectDesc& o, Object& object);
   std::shared_ptr<const Geometry> geometry(const GeometryDesc& g);
+  // What geometries_ finds a description by: a mesh's file by its canonical path.
+  GeometryDesc keyOf(GeometryDesc g) const {
+    if (g.surface == SurfaceKind::Mesh) g.mesh = canonical((base_ / g.mesh).string());
+    return g;
+  }
   std::shared_ptr<const Texture> texture(const TextureDesc& t);
   Light light(const LightDesc& l);
 
@@ -87,6 +99,7 @@ class Builder {
   std::unordered_map<GeometryDesc, std::shared_ptr<const Geometry>, GeometryHash> geometries_;
   std::unordered_map<TextureDesc, std::shared_ptr<const Texture>, TextureHash> textures_;
   std::map<std::string, const Object*> byName_;
+  std::map<std::string, GltfGeometries> gltfGeometries_;  // by file: one included many times is read once
   // The lights that included glTF files bring (mounted on their nodes), after the file's own.
   struct IncludedLight {
     Light light;
@@ -101,7 +114,8 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
   const int n = first, m = second;  // plain names: lambdas below capture them
   g.n = n;
   g.m = m;
-  if (auto it = geometries_.find(g); it != geometries_.end()) return it->second;
+  const GeometryDesc key = keyOf(g);
+  if (auto it = geometries_.find(key); it != geometries_.end()) return it->second;
   std::shared_ptr<const Geometry> made;
   auto surface = [&](std::shared_ptr<const ParamSurface> s, bool closed) {
     return std::make_shared<SurfaceGeometry>(std::move(s), n, m, g.closed.value_or(closed));
@@ -130,7 +144,7 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
       }
       break;
   }
-  geometries_.emplace(g, made);
+  geometries_.emplace(key, made);
   return made;
 }
 
@@ -142,6 +156,7 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
   if (g.surface != SurfaceKind::Mesh || o.materialGiven || o.texture) return false;
   GeometryDesc key = g;
   std::tie(key.n, key.m) = defaultTessellation(g.surface, g.n, g.m, n_);
+  key = keyOf(key);
   if (geometries_.count(key)) return false;
   const std::string path = (base_ / g.mesh).string();
   try {
@@ -227,7 +242,8 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
   if (!o.gltf.empty()) {
     GltfContent content;
     try {
-      content = loadGltf((base_ / o.gltf).string(), {true, animation_});
+      const std::string path = (base_ / o.gltf).string();
+      content = loadGltf(path, {true, animation_, &gltfGeometries_[canonical(path)]});
     } catch (const GltfError& e) {
       failAt(o.gltfAt, e.what());
     }

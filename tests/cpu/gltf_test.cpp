@@ -318,6 +318,26 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
   expectError([&] { scenefile::loadGltf((dir_ / "absent.gltf").string()); }, "absent.gltf", "cannot read");
 }
 
+// Shared geometry: a glTF included by many objects, an OBJ named by many and a glTF mesh used by
+// many nodes are each one geometry (read once, uploaded once), whatever the path's spelling.
+TEST_F(Gltf, MeshesUsedManyTimesAreOneGeometry) {
+  GltfBuilder b;
+  const int mesh = b.add("meshes", {{"primitives", {test::cubePrimitive(b)}}});
+  b.scene({b.add("nodes", {{"mesh", mesh}}), b.add("nodes", {{"mesh", mesh}, {"translation", {3, 0, 0}}})});
+  write("twice.glb", b.glb());
+  write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string file = write("many.json", R"({"objects": [
+    {"gltf": "twice.glb"}, {"gltf": "./twice.glb", "transform": {"translation": [0, 5, 0]}},
+    {"geometry": {"surface": "mesh", "path": "tri.obj"}, "material": {"kd": 0.5}},
+    {"geometry": {"surface": "mesh", "path": "./tri.obj"}, "material": {"kd": 0.7}}]})");
+  Scene scene = scenefile::loadSceneFile(file);
+  const auto draws = scene.collectDraws();
+  ASSERT_EQ(draws.size(), 6u);  // two nodes in each of two includes, two triangles
+  for (size_t i = 1; i < 4; ++i) EXPECT_EQ(draws[i].geometry.get(), draws[0].geometry.get()) << i;
+  EXPECT_EQ(draws[5].geometry.get(), draws[4].geometry.get());
+  EXPECT_NE(draws[4].geometry.get(), draws[0].geometry.get());
+}
+
 TEST_F(Gltf, ASceneFileIncludesAGltfSubtree) {
   GltfBuilder b;
   b.json["extensionsUsed"] = {"KHR_lights_punctual"};
