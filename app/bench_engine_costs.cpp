@@ -1,5 +1,7 @@
 #include "bench_engine_costs.hpp"
 
+#include "process_memory.hpp"
+
 #include "gpu/context.hpp"
 #include "image/flip.hpp"
 #include "image/png_queue.hpp"
@@ -35,6 +37,7 @@ CaptureCost measureCapture(gpu::Context& ctx, const std::filesystem::path& dir, 
     }
     return frames / std::chrono::duration<double>(Clock::now() - t0).count();
   };
+  keepFramesInHeap();  // as `render --frames` does
   std::filesystem::create_directories(dir / "capture");
   auto path = [&](int f) { return (dir / "capture" / ("frame_" + std::to_string(f) + ".png")).string(); };
   std::vector<double> renderOnlyFps, captureFps, inlineFps, shares;

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   // default 128 KiB trim threshold each free hands those pages back to the kernel (madvise) and the
   // next frame faults them in again: a third of a small frame went to page faults (the peer
   // workload's 14k-triangle cat: 16 ms per frame, 5.7 ms with the pages kept). Up to 256 MiB of
-  // free heap is kept instead.
+  // free heap is kept instead (a sequence keeps its frames there too: keepFramesInHeap).
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // A stopped run removes its temporary files; a closed pipe is an error to report, not a silent death.
   motorka::installOutputCleanup();

@@ -13,6 +13,8 @@ long residentKiB() {
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
+void keepFramesInHeap() { mallopt(M_MMAP_THRESHOLD, 32 << 20); }
+
 long trimmedResidentKiB() {
   malloc_trim(0);
   return residentKiB();

@@ -6,6 +6,7 @@
 #include "reference/reference_renderer.hpp"
 
 #include "context_options.hpp"
+#include "process_memory.hpp"
 #include "gpu/context.hpp"
 #include "image/output_file.hpp"
 #include "image/png_queue.hpp"
@@ -197,6 +198,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   shadowOptions.shadowDensity = options.shadowDensity;
   shadowOptions.shadowMapSize = uint32_t(options.shadowMapSize);
   shadowOptions.coarseCasters = !options.fullCasters;
+  if (sequence) keepFramesInHeap();
   PngQueue files;  // encodes frame k while frame k + 1 renders
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are

@@ -88,14 +88,17 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
                    DEPENDS ${PROJECT_SOURCE_DIR}/cmake/magma_table.py ${MOTORKA_MATPLOTLIB_COLORMAPS}
                    COMMENT "Reading the magma colour map from python3-matplotlib")
 add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp
-            image/compare.cpp image/flip.cpp image/error_map.cpp image/png_queue.cpp ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp)
+            image/compare.cpp image/flip.cpp image/error_map.cpp image/png_encode.cpp image/png_queue.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp)
 target_include_directories(motorka_image PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 # Textures are decoded by libpng and libjpeg-turbo (image_decode.cpp), prebuilt Debian libraries
 # that the fuzz build cannot instrument: fuzz_texture sees motorka's side of them.
-target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG ${MOTORKA_WARNINGS})
+# PNG files are written with libdeflate (png_encode.cpp, libdeflate-dev).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(motorka_image PUBLIC Threads::Threads PRIVATE PNG::PNG JPEG::JPEG PkgConfig::LIBDEFLATE ${MOTORKA_WARNINGS})
 
 add_library(motorka_gpu STATIC
   gpu/error.cpp

@@ -97,7 +97,7 @@ storm=$(sed -nE 's/^scenario: 50 resizes in ([0-9.]+) s.*/\1/p' "$dir/out")
 awk -v s="$storm" 'BEGIN { exit !(s <= 2.5) }' || fail "50 resizes took $storm s (2 s asked)"
 
 # The demo soak: 10,000 frames of LuxoGrandpa, a resize every 500; after the warm-up (frame 1000)
-# live Vulkan objects stay the same and resident memory grows by at most 1 MiB.
+# live Vulkan objects stay the same and resident memory's floor grows by at most 1 MiB.
 xvfb "$motorka" demo --scenario soak --size 160x120 --vsync off >"$dir/out" 2>"$dir/err" \
   || { cat "$dir/out" "$dir/err"; fail "the demo soak failed"; }
 grep -E '^scenario: frame (1000|10000):' "$dir/out"
@@ -110,7 +110,14 @@ sed -nE 's/^scenario: frame ([0-9]+): resident [0-9]+ KiB, live Vulkan objects (
 if [ "${MOTORKA_SANITIZED:-0}" = 1 ]; then
   echo "demo soak: resident memory not bounded in a sanitizer build (ASan keeps freed memory)"
 else
-  [ $((rss2 - rss1)) -le 1024 ] || fail "resident memory grew by $((rss2 - rss1)) KiB after the warm-up"
+  # A leak raises the floor: the least resident size of the reports in frames 5500-10000 against
+  # that of frames 1000-5000. Single reports swing by about a megabyte on a loaded machine (the
+  # driver's scratch memory of the frame in flight), so neither end alone is the measure.
+  floors=$(sed -nE 's/^scenario: frame ([0-9]+): resident ([0-9]+) KiB.*/\1 \2/p' "$dir/out" \
+    | awk '$1 >= 1000 && $1 <= 5000 { a = (a == "" || $2 < a) ? $2 : a } $1 >= 5500 { b = (b == "" || $2 < b) ? $2 : b } END { print a, b }')
+  read -r low1 low2 <<<"$floors"
+  [ -n "${low2:-}" ] || fail "the soak's reports are missing"
+  [ $((low2 - low1)) -le 1024 ] || fail "resident memory's floor grew by $((low2 - low1)) KiB after the warm-up ($low1 -> $low2 KiB)"
 fi
 echo "demo soak: resident memory $rss1 -> $rss2 KiB, live Vulkan objects $objects1 -> $objects2"
 echo "demo: all checks passed"

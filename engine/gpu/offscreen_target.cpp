@@ -55,9 +55,13 @@ void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
 
 Image8 OffscreenTarget::read(const Context& ctx) const {
   invalidate(ctx, readback_);
-  Image8 image(color_.extent.width, color_.extent.height);
-  // R8G8B8A8 in memory is the PNG's byte order: no swizzle.
-  std::memcpy(image.rgba.data(), readback_.mapped, image.rgba.size());
+  // R8G8B8A8 in memory is the PNG's byte order: no swizzle. Copied straight into a new vector,
+  // not into a zeroed one: clearing megabytes per frame first cost capture as much as the copy.
+  Image8 image;
+  image.width = color_.extent.width;
+  image.height = color_.extent.height;
+  const auto* bytes = static_cast<const uint8_t*>(readback_.mapped);
+  image.rgba.assign(bytes, bytes + size_t(image.width) * image.height * 4);
   return image;
 }
 

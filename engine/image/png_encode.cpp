@@ -1,0 +1,71 @@
+#include "image/png_encode.hpp"
+
+#include <libdeflate.h>
+#include <memory>
+#include <new>
+
+namespace motorka {
+namespace {
+
+void put32(std::vector<uint8_t>& out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(uint8_t(v >> shift));
+}
+
+// A chunk: its length, its type and data, and the CRC-32 of those two.
+void chunk(std::vector<uint8_t>& out, const char type[4], const uint8_t* data, size_t size) {
+  put32(out, uint32_t(size));
+  const size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + size);
+  put32(out, uint32_t(libdeflate_crc32(0, out.data() + start, size + 4)));
+}
+
+// The rows, each after its filter byte 1 (Sub: every byte less the byte one pixel to its left),
+// from RGBA pixels, keeping `Channels` of each (3: the alpha left out).
+template <size_t Channels>
+std::vector<uint8_t> subFiltered(const Image8& image) {
+  const size_t row = size_t(image.width) * Channels + 1;
+  std::vector<uint8_t> out(row * image.height);
+  for (uint32_t y = 0; y < image.height; ++y) {
+    const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
+    uint8_t* o = out.data() + y * row;
+    *o++ = 1;
+    for (size_t c = 0; c < Channels; ++c) o[c] = in[c];
+    for (uint32_t x = 1; x < image.width; ++x) {
+      for (size_t c = 0; c < Channels; ++c) o[x * Channels + c] = uint8_t(in[x * 4 + c] - in[x * 4 + c - 4]);
+    }
+  }
+  return out;
+}
+
+struct FreeCompressor {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+}  // namespace
+
+std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
+  // One compressor per thread (the PNG queue's worker and the main thread), made once: it holds
+  // a few hundred kilobytes of tables.
+  thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(2));
+  if (!compressor) throw std::bad_alloc();
+  const std::vector<uint8_t> raw = opaque ? subFiltered<3>(image) : subFiltered<4>(image);
+  std::vector<uint8_t> packed(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+  packed.resize(libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), packed.data(), packed.size()));
+  if (packed.empty()) throw std::bad_alloc();  // the bound holds every input: only memory can fail
+
+  std::vector<uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  file.reserve(packed.size() + 64);
+  std::vector<uint8_t> header;
+  put32(header, image.width);
+  put32(header, image.height);
+  // 8 bits a channel, RGB (2) or RGBA (6), deflate, the five filter types, no interlace.
+  const uint8_t format[5] = {8, uint8_t(opaque ? 2 : 6), 0, 0, 0};
+  header.insert(header.end(), format, format + 5);
+  chunk(file, "IHDR", header.data(), header.size());
+  chunk(file, "IDAT", packed.data(), packed.size());
+  chunk(file, "IEND", nullptr, 0);
+  return file;
+}
+
+}  // namespace motorka
