@@ -1,8 +1,10 @@
-// The course's checkerboard texture.
+// The course's checkerboard texture, images read and written.
+#include "image/png_encode.hpp"
 #include "scene/texture.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <random>
 #include <sstream>
 
 namespace motorka {
@@ -96,6 +98,36 @@ TEST(ReadImage, ReadsNoMoreThanItsLimitFromADevice) {
     FAIL() << "accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("larger than 256 MiB"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace motorka
+
+namespace motorka {
+namespace {
+
+// The PNG writer (image/png_encode.hpp) round-trips through libpng's reader, pixel for pixel:
+// opaque images as RGB, images with any alpha below 255 as RGBA, every width's last pixel and
+// row (1x1 included), noise that does not compress and flat runs that do.
+TEST(PngEncode, ReadsBackAsWritten) {
+  std::mt19937 random(7);
+  for (auto [w, h] : {std::pair{1u, 1u}, {3u, 2u}, {17u, 9u}, {640u, 5u}}) {
+    for (bool withAlpha : {false, true}) {
+      Image8 image(w, h);
+      for (uint32_t y = 0; y < h; ++y) {
+        for (uint32_t x = 0; x < w; ++x) {
+          const auto noise = uint8_t(random());
+          image.set(x, y, {x < w / 2 ? uint8_t(40) : noise, uint8_t(x * 7), uint8_t(y * 13), withAlpha ? uint8_t(255 - x % 200) : uint8_t(255)});
+        }
+      }
+      const std::vector<uint8_t> file = encodePng(image, !withAlpha);
+      EXPECT_EQ(file[25], withAlpha ? 6 : 2) << "colour type";
+      const Image8 back = decodeImage(std::string(file.begin(), file.end()), "round.png");
+      ASSERT_EQ(back.width, w);
+      ASSERT_EQ(back.height, h);
+      EXPECT_EQ(back.rgba, image.rgba) << w << "x" << h << (withAlpha ? " RGBA" : " RGB");
+    }
   }
 }
 
