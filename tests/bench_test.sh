@@ -101,9 +101,9 @@ grep -q "share the name 'orrery'" "$dir/bad.err" || fail "two scenes of one name
 # (paired in plan order, no configuration being in both) every row is slower, and
 # --fail-if-slower then fails; a configuration in one run only is listed, not compared.
 common=(--scenes sphere --modes phong --sizes 160x120 --no-adaptive --no-engine-costs --frames 30 --rounds 1 --warm-up 2)
-"$motorka" bench "${common[@]}" --tessellations 16,256 --out "$dir/base" >/dev/null 2>&1 || fail "the base run"
-"$motorka" bench "${common[@]}" --tessellations 32,512 --out "$dir/double" >/dev/null 2>&1 || fail "the doubled run"
-"$motorka" bench "${common[@]}" --tessellations 16 --out "$dir/one" >/dev/null 2>&1 || fail "the one-row run"
+"$motorka" bench "${common[@]}" --tessellations 64,256 --out "$dir/base" >/dev/null 2>&1 || fail "the base run"
+"$motorka" bench "${common[@]}" --tessellations 128,512 --out "$dir/double" >/dev/null 2>&1 || fail "the doubled run"
+"$motorka" bench "${common[@]}" --tessellations 64 --out "$dir/one" >/dev/null 2>&1 || fail "the one-row run"
 "$motorka" bench --compare "$dir/base" "$dir/base" --out "$dir/self" --fail-if-slower 0 >"$dir/self.out" ||
   { cat "$dir/self.out"; fail "a run against itself failed --fail-if-slower 0"; }
 grep -q "compared 2 configurations: 0 faster, 0 slower, 2 within the noise" "$dir/self.out" || { cat "$dir/self.out"; fail "self comparison"; }
