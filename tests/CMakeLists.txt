@@ -97,6 +97,11 @@ add_test(NAME spirv_val_all_modules
 
 # docs/scene.schema.json agrees with the loader on scenes/, docs/scenes.md and bad files.
 find_program(PYTHON3 python3 REQUIRED)
+add_subdirectory(support/fault_layer)
+# The fault layer fails the call it is asked to and no other (a tiny program, counted by hand).
+add_test(NAME fault_layer COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer_test.py $<TARGET_FILE:fault_probe>
+                                  ${MOTORKA_FAULT_LAYER_DIR})
+set_tests_properties(fault_layer PROPERTIES LABELS gpu TIMEOUT 300)
 # The browser and scipy tests need Debian's python3-selenium and python3-scipy. A python3 ahead of
 # Debian's on the PATH (a virtual environment, pyenv) may lack them; then Debian's is used, and
 # without either the tests say what is missing.
