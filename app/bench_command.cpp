@@ -8,6 +8,7 @@
 #include "bench_reports.hpp"
 #include "bench_sweep.hpp"
 #include "context_options.hpp"
+#include "progress_line.hpp"
 #include "gpu/context.hpp"
 
 #include <algorithm>
@@ -185,7 +186,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   EngineCosts costs;
   if (shard.index == 1 && !options.noEngineCosts) costs = measureEngineCosts(ctx, dir, options.quick, rows);
   else costs.measured = false;
-  std::fprintf(stderr, "\n");
+  endProgressLine();
   const auto reportStart = std::chrono::steady_clock::now();
   writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads, global.commandLine}, costs);
   if (global.verbose) {

@@ -1,6 +1,7 @@
 #include "bench_sweep.hpp"
 
 #include "image/png_queue.hpp"
+#include "progress_line.hpp"
 
 #include "image/error_map.hpp"
 
@@ -38,6 +39,7 @@ void progress(size_t done, size_t total, const std::string& what, double elapsed
                std::string(size_t(width - filled), '.').c_str(), done, total, what.c_str(), duration(elapsed).c_str(),
                done > 0 ? duration(eta).c_str() : "?");
   std::fflush(stderr);
+  progressLineOpened();
 }
 
 template <typename T>

@@ -2,12 +2,15 @@
 #include "bench_command.hpp"
 #include "demo_command.hpp"
 #include "options.hpp"
+#include "progress_line.hpp"
 #include "render_command.hpp"
 #include "image/output_file.hpp"
+#include "gpu/error.hpp"
 #include "scene_file/scene_file_error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <malloc.h>
@@ -82,9 +85,23 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("demo")) return runDemo(global, demo);
     if (app.got_subcommand("bench")) return runBench(global, bench);
   } catch (const motorka::scenefile::SceneFileError& e) {
+    endProgressLine();
     std::fprintf(stderr, "%s\n", e.what());  // FILE:LINE:COLUMN: PATH: what is wrong, as compilers write it
     return 1;
+  } catch (const motorka::gpu::VulkanError& e) {
+    endProgressLine();
+    std::fprintf(stderr, "motorka: error: %s\n", e.what());
+    // For the fault-injection sweeps (tests/fault_sweep_test.py): where in motorka the call failed,
+    // so that they can check that no two failure sites print the same line.
+    if (const char* siteFile = std::getenv("MOTORKA_ERROR_SITE_FILE"); siteFile && *siteFile) {
+      if (std::FILE* f = std::fopen(siteFile, "w")) {
+        std::fprintf(f, "%s\n", e.site().c_str());
+        std::fclose(f);
+      }
+    }
+    return 1;
   } catch (const std::exception& e) {
+    endProgressLine();
     std::fprintf(stderr, "motorka: error: %s\n", e.what());
     return 1;
   }

@@ -7,7 +7,9 @@
 
 #include "context_options.hpp"
 #include "process_memory.hpp"
+#include "progress_line.hpp"
 #include "gpu/context.hpp"
+#include "gpu/error.hpp"
 #include "image/output_file.hpp"
 #include "image/png_queue.hpp"
 #include "render/renderer.hpp"
@@ -213,7 +215,14 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
     applyTargetErrors(scene, size.height);
-    Image8 image = renderer.render(scene, size.width, size.height, shadowOptions);
+    Image8 image;
+    try {
+      image = renderer.render(scene, size.width, size.height, shadowOptions);
+    } catch (const gpu::VulkanError& e) {
+      if (!sequence) throw;
+      // The frames before this one are written (the queue finishes them as it goes); say which was lost.
+      throw gpu::VulkanError(e.result(), "frame " + std::to_string(frame) + " of " + options.frames + ": " + e.what(), e.site());
+    }
     if (global.verbose) printFrameStats(frame, renderer.lastFrame());
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
     if (!options.errorMap.empty()) writeErrorMap(truth, image, options.errorMap, global.verbose, report);
@@ -233,12 +242,13 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     } else {
       std::fprintf(stderr, "\rmotorka: frame %lld of %lld-%lld", static_cast<long long>(frame),
                    static_cast<long long>(range.first), static_cast<long long>(range.end - 1));
+      progressLineOpened();
     }
   }
   files.finish();
   if (sequence) {
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\n");
+    endProgressLine();
     const std::string first = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.first)).string();
     const std::string last = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.end - 1)).string();
     std::fprintf(report, "wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),

@@ -102,6 +102,11 @@ add_subdirectory(support/fault_layer)
 add_test(NAME fault_layer COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer_test.py $<TARGET_FILE:fault_probe>
                                   ${MOTORKA_FAULT_LAYER_DIR})
 set_tests_properties(fault_layer PROPERTIES LABELS gpu TIMEOUT 300)
+# examples/hello_scene built in the tree (as the install test builds it against the installed
+# engine), for the library's fault sweep; in the sanitizer build too, for the leak check.
+add_executable(hello_scene_in_tree ${PROJECT_SOURCE_DIR}/examples/hello_scene/hello_scene.cpp)
+target_link_libraries(hello_scene_in_tree PRIVATE motorka_engine)
+target_include_directories(hello_scene_in_tree PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 # The browser and scipy tests need Debian's python3-selenium and python3-scipy. A python3 ahead of
 # Debian's on the PATH (a virtual environment, pyenv) may lack them; then Debian's is used, and
 # without either the tests say what is missing.

@@ -18,10 +18,17 @@ std::string lower(std::string s) {
   return s;
 }
 
+// The loader's own messages (a layer added through VK_INSTANCE_LAYERS, a driver call that failed
+// while it listed extensions) say nothing about motorka's use of Vulkan: a failure among them
+// reaches motorka as the failed command's result, which it reports.
+bool fromLoader(const VkDebugUtilsMessengerCallbackDataEXT* data) {
+  return data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0;
+}
+
 VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                VkDebugUtilsMessageTypeFlagsEXT,
                                                const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT && !fromLoader(data)) {
     static_cast<ValidationLog*>(user)->add(data->pMessage ? data->pMessage : "(no message)");
   }
   return VK_FALSE;
@@ -39,9 +46,9 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
 
 bool layerAvailable(const char* name) {
   uint32_t count = 0;
-  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, nullptr), "counting the instance layers");
   std::vector<VkLayerProperties> layers(count);
-  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  MOTORKA_VK(vkEnumerateInstanceLayerProperties(&count, layers.data()), "listing the instance layers");
   return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
@@ -196,11 +203,11 @@ void Context::createInstance(const ContextOptions& options) {
   if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
     throw VulkanError(result, "no Vulkan 1.3 driver found (install mesa-vulkan-drivers for lavapipe)");
   }
-  MOTORKA_VK(result);
+  check(result, "vkCreateInstance", validation_ ? "instance with the validation layer" : "instance");
   if (validation_) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    MOTORKA_VK(create(instance_, &debugInfo, nullptr, &messenger_));
+    check(create(instance_, &debugInfo, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT", "validation messenger");
     setObjectName_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
         vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   }
@@ -216,9 +223,9 @@ void Context::choosePhysicalDevice(const ContextOptions& options) {
   if (result == VK_ERROR_INITIALIZATION_FAILED || (result == VK_SUCCESS && count == 0)) {
     throw std::runtime_error("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
   }
-  MOTORKA_VK(result);
+  check(result, "vkEnumeratePhysicalDevices", "counting the devices");
   std::vector<VkPhysicalDevice> devices(count);
-  MOTORKA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+  MOTORKA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()), "listing the devices");
 
   std::vector<Candidate> candidates;
   for (VkPhysicalDevice d : devices) candidates.push_back(inspect(d, surface_));
@@ -300,29 +307,29 @@ void Context::createDevice() {
     info.enabledExtensionCount = 1;
     info.ppEnabledExtensionNames = &swapchain;
   }
-  MOTORKA_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
+  MOTORKA_VK(vkCreateDevice(physical_, &info, nullptr, &device_), std::string("device on ") + properties_.deviceName);
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = queueFamily_;
   VkCommandPool pool;
-  MOTORKA_VK(vkCreateCommandPool(device_, &poolInfo, nullptr, &pool));
+  MOTORKA_VK(vkCreateCommandPool(device_, &poolInfo, nullptr, &pool), "command pool for uploads and frames");
   commandPool_ = UniqueCommandPool(device_, pool);
 
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VkFence fence;
-  MOTORKA_VK(vkCreateFence(device_, &fenceInfo, nullptr, &fence));
+  MOTORKA_VK(vkCreateFence(device_, &fenceInfo, nullptr, &fence), "fence for uploads and frames");
   fence_ = UniqueFence(device_, fence);
 }
 
-void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+void Context::submitAndWait(const std::string& what, const std::function<void(VkCommandBuffer)>& record) {
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = commandPool_.get();
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   VkCommandBuffer cmd;
-  MOTORKA_VK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  MOTORKA_VK(vkAllocateCommandBuffers(device_, &alloc, &cmd), "command buffer for " + what);
   struct Free {
     VkDevice device;
     VkCommandPool pool;
@@ -332,9 +339,9 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  MOTORKA_VK(vkBeginCommandBuffer(cmd, &begin));
+  MOTORKA_VK(vkBeginCommandBuffer(cmd, &begin), "commands for " + what);
   record(cmd);
-  MOTORKA_VK(vkEndCommandBuffer(cmd));
+  MOTORKA_VK(vkEndCommandBuffer(cmd), "commands for " + what);
 
   VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cmdInfo.commandBuffer = cmd;
@@ -342,9 +349,13 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &cmdInfo;
   VkFence fence = fence_.get();
-  MOTORKA_VK(vkQueueSubmit2(queue_, 1, &submit, fence));
-  MOTORKA_VK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
-  MOTORKA_VK(vkResetFences(device_, 1, &fence));
+  MOTORKA_VK(vkQueueSubmit2(queue_, 1, &submit, fence), what);
+  if (const VkResult waited = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX); waited != VK_SUCCESS) {
+    // The work may still be running: the command buffer and what it reads are freed only after it.
+    vkDeviceWaitIdle(device_);
+    fail(waited, "vkWaitForFences", "waiting for " + what);
+  }
+  MOTORKA_VK(vkResetFences(device_, 1, &fence), "after " + what);
 }
 
 void Context::name(VkObjectType type, uint64_t handle, const char* objectName) const {

@@ -78,7 +78,8 @@ class Context {
   std::vector<std::string> validationMessages() const { return log_->messages(); }
 
   // Records `record` into a one-time command buffer, submits it and waits for it to finish.
-  void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+  // `what`: what the work is, for the error message when a call fails ("uploading vertices").
+  void submitAndWait(const std::string& what, const std::function<void(VkCommandBuffer)>& record);
 
   // Gives an object a debug name, seen in validation messages (no-op without validation).
   void name(VkObjectType type, uint64_t handle, const char* name) const;

@@ -6,32 +6,36 @@
 namespace motorka::gpu {
 
 UniqueDescriptorSetLayout createDescriptorSetLayout(const Context& ctx,
-                                                    const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+                                                    const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                                    const char* name) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
   VkDescriptorSetLayout layout;
-  MOTORKA_VK(vkCreateDescriptorSetLayout(ctx.device(), &info, nullptr, &layout));
+  MOTORKA_VK(vkCreateDescriptorSetLayout(ctx.device(), &info, nullptr, &layout), std::string(name) + " set layout");
   return UniqueDescriptorSetLayout(ctx.device(), layout);
 }
 
-UniqueDescriptorPool createDescriptorPool(const Context& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes) {
+UniqueDescriptorPool createDescriptorPool(const Context& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes,
+                                          const char* name) {
   VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   info.maxSets = sets;
   info.poolSizeCount = uint32_t(sizes.size());
   info.pPoolSizes = sizes.data();
   VkDescriptorPool pool;
-  MOTORKA_VK(vkCreateDescriptorPool(ctx.device(), &info, nullptr, &pool));
+  MOTORKA_VK(vkCreateDescriptorPool(ctx.device(), &info, nullptr, &pool),
+             std::string(name) + " descriptor pool, " + std::to_string(sets) + " sets");
   return UniqueDescriptorPool(ctx.device(), pool);
 }
 
-VkDescriptorSet allocateDescriptorSet(const Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+VkDescriptorSet allocateDescriptorSet(const Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout,
+                                      const char* name) {
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   info.descriptorPool = pool;
   info.descriptorSetCount = 1;
   info.pSetLayouts = &layout;
   VkDescriptorSet set;
-  MOTORKA_VK(vkAllocateDescriptorSets(ctx.device(), &info, &set));
+  MOTORKA_VK(vkAllocateDescriptorSets(ctx.device(), &info, &set), std::string(name) + " descriptor set");
   return set;
 }
 
@@ -66,7 +70,7 @@ UniquePipelineLayout createPipelineLayout(const Context& ctx, const std::vector<
   info.pushConstantRangeCount = uint32_t(pushConstants.size());
   info.pPushConstantRanges = pushConstants.data();
   VkPipelineLayout layout;
-  MOTORKA_VK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &layout));
+  MOTORKA_VK(vkCreatePipelineLayout(ctx.device(), &info, nullptr, &layout), "pipeline layout");
   return UniquePipelineLayout(ctx.device(), layout);
 }
 

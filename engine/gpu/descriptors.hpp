@@ -9,13 +9,17 @@ namespace motorka::gpu {
 
 class Context;
 
+// `name`: what the layout, pool or set is for, in error messages.
 UniqueDescriptorSetLayout createDescriptorSetLayout(const Context& ctx,
-                                                    const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+                                                    const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                                    const char* name);
 
 // A pool sized for `sets` sets of the given descriptor counts.
-UniqueDescriptorPool createDescriptorPool(const Context& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes);
+UniqueDescriptorPool createDescriptorPool(const Context& ctx, uint32_t sets, const std::vector<VkDescriptorPoolSize>& sizes,
+                                          const char* name);
 
-VkDescriptorSet allocateDescriptorSet(const Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
+VkDescriptorSet allocateDescriptorSet(const Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout,
+                                      const char* name);
 
 // Points `binding` of `set` at the whole of `buffer`.
 void writeBufferDescriptor(const Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,

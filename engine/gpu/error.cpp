@@ -1,5 +1,6 @@
 #include "gpu/error.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 namespace motorka::gpu {
@@ -36,11 +37,42 @@ const char* resultName(VkResult result) {
   }
 }
 
-void check(VkResult result, const char* call, std::source_location where) {
-  if (result == VK_SUCCESS) return;
-  std::string file = std::filesystem::path(where.file_name()).filename().string();
-  throw VulkanError(result, std::string(call) + " failed with " + resultName(result) + " (" + file + ":" +
-                                std::to_string(where.line()) + ")");
+std::string describeResult(VkResult result) {
+  switch (result) {
+    case VK_ERROR_OUT_OF_HOST_MEMORY: return "out of host memory";
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY: return "out of device memory";
+    case VK_ERROR_INITIALIZATION_FAILED: return "initialization failed";
+    case VK_ERROR_DEVICE_LOST: return "device lost";
+    case VK_ERROR_MEMORY_MAP_FAILED: return "memory cannot be mapped";
+    case VK_ERROR_SURFACE_LOST_KHR: return "window surface lost";
+    case VK_ERROR_OUT_OF_DATE_KHR: return "swapchain out of date";
+    case VK_ERROR_TOO_MANY_OBJECTS: return "too many objects";
+    case VK_ERROR_FORMAT_NOT_SUPPORTED: return "format not supported";
+    case VK_ERROR_OUT_OF_POOL_MEMORY: return "descriptor pool exhausted";
+    case VK_ERROR_FRAGMENTED_POOL: return "descriptor pool fragmented";
+    default: return resultName(result);
+  }
+}
+
+std::string sizeText(unsigned long long bytes) {
+  if (bytes < 1024) return std::to_string(bytes) + " B";
+  const char* units[] = {"KiB", "MiB", "GiB", "TiB"};
+  double value = double(bytes) / 1024.0;
+  int unit = 0;
+  while (value >= 1024.0 && unit < 3) {
+    value /= 1024.0;
+    ++unit;
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f %s", value, units[unit]);
+  return text;
+}
+
+void fail(VkResult result, const char* call, const std::string& making, std::source_location where) {
+  const std::string text = call;
+  const std::string name = text.substr(0, text.find('('));
+  const std::string file = std::filesystem::path(where.file_name()).filename().string();
+  throw VulkanError(result, name + " (" + making + "): " + describeResult(result), file + ":" + std::to_string(where.line()));
 }
 
 }  // namespace motorka::gpu

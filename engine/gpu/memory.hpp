@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vulkan/vulkan.h>
 
 namespace motorka::gpu {
@@ -22,6 +23,7 @@ struct Buffer {
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // host-visible buffers stay mapped for their lifetime
   bool coherent = true;
+  std::string name;  // what it holds, for error messages
 
   VkBuffer get() const { return buffer.get(); }
 };
@@ -69,6 +71,7 @@ Image createImageArray(const Context& ctx, VkExtent2D extent, VkFormat format, V
                        VkImageAspectFlags aspect, uint32_t layers, const char* name);
 
 // A 2D view of one layer of an array image (to render into it).
-UniqueImageView createLayerView(const Context& ctx, const Image& image, uint32_t layer, VkImageAspectFlags aspect);
+UniqueImageView createLayerView(const Context& ctx, const Image& image, uint32_t layer, VkImageAspectFlags aspect,
+                                const char* name);
 
 }  // namespace motorka::gpu

@@ -27,7 +27,7 @@ UniqueShaderModule createShaderModule(const Context& ctx, std::string_view embed
   info.codeSize = module.words.size_bytes();
   info.pCode = module.words.data();
   VkShaderModule handle;
-  MOTORKA_VK(vkCreateShaderModule(ctx.device(), &info, nullptr, &handle));
+  MOTORKA_VK(vkCreateShaderModule(ctx.device(), &info, nullptr, &handle), "shader " + std::string(embeddedName));
   ctx.name(VK_OBJECT_TYPE_SHADER_MODULE, uint64_t(handle), module.name);
   return UniqueShaderModule(ctx.device(), handle);
 }
@@ -148,7 +148,7 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const GraphicsPipeline
   info.pDynamicState = &dynamic;
   info.layout = desc.layout;
   VkPipeline handle;
-  MOTORKA_VK(vkCreateGraphicsPipelines(ctx.device(), cache, 1, &info, nullptr, &handle));
+  MOTORKA_VK(vkCreateGraphicsPipelines(ctx.device(), cache, 1, &info, nullptr, &handle), std::string("pipeline ") + desc.name);
   ctx.name(VK_OBJECT_TYPE_PIPELINE, uint64_t(handle), desc.name);
   return UniquePipeline(ctx.device(), handle);
 }
@@ -170,7 +170,8 @@ PersistentPipelineCache::PersistentPipelineCache(const Context& ctx, std::string
   VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
   info.initialDataSize = data.size();
   info.pInitialData = data.empty() ? nullptr : data.data();
-  MOTORKA_VK(vkCreatePipelineCache(ctx.device(), &info, nullptr, &cache_));
+  MOTORKA_VK(vkCreatePipelineCache(ctx.device(), &info, nullptr, &cache_),
+             "pipeline cache" + (data.empty() ? std::string() : ", " + sizeText(data.size()) + " from " + path_));
   loaded_ = !data.empty();
 }
 

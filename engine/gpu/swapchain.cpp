@@ -59,14 +59,14 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
   VkPhysicalDevice physical = ctx_.physicalDevice();
   VkSurfaceKHR surface = ctx_.surface();
   VkSurfaceCapabilitiesKHR caps;
-  MOTORKA_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps));
+  MOTORKA_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps), "reading the window's capabilities");
   uint32_t count = 0;
-  MOTORKA_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, nullptr));
+  MOTORKA_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, nullptr), "counting the window's formats");
   std::vector<VkSurfaceFormatKHR> formats(count);
-  MOTORKA_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, formats.data()));
-  MOTORKA_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, nullptr));
+  MOTORKA_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, formats.data()), "listing the window's formats");
+  MOTORKA_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, nullptr), "counting the present modes");
   std::vector<VkPresentModeKHR> modes(count);
-  MOTORKA_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, modes.data()));
+  MOTORKA_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, modes.data()), "listing the present modes");
   if (formats.empty()) throw std::runtime_error("the window surface offers no formats");
   if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT)) {
     throw std::runtime_error("the window surface cannot be a transfer destination");
@@ -99,16 +99,19 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
   info.presentMode = presentMode_;
   info.clipped = VK_TRUE;
   info.oldSwapchain = old;
-  MOTORKA_VK(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &swapchain_));
+  MOTORKA_VK(vkCreateSwapchainKHR(ctx_.device(), &info, nullptr, &swapchain_),
+             "swapchain, " + std::to_string(extent_.width) + "x" + std::to_string(extent_.height) + ", " +
+                 std::to_string(images) + " images");
   format_ = format.format;
 
-  MOTORKA_VK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &count, nullptr));
+  MOTORKA_VK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &count, nullptr), "counting the swapchain's images");
   images_.resize(count);
-  MOTORKA_VK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &count, images_.data()));
+  MOTORKA_VK(vkGetSwapchainImagesKHR(ctx_.device(), swapchain_, &count, images_.data()), "listing the swapchain's images");
   for (uint32_t i = 0; i < count; ++i) {
     VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore semaphore;
-    MOTORKA_VK(vkCreateSemaphore(ctx_.device(), &semaphoreInfo, nullptr, &semaphore));
+    MOTORKA_VK(vkCreateSemaphore(ctx_.device(), &semaphoreInfo, nullptr, &semaphore),
+               "semaphore for presenting swapchain image " + std::to_string(i));
     presentReady_.emplace_back(ctx_.device(), semaphore);
   }
 }
@@ -124,7 +127,7 @@ SwapStatus Swapchain::acquire(VkSemaphore signal, uint32_t& index) {
   VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, signal, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return SwapStatus::OutOfDate;
   if (r == VK_SUBOPTIMAL_KHR) return SwapStatus::Suboptimal;
-  MOTORKA_VK(r);
+  check(r, "vkAcquireNextImageKHR", "acquiring a swapchain image");
   return SwapStatus::Ok;
 }
 
@@ -139,7 +142,7 @@ SwapStatus Swapchain::present(uint32_t index) {
   VkResult r = vkQueuePresentKHR(ctx_.queue(), &info);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return SwapStatus::OutOfDate;
   if (r == VK_SUBOPTIMAL_KHR) return SwapStatus::Suboptimal;
-  MOTORKA_VK(r);
+  check(r, "vkQueuePresentKHR", "presenting swapchain image " + std::to_string(index));
   return SwapStatus::Ok;
 }
 

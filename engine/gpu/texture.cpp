@@ -52,12 +52,13 @@ GpuTexture createTexture(Context& ctx, const Image8& pixels, bool mipmaps, const
   texture.image = createImage2D(ctx, extent, kTextureFormat,
                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT, name, levels);
-  Buffer staging = createHostBuffer(ctx, pixels.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "texture staging");
+  const std::string stagingName = std::string("staging for ") + name;
+  Buffer staging = createHostBuffer(ctx, pixels.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, stagingName.c_str());
   std::memcpy(staging.mapped, pixels.rgba.data(), pixels.rgba.size());
   flush(ctx, staging);
 
   VkImage image = texture.image.get();
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+  ctx.submitAndWait(std::string("uploading ") + name, [&](VkCommandBuffer cmd) {
     transition(cmd, {image, VK_IMAGE_ASPECT_COLOR_BIT, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
     VkBufferImageCopy region{};
@@ -97,7 +98,7 @@ GpuTexture createTexture(Context& ctx, const Image8& pixels, bool mipmaps, const
   info.addressModeV = samplerDesc.addressModeV;
   info.maxLod = float(levels);
   VkSampler sampler;
-  MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+  MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler), std::string(name) + " sampler");
   texture.sampler = UniqueSampler(ctx.device(), sampler);
   return texture;
 }

@@ -145,7 +145,7 @@ void Renderer::Impl::ensureShadowMaps(uint32_t views, uint32_t size) {
   if (shadowMaps) views = std::max(views, shadowMaps->layers()), size = std::max(size, shadowMaps->size());
   vkDeviceWaitIdle(ctx.device());  // a frame in flight may still sample the old maps
   shadowMaps.reset();
-  shadowMaps.emplace(ctx, size, views);
+  shadowMaps.emplace(ctx, size, views, "shadow maps");
   ++shadowGeneration;
 }
 

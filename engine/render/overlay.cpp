@@ -12,7 +12,8 @@ namespace motorka::render {
 
 namespace {
 void checkImGuiResult(VkResult result) {
-  if (result < 0) throw std::runtime_error("the overlay's Vulkan call failed (VkResult " + std::to_string(int(result)) + ")");
+  // Dear ImGui's backend passes the result only, not the command.
+  if (result < 0) throw gpu::VulkanError(result, "a call of Dear ImGui's Vulkan backend (overlay): " + gpu::describeResult(result));
 }
 }  // namespace
 
@@ -25,7 +26,7 @@ Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
   poolInfo.poolSizeCount = 1;
   poolInfo.pPoolSizes = &size;
   VkDescriptorPool handle;
-  MOTORKA_VK(vkCreateDescriptorPool(ctx.device(), &poolInfo, nullptr, &handle));
+  MOTORKA_VK(vkCreateDescriptorPool(ctx.device(), &poolInfo, nullptr, &handle), "overlay descriptor pool");
   pool = gpu::UniqueDescriptorPool(ctx.device(), handle);
 
   // One subpass that keeps the finished frame (load, store) and leaves it as it found it.
@@ -59,7 +60,7 @@ Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
   passInfo.pSubpasses = &subpass;
   passInfo.dependencyCount = 1;
   passInfo.pDependencies = &before;
-  MOTORKA_VK(vkCreateRenderPass(ctx.device(), &passInfo, nullptr, &renderPass));
+  MOTORKA_VK(vkCreateRenderPass(ctx.device(), &passInfo, nullptr, &renderPass), "overlay render pass");
 
   ImGui_ImplVulkan_InitInfo init{};
   init.Instance = ctx.instance();
@@ -74,7 +75,7 @@ Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
   init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   init.CheckVkResultFn = checkImGuiResult;
   if (!ImGui_ImplVulkan_Init(&init, renderPass)) throw std::runtime_error("the overlay's Vulkan backend did not start");
-  ctx.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  ctx.submitAndWait("uploading the overlay's font", [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
 }
 
@@ -99,7 +100,8 @@ void Overlay::Impl::record(VkCommandBuffer cmd, VkImageView view, VkExtent2D ext
     info.width = extent.width;
     info.height = extent.height;
     info.layers = 1;
-    MOTORKA_VK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer));
+    MOTORKA_VK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer),
+               "overlay framebuffer, " + std::to_string(extent.width) + "x" + std::to_string(extent.height));
     framebufferView = view;
     framebufferExtent = extent;
   }

@@ -35,22 +35,23 @@ struct Presenter::Impl {
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = ctx.queueFamily();
     VkCommandPool handle;
-    MOTORKA_VK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &handle));
+    MOTORKA_VK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &handle), "command pool for the window's frames");
     pool = gpu::UniqueCommandPool(ctx.device(), handle);
     for (FrameSync& f : frames) {
+      const std::string slot = " for window frame slot " + std::to_string(&f - frames.data());
       VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
       alloc.commandPool = pool.get();
       alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
       alloc.commandBufferCount = 1;
-      MOTORKA_VK(vkAllocateCommandBuffers(ctx.device(), &alloc, &f.cmd));
+      MOTORKA_VK(vkAllocateCommandBuffers(ctx.device(), &alloc, &f.cmd), "command buffer" + slot);
       VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
       fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
       VkFence fence;
-      MOTORKA_VK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence));
+      MOTORKA_VK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence), "fence" + slot);
       f.done = gpu::UniqueFence(ctx.device(), fence);
       VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
       VkSemaphore sem;
-      MOTORKA_VK(vkCreateSemaphore(ctx.device(), &semInfo, nullptr, &sem));
+      MOTORKA_VK(vkCreateSemaphore(ctx.device(), &semInfo, nullptr, &sem), "acquire semaphore" + slot);
       f.acquired = gpu::UniqueSemaphore(ctx.device(), sem);
     }
   }
@@ -133,7 +134,7 @@ std::optional<uint32_t> Presenter::Impl::begin(uint32_t width, uint32_t height, 
   }
   FrameSync& f = frames[next];
   VkFence done = f.done.get();
-  MOTORKA_VK(vkWaitForFences(ctx.device(), 1, &done, VK_TRUE, UINT64_MAX));
+  MOTORKA_VK(vkWaitForFences(ctx.device(), 1, &done, VK_TRUE, UINT64_MAX), "waiting for the window's frame before last");
   uint32_t index = 0;
   gpu::SwapStatus acquired = swapchain->acquire(f.acquired.get(), index);
   if (acquired == gpu::SwapStatus::OutOfDate) {
@@ -141,17 +142,17 @@ std::optional<uint32_t> Presenter::Impl::begin(uint32_t width, uint32_t height, 
     return std::nullopt;
   }
   if (acquired == gpu::SwapStatus::Suboptimal) stale = true;
-  MOTORKA_VK(vkResetFences(ctx.device(), 1, &done));
-  MOTORKA_VK(vkResetCommandBuffer(f.cmd, 0));
+  MOTORKA_VK(vkResetFences(ctx.device(), 1, &done), "starting a window frame");
+  MOTORKA_VK(vkResetCommandBuffer(f.cmd, 0), "reusing a window frame's commands");
   VkCommandBufferBeginInfo beginInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   beginInfo.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  MOTORKA_VK(vkBeginCommandBuffer(f.cmd, &beginInfo));
+  MOTORKA_VK(vkBeginCommandBuffer(f.cmd, &beginInfo), "recording a window frame");
   return index;
 }
 
 void Presenter::Impl::end(uint32_t index) {
   FrameSync& f = frames[next];
-  MOTORKA_VK(vkEndCommandBuffer(f.cmd));
+  MOTORKA_VK(vkEndCommandBuffer(f.cmd), "recording a window frame");
   VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = f.acquired.get();
   wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
@@ -167,14 +168,14 @@ void Presenter::Impl::end(uint32_t index) {
   submit.pCommandBufferInfos = &cmdInfo;
   submit.signalSemaphoreInfoCount = 1;
   submit.pSignalSemaphoreInfos = &signal;
-  MOTORKA_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, f.done.get()));
+  MOTORKA_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, f.done.get()), "drawing a window frame");
   gpu::SwapStatus presented = swapchain->present(index);
   if (presented != gpu::SwapStatus::Ok) stale = true;
 }
 
 void Presenter::Impl::waitForLast() {
   VkFence done = frames[next].done.get();
-  MOTORKA_VK(vkWaitForFences(ctx.device(), 1, &done, VK_TRUE, UINT64_MAX));
+  MOTORKA_VK(vkWaitForFences(ctx.device(), 1, &done, VK_TRUE, UINT64_MAX), "waiting for the last window frame");
 }
 
 bool Presenter::drawFrame(const Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options,

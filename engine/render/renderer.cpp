@@ -161,35 +161,38 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
             {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-            {MOTORKA_BINDING_INSTANCES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}});
-  shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}});
+            {MOTORKA_BINDING_INSTANCES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
+      "frame");
+  shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}}, "shadow map");
   textureLayout = gpu::createDescriptorSetLayout(
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+      "texture");
   pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get(), shadowLayout.get()},
                                              {{kStages, 0, sizeof(gi::PushData)}});
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * slots},
-                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}});
+                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}},
+                                   "frame");
   counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
   for (Slot& slot : frames) {
-    slot.set = gpu::allocateDescriptorSet(ctx, pool.get(), setLayout.get());
-    slot.shadowSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
+    slot.set = gpu::allocateDescriptorSet(ctx, pool.get(), setLayout.get(), "frame");
+    slot.shadowSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get(), "shadow map");
     slot.frameBuffer = gpu::createHostBuffer(ctx, sizeof(gi::FrameData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame data");
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slot.frameBuffer.get());
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
     reserveJoints(slot, 16);
     reserveInstances(slot, 16);  // bound whether the frame instances or not: the vertex stages declare it
   }
-  standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get());
+  standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get(), "shadow stand-in");
   pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
   Image8 texel(1, 1);
   texel.set(0, 0, {255, 255, 255, 255});
   white.emplace(makeBinding(nullptr, texel, false, TextureFilter::Nearest));
-  shadowStandIn.emplace(ctx, 1, 1);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) { shadowStandIn->clearForReading(cmd); });
+  shadowStandIn.emplace(ctx, 1, 1, "shadow stand-in");
+  ctx.submitAndWait("clearing the shadow stand-in", [&](VkCommandBuffer cmd) { shadowStandIn->clearForReading(cmd); });
   gpu::writeImageDescriptor(ctx, standInSet, 0, shadowStandIn->arrayView(), shadowStandIn->sampler());
 }
 
@@ -217,11 +220,11 @@ VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>&
   constexpr uint32_t kSetsPerPool = 64;
   if (texturePoolFree == 0) {
     texturePools.push_back(
-        gpu::createDescriptorPool(ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kSetsPerPool}}));
+        gpu::createDescriptorPool(ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kSetsPerPool}}, "texture"));
     texturePoolFree = kSetsPerPool;
   }
   --texturePoolFree;
-  VkDescriptorSet set = gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get());
+  VkDescriptorSet set = gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get(), "texture");
   const gpu::GpuTexture& base = uploaded(texture);
   gpu::writeImageDescriptor(ctx, set, 0, base.image.view.get(), base.sampler.get());
   const gpu::GpuTexture& glow = uploaded(emission);
@@ -326,7 +329,7 @@ void Renderer::Impl::setUpFrame(const Scene& scene, uint32_t width, uint32_t hei
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     info.queryCount = kQueriesPerSlot * kFramesInFlight;
     VkQueryPool queries;
-    MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &queries));
+    MOTORKA_VK(vkCreateQueryPool(ctx.device(), &info, nullptr, &queries), "GPU timestamps");
     timestamps = gpu::UniqueQueryPool(ctx.device(), queries);
     timestampPeriodNs = ctx.properties().limits.timestampPeriod;
   }
@@ -412,7 +415,7 @@ std::optional<std::vector<uint64_t>> Renderer::Impl::slotTicks(uint32_t slot, ui
   const VkResult r = vkGetQueryPoolResults(ctx.device(), timestamps.get(), kQueriesPerSlot * slot, count, count * sizeof(uint64_t),
                                            ticks.data(), sizeof(uint64_t), flags);
   if (r == VK_NOT_READY) return std::nullopt;
-  MOTORKA_VK(r);
+  gpu::check(r, "vkGetQueryPoolResults", "reading the GPU timestamps");
   return ticks;
 }
 
@@ -441,7 +444,7 @@ Image8 Renderer::Impl::render(const Scene& scene, uint32_t width, uint32_t heigh
   auto start = std::chrono::steady_clock::now();
   prepare(scene, width, height, options, 0);
   double recording = 0.0;
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+  ctx.submitAndWait("drawing the frame", [&](VkCommandBuffer cmd) {
     record(cmd, options.readBack);
     recording = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   });

@@ -14,13 +14,13 @@ constexpr VkPipelineStageFlags2 kShaderStages =
 
 }  // namespace
 
-ShadowMaps::ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers)
+ShadowMaps::ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers, const char* name)
     : image_(gpu::createImageArray(ctx, {size, size}, kShadowFormat,
                                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                        VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                   VK_IMAGE_ASPECT_DEPTH_BIT, layers, "shadow maps")),
+                                   VK_IMAGE_ASPECT_DEPTH_BIT, layers, name)),
       size_(size) {
-  for (uint32_t i = 0; i < layers; ++i) layerViews_.push_back(gpu::createLayerView(ctx, image_, i, VK_IMAGE_ASPECT_DEPTH_BIT));
+  for (uint32_t i = 0; i < layers; ++i) layerViews_.push_back(gpu::createLayerView(ctx, image_, i, VK_IMAGE_ASPECT_DEPTH_BIT, name));
   // Reversed-Z: a point is lit when its depth is >= the nearest caster's. Linear filtering of a
   // comparison sampler blends four comparisons (hardware PCF), where the format allows it.
   VkFormatProperties props;
@@ -36,7 +36,7 @@ ShadowMaps::ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers)
   // selection from the lookups (it keeps it when maxLod is 0: per-lane level sizes for textureGrad).
   info.maxLod = 1.0f;
   VkSampler sampler;
-  MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+  MOTORKA_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler), std::string(name) + " comparison sampler");
   sampler_ = gpu::UniqueSampler(ctx.device(), sampler);
 }
 

@@ -13,7 +13,7 @@ constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
 class ShadowMaps {
  public:
   // `size` x `size` texels per layer; `layers` >= 1.
-  ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers);
+  ShadowMaps(const gpu::Context& ctx, uint32_t size, uint32_t layers, const char* name);
 
   uint32_t size() const { return size_; }
   uint32_t layers() const { return uint32_t(layerViews_.size()); }

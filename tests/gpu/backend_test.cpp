@@ -83,7 +83,7 @@ TEST_F(Upload, StagedBufferRoundTrips) {
   gpu::Context& ctx = context();
   gpu::Buffer device = gpu::uploadBuffer(ctx, data.data(), data.size() * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "test");
   gpu::Buffer host = gpu::createHostBuffer(ctx, data.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "back", true);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+  ctx.submitAndWait("the test's copy", [&](VkCommandBuffer cmd) {
     VkBufferCopy copy{0, 0, data.size() * 4};
     vkCmdCopyBuffer(cmd, device.get(), host.get(), 1, &copy);
     gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
