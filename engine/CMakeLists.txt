@@ -139,6 +139,9 @@ add_library(motorka_imgui_backends STATIC ${MOTORKA_IMGUI_BACKENDS}/imgui_impl_g
 target_include_directories(motorka_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(motorka_imgui_backends PUBLIC PkgConfig::IMGUI glfw Vulkan::Vulkan)
 target_compile_options(motorka_imgui_backends PRIVATE -w)  # third-party code, as shipped
+# Its Vulkan calls go through the functions the overlay hands it (render/overlay.cpp): a few of them
+# clear a failed creation's handle, which the backend's buffer resizing relies on.
+target_compile_definitions(motorka_imgui_backends PRIVATE VK_NO_PROTOTYPES)
 add_library(motorka_present STATIC render/presenter.cpp render/overlay.cpp)
 target_include_directories(motorka_present PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/shaders_glsl>)
 target_link_libraries(motorka_present PUBLIC motorka_render motorka_imgui_backends PRIVATE ${MOTORKA_WARNINGS})

@@ -73,7 +73,8 @@ if(MOTORKA_SANITIZE)
   # The sanitizer runtime first, as it must be; tools/test.sh sets ASAN_OPTIONS and LSAN_OPTIONS.
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE MOTORKA_ASAN_RUNTIME
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(MOTORKA_DEVICE_TEST_ENVIRONMENT "LD_PRELOAD=${MOTORKA_ASAN_RUNTIME}:${MOTORKA_LAVAPIPE_LIBRARY}:${MOTORKA_VALIDATION_LIBRARY}")
+  set(MOTORKA_DEVICE_PRELOAD "${MOTORKA_ASAN_RUNTIME}:${MOTORKA_LAVAPIPE_LIBRARY}:${MOTORKA_VALIDATION_LIBRARY}")
+  set(MOTORKA_DEVICE_TEST_ENVIRONMENT "LD_PRELOAD=${MOTORKA_DEVICE_PRELOAD}")
   # The shell tests run motorka without the leak check: preloading the driver there would load it
   # into Xvfb and the window manager too.
   # MOTORKA_SANITIZED: the demo soak's memory bound is the Release build's (ASan's allocator keeps
@@ -97,16 +98,6 @@ add_test(NAME spirv_val_all_modules
 
 # docs/scene.schema.json agrees with the loader on scenes/, docs/scenes.md and bad files.
 find_program(PYTHON3 python3 REQUIRED)
-add_subdirectory(support/fault_layer)
-# The fault layer fails the call it is asked to and no other (a tiny program, counted by hand).
-add_test(NAME fault_layer COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer_test.py $<TARGET_FILE:fault_probe>
-                                  ${MOTORKA_FAULT_LAYER_DIR})
-set_tests_properties(fault_layer PROPERTIES LABELS gpu TIMEOUT 300)
-# examples/hello_scene built in the tree (as the install test builds it against the installed
-# engine), for the library's fault sweep; in the sanitizer build too, for the leak check.
-add_executable(hello_scene_in_tree ${PROJECT_SOURCE_DIR}/examples/hello_scene/hello_scene.cpp)
-target_link_libraries(hello_scene_in_tree PRIVATE motorka_engine)
-target_include_directories(hello_scene_in_tree PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 # The browser and scipy tests need Debian's python3-selenium and python3-scipy. A python3 ahead of
 # Debian's on the PATH (a virtual environment, pyenv) may lack them; then Debian's is used, and
 # without either the tests say what is missing.
@@ -118,6 +109,10 @@ if(motorka_python_lacks)
     set(MOTORKA_TEST_PYTHON ${MOTORKA_DEBIAN_PYTHON3})
   endif()
 endif()
+# When Vulkan fails: the fault layer, the sweeps over every fallible call, memory exhaustion,
+# concurrent renders (faults.cmake).
+include(faults.cmake)
+
 add_test(NAME scene_schema COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scene_schema_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scene_schema PROPERTIES LABELS cpu)
 

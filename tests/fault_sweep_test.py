@@ -46,8 +46,10 @@ RUNS = {
                "--frames", "2", "--warm-up", "0", "--rounds", "1", "--no-adaptive", "--no-engine-costs", "--out", "out/bench"], False, "motorka"),
     "error_map": (["render", "--size", "48x36", "--error-map", "out/error.png", "--out", "out/luxo.png"], True, "motorka"),
     "hello_scene": (["out/hello.png"], True, "hello_scene"),
-    "demo": (["demo", "--size", "160x120", "--frames", "10", "--overlay", "--resize-at", "5:200x150",
-              "--screenshot", "out/last.png"], True, "motorka"),
+    # The scripted session (resizes, a minimize and restore, vsync off and on) for 10 frames, the
+    # overlay on. Its frame times show in the overlay: the screenshot is compared outside it.
+    "demo": (["demo", "--script", "--frames", "10", "--hud", "--size", "160x120", "--screenshot", "out/last.png"],
+             False, "motorka"),
 }
 # Progress, not messages: "motorka: frame 3 of 0-3", the benchmark's bar "[####...] 1/2 ... ETA 0s".
 PROGRESS = re.compile(r"^(motorka: frame \d+ of \d+-\d+$|\[[#.]+\] \d+/\d+ .*ETA)")
@@ -69,18 +71,42 @@ def environment(args, log, at=None, error=None, site=None):
     if site:
         env["MOTORKA_ERROR_SITE_FILE"] = site
     if args.preload:
-        env["LD_PRELOAD"] = args.preload
+        env["LD_PRELOAD"] = args.preload  # motorka's alone: not the X server's
+    if args.display:
+        env["DISPLAY"] = args.display
+    env.pop("WAYLAND_DISPLAY", None)
     return env
 
 
 def command(args):
     extra, _, _ = RUNS[args.run]
-    if args.run == "demo":
-        return ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", args.motorka] + extra
     return [args.motorka] + extra
 
 
+def start_x_server():
+    """One Xvfb for the whole sweep (the runs share it); its display, and the process."""
+    read, write = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "640x480x24", "-nolisten", "tcp"],
+                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as f:
+        display = f.readline().strip()
+    if not display:
+        sys.exit("fault_sweep_test: Xvfb did not start (tools/setup.sh installs xvfb)")
+    return ":" + display, server
+
+
 def run_once(args, at=None, error=None):
+    for attempt in range(3):
+        result = attempt_once(args, at, error)
+        # The shared X server may refuse a connection now and then (not motorka's doing): again.
+        if "cannot open a window" not in result["stderr"] or result["calls"]:
+            return result
+        shutil.rmtree(result["work"], ignore_errors=True)
+    return result
+
+
+def attempt_once(args, at, error):
     work = tempfile.mkdtemp(prefix=f"fault_{args.run}_")
     os.makedirs(os.path.join(work, "out"))
     log = os.path.join(work, "calls.log")
@@ -88,11 +114,11 @@ def run_once(args, at=None, error=None):
     try:
         out = subprocess.run(command(args), cwd=work, env=environment(args, log, at, error, site),
                              capture_output=True, text=True, timeout=TIMEOUT_S)
-        rc, stderr = out.returncode, out.stderr
+        rc, stdout, stderr = out.returncode, out.stdout, out.stderr
     except subprocess.TimeoutExpired as e:
-        rc, stderr = "timeout", (e.stderr or b"").decode(errors="replace")
+        rc, stdout, stderr = "timeout", "", (e.stderr or b"").decode(errors="replace")
     calls = [l.split("\t") for l in open(log).read().splitlines()] if os.path.exists(log) else []
-    return {"work": work, "rc": rc, "stderr": stderr, "calls": calls,
+    return {"work": work, "rc": rc, "stdout": stdout, "stderr": stderr, "calls": calls,
             "site": open(site).read().strip() if os.path.exists(site) else ""}
 
 
@@ -122,6 +148,33 @@ def whole(path):
     except Exception as e:  # noqa: BLE001 - any failure to read it means it is not whole
         return f"does not read back ({e})"
     return None
+
+
+def demo_summary(stdout):
+    """The demo's closing line without its swapchain count (a recovery recreates it once more), and
+    the overlay's rectangle."""
+    summary = [re.sub(r", \d+ swapchain recreations|, screenshot .*", "", l) for l in stdout.splitlines() if l.startswith("demo: ")]
+    box = [tuple(int(v) for v in l.split(": ")[1].split(",")) for l in stdout.splitlines() if l.startswith("overlay: ")]
+    return summary, box[-1] if box else None
+
+
+def demo_frames_differ(reference, result):
+    """After a recovery the session ends as the reference's did: the same frame count, time and size,
+    and the same last frame outside the overlay (whose frame times differ run to run)."""
+    from PIL import Image
+    want, box = demo_summary(reference["stdout"])
+    got, _ = demo_summary(result["stdout"])
+    if got != want:
+        return [f"the session ended as {got}, not {want}"]
+    a = Image.open(os.path.join(reference["work"], "out/last.png")).convert("RGB")
+    b = Image.open(os.path.join(result["work"], "out/last.png")).convert("RGB")
+    if a.size != b.size:
+        return [f"the last frame is {b.size}, not {a.size}"]
+    pa, pb = a.load(), b.load()
+    x0, y0, x1, y1 = box or (0, 0, -1, -1)
+    differ = sum(1 for y in range(a.size[1]) for x in range(a.size[0])
+                 if not (x0 <= x <= x1 and y0 <= y <= y1) and pa[x, y] != pb[x, y])
+    return [f"the last frame differs from the reference's in {differ} pixels outside the overlay"] if differ else []
 
 
 def stderr_lines(text):
@@ -169,6 +222,8 @@ def judge(args, reference, result, k, name, error):
             problems.append(f"{f}: {whole(os.path.join(out, f))}")
     if rc == 0 and set(made) != expected:
         problems.append(f"recovered but wrote {made}, not {sorted(expected)}")
+    if rc == 0 and args.run == "demo" and not problems:
+        problems += demo_frames_differ(reference, result)
     if lost:
         frame = int(lost.group(1))
         frames = {f for f in made if re.match(r"frame_\d+\.png$", f)}
@@ -190,6 +245,17 @@ def main():
     p.add_argument("--keep", help="copy the work folders of failing runs here")
     args = p.parse_args()
     args.motorka, args.layer_dir = os.path.abspath(args.motorka), os.path.abspath(args.layer_dir)
+    args.stride = int(os.environ.get("MOTORKA_FAULT_STRIDE", args.stride))  # 1: the whole sweep
+    args.display, server = start_x_server() if args.run == "demo" else (None, None)
+    try:
+        return sweep(args)
+    finally:
+        if server:
+            server.terminate()
+            server.wait()
+
+
+def sweep(args):
 
     reference = run_once(args)
     if reference["rc"] != 0 or stderr_lines(reference["stderr"]) and args.run != "demo":

@@ -282,7 +282,13 @@ PolygonMesh::PolygonMesh(MeshData mesh, bool closed) : mesh_(std::move(mesh)), c
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
-  return parse(readObjFile(path), path, closed);
+  const std::string objText = readObjFile(path);
+  try {
+    return parse(objText, path, closed);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("cannot load mesh " + path + ": out of memory for its " + std::to_string(objText.size() >> 20) +
+                             " MiB of OBJ");
+  }
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
@@ -302,6 +308,15 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
 
 std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed) {
   const std::string objText = readObjFile(path);
+  try {
+    return partsOf(objText, path, closed);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("cannot load mesh " + path + ": out of memory for its " + std::to_string(objText.size() >> 20) +
+                             " MiB of OBJ");
+  }
+}
+
+std::vector<ObjPart> PolygonMesh::partsOf(const std::string& objText, const std::string& path, bool closed) {
   checkObjText(objText, path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   const std::string mtlText = readMaterialLibraries(objText, folder, path);

@@ -56,6 +56,7 @@ class PolygonMesh final : public Geometry {
   const MeshData& data() const { return mesh_; }
 
  private:
+  static std::vector<ObjPart> partsOf(const std::string& objText, const std::string& path, bool closed);
   PolygonMesh(MeshData mesh, bool closed);
   MeshData mesh_;
   bool closed_;

@@ -221,7 +221,9 @@ void Context::choosePhysicalDevice(const ContextOptions& options) {
   uint32_t count = 0;
   VkResult result = vkEnumeratePhysicalDevices(instance_, &count, nullptr);
   if (result == VK_ERROR_INITIALIZATION_FAILED || (result == VK_SUCCESS && count == 0)) {
-    throw std::runtime_error("no Vulkan device found (install mesa-vulkan-drivers for lavapipe)");
+    // A driver that fails to start (lavapipe under a low memory limit) reads the same as none.
+    throw std::runtime_error("vkEnumeratePhysicalDevices found no device that starts (install mesa-vulkan-drivers for "
+                             "lavapipe; under a memory limit the driver itself may fail to start)");
   }
   check(result, "vkEnumeratePhysicalDevices", "counting the devices");
   std::vector<VkPhysicalDevice> devices(count);

@@ -39,19 +39,32 @@ const char* modeName(VkPresentModeKHR mode) {
 }  // namespace
 
 Swapchain::Swapchain(const Context& ctx, VkExtent2D wanted, bool vsync) : ctx_(ctx), vsync_(vsync) {
-  create(wanted, VK_NULL_HANDLE);
+  try {
+    create(wanted, VK_NULL_HANDLE);
+  } catch (...) {
+    destroy();  // a constructor that throws runs no destructor
+    throw;
+  }
 }
 
-Swapchain::~Swapchain() {
+Swapchain::~Swapchain() { destroy(); }
+
+void Swapchain::destroy() {
   presentReady_.clear();
   if (swapchain_) vkDestroySwapchainKHR(ctx_.device(), swapchain_, nullptr);
+  swapchain_ = VK_NULL_HANDLE;
 }
 
 void Swapchain::recreate(VkExtent2D wanted) {
   VkSwapchainKHR old = swapchain_;
   swapchain_ = VK_NULL_HANDLE;
   presentReady_.clear();
-  create(wanted, old);
+  try {
+    create(wanted, old);
+  } catch (...) {
+    vkDestroySwapchainKHR(ctx_.device(), old, nullptr);  // retired or not, it is ours to destroy
+    throw;
+  }
   vkDestroySwapchainKHR(ctx_.device(), old, nullptr);
 }
 

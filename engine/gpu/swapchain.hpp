@@ -40,6 +40,7 @@ class Swapchain {
 
  private:
   void create(VkExtent2D wanted, VkSwapchainKHR old);
+  void destroy();
 
   const Context& ctx_;
   bool vsync_;

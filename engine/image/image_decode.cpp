@@ -131,9 +131,13 @@ Image8 decodeImage(const std::string& bytes, const std::string& name) {
   const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
   Image8 image;
   std::string error;
-  if (bytes.size() >= 8 && png_sig_cmp(b, 0, 8) == 0) error = decodePng(bytes, image);
-  else if (bytes.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) error = decodeJpeg(bytes, image);
-  else throw fail("not a PNG or JPEG file");
+  try {
+    if (bytes.size() >= 8 && png_sig_cmp(b, 0, 8) == 0) error = decodePng(bytes, image);
+    else if (bytes.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) error = decodeJpeg(bytes, image);
+    else throw fail("not a PNG or JPEG file");
+  } catch (const std::bad_alloc&) {
+    throw fail("out of memory for its pixels");
+  }
   if (!error.empty()) throw fail(error);
   return image;
 }

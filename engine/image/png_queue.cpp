@@ -1,8 +1,17 @@
 #include "image/png_queue.hpp"
 
+#include <system_error>
+
 namespace motorka {
 
-PngQueue::PngQueue(size_t depth) : depth_(depth < 1 ? 1 : depth), worker_([this] { run(); }) {}
+PngQueue::PngQueue(size_t depth) : depth_(depth < 1 ? 1 : depth) {
+  try {
+    worker_ = std::thread([this] { run(); });
+  } catch (const std::system_error&) {
+    // No thread to be had (its stack does not fit under a low address-space limit): each file is
+    // then written as it is pushed.
+  }
+}
 
 PngQueue::~PngQueue() {
   try {
@@ -14,10 +23,11 @@ PngQueue::~PngQueue() {
     stopping_ = true;
   }
   changed_.notify_all();
-  worker_.join();
+  if (worker_.joinable()) worker_.join();
 }
 
 void PngQueue::push(std::string path, Image8 image) {
+  if (!worker_.joinable()) return writePng(path, image);
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return pending_.size() < depth_ || error_; });
   if (error_) std::rethrow_exception(error_);

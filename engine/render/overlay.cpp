@@ -7,10 +7,48 @@
 #include <imgui.h>
 #include <imgui_impl_vulkan.h>
 #include <stdexcept>
+#include <cstring>
+#include <unordered_set>
 
 namespace motorka::render {
 
 namespace {
+
+// Dear ImGui's backend frees a buffer and its memory before it makes larger ones; when making them
+// fails (its check function throws) it keeps the freed handles and frees them again at shutdown.
+// Its buffers and memory go through these, which free only what is still alive.
+std::unordered_set<VkBuffer> g_imguiBuffers;
+std::unordered_set<VkDeviceMemory> g_imguiMemory;
+
+VKAPI_ATTR VkResult VKAPI_CALL createBufferForImGui(VkDevice device, const VkBufferCreateInfo* info,
+                                                   const VkAllocationCallbacks* allocator, VkBuffer* buffer) {
+  const VkResult result = vkCreateBuffer(device, info, allocator, buffer);
+  if (result == VK_SUCCESS) g_imguiBuffers.insert(*buffer);
+  return result;
+}
+VKAPI_ATTR void VKAPI_CALL destroyBufferForImGui(VkDevice device, VkBuffer buffer, const VkAllocationCallbacks* allocator) {
+  if (g_imguiBuffers.erase(buffer)) vkDestroyBuffer(device, buffer, allocator);
+}
+VKAPI_ATTR VkResult VKAPI_CALL allocateMemoryForImGui(VkDevice device, const VkMemoryAllocateInfo* info,
+                                                     const VkAllocationCallbacks* allocator, VkDeviceMemory* memory) {
+  const VkResult result = vkAllocateMemory(device, info, allocator, memory);
+  if (result == VK_SUCCESS) g_imguiMemory.insert(*memory);
+  return result;
+}
+VKAPI_ATTR void VKAPI_CALL freeMemoryForImGui(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* allocator) {
+  if (g_imguiMemory.erase(memory)) vkFreeMemory(device, memory, allocator);
+}
+
+PFN_vkVoidFunction imguiFunction(const char* name, void* user) {
+  const gpu::Context& ctx = *static_cast<const gpu::Context*>(user);
+  if (std::strcmp(name, "vkCreateBuffer") == 0) return reinterpret_cast<PFN_vkVoidFunction>(createBufferForImGui);
+  if (std::strcmp(name, "vkDestroyBuffer") == 0) return reinterpret_cast<PFN_vkVoidFunction>(destroyBufferForImGui);
+  if (std::strcmp(name, "vkAllocateMemory") == 0) return reinterpret_cast<PFN_vkVoidFunction>(allocateMemoryForImGui);
+  if (std::strcmp(name, "vkFreeMemory") == 0) return reinterpret_cast<PFN_vkVoidFunction>(freeMemoryForImGui);
+  PFN_vkVoidFunction f = vkGetDeviceProcAddr(ctx.device(), name);
+  return f ? f : vkGetInstanceProcAddr(ctx.instance(), name);
+}
+
 void checkImGuiResult(VkResult result) {
   // Dear ImGui's backend passes the result only, not the command.
   if (result < 0) throw gpu::VulkanError(result, "a call of Dear ImGui's Vulkan backend (overlay): " + gpu::describeResult(result));
@@ -60,7 +98,9 @@ Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
   passInfo.pSubpasses = &subpass;
   passInfo.dependencyCount = 1;
   passInfo.pDependencies = &before;
-  MOTORKA_VK(vkCreateRenderPass(ctx.device(), &passInfo, nullptr, &renderPass), "overlay render pass");
+  VkRenderPass pass;
+  MOTORKA_VK(vkCreateRenderPass(ctx.device(), &passInfo, nullptr, &pass), "overlay render pass");
+  renderPass = gpu::UniqueRenderPass(ctx.device(), pass);
 
   ImGui_ImplVulkan_InitInfo init{};
   init.Instance = ctx.instance();
@@ -74,16 +114,25 @@ Overlay::Impl::Impl(gpu::Context& context) : ctx(context) {
   init.ImageCount = kFramesInFlight;  // its vertex buffers rotate with the Presenter's frames
   init.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   init.CheckVkResultFn = checkImGuiResult;
-  if (!ImGui_ImplVulkan_Init(&init, renderPass)) throw std::runtime_error("the overlay's Vulkan backend did not start");
-  ctx.submitAndWait("uploading the overlay's font", [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-  ImGui_ImplVulkan_DestroyFontUploadObjects();
+  if (!ImGui_ImplVulkan_LoadFunctions(imguiFunction, &ctx)) throw std::runtime_error("the overlay's Vulkan functions did not load");
+  try {
+    if (!ImGui_ImplVulkan_Init(&init, renderPass.get())) throw std::runtime_error("the overlay's Vulkan backend did not start");
+    ctx.submitAndWait("uploading the overlay's font", [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+  } catch (...) {
+    shutDownBackend();  // a constructor that throws runs no destructor
+    throw;
+  }
+}
+
+void Overlay::Impl::shutDownBackend() {
+  // The backend's data is there from the start of its Init, before any object it makes.
+  if (ImGui::GetIO().BackendRendererUserData) ImGui_ImplVulkan_Shutdown();
 }
 
 Overlay::Impl::~Impl() {
   vkDeviceWaitIdle(ctx.device());
-  ImGui_ImplVulkan_Shutdown();
-  if (framebuffer) vkDestroyFramebuffer(ctx.device(), framebuffer, nullptr);
-  vkDestroyRenderPass(ctx.device(), renderPass, nullptr);
+  shutDownBackend();
 }
 
 void Overlay::Impl::record(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent) {
@@ -92,22 +141,24 @@ void Overlay::Impl::record(VkCommandBuffer cmd, VkImageView view, VkExtent2D ext
   if (view != framebufferView || extent.width != framebufferExtent.width || extent.height != framebufferExtent.height) {
     // A new target (the window was resized): the old framebuffer may still be in flight.
     vkDeviceWaitIdle(ctx.device());
-    if (framebuffer) vkDestroyFramebuffer(ctx.device(), framebuffer, nullptr);
+    framebuffer.reset();
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    info.renderPass = renderPass;
+    info.renderPass = renderPass.get();
     info.attachmentCount = 1;
     info.pAttachments = &view;
     info.width = extent.width;
     info.height = extent.height;
     info.layers = 1;
-    MOTORKA_VK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &framebuffer),
+    VkFramebuffer handle;
+    MOTORKA_VK(vkCreateFramebuffer(ctx.device(), &info, nullptr, &handle),
                "overlay framebuffer, " + std::to_string(extent.width) + "x" + std::to_string(extent.height));
+    framebuffer = gpu::UniqueFramebuffer(ctx.device(), handle);
     framebufferView = view;
     framebufferExtent = extent;
   }
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-  begin.renderPass = renderPass;
-  begin.framebuffer = framebuffer;
+  begin.renderPass = renderPass.get();
+  begin.framebuffer = framebuffer.get();
   begin.renderArea = {{0, 0}, extent};
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   ImGui_ImplVulkan_RenderDrawData(data, cmd);

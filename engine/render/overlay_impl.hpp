@@ -10,14 +10,16 @@ namespace motorka::render {
 struct Overlay::Impl {
   explicit Impl(gpu::Context& context);
   ~Impl();
+  // Dear ImGui's Vulkan objects, if its backend started (also after a start that failed part way).
+  void shutDownBackend();
   // Draws this frame's ImGui draw data over `view` (kColorFormat, COLOR_ATTACHMENT_OPTIMAL before
   // and after), whose image is `extent`.
   void record(VkCommandBuffer cmd, VkImageView view, VkExtent2D extent);
 
   gpu::Context& ctx;
   gpu::UniqueDescriptorPool pool;
-  VkRenderPass renderPass = VK_NULL_HANDLE;
-  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  gpu::UniqueRenderPass renderPass;
+  gpu::UniqueFramebuffer framebuffer;
   VkImageView framebufferView = VK_NULL_HANDLE;
   VkExtent2D framebufferExtent{};
 };

@@ -209,7 +209,12 @@ const gpu::GpuTexture& Renderer::Impl::uploaded(const std::shared_ptr<const Text
   if (!texture) return white->texture;
   auto it = textures.find(texture.get());
   if (it == textures.end()) {
-    it = textures.emplace(texture.get(), makeBinding(texture, texture->image, texture->mipmaps, texture->filter)).first;
+    try {
+      it = textures.emplace(texture.get(), makeBinding(texture, texture->image, texture->mipmaps, texture->filter)).first;
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error("out of memory uploading texture '" + texture->name + "' (" + std::to_string(texture->image.width) +
+                               "x" + std::to_string(texture->image.height) + ", " + gpu::sizeText(texture->image.rgba.size()) + ")");
+    }
   }
   return it->second.texture;
 }
@@ -235,8 +240,16 @@ VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>&
 const GpuMesh& Renderer::Impl::mesh(const std::shared_ptr<const Geometry>& geometry, const std::string& name) {
   auto it = meshes.find(geometry.get());
   if (it == meshes.end()) {
-    checkMeshFits(geometry->size(), meshLimits(ctx), name);
-    it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadGeometry(ctx, *geometry))).first;
+    const MeshSize size = geometry->size();
+    checkMeshFits(size, meshLimits(ctx), name);
+    try {
+      it = meshes.emplace(geometry.get(), std::make_pair(geometry, uploadGeometry(ctx, *geometry))).first;
+    } catch (const std::bad_alloc&) {
+      const bool surface = !geometry->grid().empty();  // a parametric surface, tessellated to this size
+      throw std::runtime_error("out of memory building the mesh of '" + name + "' (" + std::to_string(size.vertices) +
+                               " vertices, " + gpu::sizeText(size.vertices * sizeof(Vertex) + 3 * size.indices * sizeof(uint32_t)) +
+                               ")" + (surface ? ": lower its tessellation" : ""));
+    }
   }
   return it->second.second;
 }

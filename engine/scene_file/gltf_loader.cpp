@@ -84,6 +84,9 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     std::string bytes = readInput(path, kMaxImageFileBytes, "glTF buffer");
     out->assign(bytes.begin(), bytes.end());
     return true;
+  } catch (const std::bad_alloc&) {
+    *err += "out of memory reading " + path;
+    return false;
   } catch (const std::exception& e) {
     *err += e.what();
     return false;
@@ -394,7 +397,11 @@ GltfContent loadGltf(const std::string& path, const GltfReadOptions& options) {
   } catch (const std::exception& e) {
     throw GltfError(e.what());
   }
-  return parseGltf(bytes, path, std::filesystem::path(path).parent_path().string(), options);
+  try {
+    return parseGltf(bytes, path, std::filesystem::path(path).parent_path().string(), options);
+  } catch (const std::bad_alloc&) {
+    throw GltfError(path + ": out of memory: its buffers, images and meshes need more than this process may have");
+  }
 }
 
 Scene gltfScene(GltfContent content) {

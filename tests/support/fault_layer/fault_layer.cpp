@@ -2,7 +2,7 @@
 // fails one of them. Loaded like the validation layer (VK_INSTANCE_LAYERS, a manifest in the build
 // tree); listed first, it sits above the validation layer, so a creation it fails never reaches the
 // validation layer or the driver, and what the validation layer reports leaked at vkDestroyDevice is
-// what the program made and did not destroy.
+// what the program made and did not destroy. A failed wait still waits before it returns its error.
 //
 // Environment:
 //   MOTORKA_FAULT_LOG=FILE      append one line per counted call: "K<TAB>command<TAB>errors it may

@@ -20,6 +20,9 @@ HAND_WRITTEN = {"vkCreateInstance", "vkCreateDevice"}
 GLOBAL = {"vkEnumerateInstanceExtensionProperties", "vkEnumerateInstanceLayerProperties",
           "vkEnumerateInstanceVersion"}
 DEVICE_HANDLES = {"VkDevice", "VkQueue", "VkCommandBuffer"}
+# Waits: the failed one still waits (calls down) before it returns the error, as a lost device's
+# waits end once its work is ended; a program may then destroy what the work used.
+WAITS = {"vkDeviceWaitIdle", "vkQueueWaitIdle", "vkWaitForFences", "vkWaitSemaphores"}
 # Commands whose outputs the specification sets to VK_NULL_HANDLE when they fail: param holding the
 # count, param holding the handles.
 CLEARED = {
@@ -74,6 +77,8 @@ def main(vk_xml, core_h, out_path):
         if name in CLEARED:
             count, handles = CLEARED[name]
             out.append("    for (uint32_t i = 0; i < %s; ++i) %s[i] = VK_NULL_HANDLE;" % (count, handles))
+        if name in WAITS:
+            out.append("    reinterpret_cast<PFN_%s>(nextOf(%s, kCmd_%s))(%s);" % (name, names[0], name, ", ".join(names)))
         out.append("    return injected;")
         out.append("  }")
         out.append("  auto next = reinterpret_cast<PFN_%s>(nextOf(%s, kCmd_%s));" %
