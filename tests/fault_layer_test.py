@@ -16,20 +16,12 @@ import sys
 import tempfile
 
 OOM = "VK_ERROR_OUT_OF_HOST_MEMORY,VK_ERROR_OUT_OF_DEVICE_MEMORY"
-# The probe's calls, and the ones the loader (1.3.239) makes down the chain on its behalf with one
-# device: each vkEnumeratePhysicalDevices of the probe goes down as two (count, then list) and is
-# followed by listing each device's extensions (count, then list); vkCreateDevice first lists the
-# extensions twice more.
+# The probe's calls, and the two the loader (1.3.239) makes down the chain on its behalf: before
+# vkCreateDevice it lists the device's extensions (count, then list).
 HAND_COUNT = [
     ("vkCreateInstance", OOM, "probe"),
     ("vkEnumeratePhysicalDevices", OOM, "probe"),
-    ("vkEnumeratePhysicalDevices", OOM, "loader"),
-    ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
-    ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
     ("vkEnumeratePhysicalDevices", OOM, "probe"),
-    ("vkEnumeratePhysicalDevices", OOM, "loader"),
-    ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
-    ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
     ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
     ("vkEnumerateDeviceExtensionProperties", OOM, "loader"),
     ("vkCreateDevice", OOM + ",VK_ERROR_DEVICE_LOST", "probe"),
@@ -76,6 +68,8 @@ def main(probe, layer_dir):
     env["VK_LAYER_PATH"] = layer_dir
     env["VK_INSTANCE_LAYERS"] = "VK_LAYER_MOTORKA_fault"
     env["VK_DRIVER_FILES"] = env["VK_ICD_FILENAMES"] = lavapipe_icd()
+    # Mesa's implicit device-selection layer would sit above ours and make calls of its own.
+    env["NODEVICE_SELECT"] = "1"
     for k in ("MOTORKA_FAULT_AT", "MOTORKA_FAULT_RESULT"):
         env.pop(k, None)
     failures = []

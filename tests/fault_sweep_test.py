@@ -65,6 +65,9 @@ def environment(args, log, at=None, error=None, site=None):
     env["MOTORKA_VALIDATION"] = "1"
     env["MOTORKA_PIPELINE_CACHE"] = "off"  # every run makes the same calls
     env["MOTORKA_FAULT_LOG"] = log
+    # Mesa's implicit device-selection layer sits above the fault layer and reads what a failed call
+    # of its own left undefined (it crashes in strcmp): it is off, so that the sweep tries motorka.
+    env["NODEVICE_SELECT"] = "1"
     if at is not None:
         env["MOTORKA_FAULT_AT"] = str(at)
         env["MOTORKA_FAULT_RESULT"] = error

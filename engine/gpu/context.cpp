@@ -212,6 +212,7 @@ void Context::createInstance(const ContextOptions& options) {
         vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
   }
   if (options.surface) {
+    makeSurface_ = options.surface->create;
     surface_ = options.surface->create(instance_);
     if (!surface_) throw std::runtime_error("cannot create a window surface");
   }
@@ -358,6 +359,17 @@ void Context::submitAndWait(const std::string& what, const std::function<void(Vk
     fail(waited, "vkWaitForFences", "waiting for " + what);
   }
   MOTORKA_VK(vkResetFences(device_, 1, &fence), "after " + what);
+}
+
+void Context::recreateSurface() {
+  if (!makeSurface_) throw std::logic_error("recreateSurface: a headless context has no surface");
+  vkDestroySurfaceKHR(instance_, surface_, nullptr);
+  surface_ = makeSurface_(instance_);
+  if (!surface_) throw std::runtime_error("cannot create the window surface again after it was lost");
+  VkBool32 supported = VK_FALSE;
+  MOTORKA_VK(vkGetPhysicalDeviceSurfaceSupportKHR(physical_, queueFamily_, surface_, &supported),
+             "checking the new window surface");
+  if (!supported) throw std::runtime_error("the device cannot present to the window's new surface");
 }
 
 void Context::name(VkObjectType type, uint64_t handle, const char* objectName) const {

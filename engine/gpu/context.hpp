@@ -81,6 +81,10 @@ class Context {
   // `what`: what the work is, for the error message when a call fails ("uploading vertices").
   void submitAndWait(const std::string& what, const std::function<void(VkCommandBuffer)>& record);
 
+  // A window surface anew, after the old one was lost (VK_ERROR_SURFACE_LOST_KHR); its swapchain
+  // must be gone first.
+  void recreateSurface();
+
   // Gives an object a debug name, seen in validation messages (no-op without validation).
   void name(VkObjectType type, uint64_t handle, const char* name) const;
 
@@ -96,6 +100,7 @@ class Context {
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  std::function<VkSurfaceKHR(VkInstance)> makeSurface_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};

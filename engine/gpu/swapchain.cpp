@@ -139,6 +139,7 @@ std::string Swapchain::describe() const {
 SwapStatus Swapchain::acquire(VkSemaphore signal, uint32_t& index) {
   VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, signal, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return SwapStatus::OutOfDate;
+  if (r == VK_ERROR_SURFACE_LOST_KHR) return SwapStatus::SurfaceLost;
   if (r == VK_SUBOPTIMAL_KHR) return SwapStatus::Suboptimal;
   check(r, "vkAcquireNextImageKHR", "acquiring a swapchain image");
   return SwapStatus::Ok;
@@ -154,6 +155,7 @@ SwapStatus Swapchain::present(uint32_t index) {
   info.pImageIndices = &index;
   VkResult r = vkQueuePresentKHR(ctx_.queue(), &info);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return SwapStatus::OutOfDate;
+  if (r == VK_ERROR_SURFACE_LOST_KHR) return SwapStatus::SurfaceLost;
   if (r == VK_SUBOPTIMAL_KHR) return SwapStatus::Suboptimal;
   check(r, "vkQueuePresentKHR", "presenting swapchain image " + std::to_string(index));
   return SwapStatus::Ok;

@@ -12,7 +12,7 @@ namespace motorka::gpu {
 
 class Context;
 
-enum class SwapStatus { Ok, Suboptimal, OutOfDate };
+enum class SwapStatus { Ok, Suboptimal, OutOfDate, SurfaceLost };
 
 class Swapchain {
  public:

@@ -18,6 +18,7 @@ struct Presenter::Impl {
   Renderer::Impl& renderer;
   std::optional<gpu::Swapchain> swapchain;
   bool stale = false;  // suboptimal or resized: make the swapchain anew before the next frame
+  bool surfaceLost = false;  // make the window's surface anew, then its swapchain
 
   struct FrameSync {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -82,8 +83,15 @@ struct Presenter::Impl {
 
   void recreate(VkExtent2D extent) {
     vkDeviceWaitIdle(ctx.device());
-    swapchain->recreate(extent);
-    stale = false;
+    if (surfaceLost) {
+      const bool vsync = swapchain->vsync();
+      swapchain.reset();  // before its surface
+      ctx.recreateSurface();
+      swapchain.emplace(ctx, extent, vsync);
+    } else {
+      swapchain->recreate(extent);
+    }
+    stale = surfaceLost = false;
   }
 
   // The offscreen frame to the swapchain image: a blit converts RGBA to the surface's BGRA.
@@ -128,7 +136,7 @@ bool Presenter::vsync() const { return impl_->swapchain->vsync(); }
 std::optional<uint32_t> Presenter::Impl::begin(uint32_t width, uint32_t height, uint32_t& recreations) {
   if (width == 0 || height == 0) return std::nullopt;  // minimized: nothing to present
   VkExtent2D current = swapchain->extent();
-  if (stale || current.width != width || current.height != height) {
+  if (stale || surfaceLost || current.width != width || current.height != height) {
     recreate({width, height});
     ++recreations;
   }
@@ -137,8 +145,9 @@ std::optional<uint32_t> Presenter::Impl::begin(uint32_t width, uint32_t height, 
   MOTORKA_VK(vkWaitForFences(ctx.device(), 1, &done, VK_TRUE, UINT64_MAX), "waiting for the window's frame before last");
   uint32_t index = 0;
   gpu::SwapStatus acquired = swapchain->acquire(f.acquired.get(), index);
-  if (acquired == gpu::SwapStatus::OutOfDate) {
-    stale = true;  // nothing was signalled: try again next frame with a new swapchain
+  if (acquired == gpu::SwapStatus::OutOfDate || acquired == gpu::SwapStatus::SurfaceLost) {
+    // Nothing was signalled: try again next frame with a new swapchain (on a new surface).
+    (acquired == gpu::SwapStatus::SurfaceLost ? surfaceLost : stale) = true;
     return std::nullopt;
   }
   if (acquired == gpu::SwapStatus::Suboptimal) stale = true;
@@ -170,7 +179,8 @@ void Presenter::Impl::end(uint32_t index) {
   submit.pSignalSemaphoreInfos = &signal;
   MOTORKA_VK(vkQueueSubmit2(ctx.queue(), 1, &submit, f.done.get()), "drawing a window frame");
   gpu::SwapStatus presented = swapchain->present(index);
-  if (presented != gpu::SwapStatus::Ok) stale = true;
+  if (presented == gpu::SwapStatus::SurfaceLost) surfaceLost = true;
+  else if (presented != gpu::SwapStatus::Ok) stale = true;
 }
 
 void Presenter::Impl::waitForLast() {
