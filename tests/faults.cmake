@@ -35,3 +35,7 @@ foreach(sweep ${motorka_sweeps})
                    --preload "${MOTORKA_DEVICE_PRELOAD}")
   set_tests_properties(fault_sweep_${run} PROPERTIES LABELS gpu TIMEOUT 900)
 endforeach()
+
+# Eight render --frames processes at once into one folder, disjoint and overlapping.
+add_test(NAME concurrent_frames COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_frames_test.sh $<TARGET_FILE:motorka>)
+set_tests_properties(concurrent_frames PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")

@@ -14,15 +14,30 @@ namespace motorka::render {
 
 namespace {
 
-// Dear ImGui's backend frees a buffer and its memory before it makes larger ones; when making them
-// fails (its check function throws) it keeps the freed handles and frees them again at shutdown.
-// Its buffers and memory go through these, which free only what is still alive.
+// Dear ImGui's backend reports a failed call by its result alone: its fallible calls go through
+// Recorded<>, which keeps the failed command, so that the error line can name it.
+PFN_vkVoidFunction g_imguiFailedCall = nullptr;
+
+template <auto Fn>
+struct Recorded;
+template <class... A, VkResult (*Fn)(A...)>
+struct Recorded<Fn> {
+  static VKAPI_ATTR VkResult VKAPI_CALL call(A... a) {
+    const VkResult result = Fn(a...);
+    if (result != VK_SUCCESS) g_imguiFailedCall = reinterpret_cast<PFN_vkVoidFunction>(Fn);
+    return result;
+  }
+};
+
+// The backend frees a buffer and its memory before it makes larger ones; when making them fails it
+// keeps the freed handles and frees them again at shutdown. Its buffers and memory go through
+// these, which free only what is still alive.
 std::unordered_set<VkBuffer> g_imguiBuffers;
 std::unordered_set<VkDeviceMemory> g_imguiMemory;
 
 VKAPI_ATTR VkResult VKAPI_CALL createBufferForImGui(VkDevice device, const VkBufferCreateInfo* info,
                                                    const VkAllocationCallbacks* allocator, VkBuffer* buffer) {
-  const VkResult result = vkCreateBuffer(device, info, allocator, buffer);
+  const VkResult result = Recorded<vkCreateBuffer>::call(device, info, allocator, buffer);
   if (result == VK_SUCCESS) g_imguiBuffers.insert(*buffer);
   return result;
 }
@@ -31,7 +46,7 @@ VKAPI_ATTR void VKAPI_CALL destroyBufferForImGui(VkDevice device, VkBuffer buffe
 }
 VKAPI_ATTR VkResult VKAPI_CALL allocateMemoryForImGui(VkDevice device, const VkMemoryAllocateInfo* info,
                                                      const VkAllocationCallbacks* allocator, VkDeviceMemory* memory) {
-  const VkResult result = vkAllocateMemory(device, info, allocator, memory);
+  const VkResult result = Recorded<vkAllocateMemory>::call(device, info, allocator, memory);
   if (result == VK_SUCCESS) g_imguiMemory.insert(*memory);
   return result;
 }
@@ -39,19 +54,51 @@ VKAPI_ATTR void VKAPI_CALL freeMemoryForImGui(VkDevice device, VkDeviceMemory me
   if (g_imguiMemory.erase(memory)) vkFreeMemory(device, memory, allocator);
 }
 
+struct ImGuiFunction {
+  const char* name;
+  PFN_vkVoidFunction ours;    // what the backend calls
+  PFN_vkVoidFunction vulkan;  // the command it stands for
+};
+#define MOTORKA_RECORDED(f) \
+  {#f, reinterpret_cast<PFN_vkVoidFunction>(&Recorded<f>::call), reinterpret_cast<PFN_vkVoidFunction>(f)}
+const ImGuiFunction kImGuiFunctions[] = {
+    {"vkCreateBuffer", reinterpret_cast<PFN_vkVoidFunction>(createBufferForImGui), reinterpret_cast<PFN_vkVoidFunction>(vkCreateBuffer)},
+    {"vkDestroyBuffer", reinterpret_cast<PFN_vkVoidFunction>(destroyBufferForImGui), nullptr},
+    {"vkAllocateMemory", reinterpret_cast<PFN_vkVoidFunction>(allocateMemoryForImGui), reinterpret_cast<PFN_vkVoidFunction>(vkAllocateMemory)},
+    {"vkFreeMemory", reinterpret_cast<PFN_vkVoidFunction>(freeMemoryForImGui), nullptr},
+    MOTORKA_RECORDED(vkAllocateDescriptorSets),
+    MOTORKA_RECORDED(vkBindBufferMemory),
+    MOTORKA_RECORDED(vkBindImageMemory),
+    MOTORKA_RECORDED(vkCreateDescriptorSetLayout),
+    MOTORKA_RECORDED(vkCreateGraphicsPipelines),
+    MOTORKA_RECORDED(vkCreateImage),
+    MOTORKA_RECORDED(vkCreateImageView),
+    MOTORKA_RECORDED(vkCreatePipelineLayout),
+    MOTORKA_RECORDED(vkCreateSampler),
+    MOTORKA_RECORDED(vkCreateShaderModule),
+    MOTORKA_RECORDED(vkFlushMappedMemoryRanges),
+    MOTORKA_RECORDED(vkMapMemory),
+};
+#undef MOTORKA_RECORDED
+
 PFN_vkVoidFunction imguiFunction(const char* name, void* user) {
   const gpu::Context& ctx = *static_cast<const gpu::Context*>(user);
-  if (std::strcmp(name, "vkCreateBuffer") == 0) return reinterpret_cast<PFN_vkVoidFunction>(createBufferForImGui);
-  if (std::strcmp(name, "vkDestroyBuffer") == 0) return reinterpret_cast<PFN_vkVoidFunction>(destroyBufferForImGui);
-  if (std::strcmp(name, "vkAllocateMemory") == 0) return reinterpret_cast<PFN_vkVoidFunction>(allocateMemoryForImGui);
-  if (std::strcmp(name, "vkFreeMemory") == 0) return reinterpret_cast<PFN_vkVoidFunction>(freeMemoryForImGui);
+  for (const ImGuiFunction& f : kImGuiFunctions) {
+    if (std::strcmp(f.name, name) == 0) return f.ours;
+  }
   PFN_vkVoidFunction f = vkGetDeviceProcAddr(ctx.device(), name);
   return f ? f : vkGetInstanceProcAddr(ctx.instance(), name);
 }
 
 void checkImGuiResult(VkResult result) {
-  // Dear ImGui's backend passes the result only, not the command.
-  if (result < 0) throw gpu::VulkanError(result, "a call of Dear ImGui's Vulkan backend (overlay): " + gpu::describeResult(result));
+  if (result >= 0) return;
+  const char* call = "a call";
+  for (const ImGuiFunction& f : kImGuiFunctions) {
+    if (f.vulkan && f.vulkan == g_imguiFailedCall) call = f.name;
+  }
+  g_imguiFailedCall = nullptr;
+  throw gpu::VulkanError(result, std::string(call) + " (Dear ImGui's overlay): " + gpu::describeResult(result),
+                         std::string("imgui_impl_vulkan:") + call);
 }
 }  // namespace
 
