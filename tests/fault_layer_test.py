@@ -7,7 +7,9 @@
    at K, and the probe sees that error from the call K serves and success from every other.
 3. An error the command may not return is not injected.
 
-usage: fault_layer_test.py FAULT_PROBE LAYER_DIR
+usage: fault_layer_test.py FAULT_PROBE LAYER_DIR [PRELOAD]
+PRELOAD: LD_PRELOAD for the probe (the sanitizer build's, so that LeakSanitizer can name the
+driver's own allocations).
 """
 import glob
 import os
@@ -63,8 +65,10 @@ def run(probe, env, at=None, error=None):
         return lines, printed
 
 
-def main(probe, layer_dir):
+def main(probe, layer_dir, preload=""):
     env = dict(os.environ)
+    if preload:
+        env["LD_PRELOAD"] = preload
     env["VK_LAYER_PATH"] = layer_dir
     env["VK_INSTANCE_LAYERS"] = "VK_LAYER_MOTORKA_fault"
     env["VK_DRIVER_FILES"] = env["VK_ICD_FILENAMES"] = lavapipe_icd()
@@ -122,6 +126,6 @@ def main(probe, layer_dir):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     sys.exit(main(*sys.argv[1:]))

@@ -74,7 +74,12 @@ def environment(args, log, at=None, error=None, site=None):
     if site:
         env["MOTORKA_ERROR_SITE_FILE"] = site
     if args.preload:
-        env["LD_PRELOAD"] = args.preload  # motorka's alone: not the X server's
+        preload = args.preload.split(":")
+        if args.run == "demo":
+            # The validation layer exports vkGetInstanceProcAddr: preloaded, it is what GLFW finds
+            # in place of the loader's, and GLFW then sees no window support.
+            preload = [p for p in preload if "VkLayer_khronos_validation" not in p]
+        env["LD_PRELOAD"] = ":".join(preload)  # motorka's alone: not the X server's
     if args.display:
         env["DISPLAY"] = args.display
     env.pop("WAYLAND_DISPLAY", None)

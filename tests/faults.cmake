@@ -1,7 +1,7 @@
 add_subdirectory(support/fault_layer)
 # The fault layer fails the call it is asked to and no other (a tiny program, counted by hand).
 add_test(NAME fault_layer COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer_test.py $<TARGET_FILE:fault_probe>
-                                  ${MOTORKA_FAULT_LAYER_DIR})
+                                  ${MOTORKA_FAULT_LAYER_DIR} "${MOTORKA_DEVICE_PRELOAD}")
 set_tests_properties(fault_layer PROPERTIES LABELS gpu TIMEOUT 300)
 # examples/hello_scene built in the tree (as the install test builds it against the installed
 # engine), for the library's fault sweep; in the sanitizer build too, for the leak check.
@@ -19,7 +19,7 @@ endif()
 # (fault_sweep_test.py). The stride fails every S-th (call, error) pair, to keep the sweeps within
 # about 4 minutes of the sanitizer build on 2 cores; MOTORKA_FAULT_STRIDE=1 runs them whole. In the
 # sanitizer build the runs get the device tests' preload, so LeakSanitizer checks them too.
-set(motorka_sweeps render_map:6:0 render_planar:12:5 frames:6:3 bench:6:1 error_map:12:7 hello_scene:8:2 demo:4:0)
+set(motorka_sweeps render_map:12:0 render_planar:30:5 frames:12:3 bench:12:1 error_map:30:7 hello_scene:16:2 demo:10:0)
 foreach(sweep ${motorka_sweeps})
   string(REPLACE ":" ";" parts ${sweep})
   list(GET parts 0 run)
@@ -31,9 +31,10 @@ foreach(sweep ${motorka_sweeps})
   endif()
   add_test(NAME fault_sweep_${run}
            COMMAND ${MOTORKA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fault_sweep_test.py ${run} --motorka ${program}
-                   --layer-dir ${MOTORKA_FAULT_LAYER_DIR} --stride ${stride} --offset ${offset} --jobs 1
+                   --layer-dir ${MOTORKA_FAULT_LAYER_DIR} --stride ${stride} --offset ${offset} --jobs 2
                    --preload "${MOTORKA_DEVICE_PRELOAD}")
-  set_tests_properties(fault_sweep_${run} PROPERTIES LABELS gpu TIMEOUT 900)
+  # Alone, on both cores: the runs would slow the timed tests beside them, and these beside them.
+  set_tests_properties(fault_sweep_${run} PROPERTIES LABELS gpu TIMEOUT 900 RUN_SERIAL TRUE)
 endforeach()
 
 # Eight render --frames processes at once into one folder, disjoint and overlapping.

@@ -281,14 +281,20 @@ PolygonMesh::PolygonMesh(MeshData mesh, bool closed) : mesh_(std::move(mesh)), c
   for (const Vertex& v : mesh_.vertices) bounds_.add(glm::dvec3(v.position));
 }
 
-std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
+// Reads the OBJ at `path` with `read`, naming the file when its mesh does not fit in memory.
+template <class Read>
+auto readNamingMemory(const std::string& path, Read read) {
   const std::string objText = readObjFile(path);
   try {
-    return parse(objText, path, closed);
+    return read(objText);
   } catch (const std::bad_alloc&) {
     throw std::runtime_error("cannot load mesh " + path + ": out of memory for its " + std::to_string(objText.size() >> 20) +
                              " MiB of OBJ");
   }
+}
+
+std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool closed) {
+  return readNamingMemory(path, [&](const std::string& text) { return parse(text, path, closed); });
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
@@ -307,13 +313,7 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
 }
 
 std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed) {
-  const std::string objText = readObjFile(path);
-  try {
-    return partsOf(objText, path, closed);
-  } catch (const std::bad_alloc&) {
-    throw std::runtime_error("cannot load mesh " + path + ": out of memory for its " + std::to_string(objText.size() >> 20) +
-                             " MiB of OBJ");
-  }
+  return readNamingMemory(path, [&](const std::string& text) { return partsOf(text, path, closed); });
 }
 
 std::vector<ObjPart> PolygonMesh::partsOf(const std::string& objText, const std::string& path, bool closed) {

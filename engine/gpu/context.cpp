@@ -96,7 +96,10 @@ Candidate inspect(VkPhysicalDevice device, VkSurfaceKHR surface) {
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
   for (uint32_t i = 0; i < count; ++i) {
     VkBool32 present = VK_TRUE;
-    if (surface) vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present);
+    if (surface) {
+      MOTORKA_VK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present),
+                 std::string("whether ") + c.properties.deviceName + " can present to the window");
+    }
     if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && present) {
       c.queueFamily = int(i);
       break;

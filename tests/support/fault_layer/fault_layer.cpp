@@ -186,16 +186,18 @@ VKAPI_ATTR VkResult VKAPI_CALL layerCreateInstance(const VkInstanceCreateInfo* i
   return VK_SUCCESS;
 }
 
+// The handle's dispatch, taken out of the table (its handle is being destroyed).
+template <class Handle>
+Dispatch takeDispatch(Handle handle) {
+  std::lock_guard lock(g_dispatchMutex);
+  auto it = dispatches().find(keyOf(handle));
+  Dispatch d = std::move(it->second);
+  dispatches().erase(it);
+  return d;
+}
+
 VKAPI_ATTR void VKAPI_CALL layerDestroyInstance(VkInstance instance, const VkAllocationCallbacks* allocator) {
-  if (!instance) return;
-  PFN_vkDestroyInstance destroy;
-  {
-    std::lock_guard lock(g_dispatchMutex);
-    auto it = dispatches().find(keyOf(instance));
-    destroy = it->second.destroyInstance;
-    dispatches().erase(it);
-  }
-  destroy(instance, allocator);
+  if (instance) takeDispatch(instance).destroyInstance(instance, allocator);
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL layerCreateDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info,
@@ -226,15 +228,7 @@ VKAPI_ATTR VkResult VKAPI_CALL layerCreateDevice(VkPhysicalDevice physical, cons
 }
 
 VKAPI_ATTR void VKAPI_CALL layerDestroyDevice(VkDevice device, const VkAllocationCallbacks* allocator) {
-  if (!device) return;
-  PFN_vkDestroyDevice destroy;
-  {
-    std::lock_guard lock(g_dispatchMutex);
-    auto it = dispatches().find(keyOf(device));
-    destroy = it->second.destroyDevice;
-    dispatches().erase(it);
-  }
-  destroy(device, allocator);
+  if (device) takeDispatch(device).destroyDevice(device, allocator);
 }
 
 PFN_vkVoidFunction own(const char* name) {
