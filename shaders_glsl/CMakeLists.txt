@@ -64,9 +64,20 @@ foreach(entry depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${co
   endif()
 endforeach()
 
+# Every vertex stage but the skinned ones has an instanced twin (<name>_instanced.vert,
+# MOTORKA_INSTANCED): per-instance data as instance-rate attributes (interface.h, InstanceData).
+# Skinned objects are drawn one by one.
+set(instanced_variants "")
+foreach(entry depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${colour_vertex_variants})
+  if(entry MATCHES "^([^=]+)\\.vert=(.+)$")
+    list(APPEND instanced_variants "${CMAKE_MATCH_1}_instanced.vert=${CMAKE_MATCH_2},MOTORKA_INSTANCED")
+  endif()
+endforeach()
+
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY
   ${skinned_variants}
+  ${instanced_variants}
   ${masked_variants}
   ${colour_vertex_variants}
   planar_shadow.frag=surface.frag:MOTORKA_PLANAR_SHADOW

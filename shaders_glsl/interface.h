@@ -9,7 +9,6 @@
 #define MOTORKA_BINDING_OBJECTS 1
 #define MOTORKA_BINDING_COUNTERS 2  // uint counters, written by counting pipelines only
 #define MOTORKA_BINDING_JOINTS 3    // mat4 per joint of the frame's skinned objects (ObjectData.skin)
-#define MOTORKA_BINDING_INSTANCES 4 // InstanceData per instance of the frame's instanced draws
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
@@ -37,8 +36,6 @@
 #define MOTORKA_SPEC_CUBE_LIGHTS 8         // of those, lights 0 .. n-1 have a cube (six views)
 #define MOTORKA_SPEC_ALPHA 9               // how the fragment's alpha is used (MOTORKA_ALPHA_*)
 #define MOTORKA_SPEC_EMISSION_MAP 10       // 1: the emission is multiplied by set 1's binding 1 (textured variants)
-#define MOTORKA_SPEC_INSTANCED 11          // 1: an instanced draw: each instance's clip matrix and object
-                                           // from instances[PushData.object.x + gl_InstanceIndex]
 #define MOTORKA_ALPHA_OPAQUE 0             // written as 1
 #define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
 #define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque
@@ -111,15 +108,18 @@ struct ObjectData {
 };
 
 // One per instance of an instanced draw (objects that share a mesh, a pipeline and a material:
-// one draw command for them all), written per pass as the draw is recorded.
+// one draw command for them all), written per pass as the draw is recorded, read as instance-rate
+// vertex attributes (the *_instanced vertex stages, locations 6 on; binding 3).
 struct InstanceData {
-  mat4 clip;     // PushData.clip of the instance's own draw
-  uvec4 object;  // x: its object record
+  mat4 clip;          // PushData.clip of the instance's own draw
+  mat4 M;             // its ObjectData.M (depth passes: not written, not read)
+  mat4 normalMatrix;  // its ObjectData.normalMatrix, the upper 3x3 read (likewise)
+  uvec4 object;       // x: its object record (the flag's shape, a skin's joints)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(LightData) == 80);
-static_assert(sizeof(InstanceData) == 80);
+static_assert(sizeof(InstanceData) == 3 * 64 + 16);
 static_assert(sizeof(FrameData) == 16 + 16 + 80 * MOTORKA_MAX_LIGHTS + 64 * MOTORKA_MAX_SHADOW_VIEWS +
                                        2 * 16 * MOTORKA_MAX_SHADOW_VIEWS + 16);
 static_assert(sizeof(ObjectData) == 2 * 64 + 3 * 16);

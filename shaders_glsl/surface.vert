@@ -20,16 +20,34 @@
 #include "shadows.glsl"
 #endif
 
-// An instanced draw's instances each have their clip matrix and object record (InstanceData);
-// a specialization constant, so that a single draw's stage reads the push constants alone.
-layout(std430, set = 0, binding = MOTORKA_BINDING_INSTANCES) readonly buffer Instances {
-  InstanceData instances[];
-};
-layout(constant_id = MOTORKA_SPEC_INSTANCED) const bool kInstanced = false;
-uint objectIndex() { return kInstanced ? instances[push.draw.object.x + gl_InstanceIndex].object.x : push.draw.object.x; }
-mat4 clipMatrix() { return kInstanced ? instances[push.draw.object.x + gl_InstanceIndex].clip : push.draw.clip; }
+// An instanced draw (MOTORKA_INSTANCED) takes each instance's clip matrix, object record index
+// and (but for depth) M and normal matrix as instance-rate vertex attributes (InstanceData):
+// lavapipe fetches those once per instance, where an index by gl_InstanceIndex into a storage
+// buffer is gathered per lane. A single draw reads the push constants and its object record.
+#if defined(MOTORKA_INSTANCED)
+layout(location = 6) in mat4 instanceClip;
+layout(location = 10) in uint instanceObject;
+#if !defined(MOTORKA_DEPTH_ONLY)
+layout(location = 11) in mat4 instanceM;
+layout(location = 15) in mat3 instanceNormalMatrix;
+#endif
+uint objectIndex() { return instanceObject; }
+mat4 clipMatrix() { return instanceClip; }
+#else
+uint objectIndex() { return push.draw.object.x; }
+mat4 clipMatrix() { return push.draw.clip; }
+#endif
 #undef OBJECT
 #define OBJECT objects[objectIndex()]
+#if !defined(MOTORKA_DEPTH_ONLY)
+#if defined(MOTORKA_INSTANCED)
+mat4 objectM() { return instanceM; }
+mat3 objectNormalMatrix() { return instanceNormalMatrix; }
+#else
+mat4 objectM() { return OBJECT.M; }
+mat3 objectNormalMatrix() { return mat3(OBJECT.normalMatrix); }
+#endif
+#endif
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -87,10 +105,10 @@ void main() {
 #endif
   gl_Position = clipMatrix() * vec4(position, 1.0);
 #if !defined(MOTORKA_DEPTH_ONLY)
-  vec4 world = OBJECT.M * vec4(position, 1.0);
+  vec4 world = objectM() * vec4(position, 1.0);
   vec3 worldPos = world.xyz / world.w;
   // Normals transform with the inverse transpose; the cofactor form survives zero scales.
-  vec3 worldNormal = mat3(OBJECT.normalMatrix) * normal;
+  vec3 worldNormal = objectNormalMatrix() * normal;
 #endif
 #if defined(MOTORKA_GOURAUD)
   vec3 V = normalize(frame.eye.xyz - worldPos);

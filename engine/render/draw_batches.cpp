@@ -1,5 +1,6 @@
 // Instanced draws: objects that share a mesh, a pipeline and a material are drawn by one command,
-// each instance's clip matrix and object record in the slot's instance buffer (InstanceData).
+// each instance's clip matrix, object record, M and normal matrix in the slot's instance buffer
+// (InstanceData), which the *_instanced vertex stages read as instance-rate attributes.
 // The draw lists are grouped first, each group where its first member was: the colour pass's
 // opaque objects and the casters; the blended pass keeps its back-to-front order and batches only
 // neighbours.
@@ -81,23 +82,28 @@ void Renderer::Impl::groupDraws(std::vector<Draw>& draws, bool colour) {
 }
 
 bool Renderer::Impl::sameBatch(const PassDraw& a, const PassDraw& b) {
+  if (a.key.skinned) return false;  // no instanced twin: each skin has joints of its own
   if (a.draw->mesh != b.draw->mesh || a.level != b.level || !(a.key == b.key)) return false;
   if (a.key.pass != Pass::Color && a.key.alpha != AlphaUse::Mask) return true;  // depth alone: no material read
   return a.draw->texture == b.draw->texture && sameMaterial(a.draw->push, b.draw->push);
 }
 
-void Renderer::Impl::reserveInstances(Slot& slot, size_t count) {
-  if (count <= slot.instanceCapacity && slot.instanceBuffer.get()) return;
-  slot.instanceCapacity = std::max<size_t>(count, 16);
-  slot.instanceBuffer = gpu::createHostBuffer(ctx, slot.instanceCapacity * sizeof(gi::InstanceData), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                              "instances");
-  gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_INSTANCES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot.instanceBuffer.get());
+void Renderer::Impl::bindInstances(VkCommandBuffer cmd, Slot& slot, size_t count) {
+  if (count > slot.instanceCapacity || !slot.instanceBuffer.get()) {
+    slot.instanceCapacity = std::max<size_t>(count, 16);
+    slot.instanceBuffer = gpu::createHostBuffer(ctx, slot.instanceCapacity * sizeof(gi::InstanceData), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                "instances");
+  }
+  const VkBuffer buffer = slot.instanceBuffer.get();
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cmd, kInstanceBinding, 1, &buffer, &offset);  // kept through every pipeline bind
 }
 
 void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t count, DrawState& state) {
   const Draw& d = *batch->draw;
   gi::PushData push = d.push;
   VkPipeline pipeline;
+  uint32_t firstInstance = 0;
   if (count == 1) {
     pipeline = pipelines->get(batch->key);
     push.clip = glm::mat4(batch->clip);
@@ -105,11 +111,18 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t c
     PipelineKey key = batch->key;
     key.instanced = true;
     pipeline = pipelines->get(key);
-    auto* instances = static_cast<gi::InstanceData*>(frames[frame.slot].instanceBuffer.mapped);
+    auto* instances = static_cast<gi::InstanceData*>(frames[frame.slot].instanceBuffer.mapped) + state.instances;
+    const bool depthOnly = key.pass != Pass::Color;  // its stage reads no M or normal matrix
     for (uint32_t i = 0; i < count; ++i) {
-      instances[state.instances + i] = {glm::mat4(batch[i].clip), glm::uvec4(batch[i].draw->index, 0u, 0u, 0u)};
+      gi::InstanceData& instance = instances[i];
+      const uint32_t object = batch[i].draw->index;
+      instance.clip = glm::mat4(batch[i].clip);
+      instance.object = glm::uvec4(object, 0u, 0u, 0u);
+      if (depthOnly) continue;
+      instance.M = frame.objects[object].M;
+      instance.normalMatrix = frame.objects[object].normalMatrix;
     }
-    push.object.x = state.instances;
+    firstInstance = state.instances;
     state.instances += count;
     stats.instancedObjects += count;
   }
@@ -138,7 +151,7 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t c
     vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
     state.indices = indices;
   }
-  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, count, level ? level->firstIndex : 0, 0, 0);
+  vkCmdDrawIndexed(cmd, level ? level->indexCount : d.mesh->indexCount, count, level ? level->firstIndex : 0, 0, firstInstance);
   ++stats.drawCalls;
   stats.triangles += size_t(count) * (level ? level->level.triangles : d.mesh->triangleCount);
 }

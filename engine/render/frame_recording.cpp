@@ -103,7 +103,9 @@ PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
 void Renderer::Impl::Frame::reset() {
   std::vector<DrawItem> keptItems = std::move(items);
   std::vector<Draw> keptOpaque = std::move(opaque), keptTransparent = std::move(transparent), keptCasters = std::move(casters);
+  std::vector<gpu_interface::ObjectData> keptObjects = std::move(objects);
   *this = Frame{};
+  objects = std::move(keptObjects);
   items = std::move(keptItems);
   opaque = std::move(keptOpaque);
   transparent = std::move(keptTransparent);
@@ -234,7 +236,7 @@ void Renderer::Impl::record(VkCommandBuffer cmd, bool readback, const std::funct
   }
   size_t instances = 0;  // at most every draw of every pass (before the set is bound: it may grow)
   for (const PassRef& pass : passes) instances += drawCount(pass);
-  if (frame.instancing) reserveInstances(slot, instances);
+  if (frame.instancing) bindInstances(cmd, slot, instances);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout.get(), 0, 1, &slot.set, 0, nullptr);
   const bool shadowViews = passes.front().kind == FramePass::ShadowView;
   if (shadowViews) {

@@ -7,6 +7,7 @@
 
 #include "geometry/vertex_reuse.hpp"
 #include "gpu/context.hpp"
+#include "interface.h"
 
 namespace motorka::render {
 
@@ -118,6 +119,26 @@ std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bo
   if (skin) {
     out.push_back({4, 2, VK_FORMAT_R32G32B32A32_UINT, 0});
     out.push_back({5, 2, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(sizeof(glm::vec4))});
+  }
+  return out;
+}
+
+VkVertexInputBindingDescription instanceBinding() {
+  return {kInstanceBinding, sizeof(gpu_interface::InstanceData), VK_VERTEX_INPUT_RATE_INSTANCE};
+}
+
+std::vector<VkVertexInputAttributeDescription> instanceAttributes(bool depthOnly) {
+  using gpu_interface::InstanceData;
+  constexpr VkFormat vec4 = VK_FORMAT_R32G32B32A32_SFLOAT, vec3 = VK_FORMAT_R32G32B32_SFLOAT;
+  constexpr uint32_t column = sizeof(glm::vec4);
+  // Locations as surface.vert declares them: a mat4 takes four, a mat3 three.
+  std::vector<VkVertexInputAttributeDescription> out;
+  for (uint32_t c = 0; c < 4; ++c) out.push_back({6 + c, kInstanceBinding, vec4, uint32_t(offsetof(InstanceData, clip)) + c * column});
+  out.push_back({10, kInstanceBinding, VK_FORMAT_R32_UINT, uint32_t(offsetof(InstanceData, object))});
+  if (depthOnly) return out;
+  for (uint32_t c = 0; c < 4; ++c) out.push_back({11 + c, kInstanceBinding, vec4, uint32_t(offsetof(InstanceData, M)) + c * column});
+  for (uint32_t c = 0; c < 3; ++c) {
+    out.push_back({15 + c, kInstanceBinding, vec3, uint32_t(offsetof(InstanceData, normalMatrix)) + c * column});
   }
   return out;
 }

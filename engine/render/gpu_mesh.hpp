@@ -60,5 +60,10 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
 // With `skin`, binding 2: the joints at location 4 and the weights at 5.
 std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin = false);
 std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin = false);
+// An instanced draw's InstanceData (interface.h) at binding kInstanceBinding, one per instance:
+// clip matrix and object index, and but for depth passes M and the normal matrix.
+constexpr uint32_t kInstanceBinding = 3;
+VkVertexInputBindingDescription instanceBinding();
+std::vector<VkVertexInputAttributeDescription> instanceAttributes(bool depthOnly);
 
 }  // namespace motorka::render

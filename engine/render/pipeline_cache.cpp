@@ -70,6 +70,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   gpu::GraphicsPipelineDesc desc;
   auto [vertexName, fragmentName] = variants(key);
   if (key.skinned) vertexName.insert(vertexName.size() - 5, "_skinned");  // before ".vert"
+  if (key.instanced) vertexName.insert(vertexName.size() - 5, "_instanced");
   desc.vertex = module(vertexName);
   desc.fragment = module(fragmentName);
   desc.layout = layout_;
@@ -77,8 +78,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   constexpr uint32_t kSpecCount =
       1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
                     MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
-                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP,
-                    MOTORKA_SPEC_INSTANCED});
+                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP});
   std::vector<uint32_t>& spec = desc.specialization.values;
   spec.assign(kSpecCount, 0u);
   spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
@@ -91,11 +91,16 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
   spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
   spec[MOTORKA_SPEC_EMISSION_MAP] = key.emissionMap ? 1u : 0u;
-  spec[MOTORKA_SPEC_INSTANCED] = key.instanced ? 1u : 0u;
   spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
   const bool colours = key.vertexColours;
   desc.vertexBindings = vertexBindings(colours, key.skinned);
   desc.vertexAttributes = vertexAttributes(colours, key.skinned);
+  if (key.instanced) {
+    // Only what the variant declares: a depth pass's stage reads no M or normal matrix.
+    const bool depthOnly = key.pass != Pass::Color;
+    desc.vertexBindings.push_back(instanceBinding());
+    for (const VkVertexInputAttributeDescription& a : instanceAttributes(depthOnly)) desc.vertexAttributes.push_back(a);
+  }
   desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
                                                       : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   desc.primitiveRestart = key.topology == Topology::TriangleStrips;

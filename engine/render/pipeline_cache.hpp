@@ -35,7 +35,7 @@ struct PipelineKey {
   bool deform = false;      // the vertex stage evaluates the course's flag
   bool twoSided = false;    // an open surface: the normal turns toward the viewer
   bool countFragments = false;
-  bool instanced = false;   // clip matrices and objects per instance (MOTORKA_SPEC_INSTANCED)
+  bool instanced = false;   // per-instance data as vertex attributes (the *_instanced vertex stages)
   uint32_t shadowLightCount = 0;  // lights 0 .. n-1 look up shadow maps (the others' lookups are compiled out)
   uint32_t coneLights = 0;    // bit i: light i has the angle test (else it is compiled out)
   uint32_t exemptLights = 0;  // bit i: light i's angle test is "faces the light" on this object (its housing)

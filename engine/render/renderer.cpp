@@ -160,8 +160,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
       ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-            {MOTORKA_BINDING_INSTANCES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
+            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
       "frame");
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}}, "shadow map");
   textureLayout = gpu::createDescriptorSetLayout(
@@ -173,7 +172,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * slots},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * slots},
                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}},
                                    "frame");
   counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
@@ -184,7 +183,6 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slot.frameBuffer.get());
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
     reserveJoints(slot, 16);
-    reserveInstances(slot, 16);  // bound whether the frame instances or not: the vertex stages declare it
   }
   standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get(), "shadow stand-in");
   pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
@@ -381,11 +379,14 @@ void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
   auto* joints = static_cast<glm::mat4*>(slot.jointBuffer.mapped);
   uint32_t joint = 0;
+  frame.objects.resize(frame.items.size());
   for (size_t i = 0; i < frame.items.size(); ++i) {
-    objects[i] = objectData(frame.items[i], glm::dvec3(scene.camera.eye));
-    objects[i].skin = glm::uvec4(joint, 0u, 0u, 0u);
+    gi::ObjectData& o = frame.objects[i];
+    o = objectData(frame.items[i], glm::dvec3(scene.camera.eye));
+    o.skin = glm::uvec4(joint, 0u, 0u, 0u);
     for (const glm::mat4& J : frame.items[i].jointMatrices) joints[joint++] = J;
   }
+  if (!frame.objects.empty()) std::memcpy(objects, frame.objects.data(), frame.objects.size() * sizeof(gi::ObjectData));
   gpu::flush(ctx, slot.objectBuffer);
   if (joint > 0) gpu::flush(ctx, slot.jointBuffer);
 

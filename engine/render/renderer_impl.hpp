@@ -42,7 +42,7 @@ struct Renderer::Impl {
     size_t objectCapacity = 0;
     gpu::Buffer jointBuffer;  // the frame's skinned objects' joint matrices
     size_t jointCapacity = 0;
-    gpu::Buffer instanceBuffer;  // the frame's instanced draws' InstanceData
+    gpu::Buffer instanceBuffer;  // the frame's instanced draws' InstanceData (a vertex buffer, kInstanceBinding)
     size_t instanceCapacity = 0;
     VkDescriptorSet set = VK_NULL_HANDLE;        // set 0: frame, objects, counters
     VkDescriptorSet shadowSet = VK_NULL_HANDLE;  // set 2: the shadow maps (or the stand-in)
@@ -67,6 +67,7 @@ struct Renderer::Impl {
     uint32_t slot = 0;
     std::vector<DrawItem> items;
     std::vector<Draw> opaque, transparent, casters;
+    std::vector<gpu_interface::ObjectData> objects;  // what upload() wrote to the slot's object buffer (instances copy from it)
     ShadowPlan shadow;  // the lights' shadow views (world to each view's clip space), in the shaders' order
     std::vector<std::vector<uint32_t>> viewCasters;  // per view: the casters (into `casters`) it can see
     // per view, beside viewCasters: the coarser level each caster is drawn with (null: its whole mesh)
@@ -191,7 +192,8 @@ struct Renderer::Impl {
   // Reorders `draws` so that those that could share an instanced draw follow each other, each
   // group where its first draw was (colour: the material counts; else only an alpha mask's).
   static void groupDraws(std::vector<Draw>& draws, bool colour);
-  void reserveInstances(Slot& slot, size_t count);
+  // The slot's instance buffer, room for `count` made, bound at kInstanceBinding.
+  void bindInstances(VkCommandBuffer cmd, Slot& slot, size_t count);
   // Sizes the frame's shadow views to the image (scene/shadow_resolution.hpp), culls the casters
   // against each view and marks the views that see none in frame.shadow.perLight[i].w: those are
   // skipped (no clear, no draw).
