@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # inflates the PNG writer's own deflate streams (cpu/run_deflate_test.cpp)
 find_package(draco REQUIRED)  # the tests write Draco-compressed glTF files (support/draco_encode.hpp)
 include(GoogleTest)
 find_program(SPIRV_VAL spirv-val REQUIRED)
@@ -30,11 +31,12 @@ add_executable(motorka_cpu_tests
   cpu/shadow_plan_test.cpp
   cpu/comparison_test.cpp
   cpu/plot_test.cpp
+  cpu/run_deflate_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main draco::draco_static
-                                                motorka_warnings)
+                                                ZLIB::ZLIB motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 
 # Device tests: lavapipe with the validation layer on; any validation message fails the test.

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   glslang-tools spirv-tools
-  libglm-dev libglfw3-dev libstb-dev libpng-dev libjpeg-dev libdeflate-dev libcli11-dev
+  libglm-dev libglfw3-dev libstb-dev libpng-dev zlib1g-dev libjpeg-dev libdeflate-dev libcli11-dev
   libtinyobjloader-dev libmeshoptimizer-dev nlohmann-json3-dev libtinygltf-dev libdraco-dev
   libimgui-dev  # the demo's overlay (its GLFW and Vulkan backends are built from the sources it ships)
   libembree-dev  # the reference renderer's ray tracing (Embree 3)

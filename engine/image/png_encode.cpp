@@ -1,11 +1,17 @@
 #include "image/png_encode.hpp"
 
+#include "image/run_deflate.hpp"
+
 #include <libdeflate.h>
+#include <cstring>
+#include <bit>
 #include <memory>
 #include <new>
 
 namespace motorka {
 namespace {
+
+static_assert(std::endian::native == std::endian::little, "words are stored and compared as little-endian bytes");
 
 void put32(std::vector<uint8_t>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(uint8_t(v >> shift));
@@ -20,21 +26,34 @@ void chunk(std::vector<uint8_t>& out, const char type[4], const uint8_t* data, s
   put32(out, uint32_t(libdeflate_crc32(0, out.data() + start, size + 4)));
 }
 
+// Each byte less the byte one pixel before it, four bytes at once: a per-byte subtraction in a
+// word (the high bits apart, so that no borrow crosses a byte).
+uint32_t subtractBytes(uint32_t a, uint32_t b) {
+  constexpr uint32_t high = 0x80808080u;
+  return ((a | high) - (b & ~high)) ^ ((a ^ ~b) & high);
+}
+
 // The rows, each after its filter byte 1 (Sub: every byte less the byte one pixel to its left),
-// from RGBA pixels, keeping `Channels` of each (3: the alpha left out).
+// from RGBA pixels, keeping `Channels` of each (3: the alpha left out). A pixel's four bytes are
+// stored as one word; with three kept, the next pixel overwrites the fourth.
 template <size_t Channels>
 std::vector<uint8_t> subFiltered(const Image8& image) {
   const size_t row = size_t(image.width) * Channels + 1;
-  std::vector<uint8_t> out(row * image.height);
+  std::vector<uint8_t> out(row * image.height + 1);  // + 1: the last pixel's word
   for (uint32_t y = 0; y < image.height; ++y) {
     const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
     uint8_t* o = out.data() + y * row;
     *o++ = 1;
-    for (size_t c = 0; c < Channels; ++c) o[c] = in[c];
-    for (uint32_t x = 1; x < image.width; ++x) {
-      for (size_t c = 0; c < Channels; ++c) o[x * Channels + c] = uint8_t(in[x * 4 + c] - in[x * 4 + c - 4]);
+    uint32_t previous = 0;
+    for (uint32_t x = 0; x < image.width; ++x, o += Channels) {
+      uint32_t pixel;
+      std::memcpy(&pixel, in + size_t(x) * 4, 4);
+      const uint32_t filtered = subtractBytes(pixel, previous);
+      std::memcpy(o, &filtered, 4);
+      previous = pixel;
     }
   }
+  out.pop_back();
   return out;
 }
 
@@ -47,12 +66,20 @@ struct FreeCompressor {
 std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
   // One compressor per thread (the PNG queue's worker and the main thread), made once: it holds
   // a few hundred kilobytes of tables.
-  thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(2));
-  if (!compressor) throw std::bad_alloc();
+  const size_t channels = opaque ? 3 : 4;
   const std::vector<uint8_t> raw = opaque ? subFiltered<3>(image) : subFiltered<4>(image);
-  std::vector<uint8_t> packed(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
-  packed.resize(libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), packed.data(), packed.size()));
-  if (packed.empty()) throw std::bad_alloc();  // the bound holds every input: only memory can fail
+  // Runs first (run_deflate.hpp): a rendered frame packs to about a sixteenth of its bytes that
+  // way. What does not (photographs, noise, plots' repeated shapes) goes to libdeflate as well, and
+  // the smaller stream is kept.
+  std::vector<uint8_t> packed = zlibCompressRuns(raw.data(), raw.size(), channels);
+  if (packed.size() > raw.size() / 12) {
+    thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(2));
+    if (!compressor) throw std::bad_alloc();
+    std::vector<uint8_t> general(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+    general.resize(libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), general.data(), general.size()));
+    if (general.empty()) throw std::bad_alloc();  // the bound holds every input: only memory can fail
+    if (general.size() < packed.size()) packed = std::move(general);
+  }
 
   std::vector<uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   file.reserve(packed.size() + 64);

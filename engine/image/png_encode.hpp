@@ -1,10 +1,10 @@
 #pragma once
 // PNG files as motorka writes them (frames, error maps, references): 8-bit RGB or RGBA, each row
-// Sub-filtered, the whole compressed by libdeflate at level 2. Rendered frames are flat runs and
-// smooth ramps; on them this is faster than libpng with zlib's run-length strategy at level 1
-// (2.0 against 2.5 ms of compression for a 600x600 LuxoGrandpa frame) and a fifth smaller, which
-// is what lets a captured sequence keep up with rendering on a machine whose cores the renderer
-// already fills (docs/performance.md, "Many objects").
+// Sub-filtered, compressed by motorka's run-only deflate (run_deflate.hpp), or by libdeflate at
+// level 2 where that packs smaller (what is not a rendered frame: noise, photographs, plots). On a
+// 640x480 LuxoGrandpa frame: 0.9 ms of compression against libdeflate's 1.9 and zlib's run-length
+// strategy's 2.5, at 63 KB against 50 and 65. That is what lets a captured sequence keep up with
+// rendering on a machine whose cores the renderer already fills (docs/performance.md, "Capture").
 #include "image/image.hpp"
 
 #include <cstdint>

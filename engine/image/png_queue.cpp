@@ -2,6 +2,11 @@
 
 #include <system_error>
 
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 namespace motorka {
 
 PngQueue::PngQueue(size_t depth) : depth_(depth < 1 ? 1 : depth) {
@@ -47,6 +52,10 @@ void PngQueue::finish() {
 }
 
 void PngQueue::run() {
+#if defined(__linux__)
+  sched_param idle{};
+  pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
+#endif
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return stopping_ || !pending_.empty(); });

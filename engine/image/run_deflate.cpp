@@ -1,0 +1,304 @@
+#include "image/run_deflate.hpp"
+
+#include <libdeflate.h>
+
+#include <algorithm>
+#include <bit>
+#include <array>
+#include <cstring>
+
+namespace motorka {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "words are stored and compared as little-endian bytes");
+
+constexpr size_t kMinRun = 3, kMaxRun = 258;  // deflate's shortest and longest match
+constexpr int kEndOfBlock = 256, kLiteralCodes = 286, kMaxBits = 15, kMaxCodeLengthBits = 7;
+constexpr size_t kBlockSymbols = 16384;  // a block's code follows the part of the image it covers
+constexpr size_t kMaxCandidates = 2;     // distance 1 and a pixel's bytes
+
+// Each match length's symbol (257 .. 285) and extra bits (RFC 1951, 3.2.5).
+struct LengthCode {
+  uint16_t symbol = 0;
+  uint8_t extraBits = 0;
+  uint16_t extra = 0;
+};
+
+const std::array<LengthCode, kMaxRun + 1>& matchLengthCodes() {
+  static const std::array<LengthCode, kMaxRun + 1> table = [] {
+    std::array<LengthCode, kMaxRun + 1> t{};
+    const uint16_t base[29] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    const uint8_t bits[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+    for (int code = 0; code < 29; ++code) {
+      const int last = code == 27 ? 257 : code == 28 ? 258 : base[code] + (1 << bits[code]) - 1;  // 258 has a code of its own
+      for (int length = base[code]; length <= last; ++length) {
+        t[size_t(length)] = {uint16_t(257 + code), bits[code], uint16_t(length - base[code])};
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+// Huffman code lengths for `freq`, none longer than `limit` (frequencies are halved until the tree
+// fits). At least two symbols get a code, so that the code is complete as decoders expect.
+std::vector<uint8_t> codeLengths(std::vector<uint32_t> freq, int limit) {
+  size_t used = size_t(std::count_if(freq.begin(), freq.end(), [](uint32_t f) { return f > 0; }));
+  for (size_t i = 0; used < 2 && i < freq.size(); ++i) {
+    if (freq[i] == 0) freq[i] = 1, ++used;
+  }
+  std::vector<uint8_t> lengths(freq.size(), 0);
+  for (;;) {
+    std::vector<std::pair<uint64_t, uint32_t>> leaves;  // (frequency, symbol), least first
+    for (uint32_t s = 0; s < freq.size(); ++s) {
+      if (freq[s] > 0) leaves.emplace_back(freq[s], s);
+    }
+    std::sort(leaves.begin(), leaves.end());
+    const size_t m = leaves.size(), nodes = 2 * m - 1;
+    std::vector<uint64_t> weight(nodes);
+    std::vector<size_t> parent(nodes, 0);
+    for (size_t k = 0; k < m; ++k) weight[k] = leaves[k].first;
+    // Two queues, the leaves and the merged nodes (made in order of weight): the two lightest merge.
+    size_t leaf = 0, merged = m;
+    auto lightest = [&](size_t made) { return leaf < m && (merged >= made || weight[leaf] <= weight[merged]) ? leaf++ : merged++; };
+    for (size_t made = m; made < nodes; ++made) {
+      const size_t a = lightest(made), b = lightest(made);
+      weight[made] = weight[a] + weight[b];
+      parent[a] = parent[b] = made;
+    }
+    std::vector<int> depth(nodes, 0);  // the root (the last node) at 0; a parent comes after its children
+    int deepest = 0;
+    for (size_t k = nodes - 1; k-- > 0;) {
+      depth[k] = depth[parent[k]] + 1;
+      if (k < m) deepest = std::max(deepest, depth[k]);
+    }
+    if (deepest <= limit) {
+      for (size_t k = 0; k < m; ++k) lengths[leaves[k].second] = uint8_t(depth[k]);
+      return lengths;
+    }
+    for (uint32_t& f : freq) f = f > 0 ? std::max(1u, f >> 1) : 0u;
+  }
+}
+
+// Canonical codes for `lengths` (RFC 1951, 3.2.2), bit-reversed: deflate writes them from their
+// first bit while the stream fills bytes from their lowest.
+std::vector<uint16_t> canonicalCodes(const std::vector<uint8_t>& lengths) {
+  std::array<uint16_t, kMaxBits + 2> count{}, next{};
+  for (uint8_t l : lengths) ++count[l];
+  count[0] = 0;
+  for (int bits = 1, code = 0; bits <= kMaxBits; ++bits) next[bits] = uint16_t(code = (code + count[bits - 1]) << 1);
+  std::vector<uint16_t> codes(lengths.size(), 0);
+  for (size_t s = 0; s < lengths.size(); ++s) {
+    if (lengths[s] == 0) continue;
+    uint16_t code = next[lengths[s]]++, reversed = 0;
+    for (int b = 0; b < lengths[s]; ++b) reversed = uint16_t(reversed << 1 | ((code >> b) & 1));
+    codes[s] = reversed;
+  }
+  return codes;
+}
+
+// Bits into a buffer with eight bytes of room past what is written, lowest first: every put stores
+// a whole word and moves on by the bytes it filled, with no branch to mispredict.
+class BitWriter {
+ public:
+  explicit BitWriter(uint8_t* out) : out_(out) {}
+  void put(uint64_t value, int bits) {  // bits <= 56
+    pending_ |= value << count_;
+    count_ += bits;
+    std::memcpy(out_, &pending_, 8);  // little-endian, as deflate's bytes fill
+    const int bytes = count_ >> 3;
+    out_ += bytes;
+    pending_ = bytes == 8 ? 0 : pending_ >> (8 * bytes);
+    count_ &= 7;
+  }
+  uint8_t* finish() {
+    if (count_ > 0) *out_++ = uint8_t(pending_);
+    count_ = 0;
+    return out_;
+  }
+
+ private:
+  uint8_t* out_;
+  uint64_t pending_ = 0;
+  int count_ = 0;
+};
+
+// How far data[0 ..) repeats the bytes `distance` before it, up to `most`, eight bytes a step.
+size_t matchLength(const uint8_t* data, size_t distance, size_t most) {
+  size_t length = 0;
+  for (uint64_t a, b; length + 8 <= most; length += 8) {
+    std::memcpy(&a, data + length, 8);
+    std::memcpy(&b, data + length - distance, 8);
+    if (a != b) return length + size_t(__builtin_ctzll(a ^ b) / 8);
+  }
+  while (length < most && data[length] == data[length - distance]) ++length;
+  return length;
+}
+
+// Symbols as the tokenizer writes them: a literal byte (0 .. 255), or a match: 256 + its
+// candidate distance's index * 256 + its length - 3.
+constexpr size_t kSymbolIds = 256 + kMaxCandidates * 256;
+uint16_t matchId(size_t candidate, size_t length) { return uint16_t(256 + candidate * 256 + (length - kMinRun)); }
+
+// One block: its symbols' counts, its codes, and each symbol's bits as written (code and extra
+// bits in one value).
+struct Block {
+  size_t begin = 0, end = 0;  // its symbols
+  std::vector<uint32_t> counts = std::vector<uint32_t>(kSymbolIds, 0);
+  std::vector<uint8_t> literalLengths, distanceLengths, lengthLengths;
+  std::vector<uint16_t> codeLengthCodes;
+  size_t literalCount = 0, distanceCount = 0, orderCount = 0;
+  std::vector<std::array<uint8_t, 2>> lengthSymbols;  // the code lengths run-length coded: (0 .. 18, extra)
+  std::vector<uint32_t> value = std::vector<uint32_t>(kSymbolIds, 0);
+  std::vector<uint8_t> bitCount = std::vector<uint8_t>(kSymbolIds, 0);
+  uint32_t endValue = 0;
+  uint8_t endBits = 0;
+  uint64_t bits = 0;  // the block's size in bits
+
+  static constexpr uint8_t kOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+  static constexpr uint8_t kLengthExtraBits[19] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 3, 7};
+
+  void make(const std::vector<uint16_t>& distanceSymbols) {
+    const auto& lengths = matchLengthCodes();
+    std::vector<uint32_t> literalFreq(kLiteralCodes, 0), distanceFreq(30, 0);
+    for (size_t s = 0; s < 256; ++s) literalFreq[s] = counts[s];
+    for (size_t k = 0; k < distanceSymbols.size(); ++k) {
+      for (size_t length = kMinRun; length <= kMaxRun; ++length) {
+        const uint32_t n = counts[matchId(k, length)];
+        literalFreq[lengths[length].symbol] += n;
+        distanceFreq[distanceSymbols[k]] += n;
+      }
+    }
+    literalFreq[kEndOfBlock] = 1;
+    literalLengths = codeLengths(literalFreq, kMaxBits);
+    distanceLengths = codeLengths(distanceFreq, kMaxBits);  // two codes at least, as for the literals
+    const std::vector<uint16_t> literalCodes = canonicalCodes(literalLengths), distanceCodes = canonicalCodes(distanceLengths);
+    literalCount = kLiteralCodes, distanceCount = 30;
+    while (literalCount > 257 && literalLengths[literalCount - 1] == 0) --literalCount;
+    while (distanceCount > 1 && distanceLengths[distanceCount - 1] == 0) --distanceCount;
+    std::vector<uint8_t> sequence(literalLengths.begin(), literalLengths.begin() + long(literalCount));
+    sequence.insert(sequence.end(), distanceLengths.begin(), distanceLengths.begin() + long(distanceCount));
+    runLengthCode(sequence);
+    std::vector<uint32_t> lengthFreq(19, 0);
+    for (const auto& ls : lengthSymbols) ++lengthFreq[ls[0]];
+    lengthLengths = codeLengths(lengthFreq, kMaxCodeLengthBits);
+    codeLengthCodes = canonicalCodes(lengthLengths);
+    orderCount = 19;
+    while (orderCount > 4 && lengthLengths[kOrder[orderCount - 1]] == 0) --orderCount;
+
+    for (size_t s = 0; s < 256; ++s) value[s] = literalCodes[s], bitCount[s] = literalLengths[s];
+    for (size_t k = 0; k < distanceSymbols.size(); ++k) {
+      const uint16_t d = distanceSymbols[k];  // distances 1 .. 4: no extra bits
+      for (size_t length = kMinRun; length <= kMaxRun; ++length) {
+        const LengthCode& c = lengths[length];
+        const uint8_t lengthBits = literalLengths[c.symbol];
+        const size_t id = matchId(k, length);
+        value[id] = literalCodes[c.symbol] | uint32_t(c.extra) << lengthBits | uint32_t(distanceCodes[d]) << (lengthBits + c.extraBits);
+        bitCount[id] = uint8_t(lengthBits + c.extraBits + distanceLengths[d]);
+      }
+    }
+    endValue = literalCodes[kEndOfBlock];
+    endBits = literalLengths[kEndOfBlock];
+    bits = 3 + 5 + 5 + 4 + 3 * orderCount + endBits;
+    for (const auto& ls : lengthSymbols) bits += lengthLengths[ls[0]] + kLengthExtraBits[ls[0]];
+    for (size_t id = 0; id < kSymbolIds; ++id) bits += uint64_t(counts[id]) * bitCount[id];
+  }
+
+  // Zeros in runs (17: 3 .. 10, 18: 11 .. 138), other lengths repeated (16: 3 .. 6 more), the rest as they are.
+  void runLengthCode(const std::vector<uint8_t>& sequence) {
+    lengthSymbols.clear();
+    for (size_t i = 0; i < sequence.size();) {
+      size_t run = 1;
+      while (i + run < sequence.size() && sequence[i + run] == sequence[i]) ++run;
+      if (sequence[i] == 0 && run >= 3) {
+        run = std::min<size_t>(run, 138);
+        lengthSymbols.push_back(run >= 11 ? std::array<uint8_t, 2>{18, uint8_t(run - 11)} : std::array<uint8_t, 2>{17, uint8_t(run - 3)});
+      } else if (sequence[i] != 0 && run >= 4) {
+        run = std::min<size_t>(run, 7);
+        lengthSymbols.push_back({sequence[i], 0});
+        lengthSymbols.push_back({16, uint8_t(run - 4)});
+      } else {
+        run = 1;
+        lengthSymbols.push_back({sequence[i], 0});
+      }
+      i += run;
+    }
+  }
+
+  void write(BitWriter& out, const std::vector<uint16_t>& symbols, bool final) const {
+    out.put(final ? 1 : 0, 1);
+    out.put(2, 2);  // dynamic Huffman codes
+    out.put(uint32_t(literalCount - 257), 5);
+    out.put(uint32_t(distanceCount - 1), 5);
+    out.put(uint32_t(orderCount - 4), 4);
+    for (size_t k = 0; k < orderCount; ++k) out.put(lengthLengths[kOrder[k]], 3);
+    for (const auto& ls : lengthSymbols) {
+      out.put(codeLengthCodes[ls[0]] | uint32_t(ls[1]) << lengthLengths[ls[0]], lengthLengths[ls[0]] + kLengthExtraBits[ls[0]]);
+    }
+    for (size_t s = begin; s < end; ++s) out.put(value[symbols[s]], bitCount[symbols[s]]);
+    out.put(endValue, endBits);
+  }
+};
+
+// Whether data[i .. i + 3) repeats the three bytes `distance` before (both in range): one word's
+// compare where four bytes can be read.
+bool startsMatch(const uint8_t* data, size_t i, size_t size, size_t distance) {
+  if (distance > i || i + 3 > size) return false;
+  if (i + 4 > size) return data[i] == data[i - distance] && data[i + 1] == data[i + 1 - distance] && data[i + 2] == data[i + 2 - distance];
+  uint32_t a, b;
+  std::memcpy(&a, data + i, 4);
+  std::memcpy(&b, data + i - distance, 4);
+  return ((a ^ b) & 0x00FFFFFFu) == 0;  // little-endian: the first three bytes
+}
+
+}  // namespace
+
+std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size, size_t pixelBytes) {
+  std::vector<size_t> candidates = {1};  // preferred among matches of one length
+  if (pixelBytes >= 2 && pixelBytes <= 4) candidates.push_back(pixelBytes);
+  std::vector<uint16_t> distanceSymbols;  // the distance codes of 1 .. 4 are 0 .. 3
+  for (size_t d : candidates) distanceSymbols.push_back(uint16_t(d - 1));
+
+  std::vector<uint16_t> symbols;
+  symbols.reserve(size / 8 + 64);
+  std::vector<Block> blocks;
+  size_t count = 0;
+  for (size_t i = 0; i < size || blocks.empty();) {
+    Block& block = blocks.emplace_back();
+    block.begin = count;
+    const size_t blockEnd = count + kBlockSymbols;
+    while (i < size && count < blockEnd) {
+      const bool run = startsMatch(data, i, size, 1), pixel = candidates.size() > 1 && startsMatch(data, i, size, candidates[1]);
+      size_t best = 0, bestIndex = 0;
+      if (run | pixel) {  // rare: most bytes are literals or inside a match
+        const size_t most = std::min(kMaxRun, size - i);
+        if (run) best = matchLength(data + i, 1, most);
+        if (pixel && best < most) {
+          const size_t length = matchLength(data + i, candidates[1], most);
+          if (length > best) best = length, bestIndex = 1;
+        }
+      }
+      const uint16_t id = best >= kMinRun ? matchId(bestIndex, best) : data[i];
+      symbols.push_back(id);
+      ++count;
+      ++block.counts[id];
+      i += best >= kMinRun ? best : 1;
+    }
+    block.end = count;
+    block.make(distanceSymbols);
+  }
+
+  uint64_t totalBits = 0;
+  for (const Block& block : blocks) totalBits += block.bits;
+  std::vector<uint8_t> out(2 + (totalBits + 7) / 8 + 4 + 8);  // 8: the writer's last word
+  out[0] = 0x78, out[1] = 0x01;  // deflate, 32K window, no dictionary, fastest
+  BitWriter bits(out.data() + 2);
+  for (size_t b = 0; b < blocks.size(); ++b) blocks[b].write(bits, symbols, b + 1 == blocks.size());
+  uint8_t* end = bits.finish();
+  const uint32_t adler = libdeflate_adler32(1, data, size);
+  for (int shift = 24; shift >= 0; shift -= 8) *end++ = uint8_t(adler >> shift);
+  out.resize(size_t(end - out.data()));
+  return out;
+}
+
+}  // namespace motorka
