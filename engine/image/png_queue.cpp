@@ -1,5 +1,6 @@
 #include "image/png_queue.hpp"
 
+#include <chrono>
 #include <system_error>
 
 #if defined(__linux__)
@@ -8,6 +9,8 @@
 #endif
 
 namespace motorka {
+
+constexpr std::chrono::milliseconds kCatchUp{25};  // several frames' encoding
 
 PngQueue::PngQueue(size_t depth) : depth_(depth < 1 ? 1 : depth) {
   try {
@@ -34,8 +37,14 @@ PngQueue::~PngQueue() {
 void PngQueue::push(std::string path, Image8 image) {
   if (!worker_.joinable()) return writePng(path, image);
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return pending_.size() < depth_ || error_; });
+  // A worker that is behind gets a while to catch up (the renderer then leaves it the cores); one
+  // that does not (other work fills the machine) leaves the file to this thread and its priority.
+  const bool room = changed_.wait_for(lock, kCatchUp, [&] { return pending_.size() < depth_ || error_; });
   if (error_) std::rethrow_exception(error_);
+  if (!room) {
+    lock.unlock();
+    return writePng(path, image);
+  }
   pending_.emplace_back(std::move(path), std::move(image));
   changed_.notify_all();
 }
@@ -53,6 +62,9 @@ void PngQueue::finish() {
 
 void PngQueue::run() {
 #if defined(__linux__)
+  // The worker takes only what the renderer leaves idle: on a machine whose cores the renderer
+  // fills, encoding at its priority took a quarter of the frame rate (docs/performance.md). When
+  // it falls behind (a busy machine), push() writes the file itself.
   sched_param idle{};
   pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
 #endif

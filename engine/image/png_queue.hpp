@@ -1,6 +1,7 @@
 #pragma once
 // PNG files written on a worker thread, so that encoding frame k overlaps rendering frame k + 1.
-// At most `depth` images wait; push() blocks beyond that, so memory stays bounded.
+// The worker runs at idle priority; at most `depth` images wait, and push() waits for room a
+// while, then writes the file itself: memory stays bounded and a busy machine cannot starve it.
 #include "image/image.hpp"
 
 #include <condition_variable>
