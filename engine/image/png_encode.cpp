@@ -26,35 +26,44 @@ void chunk(std::vector<uint8_t>& out, const char type[4], const uint8_t* data, s
   put32(out, uint32_t(libdeflate_crc32(0, out.data() + start, size + 4)));
 }
 
-// Each byte less the byte one pixel before it, four bytes at once: a per-byte subtraction in a
-// word (the high bits apart, so that no borrow crosses a byte).
-uint32_t subtractBytes(uint32_t a, uint32_t b) {
-  constexpr uint32_t high = 0x80808080u;
+// Each byte less the byte one pixel before it, eight bytes (two pixels) at once: a per-byte
+// subtraction in a word, the high bits apart so that no borrow crosses a byte.
+uint64_t subtractBytes(uint64_t a, uint64_t b) {
+  constexpr uint64_t high = 0x8080808080808080ull;
   return ((a | high) - (b & ~high)) ^ ((a ^ ~b) & high);
 }
 
 // The rows, each after its filter byte 1 (Sub: every byte less the byte one pixel to its left),
-// from RGBA pixels, keeping `Channels` of each (3: the alpha left out). A pixel's four bytes are
-// stored as one word; with three kept, the next pixel overwrites the fourth.
+// from RGBA pixels, keeping `Channels` of each (3: the alpha left out), into `out` (kept by the
+// caller between frames: a fresh megabyte a frame is a megabyte of page faults). Each pixel's
+// four bytes are stored as one word; with three kept, the next pixel overwrites the fourth.
 template <size_t Channels>
-std::vector<uint8_t> subFiltered(const Image8& image) {
+void subFiltered(const Image8& image, std::vector<uint8_t>& out) {
   const size_t row = size_t(image.width) * Channels + 1;
-  std::vector<uint8_t> out(row * image.height + 1);  // + 1: the last pixel's word
+  out.resize(row * image.height + 8);  // + 8: the last pixels' words
   for (uint32_t y = 0; y < image.height; ++y) {
     const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
     uint8_t* o = out.data() + y * row;
     *o++ = 1;
-    uint32_t previous = 0;
-    for (uint32_t x = 0; x < image.width; ++x, o += Channels) {
+    uint64_t previous = 0;  // the pixel before the pair, in the high half
+    uint32_t x = 0;
+    for (; x + 2 <= image.width; x += 2, o += 2 * Channels) {
+      uint64_t pair;
+      std::memcpy(&pair, in + size_t(x) * 4, 8);
+      const uint64_t filtered = subtractBytes(pair, pair << 32 | previous >> 32);
+      const uint32_t first = uint32_t(filtered), second = uint32_t(filtered >> 32);
+      std::memcpy(o, &first, 4);
+      std::memcpy(o + Channels, &second, 4);
+      previous = pair;
+    }
+    if (x < image.width) {
       uint32_t pixel;
       std::memcpy(&pixel, in + size_t(x) * 4, 4);
-      const uint32_t filtered = subtractBytes(pixel, previous);
+      const uint32_t filtered = uint32_t(subtractBytes(pixel, previous >> 32));
       std::memcpy(o, &filtered, 4);
-      previous = pixel;
     }
   }
-  out.pop_back();
-  return out;
+  out.resize(row * image.height);
 }
 
 struct FreeCompressor {
@@ -66,12 +75,16 @@ struct FreeCompressor {
 std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
   // One compressor per thread (the PNG queue's worker and the main thread), made once: it holds
   // a few hundred kilobytes of tables.
-  const size_t channels = opaque ? 3 : 4;
-  const std::vector<uint8_t> raw = opaque ? subFiltered<3>(image) : subFiltered<4>(image);
+  thread_local std::vector<uint8_t> raw;
+  if (opaque) {
+    subFiltered<3>(image, raw);
+  } else {
+    subFiltered<4>(image, raw);
+  }
   // Runs first (run_deflate.hpp): a rendered frame packs to about a sixteenth of its bytes that
   // way. What does not (photographs, noise, plots' repeated shapes) goes to libdeflate as well, and
   // the smaller stream is kept.
-  std::vector<uint8_t> packed = zlibCompressRuns(raw.data(), raw.size(), channels);
+  std::vector<uint8_t> packed = zlibCompressRuns(raw.data(), raw.size());
   if (packed.size() > raw.size() / 12) {
     thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(2));
     if (!compressor) throw std::bad_alloc();

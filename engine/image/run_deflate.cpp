@@ -15,7 +15,6 @@ static_assert(std::endian::native == std::endian::little, "words are stored and 
 constexpr size_t kMinRun = 3, kMaxRun = 258;  // deflate's shortest and longest match
 constexpr int kEndOfBlock = 256, kLiteralCodes = 286, kMaxBits = 15, kMaxCodeLengthBits = 7;
 constexpr size_t kBlockSymbols = 16384;  // a block's code follows the part of the image it covers
-constexpr size_t kMaxCandidates = 2;     // distance 1 and a pixel's bytes
 
 // Each match length's symbol (257 .. 285) and extra bits (RFC 1951, 3.2.5).
 struct LengthCode {
@@ -135,10 +134,9 @@ size_t matchLength(const uint8_t* data, size_t distance, size_t most) {
   return length;
 }
 
-// Symbols as the tokenizer writes them: a literal byte (0 .. 255), or a match: 256 + its
-// candidate distance's index * 256 + its length - 3.
-constexpr size_t kSymbolIds = 256 + kMaxCandidates * 256;
-uint16_t matchId(size_t candidate, size_t length) { return uint16_t(256 + candidate * 256 + (length - kMinRun)); }
+// Symbols as the tokenizer writes them: a literal byte (0 .. 255), or a run: 256 + its length - 3.
+constexpr size_t kSymbolIds = 256 + 256;
+uint16_t runId(size_t length) { return uint16_t(256 + (length - kMinRun)); }
 
 // One block: its symbols' counts, its codes, and each symbol's bits as written (code and extra
 // bits in one value).
@@ -158,16 +156,13 @@ struct Block {
   static constexpr uint8_t kOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
   static constexpr uint8_t kLengthExtraBits[19] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 3, 7};
 
-  void make(const std::vector<uint16_t>& distanceSymbols) {
+  void make() {
     const auto& lengths = matchLengthCodes();
     std::vector<uint32_t> literalFreq(kLiteralCodes, 0), distanceFreq(30, 0);
     for (size_t s = 0; s < 256; ++s) literalFreq[s] = counts[s];
-    for (size_t k = 0; k < distanceSymbols.size(); ++k) {
-      for (size_t length = kMinRun; length <= kMaxRun; ++length) {
-        const uint32_t n = counts[matchId(k, length)];
-        literalFreq[lengths[length].symbol] += n;
-        distanceFreq[distanceSymbols[k]] += n;
-      }
+    for (size_t length = kMinRun; length <= kMaxRun; ++length) {
+      literalFreq[lengths[length].symbol] += counts[runId(length)];
+      distanceFreq[0] += counts[runId(length)];  // distance 1: code 0, no extra bits
     }
     literalFreq[kEndOfBlock] = 1;
     literalLengths = codeLengths(literalFreq, kMaxBits);
@@ -187,15 +182,12 @@ struct Block {
     while (orderCount > 4 && lengthLengths[kOrder[orderCount - 1]] == 0) --orderCount;
 
     for (size_t s = 0; s < 256; ++s) value[s] = literalCodes[s], bitCount[s] = literalLengths[s];
-    for (size_t k = 0; k < distanceSymbols.size(); ++k) {
-      const uint16_t d = distanceSymbols[k];  // distances 1 .. 4: no extra bits
-      for (size_t length = kMinRun; length <= kMaxRun; ++length) {
-        const LengthCode& c = lengths[length];
-        const uint8_t lengthBits = literalLengths[c.symbol];
-        const size_t id = matchId(k, length);
-        value[id] = literalCodes[c.symbol] | uint32_t(c.extra) << lengthBits | uint32_t(distanceCodes[d]) << (lengthBits + c.extraBits);
-        bitCount[id] = uint8_t(lengthBits + c.extraBits + distanceLengths[d]);
-      }
+    for (size_t length = kMinRun; length <= kMaxRun; ++length) {
+      const LengthCode& c = lengths[length];
+      const uint8_t lengthBits = literalLengths[c.symbol];
+      const size_t id = runId(length);
+      value[id] = literalCodes[c.symbol] | uint32_t(c.extra) << lengthBits | uint32_t(distanceCodes[0]) << (lengthBits + c.extraBits);
+      bitCount[id] = uint8_t(lengthBits + c.extraBits + distanceLengths[0]);
     }
     endValue = literalCodes[kEndOfBlock];
     endBits = literalLengths[kEndOfBlock];
@@ -240,52 +232,48 @@ struct Block {
   }
 };
 
-// Whether data[i .. i + 3) repeats the three bytes `distance` before (both in range): one word's
-// compare where four bytes can be read.
-bool startsMatch(const uint8_t* data, size_t i, size_t size, size_t distance) {
-  if (distance > i || i + 3 > size) return false;
-  if (i + 4 > size) return data[i] == data[i - distance] && data[i + 1] == data[i + 1 - distance] && data[i + 2] == data[i + 2 - distance];
+// Whether data[i .. i + 3) repeats the byte before (i > 0): one word's compare where four bytes
+// can be read.
+bool startsRun(const uint8_t* data, size_t i, size_t size) {
+  if (i + 4 > size) return i + 3 <= size && data[i] == data[i - 1] && data[i + 1] == data[i - 1] && data[i + 2] == data[i - 1];
   uint32_t a, b;
   std::memcpy(&a, data + i, 4);
-  std::memcpy(&b, data + i - distance, 4);
+  std::memcpy(&b, data + i - 1, 4);
   return ((a ^ b) & 0x00FFFFFFu) == 0;  // little-endian: the first three bytes
 }
 
 }  // namespace
 
-std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size, size_t pixelBytes) {
-  std::vector<size_t> candidates = {1};  // preferred among matches of one length
-  if (pixelBytes >= 2 && pixelBytes <= 4) candidates.push_back(pixelBytes);
-  std::vector<uint16_t> distanceSymbols;  // the distance codes of 1 .. 4 are 0 .. 3
-  for (size_t d : candidates) distanceSymbols.push_back(uint16_t(d - 1));
-
-  std::vector<uint16_t> symbols;
-  symbols.reserve(size / 8 + 64);
+std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size) {
+  thread_local std::vector<uint16_t> symbols;  // kept: a fresh buffer a frame is page faults
+  symbols.clear();
   std::vector<Block> blocks;
   size_t count = 0;
   for (size_t i = 0; i < size || blocks.empty();) {
     Block& block = blocks.emplace_back();
     block.begin = count;
     const size_t blockEnd = count + kBlockSymbols;
+    if (i == 0 && size > 0) {  // the first byte has nothing before it
+      symbols.push_back(data[0]);
+      ++block.counts[data[0]];
+      ++count, ++i;
+    }
     while (i < size && count < blockEnd) {
-      const bool run = startsMatch(data, i, size, 1), pixel = candidates.size() > 1 && startsMatch(data, i, size, candidates[1]);
-      size_t best = 0, bestIndex = 0;
-      if (run | pixel) {  // rare: most bytes are literals or inside a match
-        const size_t most = std::min(kMaxRun, size - i);
-        if (run) best = matchLength(data + i, 1, most);
-        if (pixel && best < most) {
-          const size_t length = matchLength(data + i, candidates[1], most);
-          if (length > best) best = length, bestIndex = 1;
-        }
+      const size_t run = startsRun(data, i, size) ? matchLength(data + i, 1, std::min(kMaxRun, size - i)) : 0;
+      if (run >= kMinRun) {
+        const uint16_t id = runId(run);
+        symbols.push_back(id);
+        ++block.counts[id];
+        ++count;
+        i += run;
+        continue;
       }
-      const uint16_t id = best >= kMinRun ? matchId(bestIndex, best) : data[i];
-      symbols.push_back(id);
-      ++count;
-      ++block.counts[id];
-      i += best >= kMinRun ? best : 1;
+      symbols.push_back(data[i]);  // a byte that starts no run
+      ++block.counts[data[i]];
+      ++count, ++i;
     }
     block.end = count;
-    block.make(distanceSymbols);
+    block.make();
   }
 
   uint64_t totalBits = 0;

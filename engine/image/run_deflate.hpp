@@ -10,7 +10,6 @@
 
 namespace motorka {
 
-// pixelBytes (2 .. 4; else none): repeats are also looked for that many bytes back, a pixel's.
-std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size, size_t pixelBytes = 0);
+std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size);
 
 }  // namespace motorka

@@ -1,6 +1,6 @@
 // The run-only deflate stream (image/run_deflate.hpp) inflates with zlib to exactly its input,
 // Adler-32 included, for every shape of input: empty, one byte, runs at deflate's length bounds
-// (3, 258, 259), runs of the pixel candidate, noise that gives only literals, skew that overruns
+// (3, 258, 259), runs between single bytes, noise that gives only literals, skew that overruns
 // 15-bit codes before the lengths are limited, and more symbols than one block holds.
 #include "image/png_encode.hpp"
 #include "image/run_deflate.hpp"
@@ -48,11 +48,9 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> inputs() {
 
 TEST(RunDeflate, InflatesToItsInput) {
   for (const auto& [name, data] : inputs()) {
-    for (size_t pixelBytes : {0u, 3u, 4u}) {
-      const std::vector<uint8_t> stream = zlibCompressRuns(data.data(), data.size(), pixelBytes);
-      EXPECT_EQ(inflated(stream, data.size()), data) << name << ", pixel " << pixelBytes;
-      EXPECT_LE(stream.size(), data.size() + data.size() / 8 + 64) << name;  // literals cost about their 8 bits
-    }
+    const std::vector<uint8_t> stream = zlibCompressRuns(data.data(), data.size());
+    EXPECT_EQ(inflated(stream, data.size()), data) << name;
+    EXPECT_LE(stream.size(), data.size() + data.size() / 8 + 64) << name;  // literals cost about their 8 bits
   }
 }
 
