@@ -55,16 +55,18 @@ bool finite(const glm::dmat4& m) {
   return true;
 }
 
-// Camera-relative rendering: the GPU sees the world translated so the eye is at the origin. The
-// translation is applied in double precision here, so an object 1e5 from the world's origin next
-// to a camera that is too keeps its float precision (one float ulp at 1e5 is about 8e-3).
-glm::dmat4 towardEye(const glm::dvec3& eye) { return glm::translate(glm::dmat4(1.0), -eye); }
-
 gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
   if (!finite(item.M)) throw std::invalid_argument("object '" + item.name + "' has a transform that is not finite");
   if (!(item.material.shininess > 0.0f)) throw std::invalid_argument("material shininess must be positive (" + item.name + ")");
   gi::ObjectData o{};
-  o.M = glm::mat4(towardEye(eye) * item.M);
+  // Camera-relative rendering: the GPU sees the world translated so the eye is at the origin. The
+  // translation is applied in double precision here, so an object 1e5 from the world's origin next
+  // to a camera that is too keeps its float precision (one float ulp at 1e5 is about 8e-3).
+  // T(-eye) * M written out: each column less eye times its w (the product's other terms are
+  // exact zeros), for every object of every frame.
+  glm::dmat4 M = item.M;
+  for (int c = 0; c < 4; ++c) M[c] -= glm::dvec4(eye * M[c].w, 0.0);
+  o.M = glm::mat4(M);
   o.normalMatrix = glm::mat4(normalMatrix(item.M));
   if (item.wave) {
     const FlagShape& f = item.wave->shape;

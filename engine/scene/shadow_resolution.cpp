@@ -33,19 +33,23 @@ void NdcRect::add(const NdcRect& r) {
 
 bool outsideView(const glm::dmat4& clipFromObject, const Box& box) {
   // Six planes in homogeneous clip space: -w <= x <= w, -w <= y <= w, 0 <= z <= w. A plane test is
-  // linear in the point, so a box whose eight corners fail the same plane fails it everywhere.
-  unsigned all = 0x3F;
-  forCorners(clipFromObject, box, [&](const glm::dvec4& c) {
-    unsigned out = 0;
-    if (c.x < -c.w) out |= 1;
-    if (c.x > c.w) out |= 2;
-    if (c.y < -c.w) out |= 4;
-    if (c.y > c.w) out |= 8;
-    if (c.z < 0.0) out |= 16;
-    if (c.z > c.w) out |= 32;
-    all &= out;
-  });
-  return all != 0;
+  // linear in the point, so its largest value over the box is its value at the centre plus the
+  // half extents weighted by the plane's coefficients' sizes: the box fails the plane when even
+  // that is below zero (the same as all eight corners failing it, at a fifth of the arithmetic:
+  // the walk tests every object of every frame). An empty box fails no plane, as its corners did.
+  if (box.empty()) return false;
+  const glm::dmat4& m = clipFromObject;
+  const glm::dvec3 centre = (box.lo + box.hi) * 0.5, half = (box.hi - box.lo) * 0.5;
+  const glm::dvec4 c = m * glm::dvec4(centre, 1.0);
+  // Row r of the linear part: m[0][r], m[1][r], m[2][r]; a plane combines w's row with another's.
+  auto reach = [&](int r, double sign) {
+    return std::abs(m[0][3] + sign * m[0][r]) * half.x + std::abs(m[1][3] + sign * m[1][r]) * half.y +
+           std::abs(m[2][3] + sign * m[2][r]) * half.z;
+  };
+  auto fails = [](double atCentre, double extent) { return atCentre + extent < -1e-12 * (std::abs(atCentre) + extent); };
+  const double zReach = std::abs(m[0][2]) * half.x + std::abs(m[1][2]) * half.y + std::abs(m[2][2]) * half.z;
+  return fails(c.w + c.x, reach(0, 1.0)) || fails(c.w - c.x, reach(0, -1.0)) || fails(c.w + c.y, reach(1, 1.0)) ||
+         fails(c.w - c.y, reach(1, -1.0)) || fails(c.z, zReach) || fails(c.w - c.z, reach(2, -1.0));
 }
 
 NdcRect footprint(const glm::dmat4& clipFromObject, const Box& box) {

@@ -30,11 +30,18 @@ glm::dmat4 Transform::matrix() const {
 }
 
 glm::dmat4 Transform::inverse() const {
-  // The inverse of a rotation is its transpose; a zero scale has no inverse and gives infinity,
-  // which the caller must not ask for (the scene refuses zero scales until the cofactor path).
-  const glm::dmat4 I(1.0);
-  return glm::translate(I, pivot) * glm::scale(I, 1.0 / glm::dvec3(scale)) * glm::transpose(rotation(axis, angle)) *
-         glm::translate(I, -(translation + pivot));
+  // T(pivot) * S^-1 * R^T * T(-(translation + pivot)), written out as matrix() is: the inverse of
+  // a rotation is its transpose. A zero scale has no inverse and gives infinity, which the caller
+  // must not ask for (the scene refuses zero scales until the cofactor path).
+  const glm::dmat4 R = rotation(axis, angle);
+  const glm::dvec3 inverseScale = 1.0 / glm::dvec3(scale);
+  glm::dmat4 Minv(1.0);
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) Minv[c][r] = R[r][c] * inverseScale[r];  // (S^-1 R^T)[c][r]
+  }
+  const glm::dvec3 moved = -(translation + pivot);
+  for (int r = 0; r < 3; ++r) Minv[3][r] = Minv[0][r] * moved.x + Minv[1][r] * moved.y + Minv[2][r] * moved.z + pivot[r];
+  return Minv;
 }
 
 void Transform::setRotation(const glm::dquat& rotation) {

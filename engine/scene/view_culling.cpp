@@ -45,21 +45,27 @@ class Walk {
   Walk(const std::vector<SubtreeBounds>& bounds, ViewCulling& culling, std::vector<DrawItem>& out)
       : bounds_(bounds), culling_(culling), out_(out) {}
 
-  // Object::collectDraws, leaving out what cannot show.
-  void visit(const Object& o, RenderState state) {
+  // Object::collectDraws, leaving out what cannot show. `root`: state.M is the identity (a
+  // top-level object), whose products are skipped: exact, and most of a flat scene's arithmetic.
+  void visit(const Object& o, RenderState state, bool root = false) {
     const SubtreeBounds& s = bounds_[next_];
-    state.M = state.M * o.transform.matrix();
-    if (!s.unbounded && outsideView(culling_.cameraClip * state.M, s.box) && !(s.casters && casts(state.M, s.box))) {
+    const glm::dmat4 local = o.transform.matrix();
+    state.M = root ? local : state.M * local;
+    const glm::dmat4 clip = culling_.cameraClip * state.M;
+    const bool subtreeOutside = !s.unbounded && outsideView(clip, s.box);
+    if (subtreeOutside && !(s.casters && casts(state.M, s.box))) {
       culling_.culled += s.draws;
       next_ += s.size;
       return;
     }
     ++next_;
-    state.Minv = o.transform.inverse() * state.Minv;  // only for what is drawn
+    const glm::dmat4 localInverse = o.transform.inverse();  // only for what is drawn
+    state.Minv = root ? localInverse : localInverse * state.Minv;
     state.material = o.material;
     state.texture = o.texture;
     if (o.geometry && o.visible) {
-      const bool seen = s.unbounded || !outsideView(culling_.cameraClip * state.M, s.own);
+      // A leaf's own box is its subtree's: tested already.
+      const bool seen = s.unbounded || (s.size == 1 ? !subtreeOutside : !outsideView(clip, s.own));
       const bool castsShadow = o.castsShadow && !o.material.transparent();
       if (seen || (castsShadow && casts(state.M, s.own))) {
         out_.push_back({o.geometry, state.M, state.Minv, state.material, state.texture, o.shading, o.wave, castsShadow,
@@ -96,7 +102,7 @@ void collectVisibleDraws(const Scene& scene, ViewCulling& culling, std::vector<D
   for (const auto& object : scene.objects) measure(*object, culling.bounds);
   draws.clear();
   Walk walk(culling.bounds, culling, draws);
-  for (const auto& object : scene.objects) walk.visit(*object, RenderState{});
+  for (const auto& object : scene.objects) walk.visit(*object, RenderState{}, /*root=*/true);
   scene.poseSkins(draws);
 }
 
