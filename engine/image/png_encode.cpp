@@ -33,37 +33,51 @@ uint64_t subtractBytes(uint64_t a, uint64_t b) {
   return ((a | high) - (b & ~high)) ^ ((a ^ ~b) & high);
 }
 
-// The rows, each after its filter byte 1 (Sub: every byte less the byte one pixel to its left),
-// from RGBA pixels, keeping `Channels` of each (3: the alpha left out), into `out` (kept by the
-// caller between frames: a fresh megabyte a frame is a megabyte of page faults). Each pixel's
-// four bytes are stored as one word; with three kept, the next pixel overwrites the fourth.
+// Row y's filter byte 1 and its bytes (Sub: every byte less the byte one pixel to its left), from
+// RGBA pixels, keeping `Channels` of each (3: the alpha left out), at `out` (room for 8 bytes past
+// the row). Each pixel's four bytes are stored as one word; with three kept, the next overwrites
+// the fourth.
 template <size_t Channels>
-void subFiltered(const Image8& image, std::vector<uint8_t>& out) {
-  const size_t row = size_t(image.width) * Channels + 1;
-  out.resize(row * image.height + 8);  // + 8: the last pixels' words
-  for (uint32_t y = 0; y < image.height; ++y) {
-    const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
-    uint8_t* o = out.data() + y * row;
-    *o++ = 1;
-    uint64_t previous = 0;  // the pixel before the pair, in the high half
-    uint32_t x = 0;
-    for (; x + 2 <= image.width; x += 2, o += 2 * Channels) {
-      uint64_t pair;
-      std::memcpy(&pair, in + size_t(x) * 4, 8);
-      const uint64_t filtered = subtractBytes(pair, pair << 32 | previous >> 32);
-      const uint32_t first = uint32_t(filtered), second = uint32_t(filtered >> 32);
-      std::memcpy(o, &first, 4);
-      std::memcpy(o + Channels, &second, 4);
-      previous = pair;
-    }
-    if (x < image.width) {
-      uint32_t pixel;
-      std::memcpy(&pixel, in + size_t(x) * 4, 4);
-      const uint32_t filtered = uint32_t(subtractBytes(pixel, previous >> 32));
-      std::memcpy(o, &filtered, 4);
-    }
+void subFilterRow(const Image8& image, uint32_t y, uint8_t* out) {
+  const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
+  uint8_t* o = out;
+  *o++ = 1;
+  uint64_t previous = 0;  // the pixel before the pair, in the high half
+  uint32_t x = 0;
+  for (; x + 2 <= image.width; x += 2, o += 2 * Channels) {
+    uint64_t pair;
+    std::memcpy(&pair, in + size_t(x) * 4, 8);
+    const uint64_t filtered = subtractBytes(pair, pair << 32 | previous >> 32);
+    const uint32_t first = uint32_t(filtered), second = uint32_t(filtered >> 32);
+    std::memcpy(o, &first, 4);
+    std::memcpy(o + Channels, &second, 4);
+    previous = pair;
   }
-  out.resize(row * image.height);
+  if (x < image.width) {
+    uint32_t pixel;
+    std::memcpy(&pixel, in + size_t(x) * 4, 4);
+    const uint32_t filtered = uint32_t(subtractBytes(pixel, previous >> 32));
+    std::memcpy(o, &filtered, 4);
+  }
+}
+
+// The filtered rows into the run deflater one at a time, each while it is in the cache (a frame's
+// megabyte of filtered bytes never exists whole); `whole`, if given, receives them all as well.
+template <size_t Channels>
+std::vector<uint8_t> deflateRows(const Image8& image, std::vector<uint8_t>* whole) {
+  thread_local RunDeflater deflater;  // its buffers kept between frames: fresh ones are page faults
+  thread_local std::vector<uint8_t> row;
+  const size_t bytes = size_t(image.width) * Channels + 1;
+  row.resize(1 + bytes + 8);  // the byte before (the last row's last) and room for the last word
+  if (whole) whole->resize(bytes * image.height);
+  deflater.reset();
+  for (uint32_t y = 0; y < image.height; ++y) {
+    subFilterRow<Channels>(image, y, row.data() + 1);
+    deflater.add(row.data() + 1, bytes);
+    if (whole) std::memcpy(whole->data() + y * bytes, row.data() + 1, bytes);
+    row[0] = row[bytes];
+  }
+  return deflater.finish();
 }
 
 struct FreeCompressor {
@@ -73,19 +87,16 @@ struct FreeCompressor {
 }  // namespace
 
 std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
-  // One compressor per thread (the PNG queue's worker and the main thread), made once: it holds
-  // a few hundred kilobytes of tables.
-  thread_local std::vector<uint8_t> raw;
-  if (opaque) {
-    subFiltered<3>(image, raw);
-  } else {
-    subFiltered<4>(image, raw);
-  }
   // Runs first (run_deflate.hpp): a rendered frame packs to about a sixteenth of its bytes that
-  // way. What does not (photographs, noise, plots' repeated shapes) goes to libdeflate as well, and
-  // the smaller stream is kept.
-  std::vector<uint8_t> packed = zlibCompressRuns(raw.data(), raw.size());
-  if (packed.size() > raw.size() / 12) {
+  // way. What does not (photographs, noise, plots' repeated shapes) is filtered again for
+  // libdeflate, and the smaller stream is kept.
+  const size_t rawSize = (size_t(image.width) * (opaque ? 3 : 4) + 1) * image.height;
+  std::vector<uint8_t> packed = opaque ? deflateRows<3>(image, nullptr) : deflateRows<4>(image, nullptr);
+  if (packed.size() > rawSize / 12) {
+    std::vector<uint8_t> raw;
+    (void)(opaque ? deflateRows<3>(image, &raw) : deflateRows<4>(image, &raw));
+    // One compressor per thread (the PNG queue's worker and the main thread), made once: it
+    // holds a few hundred kilobytes of tables.
     thread_local std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(2));
     if (!compressor) throw std::bad_alloc();
     std::vector<uint8_t> general(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));

@@ -6,6 +6,7 @@
 #include <bit>
 #include <array>
 #include <cstring>
+#include <memory>
 
 namespace motorka {
 namespace {
@@ -47,32 +48,36 @@ std::vector<uint8_t> codeLengths(std::vector<uint32_t> freq, int limit) {
     if (freq[i] == 0) freq[i] = 1, ++used;
   }
   std::vector<uint8_t> lengths(freq.size(), 0);
+  // At most 286 symbols: the tree's arrays on the stack (this runs three times a block).
+  constexpr size_t kMost = 2 * kLiteralCodes;
+  std::array<uint64_t, kMost> leaves{}, weight{};  // leaves: frequency << 16 | symbol, least first
+  std::array<uint16_t, kMost> parent{};
+  std::array<uint8_t, kMost> depth{};
   for (;;) {
-    std::vector<std::pair<uint64_t, uint32_t>> leaves;  // (frequency, symbol), least first
+    size_t m = 0;
     for (uint32_t s = 0; s < freq.size(); ++s) {
-      if (freq[s] > 0) leaves.emplace_back(freq[s], s);
+      if (freq[s] > 0) leaves[m++] = uint64_t(freq[s]) << 16 | s;
     }
-    std::sort(leaves.begin(), leaves.end());
-    const size_t m = leaves.size(), nodes = 2 * m - 1;
-    std::vector<uint64_t> weight(nodes);
-    std::vector<size_t> parent(nodes, 0);
-    for (size_t k = 0; k < m; ++k) weight[k] = leaves[k].first;
+    std::sort(leaves.begin(), leaves.begin() + long(m));
+    if (m < 2) return lengths;  // cannot happen: two symbols at least were given a frequency
+    const size_t nodes = 2 * m - 1;
+    for (size_t k = 0; k < m; ++k) weight[k] = leaves[k] >> 16;
     // Two queues, the leaves and the merged nodes (made in order of weight): the two lightest merge.
     size_t leaf = 0, merged = m;
     auto lightest = [&](size_t made) { return leaf < m && (merged >= made || weight[leaf] <= weight[merged]) ? leaf++ : merged++; };
     for (size_t made = m; made < nodes; ++made) {
       const size_t a = lightest(made), b = lightest(made);
       weight[made] = weight[a] + weight[b];
-      parent[a] = parent[b] = made;
+      parent[a] = parent[b] = uint16_t(made);
     }
-    std::vector<int> depth(nodes, 0);  // the root (the last node) at 0; a parent comes after its children
+    depth[nodes - 1] = 0;  // the root (the last node); a parent comes after its children
     int deepest = 0;
     for (size_t k = nodes - 1; k-- > 0;) {
-      depth[k] = depth[parent[k]] + 1;
-      if (k < m) deepest = std::max(deepest, depth[k]);
+      depth[k] = uint8_t(std::min(255, depth[parent[k]] + 1));
+      if (k < m) deepest = std::max(deepest, int(depth[k]));
     }
     if (deepest <= limit) {
-      for (size_t k = 0; k < m; ++k) lengths[leaves[k].second] = uint8_t(depth[k]);
+      for (size_t k = 0; k < m; ++k) lengths[leaves[k] & 0xFFFF] = depth[k];
       return lengths;
     }
     for (uint32_t& f : freq) f = f > 0 ? std::max(1u, f >> 1) : 0u;
@@ -232,8 +237,8 @@ struct Block {
   }
 };
 
-// Whether data[i .. i + 3) repeats the byte before (i > 0): one word's compare where four bytes
-// can be read.
+// Whether data[i .. i + 3) repeats the byte before, data[i - 1] (readable: see RunDeflater::add):
+// one word's compare where four bytes can be read.
 bool startsRun(const uint8_t* data, size_t i, size_t size) {
   if (i + 4 > size) return i + 3 <= size && data[i] == data[i - 1] && data[i + 1] == data[i - 1] && data[i + 2] == data[i - 1];
   uint32_t a, b;
@@ -244,49 +249,83 @@ bool startsRun(const uint8_t* data, size_t i, size_t size) {
 
 }  // namespace
 
-std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size) {
-  thread_local std::vector<uint16_t> symbols;  // kept: a fresh buffer a frame is page faults
-  symbols.clear();
+struct RunDeflater::State {
+  std::vector<uint16_t> symbols;
   std::vector<Block> blocks;
-  size_t count = 0;
-  for (size_t i = 0; i < size || blocks.empty();) {
-    Block& block = blocks.emplace_back();
-    block.begin = count;
-    const size_t blockEnd = count + kBlockSymbols;
-    if (i == 0 && size > 0) {  // the first byte has nothing before it
-      symbols.push_back(data[0]);
-      ++block.counts[data[0]];
-      ++count, ++i;
+  uint32_t adler = 1;
+  bool started = false;  // a byte has been added: the next add's byte before it is readable
+};
+
+RunDeflater::RunDeflater() : state_(std::make_unique<State>()) {}
+RunDeflater::~RunDeflater() = default;
+
+void RunDeflater::reset() {
+  state_->symbols.clear();
+  state_->blocks.clear();
+  state_->adler = 1;
+  state_->started = false;
+}
+
+void RunDeflater::add(const uint8_t* data, size_t size) {
+  if (size == 0) return;
+  State& st = *state_;
+  std::vector<uint16_t>& symbols = st.symbols;
+  st.adler = libdeflate_adler32(st.adler, data, size);
+  size_t i = 0;
+  if (!st.started) {  // the first byte has nothing before it
+    st.started = true;
+    st.blocks.emplace_back().begin = 0;
+    symbols.push_back(data[0]);
+    ++st.blocks.back().counts[data[0]];
+    i = 1;
+  }
+  while (i < size) {
+    if (symbols.size() - st.blocks.back().begin >= kBlockSymbols) {  // the block is full: its code, and the next
+      st.blocks.back().end = symbols.size();
+      st.blocks.back().make();
+      st.blocks.emplace_back().begin = symbols.size();
     }
-    while (i < size && count < blockEnd) {
+    Block& block = st.blocks.back();
+    const size_t blockEnd = block.begin + kBlockSymbols;
+    while (i < size && symbols.size() < blockEnd) {
+      // A run of the byte before (data[-1] for the first: the last byte added before).
       const size_t run = startsRun(data, i, size) ? matchLength(data + i, 1, std::min(kMaxRun, size - i)) : 0;
       if (run >= kMinRun) {
         const uint16_t id = runId(run);
         symbols.push_back(id);
         ++block.counts[id];
-        ++count;
         i += run;
         continue;
       }
       symbols.push_back(data[i]);  // a byte that starts no run
       ++block.counts[data[i]];
-      ++count, ++i;
+      ++i;
     }
-    block.end = count;
-    block.make();
   }
+}
 
+std::vector<uint8_t> RunDeflater::finish() {
+  State& st = *state_;
+  if (st.blocks.empty()) st.blocks.emplace_back();  // no bytes: one empty block
+  st.blocks.back().end = st.symbols.size();
+  st.blocks.back().make();
   uint64_t totalBits = 0;
-  for (const Block& block : blocks) totalBits += block.bits;
+  for (const Block& block : st.blocks) totalBits += block.bits;
   std::vector<uint8_t> out(2 + (totalBits + 7) / 8 + 4 + 8);  // 8: the writer's last word
   out[0] = 0x78, out[1] = 0x01;  // deflate, 32K window, no dictionary, fastest
   BitWriter bits(out.data() + 2);
-  for (size_t b = 0; b < blocks.size(); ++b) blocks[b].write(bits, symbols, b + 1 == blocks.size());
+  for (size_t b = 0; b < st.blocks.size(); ++b) st.blocks[b].write(bits, st.symbols, b + 1 == st.blocks.size());
   uint8_t* end = bits.finish();
-  const uint32_t adler = libdeflate_adler32(1, data, size);
-  for (int shift = 24; shift >= 0; shift -= 8) *end++ = uint8_t(adler >> shift);
+  for (int shift = 24; shift >= 0; shift -= 8) *end++ = uint8_t(st.adler >> shift);
   out.resize(size_t(end - out.data()));
+  reset();
   return out;
+}
+
+std::vector<uint8_t> zlibCompressRuns(const uint8_t* data, size_t size) {
+  RunDeflater deflater;
+  deflater.add(data, size);
+  return deflater.finish();
 }
 
 }  // namespace motorka
