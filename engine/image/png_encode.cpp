@@ -37,16 +37,19 @@ uint64_t subtractBytes(uint64_t a, uint64_t b) {
 // RGBA pixels, keeping `Channels` of each (3: the alpha left out), at `out` (room for 8 bytes past
 // the row). Each pixel's four bytes are stored as one word; with three kept, the next overwrites
 // the fourth.
+// Returns the and of the row's pixels (alpha 255 everywhere: the high byte 255).
 template <size_t Channels>
-void subFilterRow(const Image8& image, uint32_t y, uint8_t* out) {
+uint32_t subFilterRow(const Image8& image, uint32_t y, uint8_t* out) {
   const uint8_t* in = image.rgba.data() + size_t(y) * image.width * 4;
   uint8_t* o = out;
   *o++ = 1;
   uint64_t previous = 0;  // the pixel before the pair, in the high half
+  uint64_t all = ~0ull;
   uint32_t x = 0;
   for (; x + 2 <= image.width; x += 2, o += 2 * Channels) {
     uint64_t pair;
     std::memcpy(&pair, in + size_t(x) * 4, 8);
+    all &= pair;
     const uint64_t filtered = subtractBytes(pair, pair << 32 | previous >> 32);
     const uint32_t first = uint32_t(filtered), second = uint32_t(filtered >> 32);
     std::memcpy(o, &first, 4);
@@ -58,27 +61,42 @@ void subFilterRow(const Image8& image, uint32_t y, uint8_t* out) {
     std::memcpy(&pixel, in + size_t(x) * 4, 4);
     const uint32_t filtered = uint32_t(subtractBytes(pixel, previous >> 32));
     std::memcpy(o, &filtered, 4);
+    all &= uint64_t(pixel) << 32 | pixel;
   }
+  return uint32_t(all) & uint32_t(all >> 32);
 }
 
 // The filtered rows into the run deflater one at a time, each while it is in the cache (a frame's
 // megabyte of filtered bytes never exists whole); `whole`, if given, receives them all as well.
+// With `opaque` null, the rows are RGB while every alpha is 255, and *opaque says whether it was
+// (if not, the stream is of no use: the caller starts again with four channels).
 template <size_t Channels>
-std::vector<uint8_t> deflateRows(const Image8& image, std::vector<uint8_t>* whole) {
+std::vector<uint8_t> deflateRows(const Image8& image, std::vector<uint8_t>* whole, bool* opaque = nullptr) {
   thread_local RunDeflater deflater;  // its buffers kept between frames: fresh ones are page faults
   thread_local std::vector<uint8_t> row;
   const size_t bytes = size_t(image.width) * Channels + 1;
   row.resize(1 + bytes + 8);  // the byte before (the last row's last) and room for the last word
   if (whole) whole->resize(bytes * image.height);
   deflater.reset();
+  uint32_t all = ~0u;
   for (uint32_t y = 0; y < image.height; ++y) {
-    subFilterRow<Channels>(image, y, row.data() + 1);
+    all &= subFilterRow<Channels>(image, y, row.data() + 1);
+    if (opaque && (all >> 24) != 0xFF) {
+      *opaque = false;
+      deflater.reset();
+      return {};
+    }
     deflater.add(row.data() + 1, bytes);
     if (whole) std::memcpy(whole->data() + y * bytes, row.data() + 1, bytes);
     row[0] = row[bytes];
   }
+  if (opaque) *opaque = true;
   return deflater.finish();
 }
+
+// The file around the rows' zlib stream (`packed`, from the run deflater: replaced by libdeflate's
+// where that packs smaller).
+std::vector<uint8_t> pngFile(const Image8& image, bool opaque, std::vector<uint8_t> packed);
 
 struct FreeCompressor {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
@@ -86,12 +104,23 @@ struct FreeCompressor {
 
 }  // namespace
 
+std::vector<uint8_t> encodePng(const Image8& image) {
+  bool opaque = false;
+  std::vector<uint8_t> packed = deflateRows<3>(image, nullptr, &opaque);
+  return opaque ? pngFile(image, true, std::move(packed)) : encodePng(image, false);
+}
+
 std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
   // Runs first (run_deflate.hpp): a rendered frame packs to about a sixteenth of its bytes that
   // way. What does not (photographs, noise, plots' repeated shapes) is filtered again for
   // libdeflate, and the smaller stream is kept.
+  return pngFile(image, opaque, opaque ? deflateRows<3>(image, nullptr) : deflateRows<4>(image, nullptr));
+}
+
+namespace {
+
+std::vector<uint8_t> pngFile(const Image8& image, bool opaque, std::vector<uint8_t> packed) {
   const size_t rawSize = (size_t(image.width) * (opaque ? 3 : 4) + 1) * image.height;
-  std::vector<uint8_t> packed = opaque ? deflateRows<3>(image, nullptr) : deflateRows<4>(image, nullptr);
   if (packed.size() > rawSize / 12) {
     std::vector<uint8_t> raw;
     (void)(opaque ? deflateRows<3>(image, &raw) : deflateRows<4>(image, &raw));
@@ -118,5 +147,7 @@ std::vector<uint8_t> encodePng(const Image8& image, bool opaque) {
   chunk(file, "IEND", nullptr, 0);
   return file;
 }
+
+}  // namespace
 
 }  // namespace motorka

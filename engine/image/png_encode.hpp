@@ -14,5 +14,7 @@ namespace motorka {
 
 // The whole file's bytes; `opaque`: written as RGB, the alpha bytes (all 255) left out.
 std::vector<uint8_t> encodePng(const Image8& image, bool opaque);
+// The same, RGB where every alpha is 255 (found while the rows are filtered), else RGBA.
+std::vector<uint8_t> encodePng(const Image8& image);
 
 }  // namespace motorka

@@ -78,3 +78,27 @@ TEST(RunDeflate, RenderedFramePngIsSmallAndExact) {
 
 }  // namespace
 }  // namespace motorka
+
+namespace motorka {
+namespace {
+
+// encodePng(image) writes RGB while every alpha is 255 and starts again as RGBA at the first that
+// is not, wherever it is (the last pixel of the last row, of an odd width, included).
+TEST(RunDeflate, PngFindsOpacityWhileFiltering) {
+  for (uint32_t width : {1u, 2u, 7u, 64u}) {
+    Image8 image(width, 5);
+    for (uint32_t y = 0; y < 5; ++y) {
+      for (uint32_t x = 0; x < width; ++x) image.set(x, y, {uint8_t(x * 9), uint8_t(y * 40), 77, 255});
+    }
+    std::vector<uint8_t> file = encodePng(image);
+    EXPECT_EQ(file[25], 2) << "opaque: RGB, width " << width;
+    EXPECT_EQ(decodeImage(std::string(file.begin(), file.end()), "opaque.png").rgba, image.rgba);
+    image.set(width - 1, 4, {1, 2, 3, 254});
+    file = encodePng(image);
+    EXPECT_EQ(file[25], 6) << "one pixel not opaque: RGBA, width " << width;
+    EXPECT_EQ(decodeImage(std::string(file.begin(), file.end()), "alpha.png").rgba, image.rgba);
+  }
+}
+
+}  // namespace
+}  // namespace motorka
