@@ -2,9 +2,10 @@
 // PNG files as motorka writes them (frames, error maps, references): 8-bit RGB or RGBA, each row
 // Sub-filtered, compressed by motorka's run-only deflate (run_deflate.hpp), or by libdeflate at
 // level 2 where that packs smaller (what is not a rendered frame: noise, photographs, plots). On a
-// 640x480 LuxoGrandpa frame: 0.9 ms of compression against libdeflate's 1.9 and zlib's run-length
-// strategy's 2.5, at 63 KB against 50 and 65. That is what lets a captured sequence keep up with
-// rendering on a machine whose cores the renderer already fills (docs/performance.md, "Capture").
+// 640x480 LuxoGrandpa frame: 0.8 ms with the filter, against 2.6 with libdeflate, at 64 KB against
+// 50 (zlib's run-length strategy: 65). That is what lets a captured sequence keep up with
+// rendering on a machine whose cores the renderer already fills (docs/performance.md, "Many
+// objects", Capture).
 #include "image/image.hpp"
 
 #include <cstdint>

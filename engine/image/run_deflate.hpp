@@ -1,9 +1,9 @@
 #pragma once
 // A zlib stream (RFC 1950/1951) whose only matches are runs: a byte repeated (distance 1), coded in
-// one dynamic-Huffman block. A rendered frame after PNG's Sub filter is almost all zero bytes (95%
-// of LuxoGrandpa's), which a run finder skips eight at a time; a general compressor spends as long
-// on those bytes as on the rest. About ten times faster than libdeflate's level 2 on such frames, at
-// a size between its level 1 and zlib's run-length strategy.
+// dynamic-Huffman blocks of 16,384 symbols. A rendered frame after PNG's Sub filter is almost all
+// zero bytes (95% of LuxoGrandpa's), which a run finder passes eight at a time; a general
+// compressor spends as long on those bytes as on the rest. On a 640x480 LuxoGrandpa frame: 0.62 ms
+// against libdeflate level 2's 1.85, 64 KB against its 50 and zlib's run-length strategy's 65.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
