@@ -32,6 +32,7 @@ add_executable(motorka_cpu_tests
   cpu/comparison_test.cpp
   cpu/plot_test.cpp
   cpu/run_deflate_test.cpp
+  cpu/png_queue_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})

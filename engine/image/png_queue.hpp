@@ -1,15 +1,20 @@
 #pragma once
-// PNG files written on a worker thread, so that encoding frame k overlaps rendering frame k + 1.
-// The worker runs at idle priority; at most `depth` images wait, and push() waits for room a
-// while, then writes the file itself: memory stays bounded and a busy machine cannot starve it.
+// PNG files encoded on a worker thread, so that encoding frame k overlaps rendering frame k + 1.
+// The worker runs at idle priority (it takes only what the renderer leaves of the cores) and only
+// encodes; files are written by the pushing thread, in the order pushed (a sequence to standard
+// output stays one stream). At most `depth` images wait: beyond that push() gives the worker a
+// while, then encodes the oldest itself, so memory stays bounded and a machine busy with other
+// work cannot stall a sequence behind an idle-priority thread.
 #include "image/image.hpp"
 
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace motorka {
 
@@ -21,18 +26,28 @@ class PngQueue {
   PngQueue& operator=(const PngQueue&) = delete;
 
   void push(std::string path, Image8 image);
-  // Waits for every queued file; throws the first error a write raised.
+  // Writes every queued file; throws the first error an encoding or a write raised.
   void finish();
 
  private:
+  struct Entry {
+    std::string path;
+    Image8 image;
+    bool taken = false;    // the worker is encoding it
+    bool encoded = false;  // bytes (or error) are here
+    std::vector<uint8_t> bytes;
+    std::exception_ptr error;
+  };
   void run();
+  // Writes the encoded entries at the head, in order; with `room`, until fewer than depth_ wait
+  // (encoding the oldest here when the worker has not done it within kCatchUp).
+  void drain(std::unique_lock<std::mutex>& lock, size_t keep);
 
   size_t depth_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<std::string, Image8>> pending_;
-  bool stopping_ = false, busy_ = false;
-  std::exception_ptr error_;
+  std::deque<std::shared_ptr<Entry>> pending_;  // shared: the worker may still hold one written here
+  bool stopping_ = false;
   std::thread worker_;
 };
 
