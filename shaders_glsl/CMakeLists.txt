@@ -55,24 +55,23 @@ foreach(coloured "" "_coloured")
     planar_shadow_masked${coloured}.frag=surface.frag:MOTORKA_PLANAR_SHADOW,${defines})
 endforeach()
 
-# Every vertex stage has a skinned twin (<name>_skinned.vert, MOTORKA_SKINNED); fragment stages do
-# not change.
-set(skinned_variants "")
-foreach(entry depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${colour_vertex_variants})
-  if(entry MATCHES "^([^=]+)\\.vert=(.+)$")
-    list(APPEND skinned_variants "${CMAKE_MATCH_1}_skinned.vert=${CMAKE_MATCH_2},MOTORKA_SKINNED")
-  endif()
-endforeach()
-
-# Every vertex stage but the skinned ones has an instanced twin (<name>_instanced.vert,
-# MOTORKA_INSTANCED): per-instance data as instance-rate attributes (interface.h, InstanceData).
-# Skinned objects are drawn one by one.
-set(instanced_variants "")
-foreach(entry depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${colour_vertex_variants})
-  if(entry MATCHES "^([^=]+)\\.vert=(.+)$")
-    list(APPEND instanced_variants "${CMAKE_MATCH_1}_instanced.vert=${CMAKE_MATCH_2},MOTORKA_INSTANCED")
-  endif()
-endforeach()
+# <name><suffix>.vert for every vertex stage in the entries after `define`, built with it added.
+function(motorka_vertex_twins out suffix define)
+  set(twins "")
+  foreach(entry IN LISTS ARGN)
+    if(entry MATCHES "^([^=]+)\\.vert=(.+)$")
+      list(APPEND twins "${CMAKE_MATCH_1}${suffix}.vert=${CMAKE_MATCH_2},${define}")
+    endif()
+  endforeach()
+  set(${out} "${twins}" PARENT_SCOPE)
+endfunction()
+set(vertex_stages depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} ${colour_vertex_variants})
+# Every vertex stage has a skinned twin (<name>_skinned.vert, MOTORKA_SKINNED) and, but for those,
+# an instanced one (<name>_instanced.vert, MOTORKA_INSTANCED: per-instance data as instance-rate
+# attributes, interface.h's InstanceData; skinned objects are drawn one by one). Fragment stages
+# do not change.
+motorka_vertex_twins(skinned_variants _skinned MOTORKA_SKINNED ${vertex_stages})
+motorka_vertex_twins(instanced_variants _instanced MOTORKA_INSTANCED ${vertex_stages})
 
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY

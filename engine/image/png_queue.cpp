@@ -88,22 +88,24 @@ void PngQueue::drain(std::unique_lock<std::mutex>& lock, size_t keep) {
     // one that does not (other work fills the machine) leaves the oldest to this thread, at this
     // thread's priority, whether or not it has begun it (its copy is then dropped).
     std::shared_ptr<Entry> head = pending_.front();
-    if (changed_.wait_for(lock, kCatchUp, [&] { return head->encoded; })) continue;
-    lock.unlock();
-    std::vector<uint8_t> bytes;
-    std::exception_ptr error;
-    try {
-      bytes = encodePng(head->image);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    lock.lock();
-    if (!head->encoded) {
-      head->bytes = std::move(bytes);
-      head->error = error;
-      head->encoded = true;
-    }
+    if (!changed_.wait_for(lock, kCatchUp, [&] { return head->encoded; })) encode(lock, *head);
   }
+}
+
+void PngQueue::encode(std::unique_lock<std::mutex>& lock, Entry& entry) {
+  lock.unlock();
+  std::vector<uint8_t> bytes;
+  std::exception_ptr error;
+  try {
+    bytes = encodePng(entry.image);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  lock.lock();
+  if (entry.encoded) return;  // the other thread was first
+  entry.bytes = std::move(bytes);
+  entry.error = error;
+  entry.encoded = true;
 }
 
 void PngQueue::run() {
@@ -124,20 +126,7 @@ void PngQueue::run() {
     });
     if (!entry) return;  // stopping
     entry->taken = true;
-    lock.unlock();
-    std::vector<uint8_t> bytes;
-    std::exception_ptr error;
-    try {
-      bytes = encodePng(entry->image);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    lock.lock();
-    if (!entry->encoded) {  // else the pushing thread did it meanwhile
-      entry->bytes = std::move(bytes);
-      entry->error = error;
-      entry->encoded = true;
-    }
+    encode(lock, *entry);
     changed_.notify_all();
   }
 }

@@ -39,6 +39,8 @@ class PngQueue {
     std::exception_ptr error;
   };
   void run();
+  // Encodes the entry with `lock` released; the result is kept unless the other thread was first.
+  static void encode(std::unique_lock<std::mutex>& lock, Entry& entry);
   // Writes the encoded entries at the head, in order; with `room`, until fewer than depth_ wait
   // (encoding the oldest here when the worker has not done it within kCatchUp).
   void drain(std::unique_lock<std::mutex>& lock, size_t keep);
