@@ -25,6 +25,7 @@ class PngQueue {
   PngQueue(const PngQueue&) = delete;
   PngQueue& operator=(const PngQueue&) = delete;
 
+  // push() and finish() belong to one thread (the one that renders): it writes the files.
   void push(std::string path, Image8 image);
   // Writes every queued file; throws the first error an encoding or a write raised.
   void finish();
