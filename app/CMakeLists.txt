@@ -1,6 +1,7 @@
 add_executable(motorka
   main.cpp
   render_command.cpp
+  input_limits.cpp
   progress_line.cpp
   demo_command.cpp
   demo_session.cpp

@@ -1,6 +1,7 @@
 // motorka: one executable, one subcommand per job.
 #include "bench_command.hpp"
 #include "demo_command.hpp"
+#include "input_limits.hpp"
 #include "options.hpp"
 #include "progress_line.hpp"
 #include "render_command.hpp"
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
   addDemoCommand(app, demo);
   BenchOptions bench;
   addBenchCommand(app, bench);
+  // Files from strangers: where their named files may lie and what they may make, for every command.
+  InputLimitOptions limits;
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) addInputLimitOptions(*command, limits);
 
   try {
     app.parse(argc, argv);
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    applyInputLimits(limits);
     if (app.got_subcommand("render")) return runRender(global, render);
     if (app.got_subcommand("demo")) return runDemo(global, demo);
     if (app.got_subcommand("bench")) return runBench(global, bench);
@@ -99,6 +104,12 @@ int main(int argc, char** argv) {
         std::fclose(f);
       }
     }
+    return 1;
+  } catch (const std::bad_alloc&) {
+    endProgressLine();
+    // What was being made is named where it is known (meshes, textures, glTF, scene files); this
+    // is what is left: the process's limit or the machine's memory ran out elsewhere.
+    std::fprintf(stderr, "motorka: error: out of memory (the process's limit or the machine's memory is reached)\n");
     return 1;
   } catch (const std::exception& e) {
     endProgressLine();

@@ -25,6 +25,7 @@ endif()
 # compiles the same list into its target, instrumented.
 set(MOTORKA_SCENE_READER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/located_json.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/json_depth.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_reader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_writer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_file/scene_names.cpp
@@ -63,6 +64,7 @@ add_library(motorka_scene STATIC
   scene/animated_object.cpp
   scene/skin.cpp
   scene/view_culling.cpp
+  scene/work_budget.cpp
   ${MOTORKA_SCENE_READER_SOURCES}
   scene_file/scene_builder.cpp
   scene_file/luxo_scene.cpp
@@ -87,7 +89,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
                            ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
                    DEPENDS ${PROJECT_SOURCE_DIR}/cmake/magma_table.py ${MOTORKA_MATPLOTLIB_COLORMAPS}
                    COMMENT "Reading the magma colour map from python3-matplotlib")
-add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp
+add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp image/input_paths.cpp
             image/compare.cpp image/flip.cpp image/error_map.cpp image/png_encode.cpp image/png_queue.cpp image/run_deflate.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp)
 target_include_directories(motorka_image PUBLIC ${MOTORKA_ENGINE_INCLUDES})

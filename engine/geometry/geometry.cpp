@@ -51,6 +51,7 @@ MeshSize CompositeGeometry::size() const {
     MeshSize s = tessellatedSize(part.N, part.M);
     total.vertices += s.vertices;
     total.indices += s.indices + (total.indices > 0 ? 1 : 0);
+    total.triangles += s.triangles;
   }
   return total;
 }

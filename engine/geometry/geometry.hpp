@@ -13,6 +13,9 @@ namespace motorka {
 // How big a mesh will be, known before it is built (so a renderer can refuse one that does not fit).
 struct MeshSize {
   uint64_t vertices = 0, indices = 0;
+  uint64_t triangles = 0;  // what one draw of it rasterizes
+  // Host bytes of the mesh once built (vertices and 32-bit indices).
+  uint64_t bytes() const { return vertices * sizeof(Vertex) + indices * sizeof(uint32_t); }
 };
 
 class Geometry {

@@ -56,7 +56,7 @@ SurfacePoint ParamSurface::point(double u, double v) const {
 
 MeshSize tessellatedSize(int N, int M) {
   uint64_t n = uint64_t(std::max(N, 0)), m = uint64_t(std::max(M, 0));
-  return {(n + 1) * (m + 1), n * 2 * (m + 1) + (n > 0 ? n - 1 : 0)};
+  return {(n + 1) * (m + 1), n * 2 * (m + 1) + (n > 0 ? n - 1 : 0), 2 * n * m};
 }
 
 MeshData ParamSurface::tessellate(int N, int M) const {

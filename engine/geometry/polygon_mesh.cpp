@@ -241,7 +241,8 @@ void checkObjText(const std::string& objText, const std::string& name) {
 
 // The material libraries the OBJ names with mtllib, read from its folder; one that is missing
 // leaves its faces the default.
-std::string readMaterialLibraries(const std::string& objText, const std::filesystem::path& folder, const std::string& path) {
+std::string readMaterialLibraries(const std::string& objText, const std::filesystem::path& folder, const std::string& path,
+                                  const PolygonMesh::LibraryReader& readLibrary) {
   std::string mtlText;
   size_t position = 0;
   std::string_view line;
@@ -251,14 +252,22 @@ std::string readMaterialLibraries(const std::string& objText, const std::filesys
     words >> keyword;
     if (keyword != "mtllib") continue;
     while (words >> library) {
-      std::ifstream mtl(folder / library, std::ios::binary);
-      if (!mtl) continue;
-      std::stringstream content;
-      content << mtl.rdbuf();
-      if (mtlText.size() + content.str().size() > kMaxMaterialLibraryBytes) {
+      std::string content;
+      if (readLibrary) {
+        std::optional<std::string> read = readLibrary(library);
+        if (!read) continue;
+        content = std::move(*read);
+      } else {
+        std::ifstream mtl(folder / library, std::ios::binary);
+        if (!mtl) continue;
+        std::stringstream text;
+        text << mtl.rdbuf();
+        content = text.str();
+      }
+      if (mtlText.size() + content.size() > kMaxMaterialLibraryBytes) {
         throw std::runtime_error("cannot load mesh " + path + ": its material libraries exceed 16 MiB");
       }
-      mtlText += content.str() + "\n";
+      mtlText += content + "\n";
     }
   }
   return mtlText;
@@ -271,7 +280,7 @@ ObjMaterial objMaterial(const tinyobj::material_t& m, const std::filesystem::pat
   out.ks = {m.specular[0], m.specular[1], m.specular[2]};
   out.shininess = float(m.shininess);
   out.dissolve = float(m.dissolve);
-  if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string();
+  if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string(), out.diffuseMapName = m.diffuse_texname;
   return out;
 }
 
@@ -312,14 +321,14 @@ std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, cons
   }
 }
 
-std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed) {
-  return readNamingMemory(path, [&](const std::string& text) { return partsOf(text, path, closed); });
+std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed, const LibraryReader& readLibrary) {
+  return readNamingMemory(path, [&](const std::string& text) { return partsOf(text, path, closed, readLibrary); });
 }
 
-std::vector<ObjPart> PolygonMesh::partsOf(const std::string& objText, const std::string& path, bool closed) {
+std::vector<ObjPart> PolygonMesh::partsOf(const std::string& objText, const std::string& path, bool closed, const LibraryReader& readLibrary) {
   checkObjText(objText, path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  const std::string mtlText = readMaterialLibraries(objText, folder, path);
+  const std::string mtlText = readMaterialLibraries(objText, folder, path, readLibrary);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = true;  // "v x y z r g b"; white where a line gives no colour

@@ -2,6 +2,7 @@
 // A mesh read from a Wavefront OBJ file (tinyobjloader), kept as an indexed triangle list.
 #include "geometry/geometry.hpp"
 
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
@@ -18,7 +19,8 @@ struct ObjMaterial {
   glm::vec3 kd{0.8f}, ks{0.0f};
   float shininess = 1.0f;  // Ns
   float dissolve = 1.0f;   // d: 1 opaque
-  std::string diffuseMap;  // map_Kd, beside the OBJ (empty: none)
+  std::string diffuseMap;      // map_Kd, beside the OBJ (empty: none)
+  std::string diffuseMapName;  // the same as the MTL names it (relative to the OBJ's folder, or absolute)
 };
 
 // The faces of an OBJ that share a material, and that material (none: the file gives none).
@@ -42,7 +44,10 @@ class PolygonMesh final : public Geometry {
   // The file split by material: a part per MTL material its faces use (the libraries it names with
   // mtllib, read from its folder; a library that is missing leaves its faces without a material),
   // or one part of every face when it uses none. Errors as load's.
-  static std::vector<ObjPart> loadParts(const std::string& path, bool closed = false);
+  // `readLibrary` (if given) reads a library by the name mtllib gives (nothing: it is missing; it
+  // throws to refuse one); else each is read from the OBJ's folder.
+  using LibraryReader = std::function<std::optional<std::string>(const std::string& library)>;
+  static std::vector<ObjPart> loadParts(const std::string& path, bool closed = false, const LibraryReader& readLibrary = {});
   // The same from OBJ text in memory; `name` is used in error messages.
   static std::shared_ptr<PolygonMesh> parse(const std::string& objText, const std::string& name, bool closed = false);
 
@@ -50,13 +55,13 @@ class PolygonMesh final : public Geometry {
   // `name` unless it is a whole number of triangles whose indices name vertices.
   static std::shared_ptr<PolygonMesh> fromTriangles(MeshData mesh, bool closed, const std::string& name);
   MeshData mesh() const override { return mesh_; }
-  MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size()}; }
+  MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size(), mesh_.indices.size() / 3}; }
   bool closed() const override { return closed_; }
   Box bounds() const override { return bounds_; }
   const MeshData& data() const { return mesh_; }
 
  private:
-  static std::vector<ObjPart> partsOf(const std::string& objText, const std::string& path, bool closed);
+  static std::vector<ObjPart> partsOf(const std::string& objText, const std::string& path, bool closed, const LibraryReader& readLibrary);
   PolygonMesh(MeshData mesh, bool closed);
   MeshData mesh_;
   bool closed_;

@@ -22,6 +22,8 @@ void writePng(const std::string& path, const Image8& image) {
   });
 }
 
-Image8 readImage(const std::string& path) { return decodeImage(readInput(path, kMaxImageFileBytes, "image"), path); }
+Image8 readImage(const std::string& path, const ImageAdmission& admit) {
+  return decodeImage(readInput(path, kMaxImageFileBytes, "image"), path, admit);
+}
 
 }  // namespace motorka

@@ -2,6 +2,8 @@
 // An 8-bit RGBA image in memory (rows top to bottom, tightly packed) and its PNG files.
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,10 +38,16 @@ inline constexpr size_t kMaxImageFileBytes = size_t(256) << 20;
 inline constexpr uint32_t kMaxTextureSide = 16384;
 inline constexpr uint64_t kMaxTexturePixels = uint64_t(64) << 20;
 
+// Called with a picture's width and height from its header, before its pixels are allocated; it
+// throws to refuse them (a budget: scene/work_budget.hpp).
+using ImageAdmission = std::function<void(uint32_t width, uint32_t height)>;
+
 // Reads a PNG or JPEG as RGBA (libpng, libjpeg-turbo); throws std::runtime_error naming the path.
-Image8 readImage(const std::string& path);
+Image8 readImage(const std::string& path, const ImageAdmission& admit = {});
 // The same from the file's bytes (`name` names them in errors); refuses a picture larger than
 // the limits above from its header, before decoding it.
-Image8 decodeImage(const std::string& bytes, const std::string& name);
+Image8 decodeImage(const std::string& bytes, const std::string& name, const ImageAdmission& admit = {});
+// A PNG's or JPEG's width and height as its header gives them, without decoding.
+std::optional<std::pair<uint32_t, uint32_t>> imageHeaderSize(const std::string& bytes);
 
 }  // namespace motorka

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <csetjmp>
 #include <jpeglib.h>
 #include <png.h>
@@ -124,11 +125,50 @@ std::string decodeJpeg(const std::string& bytes, Image8& image) {
   return {};
 }
 
+uint32_t bigEndian(const uint8_t* p, int bytes) {
+  uint32_t v = 0;
+  for (int i = 0; i < bytes; ++i) v = v << 8 | p[i];
+  return v;
+}
+
 }  // namespace
 
-Image8 decodeImage(const std::string& bytes, const std::string& name) {
+std::optional<std::pair<uint32_t, uint32_t>> imageHeaderSize(const std::string& bytes) {
+  const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
+  const size_t n = bytes.size();
+  // PNG: the IHDR chunk comes first, its width and height at bytes 16 and 20.
+  if (n >= 24 && png_sig_cmp(b, 0, 8) == 0 && std::memcmp(b + 12, "IHDR", 4) == 0) return std::pair(bigEndian(b + 16, 4), bigEndian(b + 20, 4));
+  if (n < 4 || b[0] != 0xFF || b[1] != 0xD8) return std::nullopt;
+  // JPEG: segments up to the first start of frame (SOF0..SOF15 but DHT, JPG and DAC), which holds
+  // the height and the width.
+  for (size_t at = 2; at + 4 <= n;) {
+    if (b[at] != 0xFF) return std::nullopt;
+    const uint8_t marker = b[at + 1];
+    if (marker == 0xFF) {
+      ++at;  // fill bytes
+      continue;
+    }
+    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {
+      at += 2;  // markers without a length
+      continue;
+    }
+    const size_t length = bigEndian(b + at + 2, 2);
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+      if (at + 9 > n) return std::nullopt;
+      return std::pair(bigEndian(b + at + 7, 2), bigEndian(b + at + 5, 2));
+    }
+    if (marker == 0xDA || length < 2) return std::nullopt;
+    at += 2 + length;
+  }
+  return std::nullopt;
+}
+
+Image8 decodeImage(const std::string& bytes, const std::string& name, const ImageAdmission& admit) {
   auto fail = [&](const std::string& why) { return std::runtime_error("cannot read image " + name + ": " + why); };
   const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
+  if (admit) {
+    if (const auto size = imageHeaderSize(bytes)) admit(size->first, size->second);
+  }
   Image8 image;
   std::string error;
   try {

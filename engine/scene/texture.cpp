@@ -29,10 +29,16 @@ std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY, glm::vec3 firs
   return texture;
 }
 
-std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter) {
+ImageAdmission textureAdmission(WorkMeter& meter, const std::string& what) {
+  return [&meter, what](uint32_t w, uint32_t h) {
+    meter.claimBytes(uint64_t(w) * h * 4 * 4 / 3, what + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+  };
+}
+
+std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter, const ImageAdmission& admit) {
   auto texture = std::make_shared<Texture>();
   texture->name = path;
-  texture->image = readImage(path);
+  texture->image = readImage(path, admit);
   texture->filter = filter;
   texture->mipmaps = filter == TextureFilter::Trilinear;
   return texture;

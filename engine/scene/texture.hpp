@@ -1,6 +1,7 @@
 #pragma once
 // A texture as the scene describes it: pixels plus how to sample them. The renderer uploads it.
 #include "image/image.hpp"
+#include "scene/work_budget.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -31,6 +32,12 @@ struct Texture {
 std::shared_ptr<Texture> makeCheckerboard(int cellsX, int cellsY, glm::vec3 first = {1, 1, 0}, glm::vec3 second = {0, 0, 1});
 
 // A PNG or JPEG file (libpng, libjpeg-turbo). Trilinear filtering with mipmaps unless told otherwise.
-std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter = TextureFilter::Trilinear);
+// An admission that claims a texture's pixels and its mipmaps (4/3 of the RGBA) from `meter`,
+// naming `what` when they do not fit.
+ImageAdmission textureAdmission(WorkMeter& meter, const std::string& what);
+
+// `admit` sees its size first (image/image.hpp).
+std::shared_ptr<Texture> loadTexture(const std::string& path, TextureFilter filter = TextureFilter::Trilinear,
+                                     const ImageAdmission& admit = {});
 
 }  // namespace motorka

@@ -108,6 +108,13 @@ std::vector<double> GltfAccessors::decoded(int index, const std::string& what, i
   if (n != expected) fail(where + ": expected " + std::to_string(expected) + " components, the accessor has " + std::to_string(n));
   if (a.count == 0) fail(where + ": no elements");
   const size_t element = size * size_t(n);
+  if (meter_) {
+    try {
+      meter_->claimBytes(uint64_t(a.count) * uint64_t(n) * sizeof(float), where + " (" + std::to_string(a.count) + " elements)");
+    } catch (const BudgetError& e) {
+      fail(e.what());
+    }
+  }
   std::vector<double> out;
   if (a.bufferView >= 0) {
     const Span s = span(a.bufferView, a.byteOffset, a.count, element, true, where);

@@ -4,6 +4,8 @@
 // (unsigned to [0, 1], signed to [-1, 1]) and plain integers as their values (KHR_mesh_quantization).
 // Every byte read is first checked to lie within its buffer; any problem is one GltfError line
 // naming what was being read.
+#include "scene/work_budget.hpp"
+
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -20,7 +22,9 @@ namespace motorka::scenefile {
 
 class GltfAccessors {
  public:
-  GltfAccessors(const tinygltf::Model& model, std::string name) : m_(model), name_(std::move(name)) {}
+  // `meter` (if given) claims each accessor's elements before they are read.
+  GltfAccessors(const tinygltf::Model& model, std::string name, WorkMeter* meter = nullptr)
+      : m_(model), name_(std::move(name)), meter_(meter) {}
 
   // count x components values, element by element; `components` must be the accessor's (1 to 16).
   std::vector<float> values(int accessor, const std::string& what, int components) const;
@@ -54,6 +58,7 @@ class GltfAccessors {
 
   const tinygltf::Model& m_;
   std::string name_;
+  WorkMeter* meter_;
 };
 
 }  // namespace motorka::scenefile

@@ -12,6 +12,8 @@
 
 #include "geometry/polygon_mesh.hpp"
 #include "image/input_file.hpp"
+#include "image/input_paths.hpp"
+#include "scene_file/json_depth.hpp"
 #include "scene/texture.hpp"
 
 #define TINYGLTF_NO_STB_IMAGE
@@ -47,12 +49,15 @@ std::string firstLine(std::string text) {
   return text;
 }
 
-// Images come to us as bytes; the engine's decoder (PNG, JPEG) turns them into RGBA.
+// Images come to us as bytes; the engine's decoder (PNG, JPEG) turns them into RGBA, each claimed
+// from the meter (if any) by its header's size before its pixels are made.
 bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                     const unsigned char* bytes, int size, void*) {
+                     const unsigned char* bytes, int size, void* user) {
   try {
-    Image8 decoded = decodeImage(std::string(reinterpret_cast<const char*>(bytes), size_t(std::max(size, 0))),
-                                 "image " + std::to_string(index));
+    WorkMeter* meter = static_cast<WorkMeter*>(user);
+    const std::string what = "image " + std::to_string(index);
+    Image8 decoded = decodeImage(std::string(reinterpret_cast<const char*>(bytes), size_t(std::max(size, 0))), what,
+                                 meter ? textureAdmission(*meter, what) : ImageAdmission{});
     image->width = int(decoded.width);
     image->height = int(decoded.height);
     image->component = 4;
@@ -68,6 +73,8 @@ bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, 
 
 struct FileAccess {
   bool external = true;
+  std::filesystem::path folder;  // the glTF's: what its uris are relative to, and where they must stay
+  WorkMeter* meter = nullptr;
 };
 
 bool fileExists(const std::string& path, void* user) {
@@ -81,7 +88,14 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     return false;
   }
   try {
-    std::string bytes = readInput(path, kMaxImageFileBytes, "glTF buffer");
+    FileAccess& access = *static_cast<FileAccess*>(user);
+    // tinygltf joins the glTF's folder and the uri; the rule is the uri's, as the file names it.
+    const std::filesystem::path named = access.folder.empty() ? std::filesystem::path(path) : std::filesystem::path(path).lexically_relative(access.folder);
+    const std::string file = resolveNamedInput(named.empty() ? path : named.string(), access.folder).string();
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(file, ec);
+    if (access.meter && !ec) access.meter->claimBytes(size, "the file " + named.string());
+    std::string bytes = readInput(file, kMaxImageFileBytes, "glTF buffer");
     out->assign(bytes.begin(), bytes.end());
     return true;
   } catch (const std::bad_alloc&) {
@@ -100,7 +114,7 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 class Converter {
  public:
   Converter(const tinygltf::Model& model, std::string name, const GltfReadOptions& options)
-      : m_(model), name_(name), options_(options), accessors_(model, name), materials_(model, name, out_.warnings),
+      : m_(model), name_(name), options_(options), accessors_(model, name, options.meter), materials_(model, name, out_.warnings),
         primitives_(model, accessors_, name, out_.warnings) {}
   GltfContent convert();
 
@@ -360,9 +374,26 @@ void checkGlbChunks(const std::string& bytes, const std::string& name) {
   if (json + 8 <= length && json + 8 + u32(size_t(json)) > length) throw GltfError(name + ": the GLB's BIN chunk reaches past its end");
 }
 
+// The JSON's nesting, checked before tinygltf (whose values for extras and extensions recurse) or
+// nlohmann's dump sees it.
+void checkGltfDepth(const std::string& file, const std::string& name) {
+  const bool binary = file.size() >= 20 && file.compare(0, 4, "glTF") == 0;
+  std::string_view json(file);
+  if (binary) {
+    uint32_t length;
+    std::memcpy(&length, file.data() + 12, 4);
+    json = json.substr(20, std::min<size_t>(length, file.size() - 20));
+  }
+  if (const auto deep = findDepthExcess(json)) {
+    throw GltfError(name + ":" + std::to_string(deep->line) + ":" + std::to_string(deep->column) + ": " + (binary ? "its JSON chunk nests" : "arrays and objects nested") +
+                    " deeper than " + std::to_string(kMaxJsonDepth) + " levels (the most motorka reads)");
+  }
+}
+
 }  // namespace
 
 GltfContent parseGltf(const std::string& file, const std::string& name, const std::string& baseDir, const GltfReadOptions& options) {
+  checkGltfDepth(file, name);
   // What tinygltf refuses of Draco and meshopt files, edited out of their JSON first.
   const bool edits = file.find("KHR_draco_mesh_compression") != std::string::npos || file.find("meshopt_compression") != std::string::npos;
   const std::string bytes = !edits ? file : editGltfJson(file, [](nlohmann::json& j) {
@@ -370,8 +401,8 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
     return stubMeshoptFallbacks(j) || draco;
   });
   tinygltf::TinyGLTF loader;
-  FileAccess access{options.externalFiles};
-  loader.SetImageLoader(decodeGltfImage, nullptr);
+  FileAccess access{options.externalFiles, baseDir, options.meter};
+  loader.SetImageLoader(decodeGltfImage, options.meter);
   loader.SetFsCallbacks({fileExists, expandPath, readWholeFile, refuseWrite, &access});
   tinygltf::Model model;
   std::string err, warn;
@@ -386,7 +417,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
       throw GltfError(name + ": requires the extension " + required + ", which motorka does not support");
     }
   }
-  decodeMeshoptViews(model, name);
+  decodeMeshoptViews(model, name, options.meter);
   return Converter(model, name, options).convert();
 }
 
@@ -401,6 +432,8 @@ GltfContent loadGltf(const std::string& path, const GltfReadOptions& options) {
     return parseGltf(bytes, path, std::filesystem::path(path).parent_path().string(), options);
   } catch (const std::bad_alloc&) {
     throw GltfError(path + ": out of memory: its buffers, images and meshes need more than this process may have");
+  } catch (const BudgetError& e) {
+    throw GltfError(path + ": " + e.what());
   }
 }
 

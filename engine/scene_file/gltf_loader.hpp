@@ -14,6 +14,7 @@
 //   (scene/skin.hpp).
 // Every accessor is checked against its buffer before it is read; any problem is one line.
 #include "scene/scene.hpp"
+#include "scene/work_budget.hpp"
 #include "scene_file/one_line.hpp"
 
 #include <cctype>
@@ -63,6 +64,7 @@ struct GltfReadOptions {
   bool externalFiles = true;  // false: buffers and images must be embedded (the fuzz target)
   std::string animation;      // which animation plays: empty for the first, an index or a name
   GltfGeometries* geometries = nullptr;  // set: the meshes already read from this file, and where new ones go
+  WorkMeter* meter = nullptr;  // set: accessors, decoded streams and images are claimed from it before they are made
 };
 
 // Throws GltfError.

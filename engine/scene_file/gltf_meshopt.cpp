@@ -52,7 +52,7 @@ void unfilter(const std::string& filter, std::vector<unsigned char>& data, size_
   throw GltfError(what + ": filter " + filter + " with byteStride " + std::to_string(stride) + " is not in the extension");
 }
 
-std::vector<unsigned char> decode(const tinygltf::Model& m, const tinygltf::Value& ext, const std::string& what) {
+std::vector<unsigned char> decode(const tinygltf::Model& m, const tinygltf::Value& ext, const std::string& what, WorkMeter* meter) {
   const uint64_t buffer = integer(ext, "buffer", true, what), offset = integer(ext, "byteOffset", false, what);
   const uint64_t length = integer(ext, "byteLength", true, what), stride = integer(ext, "byteStride", true, what);
   const uint64_t count = integer(ext, "count", true, what);
@@ -63,6 +63,13 @@ std::vector<unsigned char> decode(const tinygltf::Model& m, const tinygltf::Valu
   if (stride == 0 || count == 0) throw GltfError(what + ": no elements");
   if (count > kMaxDecodedBytes / stride || count * stride > kMaxRatio * length + 4096) {
     throw GltfError(what + ": " + std::to_string(count) + " elements are more than its compressed bytes can hold");
+  }
+  if (meter) {
+    try {
+      meter->claimBytes(count * stride, what);
+    } catch (const BudgetError& e) {
+      throw GltfError(e.what());
+    }
   }
   std::vector<unsigned char> out(size_t(count * stride));
   const unsigned char* bytes = source.data() + offset;
@@ -106,14 +113,14 @@ bool stubMeshoptFallbacks(nlohmann::json& j) {
   return stubbed;
 }
 
-void decodeMeshoptViews(tinygltf::Model& m, const std::string& name) {
+void decodeMeshoptViews(tinygltf::Model& m, const std::string& name, WorkMeter* meter) {
   const size_t views = m.bufferViews.size();
   for (size_t i = 0; i < views; ++i) {
     const tinygltf::Value* ext = extensionOf(m.bufferViews[i].extensions);
     if (!ext) continue;
     const std::string what = name + ": buffer view " + std::to_string(i) + " (meshopt)";
     if (!ext->IsObject()) throw GltfError(what + ": the extension is not an object");
-    std::vector<unsigned char> decoded = decode(m, *ext, what);
+    std::vector<unsigned char> decoded = decode(m, *ext, what, meter);
     tinygltf::Buffer buffer;
     buffer.data = std::move(decoded);
     m.buffers.push_back(std::move(buffer));

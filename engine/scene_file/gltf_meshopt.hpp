@@ -3,6 +3,8 @@
 // are meshoptimizer's vertex or index codec, decoded by meshoptimizer's own decoders (Debian's
 // libmeshoptimizer, which reject malformed data without reading or writing out of bounds) and
 // un-filtered (octahedral normals, quaternions, exponential floats). Used by gltf_loader.cpp.
+#include "scene/work_budget.hpp"
+
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
@@ -19,6 +21,6 @@ bool stubMeshoptFallbacks(nlohmann::json& gltf);
 
 // Each compressed buffer view decoded into a buffer of its own (count x byteStride bytes) and
 // pointed at it. Throws GltfError (one line, naming `name` and the view) for a bad one.
-void decodeMeshoptViews(tinygltf::Model& model, const std::string& name);
+void decodeMeshoptViews(tinygltf::Model& model, const std::string& name, WorkMeter* meter = nullptr);
 
 }  // namespace motorka::scenefile

@@ -1,5 +1,7 @@
 #include "scene_file/located_json.hpp"
 
+#include "scene_file/json_depth.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -205,6 +207,10 @@ class LocatingSax {
 };
 
 LocatedJson LocatedJson::parse(const std::string& text, const std::string& file) {
+  if (const auto deep = findDepthExcess(text)) {
+    throw SceneFileError(file, deep->line, deep->column, "",
+                         "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (the most motorka reads)");
+  }
   LocatedJson out;
   out.file_ = file;
   out.text_ = text;

@@ -1,5 +1,7 @@
 #include "scene_file/obj_scene.hpp"
 
+#include "image/input_file.hpp"
+#include "image/input_paths.hpp"
 #include "scene/texture.hpp"
 #include "scene_file/default_view.hpp"
 
@@ -19,21 +21,39 @@ Material objMaterial(const ObjMaterial& m) {
   return out;
 }
 
-std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem) {
-  return objParts(PolygonMesh::loadParts(path, closed), path, stem);
+std::string readObjMaterialLibrary(const std::string& library, const std::string& objPath) {
+  const std::filesystem::path folder = std::filesystem::path(objPath).parent_path();
+  std::error_code ec;
+  if (!std::filesystem::exists(folder.empty() ? std::filesystem::path(library) : folder / library, ec)) return {};
+  try {
+    return readInput(resolveNamedInput(library, folder).string(), kMaxMaterialLibraryBytes, "material library");
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot load mesh " + objPath + ": mtllib " + e.what());
+  }
 }
 
-std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem) {
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter) {
+  auto library = [&](const std::string& name) -> std::optional<std::string> {
+    std::string text = readObjMaterialLibrary(name, path);
+    return text.empty() ? std::nullopt : std::optional(std::move(text));
+  };
+  return objParts(PolygonMesh::loadParts(path, closed, library), path, stem, meter);
+}
+
+std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem, WorkMeter* meter) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   std::vector<std::unique_ptr<Object>> out;
   for (ObjPart& part : parts) {
     auto object = std::make_unique<Object>();
     object->name = part.material ? stem + "/" + part.material->name : stem;
     object->geometry = part.mesh;
+    if (meter) meter->claimBytes(part.mesh->size().bytes(), "the mesh of '" + object->name + "'");
     if (part.material) {
       object->material = objMaterial(*part.material);
       if (!part.material->diffuseMap.empty()) {
         try {
-          object->texture = loadTexture(part.material->diffuseMap);
+          const std::string map = resolveNamedInput(part.material->diffuseMapName, folder).string();
+          object->texture = loadTexture(map, TextureFilter::Trilinear, meter ? textureAdmission(*meter, "the texture " + map) : ImageAdmission{});
         } catch (const std::exception& e) {
           throw std::runtime_error(path + ": material " + part.material->name + ": map_Kd: " + e.what());
         }
@@ -46,10 +66,10 @@ std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const 
   return out;
 }
 
-Scene objScene(const std::string& path) {
+Scene objScene(const std::string& path, WorkMeter* meter) {
   Scene scene;
   scene.clearColor = {0.05f, 0.05f, 0.07f, 1.0f};
-  for (auto& object : objParts(path, false, std::filesystem::path(path).stem().string())) scene.add(std::move(object));
+  for (auto& object : objParts(path, false, std::filesystem::path(path).stem().string(), meter)) scene.add(std::move(object));
   scene.lights.push_back(defaultLight());
   frameScene(scene);
   return scene;

@@ -3,6 +3,7 @@
 // use, lit and framed as a glTF without camera or lights is (default_view.hpp).
 #include "geometry/polygon_mesh.hpp"
 #include "scene/scene.hpp"
+#include "scene/work_budget.hpp"
 
 #include <string>
 
@@ -18,13 +19,19 @@ inline bool isObjPath(const std::string& path) {
 Material objMaterial(const ObjMaterial& m);
 
 // An object per part of the OBJ (PolygonMesh::loadParts), named `stem`/material, with its MTL
-// material and map_Kd texture. Throws std::runtime_error naming the file for what loadParts
-// refuses, and for a map_Kd that does not load.
-std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem);
+// material and map_Kd texture. The material libraries and their maps must lie where the OBJ may
+// name files (image/input_paths.hpp); `meter` (if given) claims each part's mesh and texture.
+// Throws std::runtime_error naming the file for what loadParts refuses, and for a map_Kd that
+// does not load.
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter = nullptr);
 // The same from parts already read.
-std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem);
+std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem,
+                                              WorkMeter* meter = nullptr);
+// A material library the OBJ at `objPath` names (mtllib), read from its folder under those rules
+// (at most kMaxMaterialLibraryBytes); empty when there is none of that name.
+std::string readObjMaterialLibrary(const std::string& library, const std::string& objPath);
 
 // The parts, lit and framed. Throws as objParts.
-Scene objScene(const std::string& path);
+Scene objScene(const std::string& path, WorkMeter* meter = nullptr);
 
 }  // namespace motorka::scenefile

@@ -7,7 +7,14 @@
 
 namespace motorka::scenefile {
 
+// Longer lines keep their start and end: a key or a string a file repeats for a megabyte is
+// shown by its ends.
+inline constexpr size_t kMaxErrorLine = 2000;
+
 inline std::string oneLine(std::string_view text) {
+  if (text.size() > kMaxErrorLine) {
+    return oneLine(text.substr(0, kMaxErrorLine / 2 - 8)) + " (...) " + oneLine(text.substr(text.size() - kMaxErrorLine / 2 + 8));
+  }
   std::string out;
   out.reserve(text.size());
   for (char c : text) {

@@ -75,14 +75,18 @@ Track<T> phaseInRadians(Track<T> t) {
 class Builder {
  public:
   Builder(const SceneDescription& d, std::filesystem::path base, const BuildOptions& options)
-      : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)), animation_(options.animation) {}
+      : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)), animation_(options.animation),
+        meter_(options.budget.value_or(processWorkBudget())) {}
 
   Scene build();
 
  private:
-  std::unique_ptr<Object> object(const ObjectDesc& o);
+  std::unique_ptr<Object> object(const ObjectDesc& o);  // objectOf, out of memory named at the object
+  std::unique_ptr<Object> objectOf(const ObjectDesc& o);
   bool meshWithItsMaterials(const ObjectDesc& o, Object& object);
-  std::shared_ptr<const Geometry> geometry(const GeometryDesc& g);
+  std::shared_ptr<const Geometry> geometry(const GeometryDesc& g, const std::string& what);
+  // Claims the triangles that every part under `root` draws (a glTF's or an OBJ's).
+  void claimDrawn(Object& root, const std::string& file);
   // What geometries_ finds a description by: a mesh's file by its canonical path.
   GeometryDesc keyOf(GeometryDesc g) const {
     if (g.surface == SurfaceKind::Mesh) g.mesh = canonical((base_ / g.mesh).string());
@@ -95,6 +99,7 @@ class Builder {
   std::filesystem::path base_;
   int n_;
   std::string animation_;
+  WorkMeter meter_;
   // What was made, by its description: identical geometry is one mesh, uploaded once.
   std::unordered_map<GeometryDesc, std::shared_ptr<const Geometry>, GeometryHash> geometries_;
   std::unordered_map<TextureDesc, std::shared_ptr<const Texture>, TextureHash> textures_;
@@ -108,7 +113,7 @@ class Builder {
   std::vector<IncludedLight> includedLights_;
 };
 
-std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described) {
+std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described, const std::string& what) {
   GeometryDesc g = described;
   const auto [first, second] = defaultTessellation(g.surface, g.n, g.m, n_);
   const int n = first, m = second;  // plain names: lambdas below capture them
@@ -144,6 +149,9 @@ std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described)
       }
       break;
   }
+  // Surfaces are tessellated when first drawn: their size is known, and claimed, before that.
+  const MeshSize size = made->size();
+  meter_.claimBytes(size.bytes(), "the mesh of " + what + " (" + std::to_string(size.vertices) + " vertices)");
   geometries_.emplace(key, made);
   return made;
 }
@@ -160,18 +168,26 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
   if (geometries_.count(key)) return false;
   const std::string path = (base_ / g.mesh).string();
   try {
-    std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false));
+    auto library = [&](const std::string& name) -> std::optional<std::string> {
+      std::string text = readObjMaterialLibrary(name, path);
+      return text.empty() ? std::nullopt : std::optional(std::move(text));
+    };
+    std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false), library);
     if (parts.size() == 1 && !parts[0].material) {
+      meter_.claimBytes(parts[0].mesh->size().bytes(), "the mesh " + g.mesh);
       geometries_.emplace(key, parts[0].mesh);
       return false;
     }
-    for (auto& part : objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name)) {
+    for (auto& part : objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name, &meter_)) {
+      meter_.claimTriangles(part->geometry->size().triangles, "'" + part->name + "'");
       part->shading = object.shading;
       part->castsShadow = object.castsShadow;
       part->planarShadowReceiver = object.planarShadowReceiver;
       part->visible = object.visible;
       object.add(std::move(part));
     }
+  } catch (const BudgetError& e) {
+    failAt(o.at, e.what());
   } catch (const std::exception& e) {
     failAt(g.meshAt, std::string("cannot load the mesh: ") + e.what());
   }
@@ -188,7 +204,8 @@ std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
     made->mipmaps = made->filter == TextureFilter::Trilinear;
   } else {
     try {
-      made = loadTexture((base_ / t.image).string(), filters[int(t.filter.value_or(FilterKind::Trilinear))]);
+      const std::string path = (base_ / t.image).string();
+      made = loadTexture(path, filters[int(t.filter.value_or(FilterKind::Trilinear))], textureAdmission(meter_, "the texture " + path));
     } catch (const std::exception& e) {
       failAt(t.imageAt, std::string("cannot load the texture: ") + e.what());
     }
@@ -197,7 +214,22 @@ std::shared_ptr<const Texture> Builder::texture(const TextureDesc& t) {
   return made;
 }
 
+void Builder::claimDrawn(Object& root, const std::string& file) {
+  root.forEach([&](Object& part) {
+    if (part.geometry) meter_.claimTriangles(part.geometry->size().triangles, "'" + part.name + "' of " + file);
+  });
+}
+
 std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
+  try {
+    return objectOf(o);
+  } catch (const std::bad_alloc&) {
+    failAt(o.at, "out of memory making this object");
+  }
+}
+
+std::unique_ptr<Object> Builder::objectOf(const ObjectDesc& o) {
+  const std::string what = o.name.empty() ? "this object" : "'" + o.name + "'";
   // Only what moves carries tracks: a still object is a plain Object, a third of the size.
   const TransformDesc& t = o.transform;
   const bool waves = o.geometry && o.geometry->surface == SurfaceKind::Flag && o.geometry->phase.animated();
@@ -219,7 +251,12 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
   object->planarShadowReceiver = o.receivesPlanarShadow;
   if (o.texture) object->texture = texture(*o.texture);
   if (o.geometry && !meshWithItsMaterials(o, *object)) {
-    object->geometry = geometry(*o.geometry);
+    try {
+      object->geometry = geometry(*o.geometry, what);
+      meter_.claimTriangles(object->geometry->size().triangles, what);
+    } catch (const BudgetError& e) {
+      failAt(o.at, e.what());
+    }
     if (o.geometry->error) object->targetError = o.geometry->error;
     else if (d_.targetError && !o.geometry->n && !o.geometry->m) object->targetError = d_.targetError;
     if (o.geometry->surface == SurfaceKind::Flag) {
@@ -243,8 +280,9 @@ std::unique_ptr<Object> Builder::object(const ObjectDesc& o) {
     GltfContent content;
     try {
       const std::string path = (base_ / o.gltf).string();
-      content = loadGltf(path, {true, animation_, &gltfGeometries_[canonical(path)]});
-    } catch (const GltfError& e) {
+      content = loadGltf(path, {true, animation_, &gltfGeometries_[canonical(path)], &meter_});
+      for (auto& root : content.roots) claimDrawn(*root, o.gltf);
+    } catch (const std::runtime_error& e) {  // GltfError, BudgetError
       failAt(o.gltfAt, e.what());
     }
     for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
@@ -295,13 +333,19 @@ Light Builder::light(const LightDesc& l) {
 
 Scene Builder::build() {
   if (!d_.obj.empty()) {
-    Scene scene = objScene((base_ / d_.obj).string());
+    Scene scene = objScene((base_ / d_.obj).string(), &meter_);
+    for (auto& root : scene.objects) claimDrawn(*root, d_.obj);
     scene.setShading(d_.shading);
     return scene;
   }
   if (!d_.gltf.empty()) {
     const std::string path = (base_ / d_.gltf).string();
-    GltfContent content = loadGltf(path, {true, animation_});
+    GltfContent content = loadGltf(path, {true, animation_, nullptr, &meter_});
+    try {
+      for (auto& root : content.roots) claimDrawn(*root, d_.gltf);
+    } catch (const BudgetError& e) {
+      throw GltfError(path + ": " + e.what());
+    }
     for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
     Scene scene = gltfScene(std::move(content));
     scene.setShading(d_.shading);

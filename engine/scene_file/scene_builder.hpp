@@ -3,6 +3,7 @@
 // objects that describe the same surface), textures made or loaded, tracks converted from the
 // file's degrees to radians, lights mounted on their objects. Posed at t = 0.
 #include "scene/scene.hpp"
+#include "scene/work_budget.hpp"
 #include "scene_file/scene_description.hpp"
 
 #include <optional>
@@ -13,10 +14,12 @@ namespace motorka::scenefile {
 struct BuildOptions {
   std::optional<int> tessellation;  // replaces the file's scene-wide N (the command line's --tess)
   std::string animation;            // the animation a glTF plays (--animation): empty for its first
+  std::optional<WorkBudget> budget;  // what it may make (scene/work_budget.hpp); unset: processWorkBudget()
 };
 
 // `baseDir`: the folder that relative mesh and texture paths start from. Throws SceneFileError
-// (at the path's place in the file) when a mesh or texture cannot be loaded.
+// (at the path's place in the file) when a mesh or texture cannot be loaded, and (at the object's)
+// when the scene would draw more triangles or take more memory than its budget.
 Scene buildScene(const SceneDescription& description, const std::string& baseDir, const BuildOptions& options = {});
 
 // readSceneFile + buildScene.

@@ -4,6 +4,7 @@
 #include "scene_file/obj_scene.hpp"
 
 #include "image/input_file.hpp"
+#include "image/input_paths.hpp"
 #include "scene_file/located_json.hpp"
 
 #include <algorithm>
@@ -26,26 +27,6 @@ using json = nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxTessellation = 4096;
 constexpr double kMaxColour = 1e6;
-
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string typeName(const json& j) {
   switch (j.type()) {
@@ -205,10 +186,10 @@ class Reader {
     if (name.empty()) fail(path, "an empty file name");
     TextPosition p = doc_.valueAt(path);
     at = {doc_.file(), path, p.line, p.column};
-    if (options_.checkFiles) {
-      std::filesystem::path resolved = base_ / name;
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(resolved, ec)) fail(path, "no such file: " + resolved.string());
+    try {
+      if (options_.checkFiles) resolveNamedInput(name, base_);
+    } catch (const InputPathError& e) {
+      fail(path, e.what());
     }
     return name;
   }
@@ -562,17 +543,6 @@ SceneDescription Reader::scene() {
 
 }  // namespace
 
-std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t bestDistance = std::numeric_limits<size_t>::max();
-  for (const auto& c : candidates) {
-    size_t d = editDistance(lower(word), lower(c));
-    if (d < bestDistance) best = c, bestDistance = d;
-  }
-  const size_t allowed = std::max<size_t>(1, std::min(word.size(), best.size()) / 3);
-  return bestDistance <= allowed ? best : "";
-}
-
 SceneDescription readSceneText(const std::string& text, const std::string& file, const ReadOptions& options) {
   LocatedJson doc = LocatedJson::parse(text, file);
   return Reader(doc, options).scene();
@@ -581,7 +551,10 @@ SceneDescription readSceneText(const std::string& text, const std::string& file,
 SceneDescription readSceneFile(const std::string& path, const ReadOptions& options) {
   if (isGltfPath(path) || isObjPath(path)) {  // a whole model as the scene: read when it is built
     std::error_code ec;
-    if (options.checkFiles && !std::filesystem::is_regular_file(path, ec)) throw SceneFileError(path, 0, 0, "", "no such file");
+    if (options.checkFiles && !std::filesystem::is_regular_file(path, ec)) {
+      const std::string kind = nonRegularKind(path);
+      throw SceneFileError(path, 0, 0, "", kind.empty() ? "no such file" : "is " + kind + ", not a file");
+    }
     SceneDescription model;
     (isObjPath(path) ? model.obj : model.gltf) = std::filesystem::path(path).filename().string();
     return model;
@@ -594,7 +567,11 @@ SceneDescription readSceneFile(const std::string& path, const ReadOptions& optio
     std::string why = e.what();
     throw SceneFileError(path, 0, 0, "", "cannot read the scene file (" + why.substr(why.rfind(": ") + 2) + ")");
   }
-  return readSceneText(text, path, options);
+  try {
+    return readSceneText(text, path, options);
+  } catch (const std::bad_alloc&) {  // named, as every other allocation that fails
+    throw SceneFileError(path, 0, 0, "", "out of memory parsing its " + std::to_string((text.size() >> 20) + 1) + " MiB of JSON");
+  }
 }
 
 }  // namespace motorka::scenefile
