@@ -33,6 +33,7 @@ add_executable(motorka_cpu_tests
   cpu/plot_test.cpp
   cpu/run_deflate_test.cpp
   cpu/png_queue_test.cpp
+  cpu/input_bounds_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
@@ -150,6 +151,11 @@ set_tests_properties(cli PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_SHELL_TEST
 # Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
+# Files from strangers: the hostile corpus (tests/hostile), each case one line and exit 1 within 2 s
+# and 512 MB, refused before the device is made (in both builds).
+add_test(NAME hostile_files COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.py $<TARGET_FILE:motorka>)
+set_tests_properties(hostile_files PROPERTIES LABELS cpu ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The installed engine: find_package(motorka) and pkg-config, examples/hello_scene against it. Not
 # in the sanitizer build: a program built without the sanitizers cannot link its libraries.

@@ -166,8 +166,10 @@ std::optional<std::pair<uint32_t, uint32_t>> imageHeaderSize(const std::string& 
 Image8 decodeImage(const std::string& bytes, const std::string& name, const ImageAdmission& admit) {
   auto fail = [&](const std::string& why) { return std::runtime_error("cannot read image " + name + ": " + why); };
   const auto* b = reinterpret_cast<const uint8_t*>(bytes.data());
-  if (admit) {
-    if (const auto size = imageHeaderSize(bytes)) admit(size->first, size->second);
+  if (admit) {  // a size past the limits is the decoder's to refuse, as such
+    const auto size = imageHeaderSize(bytes);
+    char tooLargeBy[256];
+    if (size && !tooLarge(size->first, size->second, tooLargeBy, sizeof tooLargeBy)) admit(size->first, size->second);
   }
   Image8 image;
   std::string error;

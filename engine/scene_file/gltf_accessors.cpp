@@ -110,7 +110,8 @@ std::vector<double> GltfAccessors::decoded(int index, const std::string& what, i
   const size_t element = size * size_t(n);
   if (meter_) {
     try {
-      meter_->claimBytes(uint64_t(a.count) * uint64_t(n) * sizeof(float), where + " (" + std::to_string(a.count) + " elements)");
+      // Read as doubles, kept as floats.
+      meter_->claimBytes(uint64_t(a.count) * uint64_t(n) * (sizeof(double) + sizeof(float)), where + " (" + std::to_string(a.count) + " elements)");
     } catch (const BudgetError& e) {
       fail(e.what());
     }

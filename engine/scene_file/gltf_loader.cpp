@@ -75,6 +75,7 @@ struct FileAccess {
   bool external = true;
   std::filesystem::path folder;  // the glTF's: what its uris are relative to, and where they must stay
   WorkMeter* meter = nullptr;
+  std::string refused;  // the first uri refused: an error even where tinygltf only warns (external images)
 };
 
 bool fileExists(const std::string& path, void* user) {
@@ -91,7 +92,13 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     FileAccess& access = *static_cast<FileAccess*>(user);
     // tinygltf joins the glTF's folder and the uri; the rule is the uri's, as the file names it.
     const std::filesystem::path named = access.folder.empty() ? std::filesystem::path(path) : std::filesystem::path(path).lexically_relative(access.folder);
-    const std::string file = resolveNamedInput(named.empty() ? path : named.string(), access.folder).string();
+    std::string file;
+    try {
+      file = resolveNamedInput(named.empty() ? path : named.string(), access.folder).string();
+    } catch (const InputPathError& e) {
+      if (access.refused.empty()) access.refused = e.what();
+      throw;
+    }
     std::error_code ec;
     const uintmax_t size = std::filesystem::file_size(file, ec);
     if (access.meter && !ec) access.meter->claimBytes(size, "the file " + named.string());
@@ -411,6 +418,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
   bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                  unsigned(bytes.size()), baseDir)
                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir);
+  if (!access.refused.empty()) throw GltfError(name + ": uri " + access.refused);
   if (!ok) throw GltfError(name + ": " + firstLine(err.empty() ? "not a glTF file" : err));
   for (const std::string& required : model.extensionsRequired) {
     if (std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), required) == std::end(kSupportedExtensions)) {
