@@ -43,10 +43,12 @@ fuzz_target() {
   seeded=$("$fuzzer" -runs=0 "$corpus" 2>&1 | sed -nE 's/.*(INITED|DONE) +cov: ([0-9]+).*/\2/p' | tail -n 1)
   echo "fuzz_$target: the seed corpus covers ${seeded:-0} edges (floor $floor)"
   [ "${seeded:-0}" -ge "$floor" ] || { echo "fuzz_$target covers less than its floor: is the code under test instrumented?"; return 1; }
-  local dict=()
+  local dict=() length=()
   [ -f tests/fuzz/$target.dict ] && dict=(-dict="$PWD/tests/fuzz/$target.dict")
+  # Scene files and glTF reach their nesting and size bounds only past libFuzzer's default 4 KiB.
+  case $target in scene|gltf) length=(-max_len=65536) ;; esac
   log=$(mktemp)
-  if ! (cd "$corpus" && "$fuzzer" "${dict[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
+  if ! (cd "$corpus" && "$fuzzer" "${dict[@]}" "${length[@]}" -max_total_time="${MOTORKA_FUZZ_SECONDS:-60}" \
           -rss_limit_mb=2048 -artifact_prefix="$found/" -print_final_stats=1 . >"$log" 2>&1); then
     grep -vE '^#[0-9]+' "$log" | tail -n 40
     for input in "$found"/*; do

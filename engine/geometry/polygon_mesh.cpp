@@ -222,7 +222,14 @@ std::shared_ptr<PolygonMesh> finish(tinyobj::ObjReader& reader, bool ok, const s
   return nullptr;
 }
 
+// An OBJ file larger than this is refused before it is read.
+constexpr size_t kMaxObjFileBytes = size_t(1) << 30;
+
 std::string readObjFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxObjFileBytes) {
+    throw std::runtime_error("cannot read mesh " + path + ": larger than " + std::to_string(kMaxObjFileBytes >> 20) + " MiB");
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot open mesh " + path);
   std::stringstream text;

@@ -392,7 +392,8 @@ void checkGltfDepth(const std::string& file, const std::string& name) {
     json = json.substr(20, std::min<size_t>(length, file.size() - 20));
   }
   if (const auto deep = findDepthExcess(json)) {
-    throw GltfError(name + ":" + std::to_string(deep->line) + ":" + std::to_string(deep->column) + ": " + (binary ? "its JSON chunk nests" : "arrays and objects nested") +
+    throw GltfError(name + ": line " + std::to_string(deep->line) + ", column " + std::to_string(deep->column) + ": " +
+                    (binary ? "its JSON chunk nests" : "arrays and objects nested") +
                     " deeper than " + std::to_string(kMaxJsonDepth) + " levels (the most motorka reads)");
   }
 }

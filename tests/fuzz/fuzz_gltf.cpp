@@ -16,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace motorka::scenefile;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   GltfContent content;
+  // A budget well inside libFuzzer's memory limit: what a file claims past it is refused, not made.
+  WorkMeter meter({0, uint64_t(256) << 20});
   try {
-    content = parseGltf(bytes, "fuzz.gltf", "", {.externalFiles = false});
+    content = parseGltf(bytes, "fuzz.gltf", "", {.externalFiles = false, .meter = &meter});
   } catch (const GltfError& e) {
     const std::string what = e.what();
     if (what.find('\n') != std::string::npos || what.rfind("fuzz.gltf: ", 0) != 0) __builtin_trap();

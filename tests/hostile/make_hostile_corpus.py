@@ -81,10 +81,9 @@ OUTSIDE = r"is outside the folders motorka may read"
 
 
 def nested_children(levels):
-    text = '{"geometry": {"surface": "sphere", "n": 2, "m": 2}}'
-    for _ in range(levels):
-        text = '{"geometry": {"surface": "sphere", "n": 2, "m": 2}, "children": [' + text + "]}"
-    return '{"objects": [' + text + "]}"
+    opening = '{"geometry": {"surface": "sphere", "n": 2, "m": 2}, "children": ['
+    leaf = '{"geometry": {"surface": "sphere", "n": 2, "m": 2}}'
+    return '{"objects": [' + opening * levels + leaf + "]}" * levels + "]}"
 
 
 def node_chain(count):
@@ -129,7 +128,7 @@ def cases(root):
         "s.json", [], r"cannot read image huge\.png: (Invalid IHDR data|100000x100000 is larger than a texture may be)"
     yield "scene_mesh_dotdot", {"s.json": scene([{"geometry": {"surface": "mesh", "path": "../outside.obj"}}])}, "s.json", [], r"geometry\.path: '\.\./outside\.obj' " + OUTSIDE
     yield "scene_gltf_dotdot", {"s.json": scene([{"gltf": "../outside.gltf"}])}, "s.json", [], r"objects\[0\]\.gltf: '\.\./outside\.gltf' " + OUTSIDE
-    yield "scene_includes_deep_gltf", {"s.json": scene([{"gltf": "deep.gltf"}]), "deep.gltf": gltf(extra=DEEP_ARRAYS)}, "s.json", [], r"objects\[0\]\.gltf: deep\.gltf:1:[0-9]+: arrays and objects " + DEEP_LIMIT
+    yield "scene_includes_deep_gltf", {"s.json": scene([{"gltf": "deep.gltf"}]), "deep.gltf": gltf(extra=DEEP_ARRAYS)}, "s.json", [], r"objects\[0\]\.gltf: deep\.gltf: line 1, column [0-9]+: arrays and objects " + DEEP_LIMIT
     yield "gltf_deep_extras", {"m.gltf": gltf(extra=DEEP_ARRAYS)}, "m.gltf", [], DEEP_LIMIT
     yield "gltf_deep_extension_objects", {"m.gltf": gltf(extra=DEEP_OBJECTS)}, "m.gltf", [], DEEP_LIMIT
     yield "glb_deep_json_chunk", {"m.glb": glb(gltf(extra=DEEP_ARRAYS))}, "m.glb", [], r"its JSON chunk nests deeper than 128 levels"
@@ -149,6 +148,13 @@ def cases(root):
         {"buffer": 0, "byteLength": 36, "extensions": {"EXT_meshopt_compression": {"buffer": 0, "byteLength": 36, "byteStride": 12,
                                                                                      "count": 2**30, "mode": "ATTRIBUTES"}}}])}, \
         "m.gltf", [], r"meshopt.*elements are more than its compressed bytes can hold"
+    # A real Draco cube (the fuzz seed), its vertex and face counts turned to 2^32 - 1.
+    seed = json.load(open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "corpus", "gltf", "draco.gltf")))
+    stream = base64.b64decode(seed["buffers"][0]["uri"].split(",", 1)[1])
+    for name, at in (("gltf_draco_claims_vertices", 12), ("gltf_draco_claims_faces", 13)):
+        claims = stream[:at] + bytes([0xFF, 0xFF, 0xFF, 0xFF, 0x0F]) + stream[at + 1:]
+        model = dict(seed, buffers=[{"byteLength": len(claims), "uri": data_uri(claims)}], bufferViews=[{"buffer": 0, "byteLength": len(claims)}])
+        yield name, {"m.gltf": json.dumps(model)}, "m.gltf", [], r"mesh 0 primitive 0: the Draco data does not decode"
     yield "obj_index_past_vertices", {"m.obj": "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2147483647\n"}, "m.obj", [], r"m\.obj"
     yield "obj_mtllib_dotdot", {"m.obj": "mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n"}, "m.obj", [], r"mtllib '\.\./outside\.mtl' " + OUTSIDE
     yield "obj_mtllib_fifo", {"m.obj": "mtllib fifo.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "fifo.mtl": fifo}, "m.obj", [], r"mtllib 'fifo\.mtl' is a FIFO, not a file"
