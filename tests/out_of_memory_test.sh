@@ -24,7 +24,7 @@ expect_oom() {
     [ "$rc" -eq 0 ] && continue
     [ "$rc" -eq 1 ] || fail "$what: exit $rc, not 1"
     [ "$(wc -l <"$dir/err")" -eq 1 ] || fail "$what: not one line on stderr"
-    grep -q '^motorka: error: ' "$dir/err" || fail "$what: the line does not start with 'motorka: error: '"
+    grep -qE '^(motorka: error: |[^ ]+\.json(:[0-9]+:[0-9]+)?: )' "$dir/err" || fail "$what: the line does not start with 'motorka: error: ' or the scene file"
     grep -q 'bad_alloc' "$dir/err" && fail "$what: says std::bad_alloc"
     [ -e "$dir/out.png" ] && fail "$what: wrote its output"
     grep -qE "$pattern" "$dir/err" && matched=$limit
@@ -64,4 +64,13 @@ expect_oom "a 52 MiB OBJ, read" "350000 400000" "cannot load mesh .*big.obj: out
   render --scene "$dir/big.obj" --size 64x48 --out "$dir/out.png"
 expect_oom "a 52 MiB OBJ, its mesh" "500000 600000" "out of memory building the mesh of 'big' \(1499997 vertices" \
   render --scene "$dir/big.obj" --size 64x48 --out "$dir/out.png"
+# A scene file of 200,000 objects (23 MiB) whose parse does not fit: the line names the file.
+"$python" - "$dir" <<'EOF'
+import json, sys
+objects = [{"name": "o%d" % i, "geometry": {"surface": "sphere", "n": 2, "m": 2}, "transform": {"translation": [i % 100, i // 100, 0]}}
+           for i in range(200000)]
+json.dump({"objects": objects}, open(sys.argv[1] + "/many.json", "w"))
+EOF
+expect_oom "a 23 MiB scene file, parsed" "400000 600000" "many.json: out of memory parsing its [0-9]+ MiB of JSON" \
+  render --scene "$dir/many.json" --size 64x48 --out "$dir/out.png"
 echo "every allocation that failed was named in one line"
