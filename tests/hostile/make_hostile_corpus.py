@@ -139,6 +139,8 @@ def cases(root):
         "m.gltf", [], r"elements without a buffer view|over --max-memory"
     yield "gltf_buffer_claims_terabyte", {"m.gltf": gltf(buffers=[{"byteLength": 2**40, "uri": data_uri(b"\0" * 36)}])}, "m.gltf", [], r"m\.gltf: "
     yield "gltf_buffer_dotdot", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": "../outside.bin"}])}, "m.gltf", [], r"'\.\./outside\.bin' " + OUTSIDE
+    yield "gltf_buffer_percent_encoded", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": "%2e%2e%2Foutside.bin"}])}, "m.gltf", [], r"'\.\./outside\.bin' " + OUTSIDE
+    yield "gltf_buffer_absolute", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": os.path.join(root, "outside.bin")}])}, "m.gltf", [], OUTSIDE
     yield "gltf_buffer_fifo", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": "fifo.bin"}]), "fifo.bin": fifo}, "m.gltf", [], r"'fifo\.bin' is a FIFO, not a file"
     textured = dict(materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], textures=[{"source": 0}])
     yield "gltf_image_dotdot", {"m.gltf": gltf(images=[{"uri": "../outside.png"}], **textured)}, "m.gltf", [], r"'\.\./outside\.png' " + OUTSIDE
