@@ -5,6 +5,7 @@
 #include "bench_plots.hpp"
 #include "image/image.hpp"
 #include "image/input_file.hpp"
+#include "scene_file/json_depth.hpp"
 #include "image/output_file.hpp"
 #include "render/renderer.hpp"
 
@@ -72,6 +73,10 @@ CaptureCost captureFromJson(const nlohmann::json& j) {
 nlohmann::json readReportJson(const std::filesystem::path& file) {
   constexpr size_t kMaxReportBytes = size_t(64) << 20;
   const std::string text = readInput(file.string(), kMaxReportBytes, "bench file");
+  if (const auto deep = scenefile::findDepthExcess(text)) {
+    throw std::runtime_error(file.string() + ":" + std::to_string(deep->line) + ":" + std::to_string(deep->column) +
+                             ": nested deeper than " + std::to_string(scenefile::kMaxJsonDepth) + " levels (not a bench file)");
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {

@@ -27,7 +27,10 @@ def run_case(motorka, folder, sanitized):
     case = json.load(open(os.path.join(folder, "case.json")))
     out = os.path.join(folder, "out.png")
     budget = [] if "--max-memory" in case["args"] else ["--max-memory", "256M"]
-    command = [motorka, "render", "--scene", case["scene"], "--size", "64x48", "--out", out] + budget + case["args"]
+    if case["scene"]:
+        command = [motorka, "render", "--scene", case["scene"], "--size", "64x48", "--out", out] + budget + case["args"]
+    else:  # another command than render, whole in args
+        command = [motorka] + case["args"]
 
     def limit():
         if not sanitized:

@@ -4,7 +4,7 @@
 usage: make_hostile_corpus.py DIR
 
 Each case is a folder DIR/NAME holding the files and case.json: {"scene": FILE, "args": [...],
-"expect": REGEX}. motorka runs with the case's folder as its working directory, so '..' and
+"expect": REGEX} (an empty scene: args are a whole command other than render). motorka runs with the case's folder as its working directory, so '..' and
 absolute paths leave both the folder of the file that names them and the working directory.
 DIR itself holds what the cases reach for outside their folders (outside.png, .obj, .gltf, ...).
 The generator is deterministic; tests/hostile_files_test.py runs every case under limits.
@@ -150,6 +150,8 @@ def cases(root):
         {"buffer": 0, "byteLength": 36, "extensions": {"EXT_meshopt_compression": {"buffer": 0, "byteLength": 36, "byteStride": 12,
                                                                                      "count": 2**30, "mode": "ATTRIBUTES"}}}])}, \
         "m.gltf", [], r"meshopt.*elements are more than its compressed bytes can hold"
+    deep_report = {"deep/results.json": DEEP_ARRAYS, "deep/results.csv": ""}
+    yield "bench_compare_deep_report", deep_report, "", ["bench", "--compare", "deep", "deep"], r"deep/results\.json:1:129: nested deeper than 128 levels"
     # A real Draco cube (the fuzz seed), its vertex and face counts turned to 2^32 - 1.
     seed = json.load(open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "corpus", "gltf", "draco.gltf")))
     stream = base64.b64decode(seed["buffers"][0]["uri"].split(",", 1)[1])
@@ -187,6 +189,7 @@ def main():
         os.makedirs(folder)
         for file, content in files.items():
             path = os.path.join(folder, file)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
             if callable(content):
                 content(path)
             else:
