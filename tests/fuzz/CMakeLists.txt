@@ -5,7 +5,7 @@ foreach(target fuzz_obj fuzz_text fuzz_scene fuzz_texture fuzz_gltf)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_obj PRIVATE motorka_geometry)
-target_sources(fuzz_text PRIVATE ${PROJECT_SOURCE_DIR}/app/options.cpp)
+target_sources(fuzz_text PRIVATE ${PROJECT_SOURCE_DIR}/app/options.cpp ${PROJECT_SOURCE_DIR}/engine/scene/work_budget.cpp)
 target_include_directories(fuzz_text PRIVATE ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(fuzz_text PRIVATE glm::glm)
 # The scene reader's own sources, compiled into the target so that they are instrumented too.

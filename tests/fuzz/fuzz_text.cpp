@@ -1,7 +1,9 @@
 // libFuzzer target: every text parser of the command line (sizes, frame ranges, shading modes,
-// output patterns, shards of frame ranges, and the numbers --time and --fps as CLI11 converts and motorka checks them)
+// output patterns, shards of frame ranges, the numbers --time and --fps as CLI11 converts and motorka checks them,
+// and --max-memory's sizes)
 // accepts its input or refuses it with std::invalid_argument, and nothing else.
 #include "options.hpp"
+#include "scene/work_budget.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -16,6 +18,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   using namespace motorka::app;
   try {
+    if (data[0] == 0xFF) {  // --max-memory's sizes: a count of bytes below 2^63, or std::invalid_argument
+      if (motorka::parseMemorySize(text) >= (uint64_t(1) << 63)) __builtin_trap();
+      return 0;
+    }
     switch (data[0] % 6) {
       case 0: {
         Size s = parseSize(text);
