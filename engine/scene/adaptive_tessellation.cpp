@@ -1,6 +1,7 @@
 #include "scene/adaptive_tessellation.hpp"
 
 #include "geometry/surfaces.hpp"
+#include "scene/work_budget.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,17 +82,28 @@ double focalPixels(const Scene& scene, uint32_t height) {
   return double(height) / 2.0 / std::tan(double(scene.camera.fov) / 2.0);
 }
 
+// The triangles a draw makes at the N chosen for it, against the process's budget: a target error
+// chooses N per frame (up to kMaxAdaptiveN), past what the file's n and m claimed when it loaded.
+void claimDrawn(WorkMeter& meter, const DrawItem& d, const Geometry& drawn) {
+  meter.claimTriangles(drawn.size().triangles, "'" + d.name + "' at the tessellation its target error asks");
+}
+
 }  // namespace
 
 std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uint32_t height, double target) {
   std::vector<AdaptiveChoice> choices;
   (void)width;
+  WorkMeter meter(processWorkBudget());
   for (const DrawItem& d : scene.collectDraws()) {
     auto* object = const_cast<Object*>(d.object);  // the scene is ours to change; draws only point into it
     int reference = currentTessellation(*d.geometry);
-    if (reference == 0) continue;
+    if (reference == 0) {
+      claimDrawn(meter, d, *d.geometry);
+      continue;
+    }
     AdaptiveChoice choice = chooseTessellation(scene, d, focalPixels(scene, height), target);
     object->geometry = retessellate(*d.geometry, choice.n, reference);
+    claimDrawn(meter, d, *object->geometry);
     choices.push_back(choice);
   }
   return choices;
@@ -102,13 +114,18 @@ std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height) {
   bool any = false;  // most scenes have no target: they pay one walk, not a draw list
   for (auto& object : scene.objects) object->forEach([&any](Object& o) { any = any || o.targetError.has_value(); });
   if (!any) return choices;
+  WorkMeter meter(processWorkBudget());
   for (const DrawItem& d : scene.collectDraws()) {
     auto* object = const_cast<Object*>(d.object);
     int reference = currentTessellation(*d.geometry);
-    if (!object->targetError || reference == 0) continue;
+    if (!object->targetError || reference == 0) {
+      claimDrawn(meter, d, *d.geometry);
+      continue;
+    }
     AdaptiveChoice choice = chooseTessellation(scene, d, focalPixels(scene, height), *object->targetError);
     // The mesh is rebuilt (and uploaded again) only when its N changes.
     auto retessellated = retessellate(*d.geometry, choice.n, reference);
+    claimDrawn(meter, d, *retessellated);
     if (currentTessellation(*retessellated) != reference) object->geometry = retessellated;
     choices.push_back(choice);
   }

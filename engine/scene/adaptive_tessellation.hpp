@@ -28,6 +28,8 @@ std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uin
 
 // The same for the objects that carry their own target (Object::targetError, from scene files),
 // at a frame `height` pixels high; the others keep their tessellation.
+// Both throw BudgetError (scene/work_budget.hpp) naming the object whose chosen N takes the draws
+// past processWorkBudget()'s triangles.
 std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height);
 
 }  // namespace motorka

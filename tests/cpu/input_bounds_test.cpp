@@ -3,6 +3,7 @@
 // scene that claims too much refused at the object that passes the budget.
 #include "image/image.hpp"
 #include "image/input_paths.hpp"
+#include "scene/adaptive_tessellation.hpp"
 #include "scene/work_budget.hpp"
 #include "scene_file/json_depth.hpp"
 #include "scene_file/scene_builder.hpp"
@@ -189,6 +190,26 @@ TEST(WorkBudget, SceneRefusedAtTheObjectThatPassesIt) {
   const uint64_t mesh = 101 * 101 * 32 + (100 * 202 + 99) * 4;
   EXPECT_NO_THROW(scenefile::buildScene(d, "", {.budget = WorkBudget{0, mesh}}));
   EXPECT_THROW(scenefile::buildScene(d, "", {.budget = WorkBudget{0, mesh - 1}}), scenefile::SceneFileError);
+}
+
+TEST(WorkBudget, TargetErrorsAskNoMoreThanTheBudget) {
+  // A sphere filling the view at a hundredth of a pixel's chord error asks for the largest N.
+  const std::string text = R"({"camera": {"eye": [0, 0, 3], "lookat": [0, 0, 0]},
+    "objects": [{"name": "near", "geometry": {"surface": "sphere", "error": 0.01}}]})";
+  Scene scene = scenefile::buildScene(scenefile::readSceneText(text, "near.json"), "");
+  const WorkBudget before = processWorkBudget();
+  setProcessWorkBudget({100000, 0});
+  try {
+    applyTargetErrors(scene, 480);
+    setProcessWorkBudget(before);
+    FAIL() << "accepted";
+  } catch (const BudgetError& e) {
+    setProcessWorkBudget(before);
+    EXPECT_NE(std::string(e.what()).find("'near' at the tessellation its target error asks draws"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("over --max-triangles 100,000"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(applyTargetErrors(scene, 480).empty());  // under the default budget it is chosen
+  EXPECT_GT(scene.objects[0]->geometry->size().triangles, 100000u);
 }
 
 }  // namespace
