@@ -58,7 +58,7 @@ def run_case(motorka, folder, sanitized):
         problems.append("took %.2f s (limit %.0f s)" % (seconds, LIMIT_SECONDS))
     if os.path.exists(out):
         problems.append("wrote its output")
-    return problems, (lines[0] if lines else "") , seconds
+    return problems, (lines[0] if lines else ""), seconds
 
 
 def main():
@@ -70,9 +70,7 @@ def main():
         failures = 0
         for name in names:
             before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-            result = run_case(motorka, os.path.join(root, name), sanitized)
-            problems, line = result[0], result[1]
-            seconds = result[2] if len(result) > 2 else float("nan")
+            problems, line, seconds = run_case(motorka, os.path.join(root, name), sanitized)
             peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KiB, the largest child so far
             if sanitized and peak > before and peak * 1024 > LIMIT_BYTES:
                 problems.append("peak resident memory %d MiB (limit %d MiB)" % (peak >> 10, LIMIT_BYTES >> 20))
@@ -81,7 +79,6 @@ def main():
             for p in problems:
                 print("       " + p)
             failures += bool(problems)
-        # The generator's own growth: the bound is the cases', not the corpus's size.
         print("%d cases, %d failed" % (len(names), failures))
         sys.exit(1 if failures else 0)
 

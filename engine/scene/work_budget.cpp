@@ -31,9 +31,12 @@ void setProcessWorkBudget(const WorkBudget& budget) {
 }
 
 uint64_t defaultMaxMemory() {
-  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
-  if (pages <= 0 || pageSize <= 0) return uint64_t(4) << 30;
-  return uint64_t(pages) * uint64_t(pageSize) / 2;
+  static const uint64_t half = [] {  // asked once: a meter is made for every frame with target errors
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || pageSize <= 0) return uint64_t(4) << 30;
+    return uint64_t(pages) * uint64_t(pageSize) / 2;
+  }();
+  return half;
 }
 
 uint64_t parseMemorySize(const std::string& text) {

@@ -21,23 +21,21 @@ Material objMaterial(const ObjMaterial& m) {
   return out;
 }
 
-std::string readObjMaterialLibrary(const std::string& library, const std::string& objPath) {
-  const std::filesystem::path folder = std::filesystem::path(objPath).parent_path();
-  std::error_code ec;
-  if (!std::filesystem::exists(folder.empty() ? std::filesystem::path(library) : folder / library, ec)) return {};
-  try {
-    return readInput(resolveNamedInput(library, folder).string(), kMaxMaterialLibraryBytes, "material library");
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot load mesh " + objPath + ": mtllib " + e.what());
-  }
+PolygonMesh::LibraryReader objMaterialLibraries(const std::string& objPath) {
+  return [objPath](const std::string& library) -> std::optional<std::string> {
+    const std::filesystem::path folder = std::filesystem::path(objPath).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::exists(folder.empty() ? std::filesystem::path(library) : folder / library, ec)) return std::nullopt;
+    try {
+      return readInput(resolveNamedInput(library, folder).string(), kMaxMaterialLibraryBytes, "material library");
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot load mesh " + objPath + ": mtllib " + e.what());
+    }
+  };
 }
 
 std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter) {
-  auto library = [&](const std::string& name) -> std::optional<std::string> {
-    std::string text = readObjMaterialLibrary(name, path);
-    return text.empty() ? std::nullopt : std::optional(std::move(text));
-  };
-  return objParts(PolygonMesh::loadParts(path, closed, library), path, stem, meter);
+  return objParts(PolygonMesh::loadParts(path, closed, objMaterialLibraries(path)), path, stem, meter);
 }
 
 std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem, WorkMeter* meter) {

@@ -27,9 +27,9 @@ std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool clos
 // The same from parts already read.
 std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem,
                                               WorkMeter* meter = nullptr);
-// A material library the OBJ at `objPath` names (mtllib), read from its folder under those rules
-// (at most kMaxMaterialLibraryBytes); empty when there is none of that name.
-std::string readObjMaterialLibrary(const std::string& library, const std::string& objPath);
+// Reads the material libraries the OBJ at `objPath` names (mtllib) from its folder under those
+// rules, each at most kMaxMaterialLibraryBytes (nothing for one that does not exist).
+PolygonMesh::LibraryReader objMaterialLibraries(const std::string& objPath);
 
 // The parts, lit and framed. Throws as objParts.
 Scene objScene(const std::string& path, WorkMeter* meter = nullptr);

@@ -168,11 +168,7 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
   if (geometries_.count(key)) return false;
   const std::string path = (base_ / g.mesh).string();
   try {
-    auto library = [&](const std::string& name) -> std::optional<std::string> {
-      std::string text = readObjMaterialLibrary(name, path);
-      return text.empty() ? std::nullopt : std::optional(std::move(text));
-    };
-    std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false), library);
+    std::vector<ObjPart> parts = PolygonMesh::loadParts(path, g.closed.value_or(false), objMaterialLibraries(path));
     if (parts.size() == 1 && !parts[0].material) {
       meter_.claimBytes(parts[0].mesh->size().bytes(), "the mesh " + g.mesh);
       geometries_.emplace(key, parts[0].mesh);
