@@ -1,6 +1,7 @@
 add_executable(motorka
   main.cpp
   render_command.cpp
+  render_budget.cpp
   input_limits.cpp
   progress_line.cpp
   demo_command.cpp
@@ -24,7 +25,7 @@ add_executable(motorka
   options.cpp
   scene_source.cpp)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(motorka PRIVATE motorka_present motorka_render motorka_reference motorka_bench CLI11::CLI11 glfw
+target_link_libraries(motorka PRIVATE motorka_present motorka_render motorka_reference motorka_budget motorka_bench CLI11::CLI11 glfw
                       nlohmann_json::nlohmann_json motorka_warnings)
 target_compile_definitions(motorka PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
 set_target_properties(motorka PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -18,12 +18,14 @@
 #include "scene/adaptive_tessellation.hpp"
 #include "scene/scene.hpp"
 #include "scene_source.hpp"
+#include "render_budget.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace motorka::app {
@@ -73,6 +75,13 @@ Image8 groundTruth(Scene& scene, Size size, double time, bool verbose) {
   return truth;
 }
 
+void writeFlipMap(const FlipResult& error, const Image8& image, const std::string& path, std::FILE* report) {
+  writePng(path, errorMap(error, image.width, image.height));
+  std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
+               double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),
+               isStandardOutput(path) ? "standard output" : std::filesystem::absolute(path).c_str());
+}
+
 void writeErrorMap(const Image8& truth, const Image8& image, const std::string& path, bool verbose, std::FILE* report) {
   const auto flipStart = std::chrono::steady_clock::now();
   const FlipResult error = flip(truth, image);
@@ -80,10 +89,7 @@ void writeErrorMap(const Image8& truth, const Image8& image, const std::string& 
     std::fprintf(stderr, "motorka: FLIP in %.0f ms\n",
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - flipStart).count());
   }
-  writePng(path, errorMap(error, image.width, image.height));
-  std::fprintf(report, "error map: mean FLIP %.5f against the ray-cast reference, largest %.3f; wrote %s\n", error.mean,
-               double(*std::max_element(error.perPixel.begin(), error.perPixel.end())),
-               isStandardOutput(path) ? "standard output" : std::filesystem::absolute(path).c_str());
+  writeFlipMap(error, image, path, report);
 }
 
 void printFrameStats(int64_t frame, const render::FrameStats& f) {
@@ -107,11 +113,11 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
                      "Output PNG (default <scene>.png, a file's name without .json; '-': standard output); with --frames a pattern like "
                      "'frame_%04d.png' (or '-': the frames' PNGs one after another)");
   render->add_option("--size", options.size, "Image size WxH")->capture_default_str();
-  render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon) for every object (default: phong, a file: its own)")
+  CLI::Option* shadingOption = render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon) for every object (default: phong, a file: its own)")
       ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
       ->each([&options](const std::string&) { options.shadingGiven = true; })
       ->capture_default_str();
-  render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface (a file: of those that do not set their own; default 32 or the file's)")
+  CLI::Option* tessOption = render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface (a file: of those that do not set their own; default 32 or the file's)")
       ->check(CLI::Range(1, 4096))
       ->each([&options](const std::string&) { options.tessellationGiven = true; })
       ->capture_default_str();
@@ -148,6 +154,7 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
   render->add_option("--error-map", options.errorMap,
                      "Also ray-cast the exact frame on the CPU and write the per-pixel FLIP between the two here, in the "
                      "magma colour map (black: no visible difference, pale yellow: the largest); prints the mean FLIP");
+  addBudgetOptions(render, options, {tessOption, shadingOption});
   render->add_option("--shard", options.shard,
                      "With --frames: render only part K of N (K/N; N consecutive blocks of the range), to spread a "
                      "sequence over machines (docs/many-machines.md: GNU parallel, Slurm)");
@@ -205,19 +212,36 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
   // independent and deterministic.
-  if (options.shadingGiven || !file) scene.setShading(shading);
+  const double maxFlip = frameBudget(options, scene);
+  if (maxFlip == 0 && (options.shadingGiven || !file)) scene.setShading(shading);
   scene.camera.aspect = float(size.width) / float(size.height);
   scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
   // The error map's ground truth first (the camera set up as for the frame), so that a failure
   // there leaves no file written.
-  const Image8 truth = options.errorMap.empty() ? Image8() : groundTruth(scene, size, options.time, global.verbose);
+  // (With a budget the frame is measured against the reference anyway.)
+  const Image8 truth = options.errorMap.empty() || maxFlip > 0 ? Image8() : groundTruth(scene, size, options.time, global.verbose);
+  std::optional<budget::BudgetRenderer> planner;
+  if (maxFlip > 0) planner.emplace(renderer, budget::BudgetSettings{maxFlip});
+  std::string budgetLine;
   for (int64_t frame = range.first; frame < range.end; ++frame) {
     double time = sequence ? double(frame) / options.fps : options.time;
     scene.animate(0.0, time);
-    applyTargetErrors(scene, size.height);
+    if (!planner) applyTargetErrors(scene, size.height);
     Image8 image;
     try {
-      image = renderer.render(scene, size.width, size.height, shadowOptions);
+      if (planner) {
+        const bool measure = (frame - range.first) % options.measureEvery == 0;
+        budget::BudgetFrame planned = planner->render(scene, size.width, size.height, shadowOptions, measure, budgetProgress());
+        endProgressLine();
+        checkBudgetMet(planned, sequence ? "frame " + std::to_string(frame) : "");
+        if (global.verbose) printBudgetDetails(planned, *planner);
+        budgetLine = budgetSummary(planned);
+        if (sequence) std::fprintf(stderr, "motorka: frame %lld: %s\n", static_cast<long long>(frame), budgetLine.c_str());
+        if (!options.errorMap.empty()) writeFlipMap(planned.flip, planned.image, options.errorMap, report);
+        image = std::move(planned.image);
+      } else {
+        image = renderer.render(scene, size.width, size.height, shadowOptions);
+      }
     } catch (const gpu::VulkanError& e) {
       if (!sequence) throw;
       // The frames before this one are written (the queue finishes them as it goes); say which was lost.
@@ -225,7 +249,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     }
     if (global.verbose) printFrameStats(frame, renderer.lastFrame());
     std::string path = sequence && !toStdout ? formatFrame(out, frame) : out;
-    if (!options.errorMap.empty()) writeErrorMap(truth, image, options.errorMap, global.verbose, report);
+    if (!options.errorMap.empty() && !planner) writeErrorMap(truth, image, options.errorMap, global.verbose, report);
     files.push(path, std::move(image));
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
@@ -234,11 +258,12 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
                       : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
                       : scenefile::isObjPath(options.scene)  ? "the OBJ's mesh"
                                                              : "the file's N";
-      std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %zu triangles, %s, %.0f ms)\n",
-                  toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width, size.height,
-                  file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
-                  n.c_str(), renderer.lastFrame().triangles,
-                  ctx.deviceName().c_str(), ms);
+      char what[128];
+      std::snprintf(what, sizeof what, "%s, %s, %zu triangles", file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
+                    n.c_str(), renderer.lastFrame().triangles);
+      std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %.0f ms)\n",
+                   toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width,
+                   size.height, planner ? budgetLine.c_str() : what, ctx.deviceName().c_str(), ms);
     } else {
       std::fprintf(stderr, "\rmotorka: frame %lld of %lld-%lld", static_cast<long long>(frame),
                    static_cast<long long>(range.first), static_cast<long long>(range.end - 1));

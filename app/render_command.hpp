@@ -29,6 +29,8 @@ struct RenderCommandOptions {
   bool fullCasters = false;    // casters keep their whole tessellation in the depth pass
   double time = 0.0;
   double fps = 30.0;
+  double maxFlip = 0;    // > 0: the frame's error budget (--max-flip)
+  int measureEvery = 1;  // with --max-flip and --frames: prove every K-th frame
 };
 
 void addRenderCommand(CLI::App& app, RenderCommandOptions& options);

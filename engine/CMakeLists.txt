@@ -155,6 +155,11 @@ add_library(motorka_reference STATIC reference/ray.cpp reference/surface_refinem
             reference/traced_scene.cpp reference/reference_renderer.cpp reference/ray_caster.cpp)
 target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE embree Threads::Threads ${MOTORKA_WARNINGS})
 
+# The error budget (--max-flip): per-object choices planned from a model that measured frames calibrate.
+add_library(motorka_budget STATIC budget/allocation.cpp budget/flip_attribution.cpp budget/error_model.cpp budget/cost_model.cpp
+            budget/budget_renderer.cpp)
+target_link_libraries(motorka_budget PUBLIC motorka_render motorka_reference PRIVATE ${MOTORKA_WARNINGS})
+
 add_library(motorka_bench STATIC bench/statistics.cpp bench/comparison.cpp bench/plot.cpp)
 target_include_directories(motorka_bench PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the plots (libcairo2-dev)
@@ -162,6 +167,6 @@ target_link_libraries(motorka_bench PUBLIC motorka_image PRIVATE PkgConfig::CAIR
 
 # The whole engine as one target: what a program of its own links (examples/hello_scene).
 add_library(motorka_engine INTERFACE)
-target_link_libraries(motorka_engine INTERFACE motorka_render motorka_reference)
+target_link_libraries(motorka_engine INTERFACE motorka_render motorka_reference motorka_budget)
 
 include(install.cmake)

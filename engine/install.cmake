@@ -8,7 +8,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(motorka_installed_libraries motorka_geometry motorka_image motorka_scene motorka_shaders motorka_gpu
-    motorka_render motorka_reference motorka_engine)
+    motorka_render motorka_reference motorka_budget motorka_engine)
 foreach(library IN LISTS motorka_installed_libraries)
   string(REPLACE "motorka_" "" short_name ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${short_name})
@@ -19,7 +19,7 @@ install(TARGETS ${motorka_installed_libraries} EXPORT motorkaTargets
 
 # Public headers: the plain C++ layers whole, and of the renderer only its Vulkan-free face.
 install(FILES motorka.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka)
-foreach(layer geometry scene scene_file image)
+foreach(layer geometry scene scene_file image budget)
   install(DIRECTORY ${layer} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(FILES render/renderer.hpp render/offscreen_renderer.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/motorka/render)

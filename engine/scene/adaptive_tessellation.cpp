@@ -24,9 +24,6 @@ int highlightTessellation(double shininess, double maxLoss) {
   return std::clamp(int(std::ceil(n - 1e-9)), kMinAdaptiveN, kMaxAdaptiveN);
 }
 
-namespace {
-
-// The geometry again at tessellation n (composites keep their parts' proportions).
 std::shared_ptr<const Geometry> retessellate(const Geometry& g, int n, int reference) {
   if (auto* s = dynamic_cast<const SurfaceGeometry*>(&g)) {
     auto scaled = [&](int k) { return std::max(1, int(std::lround(double(k) * n / reference))); };
@@ -54,7 +51,6 @@ int currentTessellation(const Geometry& g) {
   return 0;
 }
 
-// The radius of the geometry's bounding sphere around its own origin, from a coarse mesh.
 double boundingRadius(const Geometry& g) {
   double r = 0;
   std::shared_ptr<const Geometry> coarse = retessellate(g, 8, std::max(1, currentTessellation(g)));
@@ -62,14 +58,20 @@ double boundingRadius(const Geometry& g) {
   return r;
 }
 
+namespace {
+
+
+double radiusOnScreen(const Scene& scene, const DrawItem& d, double objectRadius, double focalPixels) {
+  glm::dvec3 centre(d.M[3]);
+  double scale = std::max({glm::length(glm::dvec3(d.M[0])), glm::length(glm::dvec3(d.M[1])), glm::length(glm::dvec3(d.M[2]))});
+  double radius = objectRadius * scale;
+  double distance = std::max(glm::length(centre - scene.camera.eye) - radius, double(scene.camera.nearPlane));
+  return radius / distance * focalPixels;
+}
 
 // The N that keeps draw `d`'s chord error (and, for Gouraud, its highlight loss) under `target`.
 AdaptiveChoice chooseTessellation(const Scene& scene, const DrawItem& d, double focalPixels, double target) {
-  glm::dvec3 centre(d.M[3]);
-  double scale = std::max({glm::length(glm::dvec3(d.M[0])), glm::length(glm::dvec3(d.M[1])), glm::length(glm::dvec3(d.M[2]))});
-  double radius = boundingRadius(*d.geometry) * scale;
-  double distance = std::max(glm::length(centre - scene.camera.eye) - radius, double(scene.camera.nearPlane));
-  double radiusPixels = radius / distance * focalPixels;
+  const double radiusPixels = radiusOnScreen(scene, d, boundingRadius(*d.geometry), focalPixels);
   // A flat surface has no chord error; only per-vertex lighting asks it for vertices.
   const auto* surface = dynamic_cast<const SurfaceGeometry*>(d.geometry.get());
   const bool flat = surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
@@ -89,6 +91,10 @@ void claimDrawn(WorkMeter& meter, const DrawItem& d, const Geometry& drawn) {
 }
 
 }  // namespace
+
+double projectedRadiusPixels(const Scene& scene, const DrawItem& d, double objectRadius, uint32_t height) {
+  return radiusOnScreen(scene, d, objectRadius, focalPixels(scene, height));
+}
 
 std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uint32_t height, double target) {
   std::vector<AdaptiveChoice> choices;

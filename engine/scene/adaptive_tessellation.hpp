@@ -32,4 +32,15 @@ std::vector<AdaptiveChoice> tessellateForError(Scene& scene, uint32_t width, uin
 // past processWorkBudget()'s triangles.
 std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height);
 
+// The geometry again at tessellation n, its N and M (or its parts') scaled by n / reference, so
+// that composites keep their proportions; null for a mesh, which keeps its triangles.
+std::shared_ptr<const Geometry> retessellate(const Geometry& g, int n, int reference);
+// The tessellation a geometry was built with (the larger of its N and M, or of its parts'); 0: a mesh.
+int currentTessellation(const Geometry& g);
+// The radius of the geometry's bounding sphere around its own origin (from a coarse mesh).
+double boundingRadius(const Geometry& g);
+// The radius on screen, in pixels, of the draw's bounding sphere (its geometry's boundingRadius,
+// given) for a frame `height` pixels high.
+double projectedRadiusPixels(const Scene& scene, const DrawItem& d, double objectRadius, uint32_t height);
+
 }  // namespace motorka

@@ -64,6 +64,9 @@ class Object {
   std::optional<FlagWave> wave;  // set: the geometry is the flag's (u, v) grid, waved on the GPU
   // Set: the surface is tessellated for this error in pixels at the frame's size (applyTargetErrors).
   std::optional<double> targetError;
+  // The scene's own choices that an error budget keeps (budget/budget_renderer.hpp): an explicit
+  // n or m, an explicit shading mode.
+  bool keepsTessellation = false, keepsShading = false;
   Transform transform;
   std::vector<std::unique_ptr<Object>> children;
 

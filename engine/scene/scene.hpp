@@ -28,6 +28,9 @@ struct Scene {
   // The plane (n, d: n.x + d = 0) that planar shadows fall on, and how dark they are.
   glm::vec4 shadowPlane{0.0f, 1.0f, 0.0f, 0.0f};
   float planarShadowOpacity = 0.5f;
+  // Set: the scene file's error budget, the mean FLIP its frames may have (budget/budget_renderer.hpp);
+  // what the command line says (--max-flip, --tess, --shading) comes first.
+  std::optional<double> maxFlip;
 
   // Every visible object to draw this frame, with its composed M and Minv.
   std::vector<DrawItem> collectDraws() const;

@@ -242,6 +242,7 @@ std::unique_ptr<Object> Builder::objectOf(const ObjectDesc& o) {
   object->material = std::holds_alternative<Material>(o.material) ? std::get<Material>(o.material)
                                                                   : d_.materials.at(std::get<std::string>(o.material));
   object->shading = o.shading.value_or(d_.shading);
+  object->keepsShading = o.shading.has_value();
   object->visible = o.visible;
   object->castsShadow = o.castsShadow;
   object->planarShadowReceiver = o.receivesPlanarShadow;
@@ -253,6 +254,7 @@ std::unique_ptr<Object> Builder::objectOf(const ObjectDesc& o) {
     } catch (const BudgetError& e) {
       failAt(o.at, e.what());
     }
+    object->keepsTessellation = o.geometry->n || o.geometry->m;
     if (o.geometry->error) object->targetError = o.geometry->error;
     else if (d_.targetError && !o.geometry->n && !o.geometry->m) object->targetError = d_.targetError;
     if (o.geometry->surface == SurfaceKind::Flag) {
@@ -362,6 +364,7 @@ Scene Builder::build() {
   }
   scene.shadowPlane = glm::vec4(d_.shadowPlane);
   scene.planarShadowOpacity = float(d_.planarShadowOpacity);
+  scene.maxFlip = d_.maxFlip;
   for (const ObjectDesc& o : d_.objects) scene.add(object(o));
   for (const LightDesc& l : d_.lights) scene.lights.push_back(light(l));
   for (const IncludedLight& l : includedLights_) {

@@ -126,6 +126,7 @@ struct CameraDesc {
 struct SceneDescription {
   int tessellation = 32;                // N for every surface that does not set its own
   std::optional<double> targetError;    // pixels: every surface tessellated for this error instead
+  std::optional<double> maxFlip;        // "budget": {"maxFlip": E}: the frame's error budget (docs/budget.md)
   ShadingMode shading = ShadingMode::Phong;
   glm::dvec4 clearColor{0, 0, 0, 1};
   CameraDesc camera;

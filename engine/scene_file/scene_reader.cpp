@@ -481,7 +481,8 @@ CameraDesc Reader::camera(const json& j, const std::string& path) const {
 
 SceneDescription Reader::scene() {
   const json& root = doc_.root();
-  object(root, "", {"$schema", "tessellation", "shading", "clearColor", "camera", "planarShadows", "materials", "lights", "objects"});
+  object(root, "", {"$schema", "tessellation", "budget", "shading", "clearColor", "camera", "planarShadows", "materials", "lights",
+                  "objects"});
   SceneDescription s;
   if (const json* v = find(root, "$schema")) string(*v, "$schema");
   if (const json* v = find(root, "tessellation")) {
@@ -491,6 +492,10 @@ SceneDescription Reader::scene() {
     } else {
       s.tessellation = integer(*v, "tessellation", 1, kMaxTessellation);
     }
+  }
+  if (const json* v = find(root, "budget")) {
+    object(*v, "budget", {"maxFlip"});
+    s.maxFlip = number(require(*v, "budget", "maxFlip"), "budget.maxFlip", 0.0, 1.0, true, true);
   }
   if (const json* v = find(root, "shading")) {
     s.shading = choice<ShadingMode>(*v, "shading", {{"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}, {"npr", ShadingMode::Npr}});

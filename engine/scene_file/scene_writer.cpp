@@ -168,6 +168,7 @@ json toJson(const SceneDescription& s) {
   json j = json::object();
   if (s.targetError) j["tessellation"] = {{"error", *s.targetError}};
   else j["tessellation"] = s.tessellation;
+  if (s.maxFlip) j["budget"] = {{"maxFlip", *s.maxFlip}};
   if (s.shading != d.shading) j["shading"] = shadingName(s.shading);
   j["clearColor"] = vec(s.clearColor);
   j["camera"] = camera(s.camera);

@@ -1,0 +1,87 @@
+#include "render_budget.hpp"
+
+#include "progress_line.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace motorka::app {
+
+void addBudgetOptions(CLI::App* render, RenderCommandOptions& options, const std::vector<CLI::Option*>& excluded) {
+  CLI::Option* budget =
+      render->add_option("--max-flip", options.maxFlip,
+                         "An error budget: the cheapest frame whose mean FLIP against the ray-cast reference is at most E. "
+                         "Each object's shading (gouraud or phong; npr stays npr), its tessellation and the shadow density are "
+                         "chosen, the frame measured and planned again until it is within E (docs/budget.md)")
+          ->check(CLI::Range(1e-6, 0.999999));
+  for (CLI::Option* other : excluded) budget->excludes(other);
+  render->add_option("--measure-every", options.measureEvery,
+                     "With --max-flip and --frames: measure every K-th frame against the reference (the others are planned "
+                     "from the model the measured ones calibrate)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+}
+
+double frameBudget(const RenderCommandOptions& options, const Scene& scene) {
+  if (options.maxFlip > 0) return options.maxFlip;
+  if (scene.maxFlip && !options.tessellationGiven && !options.shadingGiven) return *scene.maxFlip;
+  return 0;
+}
+
+budget::BudgetRenderer::Progress budgetProgress() {
+  return [](const std::string& stage) {
+    std::fprintf(stderr, "\rmotorka: error budget: %-60s", stage.c_str());
+    std::fflush(stderr);
+    progressLineOpened();
+  };
+}
+
+std::string budgetSummary(const budget::BudgetFrame& f) {
+  size_t modes[3] = {0, 0, 0};
+  int low = 0, high = 0;
+  size_t triangles = 0;
+  for (const budget::ObjectChoice& c : f.objects) {
+    ++modes[size_t(c.mode)];
+    triangles += c.triangles;
+    if (c.n > 0) low = low ? std::min(low, c.n) : c.n, high = std::max(high, c.n);
+  }
+  char measured[64], text[512];
+  if (f.measuredFlip >= 0) std::snprintf(measured, sizeof measured, "mean FLIP %.5f measured", f.measuredFlip);
+  else std::snprintf(measured, sizeof measured, "not measured");
+  std::string mix;
+  static const char* names[3] = {"gouraud", "phong", "npr"};
+  for (size_t m = 0; m < 3; ++m)
+    if (modes[m]) mix += (mix.empty() ? "" : ", ") + std::to_string(modes[m]) + " " + names[m];
+  std::string n = high ? (low == high ? ", N " + std::to_string(low) : ", N " + std::to_string(low) + "-" + std::to_string(high)) : "";
+  std::snprintf(text, sizeof text, "--max-flip %g: %s (%.5f predicted); %s%s, %zu triangles; shadow density %g; planned in %.2f s (%d frames drawn, %d plans)",
+                f.maxFlip, measured, f.predictedFlip, mix.c_str(), n.c_str(), triangles, f.shadowDensity, f.planSeconds,
+                f.renders, f.plans);
+  return text;
+}
+
+void printBudgetDetails(const budget::BudgetFrame& f, const budget::BudgetRenderer& planner) {
+  endProgressLine();
+  std::fprintf(stderr, "motorka: error budget: the device's costs: %s\n", planner.costModel().describe().c_str());
+  std::fprintf(stderr, "motorka: error budget: reference cast in %.0f ms; predicted %.2f ms on the device, measured %.2f ms\n",
+               1e3 * f.referenceSeconds, f.predictedMs, f.gpuMs);
+  std::string lines = budget::describeChoices(f);
+  size_t start = 0;
+  while (start < lines.size()) {
+    size_t end = lines.find('\n', start);
+    std::fprintf(stderr, "motorka:   %s\n", lines.substr(start, end - start).c_str());
+    start = end + 1;
+  }
+  if (f.measuredFlip >= 0) std::fprintf(stderr, "motorka:   (background, no object within reach): FLIP %.5f\n", f.background);
+}
+
+void checkBudgetMet(const budget::BudgetFrame& f, const std::string& which) {
+  if (f.measuredFlip < 0 || f.met) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "--max-flip %g: %sthe finest frame tried has a mean FLIP of %.5f against the reference (each object at its least "
+                "predicted error, N up to %d): no frame within %g was found, nothing written for it",
+                f.maxFlip, which.empty() ? "" : (which + ": ").c_str(), f.measuredFlip, budget::kTessellationLadder.back(), f.maxFlip);
+  throw std::runtime_error(text);
+}
+
+}  // namespace motorka::app

@@ -1,0 +1,418 @@
+#include "budget/budget_renderer.hpp"
+
+#include "budget/flip_attribution.hpp"
+#include "reference/reference_renderer.hpp"
+#include "scene/adaptive_tessellation.hpp"
+#include "scene/work_budget.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+namespace motorka::budget {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::array<int, 2> kCalibrationN{8, 64};
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+bool hasSpecular(const Material& m) { return m.ks.r > 0 || m.ks.g > 0 || m.ks.b > 0; }
+
+// One way to draw one object.
+struct Way {
+  ShadingMode mode;
+  int n;  // 0: as it is (a mesh, or the scene's own n)
+};
+
+}  // namespace
+
+// What the budget knows of one object across frames.
+struct Tracked {
+  std::shared_ptr<const Geometry> original;  // as the scene built it: retessellated from this
+  int referenceN = 0;                        // its tessellation; 0: a mesh
+  ShadingMode ownMode = ShadingMode::Phong;
+  bool choosesMode = false, choosesN = false;
+  double objectRadius = 1;
+  ObjectErrorModel model;
+  double lastPixels = 0, lastArea = 1;  // as the last measured frame saw it
+};
+
+struct BudgetRenderer::Impl {
+  render::Renderer& renderer;
+  BudgetSettings settings;
+  std::map<const Object*, Tracked> tracked;
+  std::map<std::pair<const Geometry*, int>, std::shared_ptr<const Geometry>> geometries;  // kept uploaded
+  CostModel cost;
+  bool calibrated = false;
+  double background = 0;
+
+  // The frame being planned.
+  struct Frame {
+    std::vector<DrawItem> draws;
+    std::vector<Tracked*> objects;  // per draw
+    std::vector<double> area;       // per draw: projected radius squared, pixels^2
+    std::vector<int> owners;        // per pixel (measured frames)
+    std::optional<reference::ReferenceImage> exact;
+    std::optional<FlipReference> truth;
+    Image8 truthImage;
+  };
+
+  Tracked& track(const DrawItem& d) {
+    auto [it, added] = tracked.try_emplace(d.object);
+    Tracked& t = it->second;
+    if (!added) return t;
+    const Object& o = *d.object;
+    t.original = d.geometry;
+    t.referenceN = currentTessellation(*d.geometry);
+    t.ownMode = o.shading;
+    t.choosesMode = !o.keepsShading && o.shading != ShadingMode::Npr;
+    t.choosesN = t.referenceN > 0 && !o.keepsTessellation;
+    t.objectRadius = boundingRadius(*d.geometry);
+    t.model = ObjectErrorModel(hasSpecular(d.material) ? double(d.material.shininess) : 1.0);
+    return t;
+  }
+
+  std::shared_ptr<const Geometry> geometryAt(const Tracked& t, int n) {
+    if (n <= 0 || !t.choosesN) return t.original;
+    auto key = std::make_pair(t.original.get(), n);
+    auto it = geometries.find(key);
+    if (it == geometries.end()) it = geometries.emplace(key, retessellate(*t.original, n, t.referenceN)).first;
+    return it->second;
+  }
+
+  std::vector<Way> waysOf(const Tracked& t, size_t draws) const {
+    std::vector<ShadingMode> modes = t.choosesMode ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong}
+                                                   : std::vector<ShadingMode>{t.ownMode};
+    std::vector<Way> ways;
+    // No option may take the frame past the process's triangle budget on its own share of it.
+    const size_t most = processWorkBudget().maxTriangles ? processWorkBudget().maxTriangles / std::max<size_t>(draws, 1) : 0;
+    for (ShadingMode m : modes) {
+      if (!t.choosesN) {
+        ways.push_back({m, 0});
+        continue;
+      }
+      for (int n : kTessellationLadder) {
+        if (most && n > kTessellationLadder.front() &&
+            retessellate(*t.original, n, t.referenceN)->size().triangles > most) break;
+        ways.push_back({m, n});
+      }
+    }
+    return ways;
+  }
+
+  void apply(Frame& f, const std::vector<Way>& ways) {
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      auto* object = const_cast<Object*>(f.draws[i].object);  // the scene is the caller's to change
+      object->shading = ways[i].mode;
+      object->geometry = geometryAt(*f.objects[i], ways[i].n);
+      f.draws[i].geometry = object->geometry;
+    }
+  }
+
+  size_t triangles(const Tracked& t, int n) { return geometryAt(t, n)->size().triangles; }
+
+  double pixelsNow(const Frame& f, size_t i) const {
+    const Tracked& t = *f.objects[i];
+    return t.lastPixels * f.area[i] / t.lastArea;
+  }
+
+  struct Drawn {
+    Image8 image;
+    double gpuMs = -1;
+    std::optional<FlipResult> flip;
+    std::optional<Attribution> attribution;
+  };
+
+  // Renders the frame as applied and, with a reference, measures it; `timed`: and times it, the
+  // least of two frames that are not read back (the calibration's and the final frame's times).
+  Drawn draw(Frame& f, Scene& scene, uint32_t w, uint32_t h, const render::RenderOptions& base, int& renders, bool timed) {
+    Drawn out;
+    render::RenderOptions options = base;
+    options.readBack = true;
+    out.image = renderer.render(scene, w, h, options);
+    options.readBack = false;
+    options.measureGpuTime = true;
+    for (int k = 0; k < (timed ? 2 : 0); ++k) {
+      auto start = Clock::now();
+      renderer.render(scene, w, h, options);
+      double ms = renderer.lastFrame().gpuMilliseconds;
+      if (ms < 0) ms = 1e3 * seconds(start);  // no timestamps on this queue: the wall clock
+      out.gpuMs = out.gpuMs < 0 ? ms : std::min(out.gpuMs, ms);
+    }
+    ++renders;
+    if (f.truth) {
+      out.flip = f.truth->compare(out.image);
+      Attribution a = attributeFlip(out.flip->perPixel, f.exact->item, w, h, f.draws.size());
+      out.attribution = std::move(a);
+    }
+    return out;
+  }
+
+  CostSample sample(const Frame& f, const std::vector<Way>& ways, double ms) {
+    CostSample s;
+    s.milliseconds = ms;
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      const size_t m = size_t(ways[i].mode);
+      s.triangles[m] += double(triangles(*f.objects[i], ways[i].n));
+      s.pixels[m] += pixelsNow(f, i);
+    }
+    return s;
+  }
+
+  void learn(const Frame& f, const std::vector<Way>& ways, const Attribution& a) {
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      Tracked& t = *f.objects[i];
+      t.model.add({ways[i].mode, ways[i].n, a.error[i], f.area[i]});
+      t.lastPixels = double(a.pixels[i]);
+      t.lastArea = f.area[i];
+    }
+    background = a.background;
+  }
+
+  // Every object drawn in `mode` where it may choose, at n where it may: the calibration's frames.
+  std::vector<Way> uniform(const Frame& f, ShadingMode mode, int n) const {
+    std::vector<Way> ways;
+    for (Tracked* t : f.objects) ways.push_back({t->choosesMode ? mode : t->ownMode, t->choosesN ? n : 0});
+    return ways;
+  }
+
+  struct Plan {
+    std::vector<Way> ways;
+    std::vector<double> error, ms;
+    double predicted = 0, predictedMs = 0;
+  };
+
+  Plan plan(Frame& f, double objectBudget) {
+    std::vector<std::vector<Way>> ways(f.draws.size());
+    std::vector<std::vector<Option>> options(f.draws.size());
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      const Tracked& t = *f.objects[i];
+      for (const Way& w : waysOf(t, f.draws.size())) {
+        if (!t.model.knows(w.mode)) continue;
+        Option o;
+        o.error = t.model.predict(w.mode, w.n, f.area[i]);
+        o.cost = cost.cost(w.mode, double(triangles(t, w.n)), pixelsNow(f, i));
+        ways[i].push_back(w);
+        options[i].push_back(o);
+      }
+      if (options[i].empty()) throw std::logic_error("an object with no measured way to draw it");
+    }
+    Allocation a = allocate(options, std::max(objectBudget, 0.0));
+    Plan p;
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      p.ways.push_back(ways[i][a.chosen[i]]);
+      p.error.push_back(options[i][a.chosen[i]].error);
+      p.ms.push_back(options[i][a.chosen[i]].cost);
+    }
+    p.predicted = a.error + background;
+    p.predictedMs = a.cost + cost.fixed;
+    return p;
+  }
+
+  // Each object's least predicted error: the finest frame the model knows.
+  Plan finest(Frame& f) { return plan(f, -1.0); }
+
+  bool allKnown(const Frame& f) const {
+    for (const Tracked* t : f.objects) {
+      if (!t->model.knows(t->choosesMode ? ShadingMode::Gouraud : t->ownMode)) return false;
+      if (t->choosesMode && !t->model.knows(ShadingMode::Phong)) return false;
+    }
+    return true;
+  }
+
+  void calibrate(Frame& f, Scene& scene, uint32_t w, uint32_t h, const render::RenderOptions& base, int& renders,
+                 const Progress& progress) {
+    bool anyMode = false;
+    for (const Tracked* t : f.objects) anyMode |= t->choosesMode;
+    std::vector<ShadingMode> modes = anyMode ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong}
+                                             : std::vector<ShadingMode>{ShadingMode::Phong};
+    std::vector<CostSample> samples;
+    int k = 0;
+    for (ShadingMode m : modes)
+      for (int n : kCalibrationN) {
+        if (progress) progress("calibrating " + std::to_string(++k) + " of " + std::to_string(modes.size() * kCalibrationN.size()));
+        std::vector<Way> ways = uniform(f, m, n);
+        apply(f, ways);
+        Drawn d = draw(f, scene, w, h, base, renders, true);
+        learn(f, ways, *d.attribution);
+        samples.push_back(sample(f, ways, d.gpuMs));
+      }
+    cost = fitCostModel(samples);
+    calibrated = true;
+  }
+
+  void fill(BudgetFrame& out, const Frame& f, const Plan& p, const Drawn& d) {
+    out.objects.clear();
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      const Tracked& t = *f.objects[i];
+      ObjectChoice c;
+      c.name = f.draws[i].name;
+      c.mode = p.ways[i].mode;
+      c.n = currentTessellation(*geometryAt(t, p.ways[i].n));
+      c.modeKept = !t.choosesMode;
+      c.nKept = !t.choosesN;
+      c.triangles = geometryAt(t, p.ways[i].n)->size().triangles;
+      c.pixels = d.attribution ? d.attribution->pixels[i] : size_t(pixelsNow(f, i) + 0.5);
+      c.predicted = p.error[i];
+      c.measured = d.attribution ? d.attribution->error[i] : -1;
+      c.predictedMs = p.ms[i];
+      out.objects.push_back(c);
+    }
+    out.predictedFlip = p.predicted;
+    out.predictedMs = p.predictedMs;
+    out.gpuMs = d.gpuMs;
+    out.measuredFlip = d.flip ? d.flip->mean : -1;
+    out.background = d.attribution ? d.attribution->background : background;
+  }
+};
+
+BudgetRenderer::BudgetRenderer(render::Renderer& renderer, BudgetSettings settings)
+    : impl_(std::make_unique<Impl>(Impl{renderer, settings, {}, {}, {}, false, 0})) {
+  setMaxFlip(settings.maxFlip);
+}
+BudgetRenderer::~BudgetRenderer() = default;
+
+void BudgetRenderer::setMaxFlip(double maxFlip) {
+  if (!(maxFlip > 0 && maxFlip < 1)) throw std::invalid_argument("the error budget (mean FLIP) must be in (0, 1)");
+  impl_->settings.maxFlip = maxFlip;
+}
+double BudgetRenderer::maxFlip() const { return impl_->settings.maxFlip; }
+const CostModel& BudgetRenderer::costModel() const { return impl_->cost; }
+bool BudgetRenderer::calibrated() const { return impl_->calibrated; }
+
+BudgetFrame BudgetRenderer::render(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options,
+                                   bool measure, const Progress& progress) {
+  Impl& im = *impl_;
+  const auto start = Clock::now();
+  const double E = im.settings.maxFlip;
+  Impl::Frame f;
+  // Each object back to the geometry it was built with, so that the reference and the bounds see the scene's own.
+  for (const DrawItem& d : scene.collectDraws()) {
+    auto it = im.tracked.find(d.object);
+    if (it != im.tracked.end()) const_cast<Object*>(d.object)->geometry = it->second.original;
+  }
+  f.draws = scene.collectDraws();
+  for (const DrawItem& d : f.draws) f.objects.push_back(&im.track(d));
+  for (size_t i = 0; i < f.draws.size(); ++i) {
+    const double r = projectedRadiusPixels(scene, f.draws[i], f.objects[i]->objectRadius, height);
+    f.area.push_back(std::max(r * r, 1.0));
+  }
+  measure = measure || !im.calibrated || !im.allKnown(f);
+  BudgetFrame out;
+  out.maxFlip = E;
+  render::RenderOptions base = options;
+  out.shadowDensity = base.shadowDensity;
+  if (measure) {
+    if (progress) progress("casting the reference");
+    const auto cast = Clock::now();
+    f.exact = reference::render(scene, width, height);
+    f.truthImage = reference::toImage(*f.exact);
+    f.truth.emplace(f.truthImage);
+    out.referenceSeconds = seconds(cast);
+  }
+  if (measure && (!im.calibrated || !im.allKnown(f))) im.calibrate(f, scene, width, height, base, out.renders, progress);
+
+  // The plan aims below E (the model is not the measurement); each measured frame moves the aim:
+  // up where it came in well under E, down where it went over, then between the two.
+  double aim = im.settings.aim * E, aimMet = 0, aimOver = 0;
+  std::optional<std::pair<Impl::Plan, Impl::Drawn>> best;
+  for (int k = 0; k < (measure ? im.settings.maxPlans : 1); ++k) {
+    Impl::Plan p = im.plan(f, aim - im.background);
+    ++out.plans;
+    im.apply(f, p.ways);
+    Impl::Drawn d = im.draw(f, scene, width, height, base, out.renders, !measure);
+    if (!measure) {
+      best.emplace(std::move(p), std::move(d));
+      break;
+    }
+    im.learn(f, p.ways, *d.attribution);
+    const double measured = d.flip->mean;
+    if (progress) {
+      char line[128];
+      std::snprintf(line, sizeof line, "plan %d: predicted %.5f, measured %.5f (E = %g)", k + 1, p.predicted, measured, E);
+      progress(line);
+    }
+    if (measured <= E) {
+      aimMet = aim;
+      if (!best || p.predictedMs < best->first.predictedMs) best.emplace(std::move(p), std::move(d));
+      if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
+      aim = aimOver > 0 ? (aimMet + aimOver) / 2 : std::min(E, aim * 0.95 * E / measured);
+    } else {
+      aimOver = aim;
+      aim = aimMet > 0 ? (aimMet + aimOver) / 2 : aim * std::clamp(E / measured, 0.5, 0.9);
+    }
+    if (aimMet > 0 && aimOver > 0 && aimOver - aimMet < 0.03 * E) break;
+  }
+  if (measure && !best) {
+    // The plans did not meet E: the finest frame the model knows.
+    if (progress) progress("the finest frame");
+    Impl::Plan p = im.finest(f);
+    im.apply(f, p.ways);
+    Impl::Drawn d = im.draw(f, scene, width, height, base, out.renders, false);
+    im.learn(f, p.ways, *d.attribution);
+    if (d.flip->mean > E) out.finestFlip = d.flip->mean;  // drawn as the best there is, and said so
+    best.emplace(std::move(p), std::move(d));
+  }
+  // The shadow density, per frame: half the rule's where the frame stays within E (the shadow
+  // pass's texels fall to a quarter), twice where even the finest frame did not meet E.
+  bool maps = false;
+  for (const Light& l : scene.lights) maps |= l.shadow == ShadowTechnique::Map;
+  if (measure && maps && im.settings.chooseShadowDensity && base.shadowMapSize == 0) {
+    const bool within = best->second.flip->mean <= E;
+    render::RenderOptions other = base;
+    other.shadowDensity = within ? base.shadowDensity / 2 : base.shadowDensity * 2;
+    if (progress) progress("shadow density " + std::to_string(other.shadowDensity).substr(0, 5));
+    im.apply(f, best->first.ways);
+    Impl::Drawn d = im.draw(f, scene, width, height, other, out.renders, false);
+    if (d.flip->mean <= E || (!within && d.flip->mean < best->second.flip->mean)) {
+      best->second = std::move(d);
+      out.shadowDensity = other.shadowDensity;
+      if (best->second.flip->mean <= E) out.finestFlip = -1;
+    }
+  }
+  // The frame's device time, as drawn.
+  im.apply(f, best->first.ways);
+  {
+    render::RenderOptions timing = base;
+    timing.shadowDensity = out.shadowDensity;
+    timing.readBack = false;
+    timing.measureGpuTime = true;
+    double ms = -1;
+    for (int k = 0; k < 2; ++k) {
+      im.renderer.render(scene, width, height, timing);
+      const double t = im.renderer.lastFrame().gpuMilliseconds;
+      if (t >= 0) ms = ms < 0 ? t : std::min(ms, t);
+    }
+    best->second.gpuMs = ms;
+  }
+  im.fill(out, f, best->first, best->second);
+  out.met = out.measuredFlip >= 0 ? out.measuredFlip <= E : out.predictedFlip <= E;
+  out.image = std::move(best->second.image);
+  if (best->second.flip) out.flip = std::move(*best->second.flip);
+  if (measure) out.reference = std::move(f.truthImage);
+  out.planSeconds = seconds(start);
+  return out;
+}
+
+std::string describeChoices(const BudgetFrame& frame) {
+  std::string text;
+  char line[256];
+  for (const ObjectChoice& c : frame.objects) {
+    const char* mode = c.mode == ShadingMode::Gouraud ? "gouraud" : c.mode == ShadingMode::Npr ? "npr" : "phong";
+    std::string n = c.n > 0 ? "N = " + std::to_string(c.n) + (c.nKept ? " (its own)" : "") : "its mesh";
+    std::snprintf(line, sizeof line, "%s: %s%s, %s, %zu triangles, %zu pixels: FLIP %.5f predicted", c.name.c_str(), mode,
+                  c.modeKept ? " (its own)" : "", n.c_str(), c.triangles, c.pixels, c.predicted);
+    text += line;
+    if (c.measured >= 0) {
+      std::snprintf(line, sizeof line, ", %.5f measured", c.measured);
+      text += line;
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace motorka::budget
