@@ -34,10 +34,11 @@ add_executable(motorka_cpu_tests
   cpu/run_deflate_test.cpp
   cpu/png_queue_test.cpp
   cpu/input_bounds_test.cpp
+  cpu/budget_test.cpp
   ${PROJECT_SOURCE_DIR}/app/options.cpp)
 target_compile_definitions(motorka_cpu_tests PRIVATE MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(motorka_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main draco::draco_static
+target_link_libraries(motorka_cpu_tests PRIVATE motorka_scene motorka_budget motorka_reference motorka_image motorka_shaders motorka_render motorka_bench GTest::gtest_main draco::draco_static
                                                 ZLIB::ZLIB motorka_warnings)
 gtest_discover_tests(motorka_cpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cpu)
 

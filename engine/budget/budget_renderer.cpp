@@ -25,6 +25,7 @@ bool hasSpecular(const Material& m) { return m.ks.r > 0 || m.ks.g > 0 || m.ks.b 
 struct Way {
   ShadingMode mode;
   int n;  // 0: as it is (a mesh, or the scene's own n)
+  bool operator==(const Way&) const = default;
 };
 
 }  // namespace
@@ -127,7 +128,7 @@ struct BudgetRenderer::Impl {
   };
 
   // Renders the frame as applied and, with a reference, measures it; `timed`: and times it, the
-  // least of two frames that are not read back (the calibration's and the final frame's times).
+  // least of up to four frames that are not read back (within about 0.1 s), the calibration's times.
   Drawn draw(Frame& f, Scene& scene, uint32_t w, uint32_t h, const render::RenderOptions& base, int& renders, bool timed) {
     Drawn out;
     render::RenderOptions options = base;
@@ -135,7 +136,8 @@ struct BudgetRenderer::Impl {
     out.image = renderer.render(scene, w, h, options);
     options.readBack = false;
     options.measureGpuTime = true;
-    for (int k = 0; k < (timed ? 2 : 0); ++k) {
+    const auto timing = Clock::now();
+    for (int k = 0; k < (timed ? 4 : 0) && (k < 2 || seconds(timing) < 0.1); ++k) {
       auto start = Clock::now();
       renderer.render(scene, w, h, options);
       double ms = renderer.lastFrame().gpuMilliseconds;
@@ -319,8 +321,11 @@ BudgetFrame BudgetRenderer::render(Scene& scene, uint32_t width, uint32_t height
   // up where it came in well under E, down where it went over, then between the two.
   double aim = im.settings.aim * E, aimMet = 0, aimOver = 0;
   std::optional<std::pair<Impl::Plan, Impl::Drawn>> best;
+  std::vector<Way> last;
   for (int k = 0; k < (measure ? im.settings.maxPlans : 1); ++k) {
     Impl::Plan p = im.plan(f, aim - im.background);
+    if (!p.ways.empty() && p.ways == last) break;  // the aim moved, the plan did not: nothing left to try
+    last = p.ways;
     ++out.plans;
     im.apply(f, p.ways);
     Impl::Drawn d = im.draw(f, scene, width, height, base, out.renders, !measure);

@@ -53,8 +53,12 @@ const BadCase kBadCases[] = {
     {"UnknownKeyWithSuggestion", "{\"objects\": [{\"name\": \"a\", \"materal\": {}}]}",
      "dir/scene.json:1:28: objects[0].materal: unknown key 'materal' (did you mean 'material'?)"},
     {"UnknownKeyWithoutSuggestion", "{\"objects\": [], \"zebra\": 1}",
-     "dir/scene.json:1:17: zebra: unknown key 'zebra' (expected one of: $schema, tessellation, shading, clearColor, camera, "
-     "planarShadows, materials, lights, objects)"},
+     "dir/scene.json:1:17: zebra: unknown key 'zebra' (expected one of: $schema, tessellation, budget, shading, clearColor, "
+     "camera, planarShadows, materials, lights, objects)"},
+    {"BudgetOfOne", "{\"budget\": {\"maxFlip\": 1}, \"objects\": []}",
+     "dir/scene.json:1:24: budget.maxFlip: expected a number in (0, 1), got 1"},
+    {"BudgetWithoutMaxFlip", "{\"budget\": {\"maxflip\": 0.1}, \"objects\": []}",
+     "dir/scene.json:1:13: budget.maxflip: unknown key 'maxflip' (did you mean 'maxFlip'?)"},
     {"WrongType", "{\"objects\": [{\"name\": 7}]}", "dir/scene.json:1:23: objects[0].name: expected a string, got a number"},
     {"AxisNotThreeNumbers", "{\"objects\": [{\"transform\": {\"axis\": [1, 0]}}]}",
      "dir/scene.json:1:37: objects[0].transform.axis: expected 3 numbers"},
