@@ -61,11 +61,12 @@ add_executable(motorka_gpu_tests
   gpu/error_map_test.cpp
   gpu/ground_truth_test.cpp
   gpu/view_culling_test.cpp
-  gpu/instancing_test.cpp)
+  gpu/instancing_test.cpp
+  gpu/budget_render_test.cpp)
 target_include_directories(motorka_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motorka_gpu_tests PRIVATE MOTORKA_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references"
                                                     MOTORKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference GTest::gtest_main motorka_warnings draco::draco_static)
+target_link_libraries(motorka_gpu_tests PRIVATE motorka_render motorka_reference motorka_budget GTest::gtest_main motorka_warnings draco::draco_static)
 # In the sanitizer build LeakSanitizer runs on the device tests too. The Vulkan loader unloads the
 # driver and the validation layer before the leak check, which leaves their allocations as
 # '<unknown module>' that no suppression can name; preloading both keeps them mapped, so that

@@ -242,7 +242,7 @@ struct BudgetRenderer::Impl {
         learn(f, ways, *d.attribution);
         samples.push_back(sample(f, ways, d.gpuMs));
       }
-    cost = fitCostModel(samples);
+    cost = settings.costs ? *settings.costs : fitCostModel(samples);
     calibrated = true;
   }
 

@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct BudgetSettings {
   int maxPlans = 6;        // plans rendered and measured before the finest frame is tried instead
   double aim = 0.85;       // the first plan aims at this share of E: the model is not the measurement
   bool chooseShadowDensity = true;  // with shadow maps sized by the rule: try half and double the density
+  // Set: plan with these costs instead of those fitted from the calibration's GPU times (timings
+  // vary from run to run; plans from given costs and lavapipe's errors are the same every run).
+  std::optional<CostModel> costs;
 };
 
 struct ObjectChoice {
