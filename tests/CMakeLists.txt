@@ -150,6 +150,10 @@ set_tests_properties(man_page PROPERTIES LABELS cpu)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(cli PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
+# render --max-flip on every bundled scene, the scene file's budget, sequences, its errors.
+add_test(NAME budget_cli COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
+set_tests_properties(budget_cli PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
 # Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
