@@ -13,6 +13,7 @@ add_executable(motorka
   context_options.cpp
   bench_command.cpp
   bench_sweep.cpp
+  bench_budget.cpp
   bench_engine_costs.cpp
   bench_reports.cpp
   bench_peer.cpp

@@ -1,5 +1,7 @@
 #include "bench_command.hpp"
 
+#include "bench_budget.hpp"
+
 #include "bench_compare.hpp"
 #include "bench_engine_costs.hpp"
 #include "bench_merge.hpp"
@@ -51,6 +53,11 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_option("--target-error", options.targetError,
                     "Adaptive rows: per-object tessellation for this chord error (pixels) and Gouraud highlight loss")
       ->capture_default_str();
+  bench->add_option("--budgets", options.budgets,
+                    "Budget rows: every scene of the sweep planned by the error budget for each of these mean FLIPs "
+                    "(e.g. 0.01,0.003,0.001; render --max-flip), compared with the cheapest uniform row within each")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-6, 0.999999));
   bench->add_flag("--no-adaptive", options.noAdaptive, "Leave out the adaptive rows (per-object tessellation for --target-error)");
   bench->add_option("--shadows", options.shadows,
                     "LuxoGrandpa's shadow rows: only these techniques of the second light (default none,planar,map; "
@@ -160,6 +167,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   }
   for (const std::string& s : options.lampShadows) selection.lampShadows.push_back(s == "map" ? LampShadow::Map : LampShadow::Cone);
   selection.shadowDensities = options.shadowDensities;
+  selection.budgets = options.budgets;
   const std::vector<Config> whole = plan(selection);
   std::vector<Config> configs;
   std::vector<size_t> indices;
@@ -187,6 +195,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
   if (shard.index == 1 && !options.noEngineCosts) costs = measureEngineCosts(ctx, dir, options.quick, rows);
   else costs.measured = false;
   endProgressLine();
+  for (const std::string& line : budgetAgainstUniform(rows)) std::printf("%s\n", line.c_str());
   const auto reportStart = std::chrono::steady_clock::now();
   writeReports(dir, rows, {ctx.deviceName(), ctx.driverDescription(), threads, global.commandLine}, costs);
   if (global.verbose) {

@@ -25,6 +25,7 @@ struct BenchOptions {
   bool noAdaptive = false;     // leave the adaptive rows out
   std::vector<std::string> shadows, lampShadows;  // LuxoGrandpa's shadow rows (empty: all)
   std::vector<double> shadowDensities;            // more map rows at these densities
+  std::vector<double> budgets;                    // budget rows at these mean FLIPs (--budgets)
   bool noEngineCosts = false;  // skip engine_costs.json's measurements (about 20 s)
   // Peer workload.
   bool scaling = false;  // the scaling sweeps (bench_scaling.hpp)

@@ -31,6 +31,7 @@ std::string number(double v, const char* format) {
 }
 
 std::string nName(const Config& c) {
+  if (c.maxFlip > 0) return "FLIP<=" + number(c.maxFlip, "%g");
   return c.targetError > 0 ? "E=" + number(c.targetError, "%g") : c.n > 0 ? std::to_string(c.n) : "file's";
 }
 
@@ -50,6 +51,14 @@ nlohmann::json rowsJson(const std::filesystem::path& dir, const std::vector<Row>
                     {"shadows", shadowsName(c)}, {"triangles", r.triangles}, {"gpu", r.gpu.median}, {"gpu95", r.gpu.p95},
                     {"wall", r.wall.median}, {"flip", r.error.flip}, {"frame", image(frameName(c))},
                     {"reference", image(referenceName(c))}, {"errorMap", image(errorMapName(c))}});
+    if (c.maxFlip > 0) {  // what the plan chose, per object, and how it compares
+      nlohmann::json& b = list.back();
+      b["shading"] = "budget";
+      b["budget"] = {{"maxFlip", c.maxFlip}, {"predicted", r.predictedFlip}, {"choices", r.choice},
+                     {"uniform", r.uniformMs > 0 ? r.uniformRow + ", " + number(r.uniformMs, "%.3f") + " ms: " +
+                                                       number(r.gpu.median / r.uniformMs, "%.2f") + "x"
+                                                 : "no uniform row within the budget"}};
+    }
   }
   return list;
 }
@@ -79,7 +88,7 @@ void writeTable(std::ostringstream& html, const std::vector<Row>& rows) {
   }
   for (const std::string& s : scenes) html << "<option>" << escape(s) << "</option>";
   html << "</select> shading <select id=\"filter-mode\"><option value=\"\">all</option><option>gouraud</option><option>phong</option>"
-          "<option>npr</option></select> (click a column's name to sort by it)</p>\n<table id=\"results\"><thead><tr>";
+          "<option>npr</option><option>budget</option></select> (click a column's name to sort by it)</p>\n<table id=\"results\"><thead><tr>";
   const char* columns[] = {"scene", "shading", "N", "size", "shadows", "triangles", "GPU ms median", "GPU ms p95", "CPU ms", "wall ms",
                            "FLIP", "PSNR dB", "off > 5/255"};
   for (const char* c : columns) html << "<th>" << c << "</th>";
@@ -90,9 +99,9 @@ void writeTable(std::ostringstream& html, const std::vector<Row>& rows) {
     auto cell = [&](const std::string& text, double value) {
       html << "<td data-value=\"" << (std::isfinite(value) ? number(value, "%.9g") : "1e300") << "\">" << escape(text) << "</td>";
     };
-    html << "<tr data-row=\"" << i << "\" data-scene=\"" << escape(sceneLabel(c.scene)) << "\" data-mode=\"" << modeName(c.mode) << "\">";
-    html << "<td>" << escape(sceneLabel(c.scene)) << "</td><td>" << modeName(c.mode) << "</td>";
-    cell(nName(c), c.targetError > 0 ? -c.targetError : double(c.n));
+    html << "<tr data-row=\"" << i << "\" data-scene=\"" << escape(sceneLabel(c.scene)) << "\" data-mode=\"" << rowShading(c) << "\">";
+    html << "<td>" << escape(sceneLabel(c.scene)) << "</td><td>" << rowShading(c) << "</td>";
+    cell(nName(c), c.maxFlip > 0 ? -1 - c.maxFlip : c.targetError > 0 ? -c.targetError : double(c.n));
     cell(sizeName(c.size), double(c.size.width) * double(c.size.height));
     html << "<td>" << escape(shadowsName(c)) << "</td>";
     cell(std::to_string(r.triangles), double(r.triangles));
@@ -137,13 +146,19 @@ code{background:#f4f4f4;padding:1px 4px})";
 
 const char* const kScript = R"(const tip = document.getElementById('tooltip');
 function describe(r) {
-  return r.scene + ', ' + r.shading + ', N = ' + r.n + ', ' + r.size + '\nshadows ' + r.shadows + '\n' + r.triangles +
+  let text = r.scene + ', ' + r.shading + ', N = ' + r.n + ', ' + r.size + '\nshadows ' + r.shadows + '\n' + r.triangles +
     ' triangles\nGPU ' + r.gpu.toFixed(3) + ' ms median, ' + r.gpu95.toFixed(3) + ' ms p95\nmean FLIP ' + r.flip.toFixed(5);
+  if (r.budget) text += ' (predicted ' + r.budget.predicted.toFixed(5) + ', budget ' + r.budget.maxFlip + ')\nagainst uniform: ' +
+    r.budget.uniform;
+  return text;
+}
+function choices(r) {  // a budget row's objects: mode/N:measured share
+  return r.budget ? '\n' + r.budget.choices.split('; ').join('\n') : '';
 }
 function show(i) {
   const r = rows[i], box = document.getElementById('images');
   document.querySelectorAll('circle.point').forEach(c => c.classList.toggle('chosen', +c.dataset.row === i));
-  document.getElementById('images-title').textContent = describe(r);
+  document.getElementById('images-title').textContent = describe(r) + choices(r);
   const missing = document.getElementById('images-missing');
   missing.hidden = !!r.frame;
   for (const [id, name] of [['img-frame', r.frame], ['img-reference', r.reference], ['img-error', r.errorMap]]) {

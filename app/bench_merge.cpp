@@ -1,5 +1,6 @@
 #include "bench_merge.hpp"
 
+#include "bench_budget.hpp"
 #include "bench_reports.hpp"
 #include "image/input_file.hpp"
 #include "image/output_file.hpp"
@@ -141,6 +142,7 @@ size_t mergeShards(const std::vector<std::string>& dirs, const std::filesystem::
       }
     }
   }
+  budgetAgainstUniform(rows);  // across the shards: the cheapest uniform row may lie in another
   writeReports(out, rows, device, costs);
   std::vector<size_t> all(rows.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = i;

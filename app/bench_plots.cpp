@@ -9,7 +9,7 @@ namespace {
 
 // The tessellation sweep: no shadows but the lamp's cone, N fixed, the rule's density.
 bool sweepRow(const Config& c) {
-  return c.shadows == ShadowTechnique::None && c.lamp == LampShadow::Cone && c.targetError == 0 && c.shadowDensity == 0;
+  return c.shadows == ShadowTechnique::None && c.lamp == LampShadow::Cone && c.targetError == 0 && c.shadowDensity == 0 && c.maxFlip == 0;
 }
 
 }  // namespace
@@ -35,6 +35,8 @@ std::vector<ScenePlot> scenePlots(const std::vector<Row>& rows, const std::strin
       }
       p.series.push_back({"adaptive (target error)", {150, 60, 190}, {}, false});
       p.series.push_back({"shadow rows", {235, 150, 30}, {}, false});
+      p.series.push_back({"error budget (--max-flip), measured", {20, 20, 20}, {}, true});
+      p.series.push_back({"error budget, predicted", {150, 150, 150}, {}, false});
       p.rowOf.assign(p.series.size(), {});
       const std::string title = p.scene == "luxo" ? "LuxoGrandpa" : p.scene == "sphere" ? "Highlight sphere" : p.scene;
       p.spec.title = title + ", " + sizeName(c.size) + ": error against GPU time per frame, coarsest N left";
@@ -43,10 +45,20 @@ std::vector<ScenePlot> scenePlots(const std::vector<Row>& rows, const std::strin
       plots.push_back(p);
       plot = plots.end() - 1;
     }
-    const size_t s = c.targetError > 0 ? 3 : !sweepRow(c) ? 4 : c.mode == ShadingMode::Gouraud ? 0 : c.mode == ShadingMode::Phong ? 1 : 2;
+    const size_t s = c.maxFlip > 0       ? 5
+                     : c.targetError > 0 ? 3
+                     : !sweepRow(c)      ? 4
+                     : c.mode == ShadingMode::Gouraud ? 0
+                     : c.mode == ShadingMode::Phong   ? 1
+                                                      : 2;
     const Row& r = rows[i];
-    plot->series[s].points.push_back({r.gpu.median > 0 ? r.gpu.median : r.wall.median, r.error.flip});
+    const double ms = r.gpu.median > 0 ? r.gpu.median : r.wall.median;
+    plot->series[s].points.push_back({ms, r.error.flip});
     plot->rowOf[s].push_back(i);
+    if (c.maxFlip > 0 && r.predictedFlip > 0) {  // beside it, what the plan predicted
+      plot->series[6].points.push_back({ms, r.predictedFlip});
+      plot->rowOf[6].push_back(i);
+    }
   }
   return plots;
 }

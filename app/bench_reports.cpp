@@ -26,6 +26,7 @@ std::string configKey(const Config& c) {
   key << sceneLabel(c.scene) << ',' << modeName(c.mode) << ',' << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ','
       << lampName(c.lamp) << ',' << c.targetError;
   if (c.shadowDensity > 0) key << ",density " << densityName(c.shadowDensity);
+  if (c.maxFlip > 0) key << ",budget " << c.maxFlip;
   return key.str();
 }
 
@@ -88,7 +89,9 @@ Row rowFromJson(const nlohmann::json& j) {
   Row r;
   Config& c = r.config;
   c.scene = j.at("scene").get<std::string>();
-  c.mode = parseShading(j.at("shading").get<std::string>());
+  const std::string shading = j.at("shading").get<std::string>();
+  c.mode = shading == "budget" ? ShadingMode::Phong : parseShading(shading);
+  if (shading == "budget") c.maxFlip = j.at("max_flip").get<double>();
   c.n = j.at("n").get<int>();
   c.size = parseSize(j.at("size").get<std::string>());
   c.shadows = shadowFromName(j.at("shadows").get<std::string>());
@@ -111,6 +114,11 @@ Row rowFromJson(const nlohmann::json& j) {
   r.error.offFraction = j.at("off_5").get<double>();
   r.peakLoss = numberOr(j, "peak_loss", -1);
   r.predictedLoss = numberOr(j, "predicted_peak_loss", -1);
+  r.predictedFlip = numberOr(j, "predicted_flip", -1);  // budget rows; absent from older reports
+  r.planSeconds = numberOr(j, "plan_s", 0);
+  r.budgetDensity = numberOr(j, "budget_shadow_density", 0);
+  r.uniformMs = numberOr(j, "uniform_gpu_ms", -1);
+  if (j.contains("uniform_row") && j.at("uniform_row").is_string()) r.uniformRow = j.at("uniform_row").get<std::string>();
   return r;
 }
 
@@ -135,6 +143,16 @@ EngineCosts engineCostsFromJson(const nlohmann::json& j) {
 
 namespace {
 
+// A budget row's max_flip, predicted_flip, plan_s, uniform_row, uniform_gpu_ms, vs_uniform; empty for the others.
+std::string budgetColumns(const Row& r) {
+  if (r.config.maxFlip <= 0) return ",,,,,";
+  std::ostringstream s;
+  s << r.config.maxFlip << ',' << r.predictedFlip << ',' << r.planSeconds << ",\"" << r.uniformRow << "\",";
+  if (r.uniformMs > 0) s << r.uniformMs << ',' << r.gpu.median / r.uniformMs;
+  else s << ',';
+  return s.str();
+}
+
 // results.csv and results.json: a row per configuration.
 void writeRowTables(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where) {
   const std::string device = where.name, driver = where.driver, threads = where.threads;
@@ -142,19 +160,20 @@ void writeRowTables(const std::filesystem::path& dir, const std::vector<Row>& ro
   // The device and driver (which hold commas) come last, quoted.
   csv << "scene,shading,n,size,shadows,lamp,triangles,gpu_ms_median,gpu_ms_p95,gpu_ms_p99,"
          "cpu_ms_median,cpu_ms_p95,cpu_ms_p99,wall_ms_median,wall_ms_p95,wall_ms_p99,frames,flip,psnr_db,mae,off_5,"
-         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice,shadow_density\n";
+         "peak_loss,predicted_peak_loss,target_error,lp_num_threads,device,driver,adaptive_choice,shadow_density,"
+         "max_flip,predicted_flip,plan_s,uniform_row,uniform_gpu_ms,vs_uniform\n";
   nlohmann::json json = nlohmann::json::array();
   for (const Row& r : rows) {
     const Config& c = r.config;
-    csv << sceneLabel(c.scene) << ',' << modeName(c.mode) << ','
+    csv << sceneLabel(c.scene) << ',' << rowShading(c) << ','
         << c.n << ',' << sizeName(c.size) << ',' << shadowName(c.shadows) << ',' << lampName(c.lamp) << ',' << r.triangles
         << ',' << r.gpu.median << ',' << r.gpu.p95 << ',' << r.gpu.p99 << ',' << r.cpu.median << ',' << r.cpu.p95 << ','
         << r.cpu.p99 << ',' << r.wall.median << ',' << r.wall.p95 << ',' << r.wall.p99 << ',' << r.wall.count << ','
         << r.error.flip << ',' << r.error.psnr << ',' << r.error.mae << ',' << r.error.offFraction << ',' << r.peakLoss << ','
         << r.predictedLoss << ',' << c.targetError << ',' << threads << ",\"" << device << "\",\"" << driver << "\",\""
-        << r.choice << "\"," << densityColumn(c) << "\n";
+        << r.choice << "\"," << densityColumn(c) << ',' << budgetColumns(r) << "\n";
     json.push_back({{"device", device}, {"driver", driver}, {"lp_num_threads", threads}, {"scene", sceneLabel(c.scene)},
-                    {"shading", modeName(c.mode)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
+                    {"shading", rowShading(c)}, {"n", c.n}, {"size", sizeName(c.size)}, {"shadows", shadowName(c.shadows)},
                     {"lamp", lampName(c.lamp)}, {"triangles", r.triangles}, {"target_error", c.targetError},
                     {"adaptive_choice", r.choice},
                     {"shadow_density", c.shadowDensity > 0 ? nlohmann::json(c.shadowDensity) : nlohmann::json(nullptr)},
@@ -166,6 +185,15 @@ void writeRowTables(const std::filesystem::path& dir, const std::vector<Row>& ro
                     {"mae", r.error.mae}, {"off_5", r.error.offFraction},
                     {"peak_loss", r.peakLoss >= 0 ? nlohmann::json(r.peakLoss) : nlohmann::json(nullptr)},
                     {"predicted_peak_loss", r.predictedLoss >= 0 ? nlohmann::json(r.predictedLoss) : nlohmann::json(nullptr)}});
+    nlohmann::json& row = json.back();
+    const bool budget = c.maxFlip > 0, matched = budget && r.uniformMs > 0;
+    row["max_flip"] = budget ? nlohmann::json(c.maxFlip) : nlohmann::json(nullptr);
+    row["predicted_flip"] = budget ? nlohmann::json(r.predictedFlip) : nlohmann::json(nullptr);
+    row["plan_s"] = budget ? nlohmann::json(r.planSeconds) : nlohmann::json(nullptr);
+    row["budget_shadow_density"] = budget ? nlohmann::json(r.budgetDensity) : nlohmann::json(nullptr);
+    row["uniform_row"] = matched ? nlohmann::json(r.uniformRow) : nlohmann::json(nullptr);
+    row["uniform_gpu_ms"] = matched ? nlohmann::json(r.uniformMs) : nlohmann::json(nullptr);
+    row["vs_uniform"] = matched ? nlohmann::json(r.gpu.median / r.uniformMs) : nlohmann::json(nullptr);
   }
   writeTextOutput((dir / "results.csv").string(), csv.str());
   writeTextOutput((dir / "results.json").string(), json.dump(2) + "\n");
@@ -229,6 +257,29 @@ std::string engineCostsMarkdown(const EngineCosts& costs) {
   return costLine;
 }
 
+// Each budget row against the cheapest uniform row within its budget, and what it chose.
+void writeBudgetMarkdown(std::ostringstream& md, const std::vector<Row>& rows) {
+  bool any = false;
+  for (const Row& r : rows) {
+    if (r.config.maxFlip <= 0) continue;
+    if (!any) md << "\n## Error budget (--max-flip)\n\nEach budget row against the cheapest uniform row of this run (Gouraud "
+                    "or Phong, any N) whose FLIP is within the budget.\n\n";
+    any = true;
+    char line[512];
+    std::snprintf(line, sizeof line, "- %s %s, FLIP <= %g: measured %.5f (predicted %.5f), %.3f ms, planned in %.2f s; ",
+                  sceneLabel(r.config.scene).c_str(), sizeName(r.config.size).c_str(), r.config.maxFlip, r.error.flip, r.predictedFlip,
+                  r.gpu.median, r.planSeconds);
+    md << line;
+    if (r.uniformMs > 0) {
+      std::snprintf(line, sizeof line, "%.2fx of %s (%.3f ms)\n", r.gpu.median / r.uniformMs, r.uniformRow.c_str(), r.uniformMs);
+      md << line;
+    } else {
+      md << "no uniform row within the budget\n";
+    }
+    md << "  - " << r.choice << "\n";
+  }
+}
+
 void writeMarkdown(const std::filesystem::path& dir, const std::vector<Row>& rows, const ReportDevice& where,
                    const EngineCosts& costs) {
   const std::string device = where.name, driver = where.driver, threads = where.threads;
@@ -244,16 +295,20 @@ void writeMarkdown(const std::filesystem::path& dir, const std::vector<Row>& row
   for (const Row& r : rows) {
     const Config& c = r.config;
     std::string loss = r.peakLoss >= 0 ? (std::to_string(r.peakLoss).substr(0, 5) + " (" + std::to_string(r.predictedLoss).substr(0, 5) + ")") : "";
-    std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : c.n > 0 ? std::to_string(c.n) : "file's";
+    std::string n = c.maxFlip > 0       ? "FLIP<=" + densityName(c.maxFlip)
+                    : c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4)
+                    : c.n > 0           ? std::to_string(c.n)
+                                        : "file's";
     // A scene other than LuxoGrandpa draws its lights' own shadows.
     std::string shadows = c.scene == "luxo" || c.scene == "sphere" ? shadowName(c.shadows) : "its own";
     if (c.shadowDensity > 0) shadows += " (density " + densityName(c.shadowDensity) + ")";
     std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %zu | %.2f / %.2f / %.2f | %.3f | %.2f | %.4f | %.1f | %.2f%% | %s |\n",
-                  sceneLabel(c.scene).c_str(), modeName(c.mode), n.c_str(), sizeName(c.size).c_str(), shadows.c_str(), lampName(c.lamp),
+                  sceneLabel(c.scene).c_str(), rowShading(c), n.c_str(), sizeName(c.size).c_str(), shadows.c_str(), lampName(c.lamp),
                   r.triangles, r.gpu.median, r.gpu.p95, r.gpu.p99, r.cpu.median, r.wall.median, r.error.flip,
                   std::isfinite(r.error.psnr) ? r.error.psnr : 99.0, 100 * r.error.offFraction, loss.c_str());
     md << line;
   }
+  writeBudgetMarkdown(md, rows);
   writeTextOutput((dir / "results.md").string(), md.str());
 
 }

@@ -1,6 +1,8 @@
 #include "bench_sweep.hpp"
 
 #include "image/png_queue.hpp"
+#include "bench_budget.hpp"
+#include "budget/budget_renderer.hpp"
 #include "progress_line.hpp"
 
 #include "image/error_map.hpp"
@@ -54,13 +56,16 @@ const char* shadowName(ShadowTechnique t) {
   return t == ShadowTechnique::None ? "none" : t == ShadowTechnique::Planar ? "planar" : "map";
 }
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
+const char* rowShading(const Config& c) { return c.maxFlip > 0 ? "budget" : modeName(c.mode); }
 namespace {
 
 // <scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>[_density<D>]
 std::string configName(const Config& c) {
-  const std::string n = c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4) : std::to_string(c.n);
+  const std::string n = c.maxFlip > 0         ? "F=" + densityName(c.maxFlip)
+                        : c.targetError > 0 ? "E=" + std::to_string(c.targetError).substr(0, 4)
+                                            : std::to_string(c.n);
   const std::string density = c.shadowDensity > 0 ? "_density" + densityName(c.shadowDensity) : "";
-  return sceneLabel(c.scene) + "_" + modeName(c.mode) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
+  return sceneLabel(c.scene) + "_" + rowShading(c) + "_" + n + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" +
          lampName(c.lamp) + density;
 }
 
@@ -71,8 +76,9 @@ std::string frameName(const Config& c) { return "frame_" + configName(c) + ".png
 
 std::string referenceName(const Config& c) {
   // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
+  // A budget row keeps the scene's own modes (an NPR object stays NPR): its reference is the scene's own.
   return "reference_" + sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
-         (c.mode == ShadingMode::Npr ? "_toon" : "") + ".png";
+         (c.maxFlip > 0 ? "_budget" : c.mode == ShadingMode::Npr ? "_toon" : "") + ".png";
 }
 
 std::string sceneLabel(const std::string& scene) { return scene == "sphere" ? scene : sceneStem(scene); }
@@ -114,7 +120,8 @@ std::string duration(double seconds) {
 
 Scene buildScene(const Config& c, std::string* choice) {
   Scene scene;
-  const int n = c.targetError > 0 ? 16 : c.n;
+  // A budget row's N is its plan's; 32 is what the plan retessellates from (composites keep their proportions).
+  const int n = c.targetError > 0 ? 16 : c.maxFlip > 0 ? 32 : c.n;
   if (c.scene == "sphere") {
     scene = makeHighlightSphereScene(n);
   } else if (c.scene == "luxo") {
@@ -129,7 +136,7 @@ Scene buildScene(const Config& c, std::string* choice) {
     if (n > 0) request.tessellation = n;
     scene = makeScene(request);
   }
-  scene.setShading(c.mode);
+  if (c.maxFlip == 0) scene.setShading(c.mode);
   scene.camera.aspect = float(c.size.width) / float(c.size.height);
   if (c.targetError > 0) {
     // Chosen for the frame whose error is measured; the choice is kept for the timed frames.
@@ -148,7 +155,7 @@ std::vector<Config> plan(const SweepSelection& s) {
       s.modes.empty() ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr} : s.modes;
   const std::vector<int> tessellations = !s.tessellations.empty() ? s.tessellations
                                          : q ? std::vector<int>{4, 16, 64}
-                                             : std::vector<int>{4, 8, 16, 32, 64, 128, 256, 512};
+                                             : std::vector<int>(budget::kTessellationLadder.begin(), budget::kTessellationLadder.end());
   const std::vector<Size> sizes = !s.sizes.empty() ? s.sizes
                                   : q ? std::vector<Size>{{320, 240}}
                                       : std::vector<Size>{{640, 480}, {1280, 720}};
@@ -194,6 +201,14 @@ std::vector<Config> plan(const SweepSelection& s) {
         configs.push_back(c);
       }
   }
+  // The error budget: per-object mode and N for a mean FLIP, on every scene at the first size, with
+  // the shadows of the scene's tessellation sweep (LuxoGrandpa's: none but the lamp's cone).
+  for (const std::string& scene : order)
+    for (double budget : s.budgets) {
+      Config c{scene, ShadingMode::Phong, 0, sizes.front()};
+      c.maxFlip = budget;
+      configs.push_back(c);
+    }
   // "Model only what a scene requires": per-object tessellation for a target error, beside uniform N.
   for (const std::string& scene : withSurfaces) {
     if (!s.adaptive) continue;
@@ -213,8 +228,9 @@ namespace {
 std::string groupKey(const Config& c) {
   std::ostringstream key;
   key << c.scene << '/' << c.n << '/' << shadowName(c.shadows) << '/' << lampName(c.lamp);
-  // The adaptive choice depends on the size and, for Gouraud, on the shading mode.
+  // The adaptive choice depends on the size and, for Gouraud, on the shading mode; a budget's on both.
   if (c.targetError > 0) key << '/' << c.targetError << '/' << sizeName(c.size) << '/' << modeName(c.mode);
+  if (c.maxFlip > 0) key << "/budget " << c.maxFlip << '/' << sizeName(c.size);
   return key.str();
 }
 
@@ -283,24 +299,31 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
   auto start = Clock::now();
   // Every configuration's frames are spread over the rounds, so that a slow spell of the machine
   // (a shared one has them) touches a part of each configuration's frames instead of all of a few.
+  std::map<size_t, Scene> budgetScenes;  // a budget row's scene is planned once and kept for every round
   for (int round = 0; round < timing.rounds; ++round) {
     const int measured = timing.frames / timing.rounds + (round < timing.frames % timing.rounds ? 1 : 0);
-    for (const std::vector<size_t>& group : groups) {
+    for (size_t g = 0; g < groups.size(); ++g) {
+      const std::vector<size_t>& group = groups[g];
+      const bool budgeted = configs[group.front()].maxFlip > 0;
       std::string choice;
-      Scene scene = buildScene(configs[group.front()], &choice);
+      Scene built;
+      if (!budgeted || round == 0) built = buildScene(configs[group.front()], &choice);
+      Scene& scene = !budgeted ? built : round == 0 ? budgetScenes.emplace(g, std::move(built)).first->second : budgetScenes.at(g);
       for (size_t i : group) {
         const Config& c = configs[i];
-        std::string what = sceneLabel(c.scene) + " " + modeName(c.mode) + " N=" +
-                           (c.targetError > 0 ? "adaptive" : c.n > 0 ? std::to_string(c.n) : "file's") +
+        std::string what = sceneLabel(c.scene) + " " + rowShading(c) + " " +
+                           (c.maxFlip > 0 ? "E=" + densityName(c.maxFlip)
+                                          : "N=" + (c.targetError > 0 ? "adaptive" : c.n > 0 ? std::to_string(c.n) : "file's")) +
                            " " + sizeName(c.size) + (timing.rounds > 1 ? " round " + std::to_string(round + 1) : "");
         progress(done, total, what, std::chrono::duration<double>(Clock::now() - start).count());
-        scene.setShading(c.mode);
+        if (!budgeted) scene.setShading(c.mode);
         scene.camera.aspect = float(c.size.width) / float(c.size.height);
         Row& row = rows[i];
         if (round == 0) {
           row.config = c;
           row.choice = choice;
-          measureError(row, scene, renderer, references, dir, images ? &*images : nullptr);
+          if (budgeted) planBudgetRow(row, scene, kErrorTime, renderer, dir, images ? &*images : nullptr);
+          else measureError(row, scene, renderer, references, dir, images ? &*images : nullptr);
         }
 
         // Timing: warm-up (the full count in the first round; one frame after each switch later),
@@ -309,6 +332,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
         options.measureGpuTime = true;
         options.readBack = false;
         if (c.shadowDensity > 0) options.shadowDensity = c.shadowDensity;
+        if (row.budgetDensity > 0) options.shadowDensity = row.budgetDensity;
         const int warmUp = round == 0 ? timing.warmUp : std::min(timing.warmUp, 1);
         for (int f = -warmUp; f < measured; ++f) {
           // The error frame's images are encoded during the warm-up, never beside a measured frame.

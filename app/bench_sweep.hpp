@@ -28,7 +28,11 @@ struct Config {
   LampShadow lamp = LampShadow::Cone;
   double targetError = 0.0;  // > 0: tessellated per object for this error (n is then 0)
   double shadowDensity = 0.0;  // > 0: the shadow maps' texels per screen pixel for this row; 0: the rule's
+  double maxFlip = 0.0;  // > 0: a budget row (bench --budgets): each object's mode and N planned for this mean FLIP
 };
+
+// A budget row's shading column is "budget" (its objects mix modes); the others' their mode's name.
+const char* rowShading(const Config& c);
 
 struct Row {
   Config config;
@@ -37,7 +41,12 @@ struct Row {
   std::vector<double> gpuSamples, wallSamples;  // every measured frame, ms (bench --compare tests them)
   bench::ImageError error;
   double peakLoss = -1, predictedLoss = -1;  // the sphere scene only
-  std::string choice;                         // the adaptive tessellation's N per object
+  std::string choice;                         // the adaptive tessellation's N per object; a budget's choices
+  // Budget rows: the plan's predicted mean FLIP, how long planning took, the shadow density it chose,
+  // and the cheapest uniform row of the same run within its budget (budgetAgainstUniform).
+  double predictedFlip = -1, planSeconds = 0, budgetDensity = 0;
+  double uniformMs = -1;
+  std::string uniformRow;  // "phong N=32", empty: no uniform row within the budget
 };
 
 // What to sweep; empty lists mean the defaults (or --quick's).
@@ -55,6 +64,7 @@ struct SweepSelection {
   std::vector<double> shadowDensities;
   bool adaptive = true;  // the rows with a per-object tessellation for targetError
   double targetError = 0.5;
+  std::vector<double> budgets;  // a budget row per scene for each of these mean FLIPs (--budgets)
 };
 
 std::vector<Config> plan(const SweepSelection& selection);
