@@ -10,6 +10,7 @@ add_executable(motorka
   demo_scenario.cpp
   demo_hud.cpp
   demo_views.cpp
+  demo_budget.cpp
   context_options.cpp
   bench_command.cpp
   bench_sweep.cpp

@@ -1,5 +1,6 @@
 #include "demo_command.hpp"
 
+#include "demo_input.hpp"
 #include "demo_session.hpp"
 #include "demo_state.hpp"
 #include "scene_file/scene_reader.hpp"
@@ -14,8 +15,8 @@
 namespace motorka::app {
 
 const char* const kDemoControls =
-    "drag: orbit, scroll: zoom, 1/2/3: Gouraud/Phong/NPR, +/-: tessellation, S: shadows, P: pause, "
-    "H: overlay, E: error map, F12: screenshot, Esc: quit";
+    "drag: orbit, scroll: zoom, 1/2/3: Gouraud/Phong/NPR, +/-: tessellation, B: error budget, [/]: halve/double it, "
+    "V: what each object got, S: shadows, P: pause, H: overlay, E: error map, F12: screenshot, Esc: quit";
 
 namespace {
 
@@ -62,8 +63,13 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_option("--scenario", options.scenario,
                    "A test session that measures itself: minimize (2 s iconified), resize-storm (50 resizes in 2 s) or "
                    "soak (10,000 frames, a resize every 500) or error-map (E pressed at the second frame; the screenshot is "
-                   "taken once the map shows)")
-      ->check(CLI::IsMember({"minimize", "resize-storm", "soak", "error-map"}));
+                   "taken once the map shows) or budget (an error budget set, doubled, halved, then its false-colour view)")
+      ->check(CLI::IsMember({"minimize", "resize-storm", "soak", "error-map", "budget"}));
+  demo->add_option("--max-flip", options.maxFlip,
+                   "Start with an error budget: each object's mode and N chosen for this mean FLIP against the reference "
+                   "(render --max-flip; B, [ and ] change it)")
+      ->check(CLI::Range(kLeastBudget, kMostBudget));
+  demo->add_flag("--budget-view", options.budgetView, "With a budget: each object in a colour for the mode and N it got (V)");
   demo->add_flag("--hud", options.hud, "Show the overlay from the start (frame times, statistics, controls; H toggles it)");
   demo->add_option("--split", options.split,
                    "Draw the same frame in two or three shading modes side by side, e.g. gouraud,phong (also from the overlay)");
@@ -82,6 +88,11 @@ int runDemo(const GlobalOptions& global, const DemoOptions& options) {
   state.hud = options.hud;
   state.vsync = options.vsync == "on";
   state.split = parseSplit(options.split);
+  if (options.maxFlip > 0) {
+    if (options.tessellationGiven || options.shadingGiven) throw std::invalid_argument("--max-flip chooses the shading and N: leave out --tess and --shading");
+    setBudget(state, options.maxFlip);
+  }
+  state.budgetView = options.budgetView;
   checkSceneName(options.scene);
   WatchedScene source;
   source.name = options.scene;

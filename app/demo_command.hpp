@@ -21,6 +21,8 @@ struct DemoOptions {
   bool hud = false;        // the overlay from the start
   std::string split;       // "gouraud,phong": the same frame in each mode, side by side
   std::string animation;   // which of a glTF's animations plays (index or name)
+  double maxFlip = 0;      // > 0: start with this error budget
+  bool budgetView = false; // start with the budget's false-colour view
 };
 
 // The controls, for --help and the window's title bar.

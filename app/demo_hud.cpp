@@ -1,5 +1,7 @@
 #include "demo_hud.hpp"
 
+#include "demo_input.hpp"
+
 #include <GLFW/glfw3.h>
 #include <algorithm>
 #include <cstdio>
@@ -65,8 +67,8 @@ void shadingControls(DemoState& s) {
   }
 }
 
-// The tessellation (N or a target error), the shadows and, for LuxoGrandpa, its lamp and glass.
-void sceneControls(DemoState& s, bool luxo) {
+// N, or a target error in pixels.
+void tessellationControls(DemoState& s) {
   bool adaptive = s.targetError.has_value();
   if (ImGui::Checkbox("target error", &adaptive)) {
     s.targetError = adaptive ? std::optional<double>(0.5) : std::nullopt;
@@ -77,6 +79,31 @@ void sceneControls(DemoState& s, bool luxo) {
     if (ImGui::SliderFloat("pixels", &e, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) s.targetError = e, s.rebuild = true;
   } else if (ImGui::SliderInt("N", &s.tessellation, 2, 512, "%d", ImGuiSliderFlags_Logarithmic)) {
     s.tessellationChosen = s.rebuild = true;
+  }
+}
+
+// The error budget: on or off, its mean FLIP (applied when the slider is let go: each new budget
+// is measured against the reference), what it predicts and measured, and the false-colour view.
+void budgetControls(DemoState& s, const std::vector<std::string>& status) {
+  bool on = s.maxFlip.has_value();
+  if (ImGui::Checkbox("error budget", &on)) setBudget(s, on ? std::optional<double>(kDefaultBudget) : std::nullopt);
+  if (!on) return;
+  ImGui::SameLine();
+  ImGui::SliderFloat("mean FLIP", &s.maxFlipSlider, float(kLeastBudget), float(kMostBudget), "%.4f", ImGuiSliderFlags_Logarithmic);
+  if (ImGui::IsItemDeactivatedAfterEdit()) setBudget(s, double(s.maxFlipSlider));
+  ImGui::Checkbox("what each object got (V)", &s.budgetView);
+  for (size_t i = 0; i < status.size(); ++i) {
+    if (i > 0 && !s.budgetView) break;  // the objects' lines with the view
+    ImGui::TextUnformatted(status[i].c_str());
+  }
+}
+
+// The tessellation (N or a target error), the shadows and, for LuxoGrandpa, its lamp and glass.
+void sceneControls(DemoState& s, bool luxo) {
+  if (s.maxFlip) {
+    ImGui::TextDisabled("N: the budget's, per object");
+  } else {
+    tessellationControls(s);
   }
   const char* shadowNames[] = {"the scene's", "none", "planar", "map"};
   const ShadowTechnique techniques[] = {ShadowTechnique::None, ShadowTechnique::None, ShadowTechnique::Planar, ShadowTechnique::Map};
@@ -177,6 +204,7 @@ void DemoHud::drawPanel(DemoState& s, const HudFrame& frame, double& time) {
   }
   ImGui::Separator();
   shadingControls(s);
+  budgetControls(s, frame.budget);
   sceneControls(s, frame.luxo);
   ImGui::Checkbox("reversed-Z depth", &s.reversedDepth);
   ImGui::SameLine();
@@ -189,7 +217,7 @@ void DemoHud::drawPanel(DemoState& s, const HudFrame& frame, double& time) {
     ImGui::SameLine();
     ImGui::TextUnformatted(frame.errorStatus.c_str());
   }
-  ImGui::TextDisabled("H: hide, 1/2/3, +/-, S, P, E, F12, Esc");
+  ImGui::TextDisabled("H: hide, 1/2/3, +/-, B, [/], V, S, P, E, F12, Esc");
   remember();
   ImGui::End();
 }

@@ -34,6 +34,7 @@ struct HudFrame {
   std::string errorStatus;        // the error map: its mean FLIP, or empty
   double errorProgress = -1.0;    // >= 0: the error map is being computed, this far
   double timeSpan = 60.0;         // the time slider's end: the scene's animation span (kDefaultTimeSpan if none)
+  std::vector<std::string> budget;  // the error budget: its predicted and measured FLIP, then each object's choice
 };
 
 // The time slider's end for a scene whose animation never repeats or ends.

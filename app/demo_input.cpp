@@ -5,6 +5,16 @@
 #include <cmath>
 
 namespace motorka::app {
+
+void setBudget(DemoState& s, std::optional<double> maxFlip) {
+  s.maxFlip = maxFlip;
+  if (maxFlip) {
+    s.maxFlipSlider = float(*maxFlip);
+    s.budgetMeasure = true;  // a new budget is proved on the next frame
+    if (s.targetError) s.targetError.reset(), s.rebuild = true;  // the budget chooses N itself
+  }
+}
+
 namespace {
 
 void onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -36,6 +46,10 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
     case GLFW_KEY_P: s.paused = !s.paused; break;
     case GLFW_KEY_H: s.hud = !s.hud; break;
     case GLFW_KEY_E: s.errorMapWanted = true; break;
+    case GLFW_KEY_B: setBudget(s, s.maxFlip ? std::nullopt : std::optional<double>(kDefaultBudget)); break;
+    case GLFW_KEY_LEFT_BRACKET: setBudget(s, std::max(kLeastBudget, s.maxFlip.value_or(2 * kDefaultBudget) / 2)); break;
+    case GLFW_KEY_RIGHT_BRACKET: setBudget(s, std::min(kMostBudget, s.maxFlip.value_or(kDefaultBudget / 2) * 2)); break;
+    case GLFW_KEY_V: s.budgetView = !s.budgetView; break;
     case GLFW_KEY_F12: s.screenshot = true; break;
     default: break;
   }
@@ -71,6 +85,13 @@ void attachInput(GLFWwindow* window, DemoState& state) {
   glfwSetMouseButtonCallback(window, onMouseButton);
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetScrollCallback(window, onScroll);
+}
+
+void budgetScriptStep(DemoState& s, int64_t frame) {
+  if (frame == 2) setBudget(s, 0.01);
+  if (frame == 5) setBudget(s, std::min(kMostBudget, *s.maxFlip * 2));
+  if (frame == 8) setBudget(s, std::max(kLeastBudget, *s.maxFlip / 2));
+  if (frame == 9) s.budgetView = true;
 }
 
 void scriptStep(GLFWwindow* window, DemoState& s, int64_t frame) {

@@ -103,8 +103,9 @@ DemoSession::DemoSession(const GlobalOptions& global, const DemoOptions& options
       state_(state),
       source_(std::move(source)),
       errorMapScenario_(options.scenario == "error-map"),
-      scenario_(errorMapScenario_ ? std::string() : options.scenario),
-      frameLimit_(options.frames > 0 ? options.frames : options.script ? 32 : 0),
+      budgetScenario_(options.scenario == "budget"),
+      scenario_(errorMapScenario_ || budgetScenario_ ? std::string() : options.scenario),
+      frameLimit_(options.frames > 0 ? options.frames : options.script ? 32 : budgetScenario_ ? kBudgetScenarioFrames : 0),
       window_(parseSize(options.size).width, parseSize(options.size).height),
       ctx_(windowedContext(global, window_.handle)),
       renderer_(ctx_, pipelineCachePath(ctx_)),
@@ -118,6 +119,7 @@ DemoSession::DemoSession(const GlobalOptions& global, const DemoOptions& options
 bool DemoSession::step() {
   if (glfwWindowShouldClose(window_.handle)) return false;
   if (options_.script) scriptStep(window_.handle, state_, drawn_);
+  if (budgetScenario_) budgetScriptStep(state_, drawn_);
   if (scenario_.active() && !scenario_.beforeFrame(window_.handle, drawn_, presenter_.recreations())) return false;
   glfwPollEvents();
   glfwGetFramebufferSize(window_.handle, &width_, &height_);
@@ -136,8 +138,11 @@ bool DemoSession::step() {
   renderOptions.measureGpuTime = state_.hud;
   if (split && !shownMap_) renderOptions = splitOptions();
   buildOverlay();
+  const bool painted = state_.budgetView && budget_.active() && !shownMap_;
+  if (painted) budget_.paint(scene_);
   const bool presented = shownMap_ ? presenter_.drawImage(shownMap_->map, capture)
                                    : presenter_.drawFrame(scene_, uint32_t(width_), uint32_t(height_), renderOptions, capture);
+  if (painted) budget_.restore();
   if (!presented) return true;
   if (global_.verbose && presenter_.describe() != swapchain_) {
     swapchain_ = presenter_.describe();
@@ -162,22 +167,39 @@ void DemoSession::updateScene() {
     scene_ = source_.build(choices(state_));
     baseOrbit_ = scene_.orbit;
     renderer_.releaseUnused();
+    budget_.reset();  // its plans were of the objects just replaced
     state_.rebuild = false;
     if (global_.verbose) std::fprintf(stderr, "motorka: scene %s built\n", source_.name.c_str());
   } else if (source_.reloadIfChanged(choices(state_), scene_)) {
     baseOrbit_ = scene_.orbit;
     renderer_.releaseUnused();
+    budget_.reset();
   }
   pose(scene_, baseOrbit_, state_, source_.file, t_);
   scene_.camera.aspect = float(width_) / float(height_);
   if (state_.targetError) applyTargetErrors(scene_, uint32_t(height_));
+  if (state_.maxFlip) {
+    if (!headless_) headless_ = std::make_unique<render::Renderer>(ctx_);
+    budget_.update(*headless_, scene_, uint32_t(width_), uint32_t(height_), *state_.maxFlip, state_.budgetMeasure, t_);
+    state_.budgetMeasure = false;
+  } else if (budget_.active()) {
+    budget_.reset();
+    state_.rebuild = true;  // back to the scene's own modes and tessellation
+  }
 }
 
 void DemoSession::updateErrorMap() {
+  if (budgetMapWanted_ && budget_.measuredMap()) {  // measured by this frame's plan
+    shownMap_ = budget_.measuredMap();
+    errorStatus_ = "mean FLIP " + std::to_string(shownMap_->mean).substr(0, 7) + " against the ray-cast reference (the budget's frame)";
+    budgetMapWanted_ = false;
+  }
   if (state_.errorMapWanted) {
     state_.errorMapWanted = false;
     if (shownMap_) {
       shownMap_.reset();  // E again: back to the frame
+    } else if (state_.maxFlip) {
+      state_.budgetMeasure = budgetMapWanted_ = true;  // the budget's frame is measured by its planner
     } else if (!errorJob_.running()) {
       // The frame as the window shows it, drawn headless, and the same scene posed anew for the
       // reference's thread (the demo goes on animating its own).
@@ -244,6 +266,7 @@ void DemoSession::buildOverlay() {
   frame.errorProgress = errorJob_.running() ? errorJob_.progress() : -1.0;
   const double span = scene_.animationSpan();
   frame.timeSpan = span > 0 ? span : kDefaultTimeSpan;
+  frame.budget = budget_.status();
   hud_->build(state_, frame, t_);
   state_.overlayHasMouse = hud_->wantsMouse();
 }
@@ -295,6 +318,7 @@ int DemoSession::finish() {
                static_cast<long long>(drawn_), lastT_, last.width ? last.width : uint32_t(width_),
                last.height ? last.height : uint32_t(height_), shadingName(state_.shading), presenter_.recreations(),
                screenshot.empty() ? "" : ", screenshot ", screenshot.empty() ? "" : std::filesystem::absolute(screenshot).c_str());
+  if (budget_.active()) std::fprintf(screenshot == "-" ? stderr : stdout, "%s\n", budget_.summary().c_str());
   if (ctx_.validationMessageCount() > 0) {
     std::fprintf(stderr, "motorka: error: %zu validation message(s)\n", ctx_.validationMessageCount());
     return 3;

@@ -3,6 +3,7 @@
 // parts. step() is one pass of the loop (events, the scene's update, the frame presented); finish()
 // writes the screenshot and the summary line.
 #include "demo_command.hpp"
+#include "demo_budget.hpp"
 #include "demo_hud.hpp"
 #include "demo_scenario.hpp"
 #include "demo_state.hpp"
@@ -61,6 +62,7 @@ class DemoSession {
   DemoState state_;
   WatchedScene source_;
   const bool errorMapScenario_;  // the error-map scenario drives the demo's own keys
+  const bool budgetScenario_;    // the budget scenario too (demo_input.hpp, budgetScriptStep)
   DemoScenario scenario_;
   const int64_t frameLimit_;  // 0: none; a limit steps time by fixed 1/30 s
 
@@ -74,6 +76,8 @@ class DemoSession {
   std::unique_ptr<DemoHud> hud_;
   std::unique_ptr<render::Renderer> headless_;  // the error map's frame
   ErrorMapJob errorJob_;
+  DemoBudget budget_;            // the error budget's plans (B), on headless_
+  bool budgetMapWanted_ = false;  // E with a budget: the measured frame's map, once measured
   std::optional<ErrorMapResult> shownMap_;
   std::string errorStatus_;
   std::vector<SplitLabel> labels_;

@@ -15,6 +15,10 @@ struct DemoState {
   int tessellation = 32;
   bool tessellationChosen = false;  // by --tess or +/-; else a file's own N
   std::optional<double> targetError;       // set: every surface tessellated for this error in pixels
+  std::optional<double> maxFlip;           // set: the error budget plans each object's mode and N (B, [ and ])
+  float maxFlipSlider = 0.003f;            // the overlay's slider while it is dragged (applied when let go)
+  bool budgetMeasure = false;              // measure the planned frame against the reference now
+  bool budgetView = false;                 // V: each object in a colour for the mode and N the budget gave it
   std::optional<ShadowTechnique> shadows;  // unset: the scene's own (luxo: maps)
   LampShadow lampShadow = LampShadow::Cone;  // luxo
   bool glass = false;                        // luxo

@@ -36,6 +36,7 @@ struct Tracked {
   int referenceN = 0;                        // its tessellation; 0: a mesh
   ShadingMode ownMode = ShadingMode::Phong;
   bool choosesMode = false, choosesN = false;
+  bool flat = false;  // a plane or disc: per-pixel shading is exact at any N, so only Gouraud may buy N
   double objectRadius = 1;
   ObjectErrorModel model;
   double lastPixels = 0, lastArea = 1;  // as the last measured frame saw it
@@ -49,6 +50,7 @@ struct BudgetRenderer::Impl {
   CostModel cost;
   bool calibrated = false;
   double background = 0;
+  double lastAim = 0;  // the aim of the last measured frame that met E: unmeasured frames plan for it
 
   // The frame being planned.
   struct Frame {
@@ -61,6 +63,23 @@ struct BudgetRenderer::Impl {
     Image8 truthImage;
   };
 
+  // The frame's draws as the scene built them (each object back on its own geometry, so that the
+  // reference and the bounds see the scene's), tracked, with their areas on screen.
+  Frame frameOf(Scene& scene, uint32_t height) {
+    for (const DrawItem& d : scene.collectDraws()) {
+      auto it = tracked.find(d.object);
+      if (it != tracked.end()) const_cast<Object*>(d.object)->geometry = it->second.original;
+    }
+    Frame f;
+    f.draws = scene.collectDraws();
+    for (const DrawItem& d : f.draws) f.objects.push_back(&track(d));
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      const double r = projectedRadiusPixels(scene, f.draws[i], f.objects[i]->objectRadius, height);
+      f.area.push_back(std::max(r * r, 1.0));
+    }
+    return f;
+  }
+
   Tracked& track(const DrawItem& d) {
     auto [it, added] = tracked.try_emplace(d.object);
     Tracked& t = it->second;
@@ -71,10 +90,14 @@ struct BudgetRenderer::Impl {
     t.ownMode = o.shading;
     t.choosesMode = !o.keepsShading && o.shading != ShadingMode::Npr;
     t.choosesN = t.referenceN > 0 && !o.keepsTessellation;
+    t.flat = isFlat(*d.geometry);
     t.objectRadius = boundingRadius(*d.geometry);
     t.model = ObjectErrorModel(hasSpecular(d.material) ? double(d.material.shininess) : 1.0);
     return t;
   }
+
+  // The N its error model sees: none for a flat object shaded per pixel (its error is not its N's).
+  static int modelN(const Tracked& t, const Way& w) { return t.flat && w.mode != ShadingMode::Gouraud ? 0 : w.n; }
 
   std::shared_ptr<const Geometry> geometryAt(const Tracked& t, int n) {
     if (n <= 0 || !t.choosesN) return t.original;
@@ -96,6 +119,7 @@ struct BudgetRenderer::Impl {
         continue;
       }
       for (int n : kTessellationLadder) {
+        if (t.flat && m != ShadingMode::Gouraud && n > kTessellationLadder.front()) break;
         if (most && n > kTessellationLadder.front() &&
             retessellate(*t.original, n, t.referenceN)->size().triangles > most) break;
         ways.push_back({m, n});
@@ -147,7 +171,7 @@ struct BudgetRenderer::Impl {
     ++renders;
     if (f.truth) {
       out.flip = f.truth->compare(out.image);
-      Attribution a = attributeFlip(out.flip->perPixel, f.exact->item, w, h, f.draws.size());
+      Attribution a = attributeFlip(out.flip->perPixel, {f.exact->item, f.exact->shadowedBy, w, h}, f.draws.size());
       out.attribution = std::move(a);
     }
     return out;
@@ -167,7 +191,7 @@ struct BudgetRenderer::Impl {
   void learn(const Frame& f, const std::vector<Way>& ways, const Attribution& a) {
     for (size_t i = 0; i < f.draws.size(); ++i) {
       Tracked& t = *f.objects[i];
-      t.model.add({ways[i].mode, ways[i].n, a.error[i], f.area[i]});
+      t.model.add({ways[i].mode, modelN(t, ways[i]), a.error[i], f.area[i]});
       t.lastPixels = double(a.pixels[i]);
       t.lastArea = f.area[i];
     }
@@ -195,7 +219,7 @@ struct BudgetRenderer::Impl {
       for (const Way& w : waysOf(t, f.draws.size())) {
         if (!t.model.knows(w.mode)) continue;
         Option o;
-        o.error = t.model.predict(w.mode, w.n, f.area[i]);
+        o.error = t.model.predict(w.mode, modelN(t, w), f.area[i]);
         o.cost = cost.cost(w.mode, double(triangles(t, w.n)), pixelsNow(f, i));
         ways[i].push_back(w);
         options[i].push_back(o);
@@ -246,6 +270,113 @@ struct BudgetRenderer::Impl {
     calibrated = true;
   }
 
+  // One frame's planning: what its steps share.
+  struct Job {
+    Scene& scene;
+    uint32_t width, height;
+    const render::RenderOptions& base;
+    const Progress& progress;
+    BudgetFrame& out;
+    Frame& frame;
+    bool measure;
+    Clock::time_point start;
+  };
+  struct Best {
+    Plan plan;
+    Drawn drawn;
+  };
+
+  // Plan -> draw -> measure -> learn, the aim below E at first (the model is not the measurement);
+  // each measured frame moves the aim: up where it came in well under E, down where it went
+  // over, then between the two. The cheapest plan (by the model) that met E; unmeasured, the plan.
+  std::optional<Best> search(Job& j) {
+    const double E = settings.maxFlip;
+    double aim = !j.measure && lastAim > 0 ? lastAim : settings.aim * E, aimMet = 0, aimOver = 0, bestAim = 0;
+    std::optional<Best> best;
+    std::vector<Way> last;
+    for (int k = 0; k < (j.measure ? settings.maxPlans : 1); ++k) {
+      // An aim below what the model's finest frame predicts would buy every object's finest N for
+      // the last of its error; aim just above it instead and let the measurement say how far off it is.
+      const double floor = finest(j.frame).predicted;
+      Plan p = plan(j.frame, std::max(aim, 1.1 * floor) - background);
+      if (!p.ways.empty() && p.ways == last) break;  // the aim moved, the plan did not: nothing left to try
+      last = p.ways;
+      ++j.out.plans;
+      apply(j.frame, p.ways);
+      Drawn d = draw(j.frame, j.scene, j.width, j.height, j.base, j.out.renders, false);
+      if (!j.measure) return Best{std::move(p), std::move(d)};
+      learn(j.frame, p.ways, *d.attribution);
+      const double measured = d.flip->mean;
+      if (j.progress) {
+        char line[128];
+        std::snprintf(line, sizeof line, "plan %d: predicted %.5f, measured %.5f (E = %g)", k + 1, p.predicted, measured, E);
+        j.progress(line);
+      }
+      // The aim is in the model's units: where the model over- or underestimates the whole frame,
+      // the aim that it would take to measure 0.95 E moves by the same factor.
+      const double next = std::clamp(0.95 * E * p.predicted / std::max(measured, 1e-12), 0.25 * aim, 4.0 * aim);
+      if (measured <= E) {
+        aimMet = std::max(aimMet, aim);
+        if (!best || p.predictedMs < best->plan.predictedMs) best = Best{std::move(p), std::move(d)}, bestAim = aim;
+        if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
+        aim = aimOver > 0 && next >= aimOver ? (aimMet + aimOver) / 2 : std::max(next, aim * 1.05);
+      } else {
+        aimOver = aimOver > 0 ? std::min(aimOver, aim) : aim;
+        aim = aimMet > 0 && next <= aimMet ? (aimMet + aimOver) / 2 : std::min(next, aim * 0.95);
+      }
+      if (aimMet > 0 && aimOver > 0 && aimOver - aimMet < 0.03 * aimOver) break;
+      if (best && seconds(j.start) > settings.refineSeconds) break;  // a frame within E, and time is up
+    }
+    if (bestAim > 0) lastAim = bestAim;
+    return best;
+  }
+
+  // No plan met E: the finest frame the model knows, drawn as the best there is, and said so.
+  Best finestFrame(Job& j) {
+    if (j.progress) j.progress("the finest frame");
+    Plan p = finest(j.frame);
+    apply(j.frame, p.ways);
+    Drawn d = draw(j.frame, j.scene, j.width, j.height, j.base, j.out.renders, false);
+    learn(j.frame, p.ways, *d.attribution);
+    if (d.flip->mean > settings.maxFlip) j.out.finestFlip = d.flip->mean;
+    return Best{std::move(p), std::move(d)};
+  }
+
+  // The shadow density, per frame: half the rule's where the frame stays within E (the shadow
+  // pass's texels fall to a quarter), twice where even the finest frame did not meet E.
+  void tryShadowDensity(Job& j, Best& best) {
+    bool maps = false;
+    for (const Light& l : j.scene.lights) maps |= l.shadow == ShadowTechnique::Map;
+    if (!maps || !settings.chooseShadowDensity || j.base.shadowMapSize != 0) return;
+    const double E = settings.maxFlip;
+    const bool within = best.drawn.flip->mean <= E;
+    render::RenderOptions other = j.base;
+    other.shadowDensity = within ? j.base.shadowDensity / 2 : j.base.shadowDensity * 2;
+    if (j.progress) j.progress("shadow density " + std::to_string(other.shadowDensity).substr(0, 5));
+    apply(j.frame, best.plan.ways);
+    Drawn d = draw(j.frame, j.scene, j.width, j.height, other, j.out.renders, false);
+    if (d.flip->mean <= E || (!within && d.flip->mean < best.drawn.flip->mean)) {
+      best.drawn = std::move(d);
+      j.out.shadowDensity = other.shadowDensity;
+      if (best.drawn.flip->mean <= E) j.out.finestFlip = -1;
+    }
+  }
+
+  // The frame's device time as planned: the least of two frames that are not read back.
+  double timeFrame(Job& j) {
+    render::RenderOptions timing = j.base;
+    timing.shadowDensity = j.out.shadowDensity;
+    timing.readBack = false;
+    timing.measureGpuTime = true;
+    double ms = -1;
+    for (int k = 0; k < 2; ++k) {
+      renderer.render(j.scene, j.width, j.height, timing);
+      const double t = renderer.lastFrame().gpuMilliseconds;
+      if (t >= 0) ms = ms < 0 ? t : std::min(ms, t);
+    }
+    return ms;
+  }
+
   void fill(BudgetFrame& out, const Frame& f, const Plan& p, const Drawn& d) {
     out.objects.clear();
     for (size_t i = 0; i < f.draws.size(); ++i) {
@@ -279,7 +410,26 @@ BudgetRenderer::~BudgetRenderer() = default;
 
 void BudgetRenderer::setMaxFlip(double maxFlip) {
   if (!(maxFlip > 0 && maxFlip < 1)) throw std::invalid_argument("the error budget (mean FLIP) must be in (0, 1)");
+  if (maxFlip != impl_->settings.maxFlip) impl_->lastAim = 0;
   impl_->settings.maxFlip = maxFlip;
+}
+
+BudgetFrame BudgetRenderer::plan(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options) {
+  Impl& im = *impl_;
+  const auto start = Clock::now();
+  Impl::Frame f = im.frameOf(scene, height);
+  if (!im.calibrated || !im.allKnown(f)) return render(scene, width, height, options, true);
+  const double E = im.settings.maxFlip;
+  Impl::Plan p = im.plan(f, (im.lastAim > 0 ? im.lastAim : im.settings.aim * E) - im.background);
+  im.apply(f, p.ways);
+  BudgetFrame out;
+  out.maxFlip = E;
+  out.shadowDensity = options.shadowDensity;
+  out.plans = 1;
+  im.fill(out, f, p, Impl::Drawn{});
+  out.met = out.predictedFlip <= E;
+  out.planSeconds = seconds(start);
+  return out;
 }
 double BudgetRenderer::maxFlip() const { return impl_->settings.maxFlip; }
 const CostModel& BudgetRenderer::costModel() const { return impl_->cost; }
@@ -289,24 +439,12 @@ BudgetFrame BudgetRenderer::render(Scene& scene, uint32_t width, uint32_t height
                                    bool measure, const Progress& progress) {
   Impl& im = *impl_;
   const auto start = Clock::now();
-  const double E = im.settings.maxFlip;
-  Impl::Frame f;
-  // Each object back to the geometry it was built with, so that the reference and the bounds see the scene's own.
-  for (const DrawItem& d : scene.collectDraws()) {
-    auto it = im.tracked.find(d.object);
-    if (it != im.tracked.end()) const_cast<Object*>(d.object)->geometry = it->second.original;
-  }
-  f.draws = scene.collectDraws();
-  for (const DrawItem& d : f.draws) f.objects.push_back(&im.track(d));
-  for (size_t i = 0; i < f.draws.size(); ++i) {
-    const double r = projectedRadiusPixels(scene, f.draws[i], f.objects[i]->objectRadius, height);
-    f.area.push_back(std::max(r * r, 1.0));
-  }
+  Impl::Frame f = im.frameOf(scene, height);
   measure = measure || !im.calibrated || !im.allKnown(f);
   BudgetFrame out;
-  out.maxFlip = E;
-  render::RenderOptions base = options;
-  out.shadowDensity = base.shadowDensity;
+  out.maxFlip = im.settings.maxFlip;
+  out.shadowDensity = options.shadowDensity;
+  Impl::Job job{scene, width, height, options, progress, out, f, measure, start};
   if (measure) {
     if (progress) progress("casting the reference");
     const auto cast = Clock::now();
@@ -314,89 +452,20 @@ BudgetFrame BudgetRenderer::render(Scene& scene, uint32_t width, uint32_t height
     f.truthImage = reference::toImage(*f.exact);
     f.truth.emplace(f.truthImage);
     out.referenceSeconds = seconds(cast);
+    if (!im.calibrated || !im.allKnown(f)) im.calibrate(f, scene, width, height, options, out.renders, progress);
   }
-  if (measure && (!im.calibrated || !im.allKnown(f))) im.calibrate(f, scene, width, height, base, out.renders, progress);
-
-  // The plan aims below E (the model is not the measurement); each measured frame moves the aim:
-  // up where it came in well under E, down where it went over, then between the two.
-  double aim = im.settings.aim * E, aimMet = 0, aimOver = 0;
-  std::optional<std::pair<Impl::Plan, Impl::Drawn>> best;
-  std::vector<Way> last;
-  for (int k = 0; k < (measure ? im.settings.maxPlans : 1); ++k) {
-    Impl::Plan p = im.plan(f, aim - im.background);
-    if (!p.ways.empty() && p.ways == last) break;  // the aim moved, the plan did not: nothing left to try
-    last = p.ways;
-    ++out.plans;
-    im.apply(f, p.ways);
-    Impl::Drawn d = im.draw(f, scene, width, height, base, out.renders, !measure);
-    if (!measure) {
-      best.emplace(std::move(p), std::move(d));
-      break;
-    }
-    im.learn(f, p.ways, *d.attribution);
-    const double measured = d.flip->mean;
-    if (progress) {
-      char line[128];
-      std::snprintf(line, sizeof line, "plan %d: predicted %.5f, measured %.5f (E = %g)", k + 1, p.predicted, measured, E);
-      progress(line);
-    }
-    if (measured <= E) {
-      aimMet = aim;
-      if (!best || p.predictedMs < best->first.predictedMs) best.emplace(std::move(p), std::move(d));
-      if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
-      aim = aimOver > 0 ? (aimMet + aimOver) / 2 : std::min(E, aim * 0.95 * E / measured);
-    } else {
-      aimOver = aim;
-      aim = aimMet > 0 ? (aimMet + aimOver) / 2 : aim * std::clamp(E / measured, 0.5, 0.9);
-    }
-    if (aimMet > 0 && aimOver > 0 && aimOver - aimMet < 0.03 * E) break;
+  std::optional<Impl::Best> best = im.search(job);
+  if (!best) best = im.finestFrame(job);
+  if (measure) {
+    im.tryShadowDensity(job, *best);
+    im.apply(f, best->plan.ways);
+    best->drawn.gpuMs = im.timeFrame(job);
   }
-  if (measure && !best) {
-    // The plans did not meet E: the finest frame the model knows.
-    if (progress) progress("the finest frame");
-    Impl::Plan p = im.finest(f);
-    im.apply(f, p.ways);
-    Impl::Drawn d = im.draw(f, scene, width, height, base, out.renders, false);
-    im.learn(f, p.ways, *d.attribution);
-    if (d.flip->mean > E) out.finestFlip = d.flip->mean;  // drawn as the best there is, and said so
-    best.emplace(std::move(p), std::move(d));
-  }
-  // The shadow density, per frame: half the rule's where the frame stays within E (the shadow
-  // pass's texels fall to a quarter), twice where even the finest frame did not meet E.
-  bool maps = false;
-  for (const Light& l : scene.lights) maps |= l.shadow == ShadowTechnique::Map;
-  if (measure && maps && im.settings.chooseShadowDensity && base.shadowMapSize == 0) {
-    const bool within = best->second.flip->mean <= E;
-    render::RenderOptions other = base;
-    other.shadowDensity = within ? base.shadowDensity / 2 : base.shadowDensity * 2;
-    if (progress) progress("shadow density " + std::to_string(other.shadowDensity).substr(0, 5));
-    im.apply(f, best->first.ways);
-    Impl::Drawn d = im.draw(f, scene, width, height, other, out.renders, false);
-    if (d.flip->mean <= E || (!within && d.flip->mean < best->second.flip->mean)) {
-      best->second = std::move(d);
-      out.shadowDensity = other.shadowDensity;
-      if (best->second.flip->mean <= E) out.finestFlip = -1;
-    }
-  }
-  // The frame's device time, as drawn.
-  im.apply(f, best->first.ways);
-  {
-    render::RenderOptions timing = base;
-    timing.shadowDensity = out.shadowDensity;
-    timing.readBack = false;
-    timing.measureGpuTime = true;
-    double ms = -1;
-    for (int k = 0; k < 2; ++k) {
-      im.renderer.render(scene, width, height, timing);
-      const double t = im.renderer.lastFrame().gpuMilliseconds;
-      if (t >= 0) ms = ms < 0 ? t : std::min(ms, t);
-    }
-    best->second.gpuMs = ms;
-  }
-  im.fill(out, f, best->first, best->second);
-  out.met = out.measuredFlip >= 0 ? out.measuredFlip <= E : out.predictedFlip <= E;
-  out.image = std::move(best->second.image);
-  if (best->second.flip) out.flip = std::move(*best->second.flip);
+  im.apply(f, best->plan.ways);
+  im.fill(out, f, best->plan, best->drawn);
+  out.met = out.measuredFlip >= 0 ? out.measuredFlip <= out.maxFlip : out.predictedFlip <= out.maxFlip;
+  out.image = std::move(best->drawn.image);
+  if (best->drawn.flip) out.flip = std::move(*best->drawn.flip);
   if (measure) out.reference = std::move(f.truthImage);
   out.planSeconds = seconds(start);
   return out;

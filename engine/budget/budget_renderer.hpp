@@ -34,6 +34,7 @@ inline constexpr std::array<int, 15> kTessellationLadder{4, 6, 8, 11, 16, 23, 32
 struct BudgetSettings {
   double maxFlip = 0.003;  // E: the frame's mean FLIP against the reference, at most
   int maxPlans = 6;        // plans rendered and measured before the finest frame is tried instead
+  double refineSeconds = 2.0;  // once a plan has met E, no further plan is tried past this much planning
   double aim = 0.85;       // the first plan aims at this share of E: the model is not the measurement
   bool chooseShadowDensity = true;  // with shadow maps sized by the rule: try half and double the density
   // Set: plan with these costs instead of those fitted from the calibration's GPU times (timings
@@ -81,6 +82,10 @@ class BudgetRenderer {
   // measure false: planned from the models alone, unless some object has not been measured yet.
   BudgetFrame render(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options, bool measure = true,
                      const Progress& progress = {});
+
+  // Plans `scene` from the models alone and leaves the plan in it, drawing nothing (for a window
+  // that draws the frame itself); until every object has been measured, render(measure) instead.
+  BudgetFrame plan(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options = {});
 
   void setMaxFlip(double maxFlip);
   double maxFlip() const;

@@ -29,17 +29,21 @@ bool ObjectErrorModel::knows(ShadingMode mode) const {
 }
 
 std::array<double, 2> ObjectErrorModel::fit(ShadingMode mode) const {
-  // Least squares of e/area = floor + k * shape over the mode's points.
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const ErrorPoint& p : points_) {
-    if (p.mode != mode) continue;
-    const double x = errorShape(mode, p.n, shininess_), y = p.error / p.area;
-    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  // Weighted least squares of e/area = floor + k * shape over the mode's points, each point
+  // weighing half as much as the next newer one: an object's share also moves with the others'
+  // choices (a coarse caster's shadow errs on the receiver's pixels), so the latest frames,
+  // planned as the frame will be, say most.
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, w = 1;
+  for (auto p = points_.rbegin(); p != points_.rend(); ++p) {
+    if (p->mode != mode) continue;
+    const double x = errorShape(mode, p->n, shininess_), y = p->error / p->area;
+    n += w, sx += w * x, sy += w * y, sxx += w * x * x, sxy += w * x * y;
+    w *= 0.5;
   }
   if (n == 0) return {0.0, 0.0};
   const double det = n * sxx - sx * sx;
   double floor = sy / n, k = 0;
-  if (det > 1e-12 * std::max(1.0, n * sxx)) {
+  if (det > 1e-12 * std::max(1e-300, n * sxx)) {
     k = (n * sxy - sx * sy) / det;
     floor = (sy - k * sx) / n;
   }

@@ -12,8 +12,8 @@
 // normals that are shaded. NPR thresholds interpolated normals per pixel: Phong's shape.
 // floor is what no tessellation removes (the depth pass's and the rasterizer's sampling, 8-bit
 // rounding, shadow texels); k scales the shape to the object's size, curvature and light.
-// Both are fitted per object and mode by least squares over its measured points, with floor and
-// k kept at or above 0. A mesh (no N) has a floor per mode and no k.
+// Both are fitted per object and mode by least squares over its measured points, the newer ones
+// weighing more, with floor and k kept at or above 0. A mesh (no N) has a floor per mode and no k.
 //
 // Errors move with an object's size on screen, so each point is stored per unit of `area` (the
 // square of its projected radius in pixels, the planner's proxy for coverage) and predicted at

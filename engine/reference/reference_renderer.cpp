@@ -25,8 +25,9 @@ struct Tracer {
   const TracedScene& traced;
   const bool transparency = traced.anyTransparent(), casters = traced.anyCaster();
 
-  // The lights at `hit`, each one that an occlusion ray finds blocked with Le = 0.
-  std::vector<Light> unblocked(const Hit& hit) const {
+  // The lights at `hit`, each one that an occlusion ray finds blocked with Le = 0; `blocker`, when
+  // given, receives the draw that blocks the first one so found (else it is left as it is).
+  std::vector<Light> unblocked(const Hit& hit, int* blocker = nullptr) const {
     std::vector<Light> visible = lights;
     for (Light& light : visible) {
       if (light.shadow == ShadowTechnique::None || !casters) continue;
@@ -34,14 +35,17 @@ struct Tracer {
       if (glm::dot(toLight, toLight) == 0.0) continue;
       // toLight spans the whole way to a point light (t < 1); a directional light is at infinity.
       const double tMax = light.position.w == 0.0f ? std::numeric_limits<double>::infinity() : 1.0;
-      if (traced.nearest({hit.position, toLight}, tMax, TracedScene::Filter::Casters)) light.Le = glm::vec3(0.0f);
+      if (const std::optional<Hit> block = traced.nearest({hit.position, toLight}, tMax, TracedScene::Filter::Casters)) {
+        light.Le = glm::vec3(0.0f);
+        if (blocker && *blocker < 0) *blocker = block->item;
+      }
     }
     return visible;
   }
 
-  glm::dvec3 shade(const Ray& ray, const Hit& hit) const {
+  glm::dvec3 shade(const Ray& ray, const Hit& hit, int* blocker = nullptr) const {
     const DrawItem& item = draws[size_t(hit.item)];
-    return surfaceRadiance(item, scene.coneExemptMask(item.object), unblocked(hit), ray, hit);
+    return surfaceRadiance(item, scene.coneExemptMask(item.object), unblocked(hit, blocker), ray, hit);
   }
 
   void pixel(uint32_t width, uint32_t height, uint32_t x, uint32_t y, ReferenceImage& image) const {
@@ -50,7 +54,7 @@ struct Tracer {
     const std::optional<Hit> opaque = traced.nearest(ray, std::numeric_limits<double>::infinity(), TracedScene::Filter::Opaque);
     if (opaque) {
       image.item[i] = opaque->item;
-      image.radiance[i] = shade(ray, *opaque);
+      image.radiance[i] = shade(ray, *opaque, &image.shadowedBy[i]);
     }
     if (!transparency) return;
     const std::vector<Hit> panes =
@@ -72,7 +76,8 @@ struct Tracer {
 ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::atomic<uint32_t>* rowsDone,
                       ReferenceStats* stats) {
   ReferenceImage image{width, height, std::vector<int>(size_t(width) * height, -1),
-                       std::vector<glm::dvec3>(size_t(width) * height, glm::dvec3(scene.clearColor))};
+                       std::vector<glm::dvec3>(size_t(width) * height, glm::dvec3(scene.clearColor)),
+                       std::vector<int>(size_t(width) * height, -1)};
   const auto start = Clock::now();
   const std::vector<DrawItem> draws = scene.collectDraws();
   const std::vector<Light> lights = scene.resolveLights();

@@ -22,6 +22,8 @@ struct ReferenceImage {
   uint32_t width = 0, height = 0;
   std::vector<int> item;             // per pixel: draw index of the nearest surface, -1 for background
   std::vector<glm::dvec3> radiance;  // per pixel: unclamped where opaque (the clear colour on background)
+  std::vector<int> shadowedBy;       // per pixel: the draw whose shadow falls on that surface there (the
+                                     // first light it blocks), -1 for none; empty: not traced
 };
 
 // What a reference frame cost.

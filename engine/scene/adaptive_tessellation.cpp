@@ -51,6 +51,11 @@ int currentTessellation(const Geometry& g) {
   return 0;
 }
 
+bool isFlat(const Geometry& g) {
+  const auto* surface = dynamic_cast<const SurfaceGeometry*>(&g);
+  return surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
+}
+
 double boundingRadius(const Geometry& g) {
   double r = 0;
   std::shared_ptr<const Geometry> coarse = retessellate(g, 8, std::max(1, currentTessellation(g)));
@@ -73,8 +78,7 @@ double radiusOnScreen(const Scene& scene, const DrawItem& d, double objectRadius
 AdaptiveChoice chooseTessellation(const Scene& scene, const DrawItem& d, double focalPixels, double target) {
   const double radiusPixels = radiusOnScreen(scene, d, boundingRadius(*d.geometry), focalPixels);
   // A flat surface has no chord error; only per-vertex lighting asks it for vertices.
-  const auto* surface = dynamic_cast<const SurfaceGeometry*>(d.geometry.get());
-  const bool flat = surface && (dynamic_cast<const Plane*>(&surface->surface()) || dynamic_cast<const Disc*>(&surface->surface()));
+  const bool flat = isFlat(*d.geometry);
   int n = flat ? kMinAdaptiveN : chordTessellation(radiusPixels, target);
   if (d.shading == ShadingMode::Gouraud) n = std::max(n, highlightTessellation(d.material.shininess, target));
   return {d.name, radiusPixels, n};

@@ -37,6 +37,8 @@ std::vector<AdaptiveChoice> applyTargetErrors(Scene& scene, uint32_t height);
 std::shared_ptr<const Geometry> retessellate(const Geometry& g, int n, int reference);
 // The tessellation a geometry was built with (the larger of its N and M, or of its parts'); 0: a mesh.
 int currentTessellation(const Geometry& g);
+// A plane or a disc: no chord error at any N (per-vertex lighting still asks it for vertices).
+bool isFlat(const Geometry& g);
 // The radius of the geometry's bounding sphere around its own origin (from a coarse mesh).
 double boundingRadius(const Geometry& g);
 // The radius on screen, in pixels, of the draw's bounding sphere (its geometry's boundingRadius,

@@ -109,14 +109,15 @@ TEST(BudgetAttribution, ObjectsSharesAddUpToTheFramesMean) {
       if (x >= 30 && x < 60 && y >= 10 && y < 40) item[y * w + x] = 2;  // draw 1 is out of view
       flip[y * w + x] = std::uniform_real_distribution<float>(0, 1)(rng);
     }
-  Attribution a = attributeFlip(flip, item, w, h, 3);
+  const std::vector<int> none;
+  Attribution a = attributeFlip(flip, {item, none, w, h}, 3);
   const double mean = std::accumulate(flip.begin(), flip.end(), 0.0) / double(flip.size());
   EXPECT_NEAR(a.total(), mean, 1e-12);
   EXPECT_EQ(a.pixels, (std::vector<size_t>{15 * 15, 0, 30 * 30}));
   EXPECT_EQ(a.error[1], 0.0);
   EXPECT_GT(a.background, 0.0);  // the corners lie farther than the reach from both
   // The owners: an object's pixels are its own; a background pixel within reach goes to the nearest.
-  std::vector<int> owner = attributionOwners(item, w, h);
+  std::vector<int> owner = attributionOwners({item, none, w, h});
   EXPECT_EQ(owner[10 * w + 10], 0);
   EXPECT_EQ(owner[10 * w + 24], 0);  // 5 steps from draw 0, 6 from draw 2
   EXPECT_EQ(owner[10 * w + 26], 2);  // 7 from draw 0, 4 from draw 2
@@ -127,9 +128,38 @@ TEST(BudgetAttribution, ObjectsSharesAddUpToTheFramesMean) {
   EXPECT_NEAR(a.error[0], byOwner / double(w * h), 1e-12);
 }
 
+TEST(BudgetAttribution, AShadowsErrorIsItsCastersOnTheReceiverNearIt) {
+  // A ground (draw 0) over the whole frame, a caster (draw 1) at x 2..5, its shadow at x 20..29.
+  const uint32_t w = 40, h = 10;
+  std::vector<int> item(w * h, 0), shadowedBy(w * h, -1);
+  std::vector<float> flip(w * h, 0.0f);
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 2; x < 6; ++x) item[y * w + x] = 1;
+    for (uint32_t x = 20; x < 30; ++x) shadowedBy[y * w + x] = 1;
+    for (uint32_t x = 16; x < 36; ++x) flip[y * w + x] = 0.5f;  // a moved edge errs on both sides
+  }
+  std::vector<int> owner = attributionOwners({item, shadowedBy, w, h});
+  EXPECT_EQ(owner[5 * w + 25], 1);  // in the shadow
+  EXPECT_EQ(owner[5 * w + 17], 1);  // 3 lit pixels from it, on the same receiver
+  EXPECT_EQ(owner[5 * w + 33], 1);  // 4 from it
+  EXPECT_EQ(owner[5 * w + 34], 0);  // 5: the ground's own
+  EXPECT_EQ(owner[5 * w + 10], 0);
+  Attribution a = attributeFlip(flip, {item, shadowedBy, w, h}, 2);
+  EXPECT_NEAR(a.error[1], 0.5 * (18 * h) / double(w * h), 1e-12);  // x 16..33 of the 20 pixels in error
+  EXPECT_NEAR(a.total(), 0.5 * 20 * h / double(w * h), 1e-12);
+  EXPECT_EQ(a.pixels[1], 4u * h);  // what it covers is still what the reference sees
+  // A shadow on the caster itself (self-shadowing) stays its own.
+  std::vector<int> self(w * h, -1);
+  for (uint32_t y = 0; y < h; ++y) self[y * w + 3] = 1;
+  EXPECT_EQ(attributionOwners({item, self, w, h})[5 * w + 3], 1);
+  EXPECT_EQ(attributionOwners({item, self, w, h})[5 * w + 8], 0);
+}
+
 TEST(BudgetAttribution, SizesThatDisagreeAreRefused) {
-  EXPECT_THROW(attributeFlip(std::vector<float>(10), std::vector<int>(12, -1), 4, 3, 1), std::invalid_argument);
-  EXPECT_THROW(attributeFlip(std::vector<float>(12), std::vector<int>(12, 5), 4, 3, 1), std::invalid_argument);
+  const std::vector<int> none, twelve(12, -1), five(12, 5);
+  EXPECT_THROW(attributeFlip(std::vector<float>(10), {twelve, none, 4, 3}, 1), std::invalid_argument);
+  EXPECT_THROW(attributeFlip(std::vector<float>(12), {five, none, 4, 3}, 1), std::invalid_argument);
+  EXPECT_THROW(attributeFlip(std::vector<float>(12), {twelve, five, 4, 3}, 1), std::invalid_argument);
 }
 
 TEST(BudgetErrorModel, FitsFloorAndSlopeAndScalesWithArea) {
@@ -156,7 +186,7 @@ TEST(BudgetErrorModel, ErrorThatRisesWithNIsTakenAsItsMeanAndNeverBelowZero) {
   model.add({ShadingMode::Phong, 64, 3e-4, 1.0});  // noise: more error at the finer N
   auto fit = model.fit(ShadingMode::Phong);
   EXPECT_DOUBLE_EQ(fit[1], 0.0);
-  EXPECT_DOUBLE_EQ(fit[0], 2e-4);
+  EXPECT_DOUBLE_EQ(fit[0], (0.5 * 1e-4 + 3e-4) / 1.5);  // the newer point weighs twice the older
   EXPECT_FALSE(model.knows(ShadingMode::Gouraud));
   ObjectErrorModel steep;
   steep.add({ShadingMode::Phong, 4, 1e-2, 1.0});
