@@ -74,12 +74,17 @@ std::string DemoBudget::summary() const {
 void DemoBudget::paint(Scene& scene) {
   const std::vector<DrawItem> draws = scene.collectDraws();
   if (draws.size() != frame_.objects.size()) return;  // the plan is of another frame's draws
+  // Lit as the scene lights it, the colours would be as dark as its ambient light: the ambient
+  // term alone brings each to 60% of its colour, the lights' diffuse shading adds the shapes.
+  float ambient = 0;
+  for (const Light& l : scene.lights) ambient += (l.La.r + l.La.g + l.La.b) / 3.0f;
+  const float lift = 0.6f / std::max(ambient, 0.05f);
   for (size_t i = 0; i < draws.size(); ++i) {
     auto* object = const_cast<Object*>(draws[i].object);  // the demo's own scene
     saved_.push_back({object, object->material, object->texture});
     const glm::vec3 colour = choiceColour(frame_.objects[i].mode, frame_.objects[i].n);
-    object->material.ka = colour;
-    object->material.kd = colour;
+    object->material.ka = glm::min(colour * lift, glm::vec3(1.0f));
+    object->material.kd = 0.5f * colour;
     object->material.ks = glm::vec3(0.0f);
     object->texture = nullptr;
   }

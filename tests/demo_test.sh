@@ -96,6 +96,21 @@ storm=$(sed -nE 's/^scenario: 50 resizes in ([0-9.]+) s.*/\1/p' "$dir/out")
 [ -n "$storm" ] || fail "the storm did not make 50 resizes"
 awk -v s="$storm" 'BEGIN { exit !(s <= 2.5) }' || fail "50 resizes took $storm s (2 s asked)"
 
+# The error budget as the overlay's slider and the keys set it (--scenario budget: 0.01 as the
+# slider sets it, ']' to 0.02, '[' back to 0.01, then V): each new budget is measured at once and
+# met, and the false-colour view differs from the frame it colours.
+xvfb "$motorka" --validation demo --scenario budget --size 320x240 --screenshot "$dir/budget.png" >"$dir/out" 2>"$dir/err" \
+  || { cat "$dir/out" "$dir/err"; fail "the budget scenario failed"; }
+[ -s "$dir/err" ] && { cat "$dir/err"; fail "the budget scenario printed on stderr (validation messages?)"; }
+budgets=$(sed -nE 's/^error budget: ([0-9.]+), mean FLIP ([0-9.]+) measured.*/\1 \2/p' "$dir/out")
+[ "$(awk '{ print $1 }' <<<"$budgets" | tr '\n' ' ')" = "0.01 0.02 0.01 " ] || { cat "$dir/out"; fail "budgets measured: '$budgets'"; }
+awk '$2 > $1 { bad = 1 } END { exit bad }' <<<"$budgets" || { cat "$dir/out"; fail "a measured frame over its budget: $budgets"; }
+"$motorka" render --scene luxo --time 0.36666666666666664 --size 320x240 --max-flip 0.01 --out "$dir/budget_render.png" >/dev/null \
+  || fail "headless render of the budget"
+"$imgdiff" "$dir/budget.png" "$dir/budget_render.png" --per-channel 2 --max-off 0.2 >/dev/null 2>&1 \
+  && fail "the false-colour view looks like the frame it colours"
+echo "demo budget: $(tr '\n' ';' <<<"$budgets")"
+
 # The demo soak: 10,000 frames of LuxoGrandpa, a resize every 500; after the warm-up (frame 1000)
 # live Vulkan objects stay the same and resident memory's floor grows by at most 1 MiB.
 xvfb "$motorka" demo --scenario soak --size 160x120 --vsync off >"$dir/out" 2>"$dir/err" \
