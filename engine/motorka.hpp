@@ -1,7 +1,8 @@
 #pragma once
 // The engine's public face, for programs of their own (find_package(motorka) or pkg-config motorka):
 // geometry and scenes in plain C++ and GLM, scene files, images, the ray-cast reference and a
-// headless renderer. No Vulkan types appear in any of these headers.
+// headless renderer, the error budget. No Vulkan types appear in any of these headers.
+#include "budget/budget_renderer.hpp"
 #include "geometry/geometry.hpp"
 #include "geometry/polygon_mesh.hpp"
 #include "geometry/surfaces.hpp"

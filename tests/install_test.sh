@@ -59,4 +59,9 @@ for degrees in 30 -55; do
     fail "hello_scene at $degrees degrees differs from motorka render of the same hierarchy"
 done
 ! "$imgdiff" "$dir/cmake_30.png" "$dir/cmake_-55.png" >/dev/null 2>&1 || fail "the arm's angle changed nothing"
+# The error budget through the installed API: the frame meets it, and says what each part got.
+"$dir/hello/hello_scene" "$dir/budget.png" 30 0.004 >"$dir/out" 2>&1 || { cat "$dir/out"; fail "hello_scene with a budget"; }
+measured=$(sed -nE 's/.*mean FLIP ([0-9.]+) measured, at most 0.004 asked/\1/p' "$dir/out")
+[ -n "$measured" ] && awk -v m="$measured" 'BEGIN { exit !(m <= 0.004) }' || { cat "$dir/out"; fail "the budget's frame: '$measured'"; }
+for part in plate rod ball; do grep -q "^$part: \(gouraud\|phong\)" "$dir/out" || { cat "$dir/out"; fail "no choice for $part"; }; done
 echo "install test: passed"

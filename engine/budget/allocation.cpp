@@ -74,6 +74,18 @@ Allocation atPrice(const std::vector<std::vector<Option>>& options, double lambd
   return a;
 }
 
+Allocation cheapen(const std::vector<std::vector<Option>>& options, std::vector<size_t> start, double budget) {
+  if (start.size() != options.size()) throw std::invalid_argument("a start needs one choice per object");
+  Allocation a;
+  a.chosen = std::move(start);
+  for (size_t i = 0; i < options.size(); ++i)
+    if (a.chosen[i] >= options[i].size()) throw std::invalid_argument("a start's choice past its object's options");
+  total(options, a);
+  a.feasible = a.error <= budget;
+  if (a.feasible) spendSlack(options, budget, a);
+  return a;
+}
+
 Allocation allocate(const std::vector<std::vector<Option>>& options, double budget) {
   Allocation floor = leastError(options);
   if (floor.error > budget) return floor;  // not feasible: the least error there is

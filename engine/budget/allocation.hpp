@@ -30,6 +30,11 @@ struct Allocation {
 // `options[i]`: object i's options (at least one each). The result spends at most `budget`.
 Allocation allocate(const std::vector<std::vector<Option>>& options, double budget);
 
+// From `start` (an index per object), only cheaper options, the largest saving per unit of added
+// error first, while the total error stays within `budget`: a plan near one that was measured.
+// A start already over the budget is returned as it is.
+Allocation cheapen(const std::vector<std::vector<Option>>& options, std::vector<size_t> start, double budget);
+
 // The Lagrangian choice alone at price `lambda` (ties to the cheaper option); for tests.
 Allocation atPrice(const std::vector<std::vector<Option>>& options, double lambda);
 

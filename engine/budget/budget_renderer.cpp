@@ -50,7 +50,7 @@ struct BudgetRenderer::Impl {
   CostModel cost;
   bool calibrated = false;
   double background = 0;
-  double lastAim = 0;  // the aim of the last measured frame that met E: unmeasured frames plan for it
+  double lastBias = 1;  // the last measured frame's measured / predicted: unmeasured frames plan with it
 
   // The frame being planned.
   struct Frame {
@@ -211,7 +211,9 @@ struct BudgetRenderer::Impl {
     double predicted = 0, predictedMs = 0;
   };
 
-  Plan plan(Frame& f, double objectBudget) {
+  // The cheapest plan the model predicts within `objectBudget` (the objects' errors, background
+  // aside); with `from`, only that plan made cheaper (budget/allocation.hpp, cheapen).
+  Plan plan(Frame& f, double objectBudget, const std::vector<Way>* from = nullptr) {
     std::vector<std::vector<Way>> ways(f.draws.size());
     std::vector<std::vector<Option>> options(f.draws.size());
     for (size_t i = 0; i < f.draws.size(); ++i) {
@@ -226,7 +228,17 @@ struct BudgetRenderer::Impl {
       }
       if (options[i].empty()) throw std::logic_error("an object with no measured way to draw it");
     }
-    Allocation a = allocate(options, std::max(objectBudget, 0.0));
+    Allocation a;
+    if (from) {
+      std::vector<size_t> start;
+      for (size_t i = 0; i < f.draws.size(); ++i) {
+        auto at = std::find(ways[i].begin(), ways[i].end(), (*from)[i]);
+        start.push_back(at == ways[i].end() ? 0 : size_t(at - ways[i].begin()));
+      }
+      a = cheapen(options, std::move(start), std::max(objectBudget, 0.0));
+    } else {
+      a = allocate(options, std::max(objectBudget, 0.0));
+    }
     Plan p;
     for (size_t i = 0; i < f.draws.size(); ++i) {
       p.ways.push_back(ways[i][a.chosen[i]]);
@@ -286,48 +298,75 @@ struct BudgetRenderer::Impl {
     Drawn drawn;
   };
 
-  // Plan -> draw -> measure -> learn, the aim below E at first (the model is not the measurement);
-  // each measured frame moves the aim: up where it came in well under E, down where it went
-  // over, then between the two. The cheapest plan (by the model) that met E; unmeasured, the plan.
+  // The error the model now predicts for drawing the frame `ways`'s way (background included).
+  double predictWays(const Frame& f, const std::vector<Way>& ways) const {
+    double sum = background;
+    for (size_t i = 0; i < f.draws.size(); ++i) sum += f.objects[i]->model.predict(ways[i].mode, modelN(*f.objects[i], ways[i]), f.area[i]);
+    return sum;
+  }
+
+  // Plan -> draw -> measure -> learn -> plan again, until a measured frame lies within E and close
+  // to it. Each plan aims at E less a margin (aim's at first: the model is not the measurement),
+  // divided by the model's bias: what the frame just measured came to against what the model, as
+  // it learned from that frame, predicts for it (the shares do not add up exactly where objects
+  // act on each other's pixels). A frame over E tightens the margin. The cheapest plan (by the
+  // cost model) that met E stands; unmeasured, the one plan from the last measured frame's bias.
   std::optional<Best> search(Job& j) {
     const double E = settings.maxFlip;
-    double aim = !j.measure && lastAim > 0 ? lastAim : settings.aim * E, aimMet = 0, aimOver = 0, bestAim = 0;
+    double bias = j.measure ? 1.0 : lastBias, margin = settings.aim, step = 0.5;
     std::optional<Best> best;
-    std::vector<Way> last;
-    for (int k = 0; k < (j.measure ? settings.maxPlans : 1); ++k) {
+    std::vector<std::pair<std::vector<Way>, bool>> tried;  // each plan drawn, and whether it met E
+    for (int k = 0, replans = 0; k < (j.measure ? settings.maxPlans : 1) && replans < 40;) {
       // An aim below what the model's finest frame predicts would buy every object's finest N for
       // the last of its error; aim just above it instead and let the measurement say how far off it is.
       const double floor = finest(j.frame).predicted;
-      Plan p = plan(j.frame, std::max(aim, 1.1 * floor) - background);
-      if (!p.ways.empty() && p.ways == last) break;  // the aim moved, the plan did not: nothing left to try
-      last = p.ways;
+      // Once a plan has met E, the next ones are that plan made cheaper (its bias the model's on it)
+      // for `step` of what is left between its measured error and 0.95 E: a line search from the
+      // best frame measured, where the optimum's jumps between plans overshoot by the model's error.
+      double goal = margin * E;
+      if (best) {
+        const double met = best->drawn.flip->mean;
+        bias = std::clamp(met / std::max(predictWays(j.frame, best->plan.ways), 1e-12), 0.25, 4.0);
+        goal = met + step * (0.95 * E - met);
+      }
+      const double target = std::max(goal / bias, 1.1 * floor) - background;
+      Plan p = best ? plan(j.frame, target, &best->plan.ways) : plan(j.frame, target);
+      auto seen = std::find_if(tried.begin(), tried.end(), [&](const auto& t) { return t.first == p.ways; });
+      if (seen != tried.end()) {
+        if (seen->second && (!best || step < 0.1)) break;  // the model settles on a plan that met E: it stands
+        if (seen->second) step *= 1.5;  // no cheaper plan for this step: a longer one
+        else if (best) step *= 0.5;     // one that went over: a shorter step, without drawing
+        else margin *= 0.97;            // before any plan met E: a little below it
+        ++replans;
+        if (step > 1.0) break;
+        continue;
+      }
+      ++k;
       ++j.out.plans;
       apply(j.frame, p.ways);
       Drawn d = draw(j.frame, j.scene, j.width, j.height, j.base, j.out.renders, false);
       if (!j.measure) return Best{std::move(p), std::move(d)};
       learn(j.frame, p.ways, *d.attribution);
       const double measured = d.flip->mean;
+      tried.emplace_back(p.ways, measured <= E);
+      bias = std::clamp(measured / std::max(predictWays(j.frame, p.ways), 1e-12), 0.25, 4.0);
       if (j.progress) {
         char line[128];
-        std::snprintf(line, sizeof line, "plan %d: predicted %.5f, measured %.5f (E = %g)", k + 1, p.predicted, measured, E);
+        std::snprintf(line, sizeof line, "plan %d: predicted %.5f, measured %.5f (E = %g)", k, p.predicted, measured, E);
         j.progress(line);
       }
-      // The aim is in the model's units: where the model over- or underestimates the whole frame,
-      // the aim that it would take to measure 0.95 E moves by the same factor.
-      const double next = std::clamp(0.95 * E * p.predicted / std::max(measured, 1e-12), 0.25 * aim, 4.0 * aim);
       if (measured <= E) {
-        aimMet = std::max(aimMet, aim);
-        if (!best || p.predictedMs < best->plan.predictedMs) best = Best{std::move(p), std::move(d)}, bestAim = aim;
+        if (!best || p.predictedMs < best->plan.predictedMs) best = Best{std::move(p), std::move(d)};
         if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
-        aim = aimOver > 0 && next >= aimOver ? (aimMet + aimOver) / 2 : std::max(next, aim * 1.05);
+      } else if (best) {
+        step *= 0.5;
+        if (step < 0.1) break;
       } else {
-        aimOver = aimOver > 0 ? std::min(aimOver, aim) : aim;
-        aim = aimMet > 0 && next <= aimMet ? (aimMet + aimOver) / 2 : std::min(next, aim * 0.95);
+        margin = std::min(margin, 0.95) * 0.9;
       }
-      if (aimMet > 0 && aimOver > 0 && aimOver - aimMet < 0.03 * aimOver) break;
       if (best && seconds(j.start) > settings.refineSeconds) break;  // a frame within E, and time is up
     }
-    if (bestAim > 0) lastAim = bestAim;
+    lastBias = bias;
     return best;
   }
 
@@ -410,7 +449,6 @@ BudgetRenderer::~BudgetRenderer() = default;
 
 void BudgetRenderer::setMaxFlip(double maxFlip) {
   if (!(maxFlip > 0 && maxFlip < 1)) throw std::invalid_argument("the error budget (mean FLIP) must be in (0, 1)");
-  if (maxFlip != impl_->settings.maxFlip) impl_->lastAim = 0;
   impl_->settings.maxFlip = maxFlip;
 }
 
@@ -420,7 +458,7 @@ BudgetFrame BudgetRenderer::plan(Scene& scene, uint32_t width, uint32_t height, 
   Impl::Frame f = im.frameOf(scene, height);
   if (!im.calibrated || !im.allKnown(f)) return render(scene, width, height, options, true);
   const double E = im.settings.maxFlip;
-  Impl::Plan p = im.plan(f, (im.lastAim > 0 ? im.lastAim : im.settings.aim * E) - im.background);
+  Impl::Plan p = im.plan(f, im.settings.aim * E / im.lastBias - im.background);
   im.apply(f, p.ways);
   BudgetFrame out;
   out.maxFlip = E;

@@ -29,6 +29,7 @@ Image8 OffscreenRenderer::render(Scene& scene, uint32_t width, uint32_t height, 
 }
 
 const FrameStats& OffscreenRenderer::lastFrame() const { return impl_->renderer.lastFrame(); }
+Renderer& OffscreenRenderer::renderer() { return impl_->renderer; }
 std::string OffscreenRenderer::deviceName() const { return impl_->context.deviceName(); }
 size_t OffscreenRenderer::validationMessages() const { return impl_->context.validationMessageCount(); }
 

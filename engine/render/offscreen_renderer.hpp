@@ -30,6 +30,8 @@ class OffscreenRenderer {
   // tessellated for this frame's height.
   Image8 render(Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options = {});
   const FrameStats& lastFrame() const;
+  // The renderer underneath, for what draws frames of its own on it (budget::BudgetRenderer).
+  Renderer& renderer();
   std::string deviceName() const;
   size_t validationMessages() const;  // warnings and errors so far (0 without validation)
 

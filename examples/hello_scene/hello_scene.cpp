@@ -1,7 +1,8 @@
 // The course's object tree, three levels deep: a base, an arm turning on it, a ball at the arm's
 // tip. Each level is a joint (a transform that its children inherit) holding a visible part, whose
 // own scale its children do not inherit. Lit by one point light, rendered headless into a PNG.
-// Usage: hello_scene [OUT.png] [ARM_DEGREES]
+// Usage: hello_scene [OUT.png] [ARM_DEGREES] [MAX_FLIP]: with MAX_FLIP, each part's shading and
+// tessellation are chosen by the error budget for that mean FLIP against the exact frame.
 #include <motorka.hpp>
 
 #include <cstdio>
@@ -46,6 +47,15 @@ int main(int argc, char** argv) try {
   scene.add(std::move(base));
 
   render::OffscreenRenderer renderer;  // MOTORKA_DEVICE and MOTORKA_VALIDATION=1 are honoured
+  if (argc > 3) {
+    scene.camera.aspect = 640.0f / 480.0f;
+    budget::BudgetRenderer planner(renderer.renderer(), budget::BudgetSettings{std::stod(argv[3])});
+    budget::BudgetFrame frame = planner.render(scene, 640, 480);
+    writePng(out, frame.image);
+    std::printf("hello_scene: wrote %s with mean FLIP %.5f measured, at most %g asked\n%s", out.c_str(), frame.measuredFlip,
+                frame.maxFlip, budget::describeChoices(frame).c_str());
+    return frame.met && renderer.validationMessages() == 0 ? 0 : 1;
+  }
   Image8 image = renderer.render(scene, 640, 480);
   writePng(out, image);
   const render::FrameStats& frame = renderer.lastFrame();
