@@ -80,7 +80,7 @@ class BudgetRenderer {
   // Plans and draws `scene` as posed (animate it first), changing its objects' modes and
   // geometries to the plan's (they stay so: later renders of the scene draw the same choice).
   // measure false: planned from the models alone, unless some object has not been measured yet.
-  BudgetFrame render(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options, bool measure = true,
+  BudgetFrame render(Scene& scene, uint32_t width, uint32_t height, const render::RenderOptions& options = {}, bool measure = true,
                      const Progress& progress = {});
 
   // Plans `scene` from the models alone and leaves the plan in it, drawing nothing (for a window
