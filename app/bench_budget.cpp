@@ -63,6 +63,7 @@ std::vector<std::string> budgetAgainstUniform(std::vector<Row>& rows) {
       if (!best || u.gpu.median < best->gpu.median) best = &u;
     }
     char line[512];
+    const std::string over = b.error.flip > b.config.maxFlip ? " NOT MET: no plan came within the budget (the finest frame tried)" : "";
     if (best) {
       b.uniformMs = best->gpu.median;
       b.uniformRow = std::string(modeName(best->config.mode)) + " N=" + (best->config.n > 0 ? std::to_string(best->config.n) : "file's");
@@ -70,12 +71,14 @@ std::vector<std::string> budgetAgainstUniform(std::vector<Row>& rows) {
                     "budget %s %s E=%g: mean FLIP %.5f (%.5f predicted), %.3f ms against %.3f ms of %s (FLIP %.5f): %.2fx; planned in %.2f s",
                     sceneLabel(b.config.scene).c_str(), sizeName(b.config.size).c_str(), b.config.maxFlip, b.error.flip, b.predictedFlip,
                     b.gpu.median, best->gpu.median, b.uniformRow.c_str(), best->error.flip, b.gpu.median / best->gpu.median, b.planSeconds);
+      lines.push_back(line + over);
+      continue;
     } else {
       std::snprintf(line, sizeof line, "budget %s %s E=%g: mean FLIP %.5f (%.5f predicted), %.3f ms; no uniform row of this run is within %g",
                     sceneLabel(b.config.scene).c_str(), sizeName(b.config.size).c_str(), b.config.maxFlip, b.error.flip, b.predictedFlip,
                     b.gpu.median, b.config.maxFlip);
     }
-    lines.push_back(line);
+    lines.push_back(line + over);
   }
   return lines;
 }

@@ -32,6 +32,35 @@ std::string defaultOut() {
   return name;
 }
 
+// What the sweep runs, every option checked.
+SweepSelection sweepSelection(const BenchOptions& options) {
+  if (!(options.targetError > 0 && options.targetError < 100)) throw std::invalid_argument("--target-error must be in (0, 100)");
+  SweepSelection selection;
+  selection.quick = options.quick;
+  selection.targetError = options.targetError;
+  selection.scenes = options.scenes;
+  std::map<std::string, std::string> byLabel;  // the reports name each scene by its label: no two may share one
+  for (const std::string& scene : options.scenes) {
+    checkBenchScene(scene);
+    auto [it, added] = byLabel.emplace(sceneLabel(scene), scene);
+    if (!added && it->second != scene) {
+      throw std::invalid_argument("--scenes: " + it->second + " and " + scene + " would share the name '" + it->first +
+                                  "' in the reports; rename one");
+    }
+  }
+  for (const std::string& m : options.modes) selection.modes.push_back(parseShading(m));
+  selection.tessellations = options.tessellations;
+  for (const std::string& s : options.sizes) selection.sizes.push_back(parseSize(s));
+  selection.adaptive = !options.noAdaptive;
+  for (const std::string& s : options.shadows) {
+    selection.shadows.push_back(s == "none" ? ShadowTechnique::None : s == "planar" ? ShadowTechnique::Planar : ShadowTechnique::Map);
+  }
+  for (const std::string& s : options.lampShadows) selection.lampShadows.push_back(s == "map" ? LampShadow::Map : LampShadow::Cone);
+  selection.shadowDensities = options.shadowDensities;
+  selection.budgets = options.budgets;
+  return selection;
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& options) {
@@ -144,30 +173,7 @@ int runBench(const GlobalOptions& global, const BenchOptions& options) {
     return runScaling(global, options);
   }
   const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
-  if (!(options.targetError > 0 && options.targetError < 100)) throw std::invalid_argument("--target-error must be in (0, 100)");
-  SweepSelection selection;
-  selection.quick = options.quick;
-  selection.targetError = options.targetError;
-  selection.scenes = options.scenes;
-  std::map<std::string, std::string> byLabel;  // the reports name each scene by its label: no two may share one
-  for (const std::string& scene : options.scenes) {
-    checkBenchScene(scene);
-    auto [it, added] = byLabel.emplace(sceneLabel(scene), scene);
-    if (!added && it->second != scene) {
-      throw std::invalid_argument("--scenes: " + it->second + " and " + scene + " would share the name '" + it->first +
-                                  "' in the reports; rename one");
-    }
-  }
-  for (const std::string& m : options.modes) selection.modes.push_back(parseShading(m));
-  selection.tessellations = options.tessellations;
-  for (const std::string& s : options.sizes) selection.sizes.push_back(parseSize(s));
-  selection.adaptive = !options.noAdaptive;
-  for (const std::string& s : options.shadows) {
-    selection.shadows.push_back(s == "none" ? ShadowTechnique::None : s == "planar" ? ShadowTechnique::Planar : ShadowTechnique::Map);
-  }
-  for (const std::string& s : options.lampShadows) selection.lampShadows.push_back(s == "map" ? LampShadow::Map : LampShadow::Cone);
-  selection.shadowDensities = options.shadowDensities;
-  selection.budgets = options.budgets;
+  const SweepSelection selection = sweepSelection(options);
   const std::vector<Config> whole = plan(selection);
   std::vector<Config> configs;
   std::vector<size_t> indices;

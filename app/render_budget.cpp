@@ -53,9 +53,9 @@ std::string budgetSummary(const budget::BudgetFrame& f) {
   for (size_t m = 0; m < 3; ++m)
     if (modes[m]) mix += (mix.empty() ? "" : ", ") + std::to_string(modes[m]) + " " + names[m];
   std::string n = high ? (low == high ? ", N " + std::to_string(low) : ", N " + std::to_string(low) + "-" + std::to_string(high)) : "";
-  std::snprintf(text, sizeof text, "--max-flip %g: %s (%.5f predicted); %s%s, %zu triangles; shadow density %g; planned in %.2f s (%d frames drawn, %d plans)",
+  std::snprintf(text, sizeof text, "--max-flip %g: %s (%.5f predicted); %s%s, %zu triangles; shadow density %g; planned in %.2f s (%d frame%s drawn, %d plan%s)",
                 f.maxFlip, measured, f.predictedFlip, mix.c_str(), n.c_str(), triangles, f.shadowDensity, f.planSeconds,
-                f.renders, f.plans);
+                f.renders, f.renders == 1 ? "" : "s", f.plans, f.plans == 1 ? "" : "s");
   return text;
 }
 
@@ -82,6 +82,16 @@ void checkBudgetMet(const budget::BudgetFrame& f, const std::string& which) {
                 "predicted error, N up to %d): no frame within %g was found, nothing written for it",
                 f.maxFlip, which.empty() ? "" : (which + ": ").c_str(), f.measuredFlip, budget::kTessellationLadder.back(), f.maxFlip);
   throw std::runtime_error(text);
+}
+
+budget::BudgetFrame renderWithinBudget(budget::BudgetRenderer& planner, Scene& scene, Size size, const render::RenderOptions& options,
+                                       bool measure, int64_t frame, bool sequence, bool verbose) {
+  budget::BudgetFrame planned = planner.render(scene, size.width, size.height, options, measure, budgetProgress());
+  endProgressLine();
+  checkBudgetMet(planned, sequence ? "frame " + std::to_string(frame) : "");
+  if (verbose) printBudgetDetails(planned, planner);
+  if (sequence) std::fprintf(stderr, "motorka: frame %lld: %s\n", static_cast<long long>(frame), budgetSummary(planned).c_str());
+  return planned;
 }
 
 }  // namespace motorka::app

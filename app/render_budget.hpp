@@ -32,4 +32,9 @@ void printBudgetDetails(const budget::BudgetFrame& frame, const budget::BudgetRe
 // Throws std::runtime_error, saying how close the finest frame came, when a measured frame is over its budget.
 void checkBudgetMet(const budget::BudgetFrame& frame, const std::string& which);
 
+// One frame of `render --max-flip`: planned with a progress line, drawn, proved where `measure`
+// (checkBudgetMet), -v's details, and in a sequence a line for the frame.
+budget::BudgetFrame renderWithinBudget(budget::BudgetRenderer& planner, Scene& scene, Size size, const render::RenderOptions& options,
+                                       bool measure, int64_t frame, bool sequence, bool verbose);
+
 }  // namespace motorka::app

@@ -92,6 +92,26 @@ void writeErrorMap(const Image8& truth, const Image8& image, const std::string& 
   writeFlipMap(error, image, path, report);
 }
 
+// "phong, N = 32, 17984 triangles": what a frame drawn without a budget was drawn with.
+std::string frameChoices(const RenderCommandOptions& options, const SceneRequest& request, bool file, size_t triangles) {
+  std::string n = request.tessellation                 ? "N = " + std::to_string(*request.tessellation)
+                  : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
+                  : scenefile::isObjPath(options.scene)  ? "the OBJ's mesh"
+                                                         : "the file's N";
+  return std::string(file && !options.shadingGiven ? "the file's shading" : options.shading) + ", " + n + ", " +
+         std::to_string(triangles) + " triangles";
+}
+
+// "wrote 30 frames A .. B (2.10 s, 14.3 frames/s)"; `out` a frame pattern or standard output.
+void printSequence(std::FILE* report, const std::string& out, FrameRange range, double seconds) {
+  endProgressLine();
+  const bool toStdout = isStandardOutput(out);
+  const std::string first = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.first)).string();
+  const std::string last = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.end - 1)).string();
+  std::fprintf(report, "wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),
+               first.c_str(), last.c_str(), seconds, double(range.end - range.first) / seconds);
+}
+
 void printFrameStats(int64_t frame, const render::FrameStats& f) {
   std::fprintf(stderr,
                "motorka: frame %lld: %zu draws (%zu objects drawn as instances, %zu culled), %zu triangles; shadow views %zu drawn (%ux%u texels, %zu casters, %zu triangles), "
@@ -231,12 +251,8 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     try {
       if (planner) {
         const bool measure = (frame - range.first) % options.measureEvery == 0;
-        budget::BudgetFrame planned = planner->render(scene, size.width, size.height, shadowOptions, measure, budgetProgress());
-        endProgressLine();
-        checkBudgetMet(planned, sequence ? "frame " + std::to_string(frame) : "");
-        if (global.verbose) printBudgetDetails(planned, *planner);
+        budget::BudgetFrame planned = renderWithinBudget(*planner, scene, size, shadowOptions, measure, frame, sequence, global.verbose);
         budgetLine = budgetSummary(planned);
-        if (sequence) std::fprintf(stderr, "motorka: frame %lld: %s\n", static_cast<long long>(frame), budgetLine.c_str());
         if (!options.errorMap.empty()) writeFlipMap(planned.flip, planned.image, options.errorMap, report);
         image = std::move(planned.image);
       } else {
@@ -254,16 +270,10 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::string n = request.tessellation         ? "N = " + std::to_string(*request.tessellation)
-                      : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
-                      : scenefile::isObjPath(options.scene)  ? "the OBJ's mesh"
-                                                             : "the file's N";
-      char what[128];
-      std::snprintf(what, sizeof what, "%s, %s, %zu triangles", file && !options.shadingGiven ? "the file's shading" : options.shading.c_str(),
-                    n.c_str(), renderer.lastFrame().triangles);
+      const std::string what = planner ? budgetLine : frameChoices(options, request, file, renderer.lastFrame().triangles);
       std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %.0f ms)\n",
                    toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width,
-                   size.height, planner ? budgetLine.c_str() : what, ctx.deviceName().c_str(), ms);
+                   size.height, what.c_str(), ctx.deviceName().c_str(), ms);
     } else {
       std::fprintf(stderr, "\rmotorka: frame %lld of %lld-%lld", static_cast<long long>(frame),
                    static_cast<long long>(range.first), static_cast<long long>(range.end - 1));
@@ -271,15 +281,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     }
   }
   files.finish();
-  if (sequence) {
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    endProgressLine();
-    const std::string first = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.first)).string();
-    const std::string last = toStdout ? "standard output" : std::filesystem::absolute(formatFrame(out, range.end - 1)).string();
-    std::fprintf(report, "wrote %lld frames %s .. %s (%.2f s, %.1f frames/s)\n", static_cast<long long>(range.end - range.first),
-                first.c_str(), last.c_str(), s,
-                double(range.end - range.first) / s);
-  }
+  if (sequence) printSequence(report, out, range, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (ctx.validationMessageCount() > 0) {
     std::fprintf(stderr, "motorka: error: %zu validation message(s)\n", ctx.validationMessageCount());
     return 3;

@@ -57,9 +57,9 @@ rows=$(tail -n +2 "$dir/only/results.csv" | cut -d, -f1-6 | sort | tr '\n' ' ')
   --shadow-densities 0.25,4 --no-adaptive --no-engine-costs --frames 4 --rounds 1 --error-maps --out "$dir/dens" \
   >"$dir/dens.out" 2>"$dir/dens.err" || { cat "$dir/dens.err"; fail "bench --shadow-densities failed"; }
 dcsv="$dir/dens/results.csv"
-# shadow_density is the last column (the quoted device name before it holds a comma).
-density_flip() { awk -F, -v d="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "flip") f = i; next }
-  $5 == "map" && $NF == d { print $f; exit }' "$dcsv"; }
+# The columns by name; those after the quoted device and driver (which hold a comma) from the end.
+density_flip() { awk -F, -v d="$1" 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "flip") f = i; if ($i == "shadow_density") s = NF - i } next }
+  $5 == "map" && $(NF - s) == d { print $f; exit }' "$dcsv"; }
 coarse=$(density_flip 0.25) rule=$(density_flip 1) fine=$(density_flip 4)
 [ -n "$coarse" ] && [ -n "$rule" ] && [ -n "$fine" ] || fail "no map rows at densities 0.25, 1 and 4: $(cat "$dcsv")"
 less "$fine" "$coarse" || fail "density 4 (FLIP $fine) is not closer to the exact frame than 0.25 ($coarse)"
@@ -69,6 +69,29 @@ grep -q "map (density 4)" "$dir/dens/results.md" || fail "the report does not la
 [ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadow-densities 0: not one line: $(cat "$dir/bad.err")"
 "$motorka" bench --shadows cube --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--shadows cube was accepted"
 [ "$(wc -l <"$dir/bad.err")" -eq 1 ] || fail "--shadows cube: not one line: $(cat "$dir/bad.err")"
+
+# Budget rows (--budgets): planned per scene for each mean FLIP, within it, and compared with the
+# cheapest uniform row of the run within it; the max_flip column is empty for the other rows.
+"$motorka" bench --scenes luxo --modes gouraud,phong --tessellations 8,16,32,64 --sizes 160x120 --budgets 0.02,0.005 \
+  --no-adaptive --no-engine-costs --frames 4 --rounds 1 --out "$dir/budget" >"$dir/budget.out" 2>"$dir/budget.err" \
+  || { cat "$dir/budget.err"; fail "bench --budgets failed"; }
+bcsv="$dir/budget/results.csv"
+python3 - "$bcsv" <<'PY' || fail "budget rows: $(grep budget "$bcsv")"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+budget = [r for r in rows if r["shading"] == "budget"]
+assert len(budget) == 2, f"{len(budget)} budget rows"
+assert all(r["max_flip"] == "" for r in rows if r["shading"] != "budget"), "max_flip set on another row"
+for r in budget:
+    assert float(r["flip"]) <= float(r["max_flip"]), f"FLIP {r['flip']} over {r['max_flip']}"
+    assert float(r["predicted_flip"]) > 0 and float(r["plan_s"]) > 0, r
+    assert r["adaptive_choice"].count("=") >= 8, r["adaptive_choice"]  # every object's choice
+PY
+grep -q '^budget luxo 160x120 E=0.02: mean FLIP [0-9.]* (.* predicted), .* ms against .* ms of \(gouraud\|phong\) N=[0-9]*' "$dir/budget.out" \
+  || fail "no comparison line for E=0.02: $(cat "$dir/budget.out")"
+grep -q "## Error budget" "$dir/budget/results.md" || fail "results.md has no budget section"
+grep -q '"max_flip": 0.005' "$dir/budget/results.json" || fail "results.json lacks the budget"
+[ -s "$dir/budget/frame_luxo_budget_F=0.005_160x120_none_cone.png" ] || fail "no frame of its own for a budget row"
 
 # The user's own scenes: a scene file and a glTF beside a built-in one, each with its rows and its
 # Pareto plot; the glTF (meshes only) at its own geometry; NPR measured against the exact toon

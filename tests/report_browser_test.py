@@ -50,7 +50,7 @@ def main():
     try:
         env = dict(os.environ, XDG_CACHE_HOME=str(work / "cache"))
         out = work / "bench"
-        run = subprocess.run([motorka, "bench", "--quick", "--no-engine-costs", "--out", str(out)], env=env,
+        run = subprocess.run([motorka, "bench", "--quick", "--no-engine-costs", "--budgets", "0.01", "--out", str(out)], env=env,
                              capture_output=True, text=True, timeout=900)
         if run.returncode != 0:
             fail(f"bench --quick: exit {run.returncode}\n{run.stderr[-2000:]}")
@@ -68,7 +68,7 @@ def main():
 def check_page(driver, out, rows, screenshot):
     driver.get((out / "index.html").as_uri())
     points = driver.find_elements(By.CSS_SELECTOR, "circle.point")
-    plotted = sorted(int(p.get_attribute("data-row")) for p in points)
+    plotted = sorted(set(int(p.get_attribute("data-row")) for p in points))  # a budget row: measured and predicted
     if plotted != list(range(len(rows))):
         fail(f"{len(points)} plotted points for {len(rows)} configurations (rows {plotted[:8]}...)")
     for img in driver.find_elements(By.CSS_SELECTOR, "figure.plot img"):
@@ -98,6 +98,18 @@ def check_page(driver, out, rows, screenshot):
         size = tuple(int(v) for v in row["size"].split("x"))
         if width != size[0]:
             fail(f"{image_id} is {width} pixels wide, the configuration's frame {size[0]}")
+    # A budget row's point: its tooltip compares it with uniform rows, a click lists every object's choice.
+    budget = [p for p in points if rows[int(p.get_attribute("data-row"))]["shading"] == "budget"]
+    if not budget:
+        fail("no point of a budget row")
+    ActionChains(driver).move_to_element(budget[0]).click(budget[0]).perform()
+    time.sleep(0.5)
+    title = driver.find_element(By.ID, "images-title").text
+    choice = rows[int(budget[0].get_attribute("data-row"))]["adaptive_choice"].split("; ")[0]
+    if "against uniform" not in title or choice not in title:
+        fail(f"a budget row's click shows {title!r}, not its comparison and choices ({choice})")
+    ActionChains(driver).click(point).perform()
+    time.sleep(0.3)
     if screenshot:
         driver.execute_script("arguments[0].scrollIntoView()", point.find_element(By.XPATH, "ancestor::*[local-name()='figure']"))
         time.sleep(0.2)
