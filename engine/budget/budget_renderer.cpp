@@ -15,7 +15,7 @@ namespace motorka::budget {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::array<int, 2> kCalibrationN{8, 64};
+constexpr std::array<int, 2> kCalibrationN{11, 91};  // where the shapes fit the highlight sphere best (docs/budget.md)
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -152,7 +152,7 @@ struct BudgetRenderer::Impl {
   };
 
   // Renders the frame as applied and, with a reference, measures it; `timed`: and times it, the
-  // least of up to four frames that are not read back (within about 0.1 s), the calibration's times.
+  // least of two or three frames that are not read back (the third within 0.05 s), the calibration's times.
   Drawn draw(Frame& f, Scene& scene, uint32_t w, uint32_t h, const render::RenderOptions& base, int& renders, bool timed) {
     Drawn out;
     render::RenderOptions options = base;
@@ -161,7 +161,7 @@ struct BudgetRenderer::Impl {
     options.readBack = false;
     options.measureGpuTime = true;
     const auto timing = Clock::now();
-    for (int k = 0; k < (timed ? 4 : 0) && (k < 2 || seconds(timing) < 0.1); ++k) {
+    for (int k = 0; k < (timed ? 3 : 0) && (k < 2 || seconds(timing) < 0.05); ++k) {
       auto start = Clock::now();
       renderer.render(scene, w, h, options);
       double ms = renderer.lastFrame().gpuMilliseconds;

@@ -34,7 +34,8 @@ inline constexpr std::array<int, 15> kTessellationLadder{4, 6, 8, 11, 16, 23, 32
 struct BudgetSettings {
   double maxFlip = 0.003;  // E: the frame's mean FLIP against the reference, at most
   int maxPlans = 6;        // plans rendered and measured before the finest frame is tried instead
-  double refineSeconds = 2.0;  // once a plan has met E, no further plan is tried past this much planning
+  double refineSeconds = 2.4;  // once a plan has met E, none is tried past this much planning (the reference and
+                               // the calibration included): a frame within 3 s at 640x480 on 2 cores
   double aim = 0.85;       // the first plan aims at this share of E: the model is not the measurement
   bool chooseShadowDensity = true;  // with shadow maps sized by the rule: try half and double the density
   // Set: plan with these costs instead of those fitted from the calibration's GPU times (timings

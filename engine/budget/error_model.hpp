@@ -1,23 +1,25 @@
 #pragma once
 // What an object's share of the frame's FLIP will be at a shading mode and tessellation N, from
-// the shares measured so far. The model's shape is the geometry's, its two numbers the frame's:
+// the shares measured so far. The model's shapes are the geometry's, its numbers the frame's:
 //
-//   e(mode, N) = floor + k * shape(mode, N)
+//   e(Phong, N)   = area * (floor + k * (1 - cos(pi / N))^0.7)
+//   e(Gouraud, N) = e(Phong, N) + area * (floor' + k' * (1 - cos(pi / N)^s)^0.85)
 //
-// shape(Phong, N) = 1 - cos(pi / N): the chord error of a curve cut into N segments, relative to
-// its radius, which also bounds the angle between an interpolated normal and the true one (the
-// silhouette's and the shading's error, both a fraction of what the object covers);
-// shape(Gouraud, N) = 1 - cos(pi / N)^s for a Blinn exponent s >= 1 (s = 1 without a highlight):
-// the worst loss of a highlight whose peak lies between two vertices, an angle pi/N from the
-// normals that are shaded. NPR thresholds interpolated normals per pixel: Phong's shape.
-// floor is what no tessellation removes (the depth pass's and the rasterizer's sampling, 8-bit
-// rounding, shadow texels); k scales the shape to the object's size, curvature and light.
-// Both are fitted per object and mode by least squares over its measured points, the newer ones
-// weighing more, with floor and k kept at or above 0. A mesh (no N) has a floor per mode and no k.
-//
-// Errors move with an object's size on screen, so each point is stored per unit of `area` (the
-// square of its projected radius in pixels, the planner's proxy for coverage) and predicted at
-// the area it has in the frame being planned.
+// 1 - cos(pi / N) is the chord error of a curve cut into N segments, relative to its radius, and
+// the most an interpolated normal is off from the true one: the silhouette's and the shading's
+// error. FLIP compresses colour differences by a power of 0.7 (its qc), so the mean FLIP of an
+// error that shrinks as x shrinks as x^0.7. Gouraud draws the same geometry and loses, besides,
+// what per-vertex shading loses: at worst a highlight whose peak lies between two vertices, an
+// angle pi/N from the normals that are shaded, 1 - cos^s(pi/N) for a Blinn exponent s (>= 1;
+// 1 without a highlight); its power 0.85 is what the highlight sphere's rows fit best (docs/budget.md).
+// NPR thresholds interpolated normals per pixel: Phong's shape. area is the square of the
+// object's projected radius in pixels (its share follows its size on screen); floor is what no
+// tessellation removes (the depth pass's and the rasterizer's sampling, 8-bit rounding, shadow
+// texels), k scales the shape to the object's curvature, light and coverage. Each pair is fitted
+// per object by least squares over its measured points, newer ones weighing more, held at or
+// above 0 (Gouraud's floor over Phong's may be below); Gouraud's over what Phong's predicts at
+// each point's N where both modes were measured.
+// A mesh (no N) has a floor per mode and no k.
 #include "scene/shading_model.hpp"
 
 #include <array>
@@ -25,6 +27,9 @@
 
 namespace motorka::budget {
 
+constexpr double kFlipExponent = 0.7, kHighlightExponent = 0.85;
+
+// Phong's and NPR's (1 - cos(pi / N))^0.7; Gouraud's (1 - cos(pi / N)^s)^0.85, beyond Phong's; 0 for n <= 0.
 double errorShape(ShadingMode mode, int n, double shininess);
 
 struct ErrorPoint {
@@ -42,10 +47,13 @@ class ObjectErrorModel {
   bool knows(ShadingMode mode) const;
   // The predicted share at `area` (pixels^2). Requires knows(mode).
   double predict(ShadingMode mode, int n, double area) const;
-  // The fitted per-area floor and k of a mode ({0, 0} if unknown).
+  // The fitted per-area floor and k of a mode ({0, 0} if unknown); Gouraud's over Phong's where
+  // both are known.
   std::array<double, 2> fit(ShadingMode mode) const;
 
  private:
+  std::array<double, 2> fitOf(ShadingMode mode, bool overPhong) const;
+  bool gouraudOverPhong() const;
   double shininess_;
   std::vector<ErrorPoint> points_;
 };

@@ -164,20 +164,35 @@ TEST(BudgetAttribution, SizesThatDisagreeAreRefused) {
 
 TEST(BudgetErrorModel, FitsFloorAndSlopeAndScalesWithArea) {
   ObjectErrorModel model(60.0);
-  const double floor = 2e-8, k = 3e-7;  // per pixel^2 of area
+  const double floor = 2e-8, k = 3e-7, extraFloor = 1e-8, extraK = 5e-7;  // per pixel^2 of area
+  auto phong = [&](int n) { return floor + k * errorShape(ShadingMode::Phong, n, 60.0); };
   for (int n : {8, 64}) {
-    model.add({ShadingMode::Gouraud, n, 400.0 * (floor + k * errorShape(ShadingMode::Gouraud, n, 60.0)), 400.0});
-    model.add({ShadingMode::Phong, n, 400.0 * (floor + 0.1 * k * errorShape(ShadingMode::Phong, n, 60.0)), 400.0});
+    model.add({ShadingMode::Phong, n, 400.0 * phong(n), 400.0});
+    // Gouraud: Phong's geometry and what per-vertex shading loses besides.
+    model.add({ShadingMode::Gouraud, n, 400.0 * (phong(n) + extraFloor + extraK * errorShape(ShadingMode::Gouraud, n, 60.0)), 400.0});
   }
-  auto fit = model.fit(ShadingMode::Gouraud);
+  auto fit = model.fit(ShadingMode::Phong);
   EXPECT_NEAR(fit[0], floor, 1e-15);
   EXPECT_NEAR(fit[1], k, 1e-13);
+  fit = model.fit(ShadingMode::Gouraud);
+  EXPECT_NEAR(fit[0], extraFloor, 1e-15);
+  EXPECT_NEAR(fit[1], extraK, 1e-13);
   // At N = 23 and four times the area.
-  EXPECT_NEAR(model.predict(ShadingMode::Phong, 23, 1600.0), 1600.0 * (floor + 0.1 * k * errorShape(ShadingMode::Phong, 23, 60.0)), 1e-12);
-  // Gouraud's shape is its highlight loss 1 - cos^s(pi/N); Phong's the chord's 1 - cos(pi/N).
-  EXPECT_NEAR(errorShape(ShadingMode::Gouraud, 16, 60.0), 1 - std::pow(std::cos(M_PI / 16), 60.0), 1e-15);
-  EXPECT_NEAR(errorShape(ShadingMode::Phong, 16, 60.0), 1 - std::cos(M_PI / 16), 1e-15);
+  EXPECT_NEAR(model.predict(ShadingMode::Phong, 23, 1600.0), 1600.0 * phong(23), 1e-12);
+  EXPECT_NEAR(model.predict(ShadingMode::Gouraud, 23, 1600.0),
+              1600.0 * (phong(23) + extraFloor + extraK * errorShape(ShadingMode::Gouraud, 23, 60.0)), 1e-12);
+  // Gouraud's shape is its highlight loss (1 - cos^s(pi/N))^0.85; Phong's the chord's (1 - cos(pi/N))^0.7.
+  EXPECT_NEAR(errorShape(ShadingMode::Gouraud, 16, 60.0), std::pow(1 - std::pow(std::cos(M_PI / 16), 60.0), 0.85), 1e-15);
+  EXPECT_NEAR(errorShape(ShadingMode::Phong, 16, 60.0), std::pow(1 - std::cos(M_PI / 16), 0.7), 1e-15);
   EXPECT_EQ(errorShape(ShadingMode::Phong, 0, 60.0), 0.0);  // a mesh
+}
+
+TEST(BudgetErrorModel, AMeshDrawnCloserPerVertexIsPredictedSo) {
+  ObjectErrorModel model;
+  model.add({ShadingMode::Phong, 0, 3e-4, 1.0});
+  model.add({ShadingMode::Gouraud, 0, 2e-4, 1.0});
+  EXPECT_NEAR(model.predict(ShadingMode::Gouraud, 0, 1.0), 2e-4, 1e-15);
+  EXPECT_NEAR(model.predict(ShadingMode::Phong, 0, 1.0), 3e-4, 1e-15);
 }
 
 TEST(BudgetErrorModel, ErrorThatRisesWithNIsTakenAsItsMeanAndNeverBelowZero) {
