@@ -51,6 +51,7 @@ struct BudgetRenderer::Impl {
   bool calibrated = false;
   double background = 0;
   double lastBias = 1;  // the last measured frame's measured / predicted: unmeasured frames plan with it
+  std::vector<CostSample> costSamples;  // the calibration's frames and every plan's since: the cost fit's
 
   // The frame being planned.
   struct Frame {
@@ -267,7 +268,7 @@ struct BudgetRenderer::Impl {
     for (const Tracked* t : f.objects) anyMode |= t->choosesMode;
     std::vector<ShadingMode> modes = anyMode ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong}
                                              : std::vector<ShadingMode>{ShadingMode::Phong};
-    std::vector<CostSample> samples;
+    costSamples.clear();
     int k = 0;
     for (ShadingMode m : modes)
       for (int n : kCalibrationN) {
@@ -276,9 +277,9 @@ struct BudgetRenderer::Impl {
         apply(f, ways);
         Drawn d = draw(f, scene, w, h, base, renders, true);
         learn(f, ways, *d.attribution);
-        samples.push_back(sample(f, ways, d.gpuMs));
+        costSamples.push_back(sample(f, ways, d.gpuMs));
       }
-    cost = settings.costs ? *settings.costs : fitCostModel(samples);
+    cost = settings.costs ? *settings.costs : fitCostModel(costSamples);
     calibrated = true;
   }
 
@@ -309,8 +310,8 @@ struct BudgetRenderer::Impl {
   // to it. Each plan aims at E less a margin (aim's at first: the model is not the measurement),
   // divided by the model's bias: what the frame just measured came to against what the model, as
   // it learned from that frame, predicts for it (the shares do not add up exactly where objects
-  // act on each other's pixels). A frame over E tightens the margin. The cheapest plan (by the
-  // cost model) that met E stands; unmeasured, the one plan from the last measured frame's bias.
+  // act on each other's pixels). A frame over E tightens the margin. The fastest plan (as the
+  // device timed it) that met E stands; unmeasured, the one plan from the last measured frame's bias.
   std::optional<Best> search(Job& j) {
     const double E = settings.maxFlip;
     double bias = j.measure ? 1.0 : lastBias, margin = settings.aim, step = 0.5;
@@ -344,9 +345,13 @@ struct BudgetRenderer::Impl {
       ++k;
       ++j.out.plans;
       apply(j.frame, p.ways);
-      Drawn d = draw(j.frame, j.scene, j.width, j.height, j.base, j.out.renders, false);
+      Drawn d = draw(j.frame, j.scene, j.width, j.height, j.base, j.out.renders, j.measure);
       if (!j.measure) return Best{std::move(p), std::move(d)};
       learn(j.frame, p.ways, *d.attribution);
+      // Each plan's time is a sample of a mix the calibration's uniform frames are not: the cost
+      // model is fitted again with it, and plans that met E are told apart by their measured times.
+      costSamples.push_back(sample(j.frame, p.ways, d.gpuMs));
+      if (!settings.costs) cost = fitCostModel(costSamples);
       const double measured = d.flip->mean;
       tried.emplace_back(p.ways, measured <= E);
       bias = std::clamp(measured / std::max(predictWays(j.frame, p.ways), 1e-12), 0.25, 4.0);
@@ -356,7 +361,9 @@ struct BudgetRenderer::Impl {
         j.progress(line);
       }
       if (measured <= E) {
-        if (!best || p.predictedMs < best->plan.predictedMs) best = Best{std::move(p), std::move(d)};
+        // Given costs rank by the model (plans that repeat); else by what the device measured.
+        auto rank = [&](const Plan& q, const Drawn& e) { return settings.costs || e.gpuMs < 0 ? q.predictedMs : e.gpuMs; };
+        if (!best || rank(p, d) < rank(best->plan, best->drawn)) best = Best{std::move(p), std::move(d)};
         if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
       } else if (best) {
         step *= 0.5;
