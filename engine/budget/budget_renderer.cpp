@@ -178,6 +178,9 @@ struct BudgetRenderer::Impl {
     return out;
   }
 
+  // The calibration's uniform frames of the frame being planned, measured and timed: a plan must beat them.
+  std::vector<std::pair<std::vector<Way>, Drawn>> uniformFrames;
+
   CostSample sample(const Frame& f, const std::vector<Way>& ways, double ms) {
     CostSample s;
     s.milliseconds = ms;
@@ -251,6 +254,22 @@ struct BudgetRenderer::Impl {
     return p;
   }
 
+  // The frame drawn `ways`'s way as the models now predict it.
+  Plan planOf(const Frame& f, const std::vector<Way>& ways) {
+    Plan p;
+    p.ways = ways;
+    p.predicted = background;
+    p.predictedMs = cost.fixed;
+    for (size_t i = 0; i < f.draws.size(); ++i) {
+      const Tracked& t = *f.objects[i];
+      p.error.push_back(t.model.predict(ways[i].mode, modelN(t, ways[i]), f.area[i]));
+      p.ms.push_back(cost.cost(ways[i].mode, double(triangles(t, ways[i].n)), pixelsNow(f, i)));
+      p.predicted += p.error.back();
+      p.predictedMs += p.ms.back();
+    }
+    return p;
+  }
+
   // Each object's least predicted error: the finest frame the model knows.
   Plan finest(Frame& f) { return plan(f, -1.0); }
 
@@ -269,6 +288,7 @@ struct BudgetRenderer::Impl {
     std::vector<ShadingMode> modes = anyMode ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong}
                                              : std::vector<ShadingMode>{ShadingMode::Phong};
     costSamples.clear();
+    uniformFrames.clear();
     int k = 0;
     for (ShadingMode m : modes)
       for (int n : kCalibrationN) {
@@ -278,6 +298,7 @@ struct BudgetRenderer::Impl {
         Drawn d = draw(f, scene, w, h, base, renders, true);
         learn(f, ways, *d.attribution);
         costSamples.push_back(sample(f, ways, d.gpuMs));
+        uniformFrames.emplace_back(std::move(ways), std::move(d));
       }
     cost = settings.costs ? *settings.costs : fitCostModel(costSamples);
     calibrated = true;
@@ -361,8 +382,6 @@ struct BudgetRenderer::Impl {
         j.progress(line);
       }
       if (measured <= E) {
-        // Given costs rank by the model (plans that repeat); else by what the device measured.
-        auto rank = [&](const Plan& q, const Drawn& e) { return settings.costs || e.gpuMs < 0 ? q.predictedMs : e.gpuMs; };
         if (!best || rank(p, d) < rank(best->plan, best->drawn)) best = Best{std::move(p), std::move(d)};
         if (measured >= 0.9 * E) break;  // close enough to E: little left to gain
       } else if (best) {
@@ -375,6 +394,20 @@ struct BudgetRenderer::Impl {
     }
     lastBias = bias;
     return best;
+  }
+
+  // Given costs rank plans by the model (plans that repeat); else by what the device measured.
+  double rank(const Plan& p, const Drawn& d) const { return settings.costs || d.gpuMs < 0 ? p.predictedMs : d.gpuMs; }
+
+  // Never worse than the calibration's uniform frames: one that met E and drew faster stands.
+  void preferUniform(Job& j, std::optional<Best>& best) {
+    for (auto& [ways, drawn] : uniformFrames) {
+      if (!(drawn.flip->mean <= settings.maxFlip)) continue;
+      Plan p = planOf(j.frame, ways);
+      if (best && rank(p, drawn) >= rank(best->plan, best->drawn)) continue;
+      best = Best{std::move(p), drawn};
+    }
+    uniformFrames.clear();
   }
 
   // No plan met E: the finest frame the model knows, drawn as the best there is, and said so.
@@ -500,6 +533,7 @@ BudgetFrame BudgetRenderer::render(Scene& scene, uint32_t width, uint32_t height
     if (!im.calibrated || !im.allKnown(f)) im.calibrate(f, scene, width, height, options, out.renders, progress);
   }
   std::optional<Impl::Best> best = im.search(job);
+  if (measure) im.preferUniform(job, best);
   if (!best) best = im.finestFrame(job);
   if (measure) {
     im.tryShadowDensity(job, *best);
