@@ -111,6 +111,13 @@ def cases(root):
         "s.json", ["--max-memory", "1G"], r"objects\[1\]: this object draws 33,554,432 triangles, 67,108,864 with the scene's others: over --max-triangles 64,000,000"
     yield "scene_distinct_spheres_memory", {"s.json": scene([{"geometry": {"surface": "sphere", "n": 2048, "m": 2047 - i}} for i in range(8)])}, \
         "s.json", ["--max-triangles", "0"], r"objects\[[0-9]\]: the mesh of this object \([0-9]+ vertices\) needs [0-9.]+ MiB.*over --max-memory 256\.0 MiB"
+    # The error budget's key: nested deep, a number a megabyte long, and a budget that does not
+    # lift the load-time claims (its ladder stays under --max-triangles too).
+    yield "scene_budget_deep", {"s.json": '{"objects": [], "budget": ' + DEEP_OBJECTS + "}"}, "s.json", [], DEEP_LIMIT
+    yield "scene_budget_long_number", {"s.json": '{"budget": {"maxFlip": ' + "9" * 1_000_000 + '}, "objects": []}'}, "s.json", [], r"budget\.maxFlip"
+    yield "scene_budget_50_spheres_4096", {"s.json": json.dumps({"budget": {"maxFlip": 0.003}, "objects": [
+        {"geometry": {"surface": "sphere", "n": 4096, "m": 4096}, "transform": {"translation": [i, 0, 0]}} for i in range(50)]})}, \
+        "s.json", ["--max-memory", "1G"], r"objects\[1\]: this object draws 33,554,432 triangles, 67,108,864 with the scene's others: over --max-triangles 64,000,000"
     yield "scene_texture_dotdot", {"s.json": scene([sphere(texture={"image": "../outside.png"})])}, "s.json", [], r"texture\.image: '\.\./outside\.png' " + OUTSIDE
     yield "scene_texture_absolute", {"s.json": scene([sphere(texture={"image": os.path.join(root, "outside.png")})])}, "s.json", [], OUTSIDE
     yield "scene_texture_link", {"s.json": scene([sphere(texture={"image": "link.png"})]), "link.png": link("../outside.png")}, \
