@@ -108,7 +108,7 @@ struct BudgetRenderer::Impl {
     return it->second;
   }
 
-  std::vector<Way> waysOf(const Tracked& t, size_t draws) const {
+  std::vector<Way> waysOf(const Tracked& t, size_t draws) {
     std::vector<ShadingMode> modes = t.choosesMode ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong}
                                                    : std::vector<ShadingMode>{t.ownMode};
     std::vector<Way> ways;
@@ -122,7 +122,7 @@ struct BudgetRenderer::Impl {
       for (int n : kTessellationLadder) {
         if (t.flat && m != ShadingMode::Gouraud && n > kTessellationLadder.front()) break;
         if (most && n > kTessellationLadder.front() &&
-            retessellate(*t.original, n, t.referenceN)->size().triangles > most) break;
+            triangles(t, n) > most) break;  // the geometry is kept: the plan asks its size again
         ways.push_back({m, n});
       }
     }
