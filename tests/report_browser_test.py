@@ -9,6 +9,7 @@ filtered by mode, and no console error.
 With SCREENSHOT, the page (a point clicked) is also saved there (the README's picture).
 """
 import json
+import re
 import os
 import shutil
 import subprocess
@@ -84,7 +85,10 @@ def check_page(driver, out, rows, screenshot):
     text = tooltip.text
     if not tooltip.is_displayed() or row["scene"] not in text or row["shading"] not in text:
         fail(f"the tooltip of {row['scene']} {row['shading']} reads {text!r}")
-    if f"{row['flip']:.5f}" not in text or f"{row['triangles']} triangles" not in text:
+    # The tooltip rounds as JavaScript's toFixed(5) does, which may differ from Python's in the
+    # last digit: its number is read back and compared within that digit.
+    shown = re.search(r"mean FLIP ([0-9.]+)", text)
+    if not shown or abs(float(shown.group(1)) - row["flip"]) > 0.6e-5 or f"{row['triangles']} triangles" not in text:
         fail(f"the tooltip does not give the row's FLIP {row['flip']:.5f} and triangles: {text!r}")
 
     # Click it: the frame, the reference and the error map, all loaded.
