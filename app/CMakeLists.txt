@@ -1,6 +1,13 @@
 add_executable(motorka
   main.cpp
   render_command.cpp
+  render_setup.cpp
+  compare_command.cpp
+  check_command.cpp
+  check_suite.cpp
+  check_run.cpp
+  check_report.cpp
+  check_html.cpp
   render_budget.cpp
   input_limits.cpp
   progress_line.cpp

@@ -1,5 +1,7 @@
 // motorka: one executable, one subcommand per job.
 #include "bench_command.hpp"
+#include "check_command.hpp"
+#include "compare_command.hpp"
 #include "demo_command.hpp"
 #include "input_limits.hpp"
 #include "options.hpp"
@@ -67,6 +69,10 @@ int main(int argc, char** argv) {
   addDemoCommand(app, demo);
   BenchOptions bench;
   addBenchCommand(app, bench);
+  CompareOptions compare;
+  addCompareCommand(app, compare);
+  CheckOptions check;
+  addCheckCommand(app, check);
   // Files from strangers: where their named files may lie and what they may make, for every command.
   InputLimitOptions limits;
   for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) addInputLimitOptions(*command, limits);
@@ -89,6 +95,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return runRender(global, render);
     if (app.got_subcommand("demo")) return runDemo(global, demo);
     if (app.got_subcommand("bench")) return runBench(global, bench);
+    if (app.got_subcommand("compare")) return runCompare(compare);
+    if (app.got_subcommand("check")) return runCheck(global, check);
   } catch (const motorka::scenefile::SceneFileError& e) {
     endProgressLine();
     std::fprintf(stderr, "%s\n", e.what());  // FILE:LINE:COLUMN: PATH: what is wrong, as compilers write it

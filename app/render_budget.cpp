@@ -20,6 +20,27 @@ void addBudgetOptions(CLI::App* render, RenderCommandOptions& options, const std
                      "from the model the measured ones calibrate)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  render->add_option("--plan-costs", options.planCosts,
+                     "With --max-flip: plan with the device's costs as its frames measure them (measured), or with fixed "
+                     "typical costs (fixed: the same plan every run, as check's frame tests need)")
+      ->check(CLI::IsMember({"measured", "fixed"}))
+      ->capture_default_str();
+}
+
+budget::BudgetSettings budgetSettings(const RenderCommandOptions& options, double maxFlip) {
+  budget::BudgetSettings settings{maxFlip};
+  if (options.planCosts == "fixed") {
+    // lavapipe's costs at 640x480 on 2 cores, as fitted in docs/budget.md: a Phong pixel costs about
+    // what a tenth of a triangle does. With them every plan depends on the measured errors alone,
+    // which lavapipe gives the same every run, and no plan stops early for the time it took.
+    budget::CostModel costs;
+    costs.fixed = 0.5;
+    costs.perTriangle = {120e-6, 120e-6, 120e-6};
+    costs.perPixel = {0.0, 12e-6, 12e-6};
+    settings.costs = costs;
+    settings.refineSeconds = 1e9;
+  }
+  return settings;
 }
 
 double frameBudget(const RenderCommandOptions& options, const Scene& scene) {

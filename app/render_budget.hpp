@@ -15,6 +15,9 @@ namespace motorka::app {
 // --max-flip and --measure-every; --max-flip excludes the options in `excluded` (--tess, --shading).
 void addBudgetOptions(CLI::App* render, RenderCommandOptions& options, const std::vector<CLI::Option*>& excluded);
 
+// The planner's settings for `maxFlip` (--plan-costs fixed: costs that do not vary from run to run).
+budget::BudgetSettings budgetSettings(const RenderCommandOptions& options, double maxFlip);
+
 // The budget a frame is held to: --max-flip, else the scene file's "budget" unless --tess or
 // --shading choose for it; 0: none.
 double frameBudget(const RenderCommandOptions& options, const Scene& scene);

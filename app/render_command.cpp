@@ -19,6 +19,7 @@
 #include "scene/scene.hpp"
 #include "scene_source.hpp"
 #include "render_budget.hpp"
+#include "render_setup.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -30,32 +31,6 @@
 
 namespace motorka::app {
 namespace {
-
-ShadowTechnique parseShadows(const std::string& text) {
-  if (text == "none") return ShadowTechnique::None;
-  if (text == "planar") return ShadowTechnique::Planar;
-  if (text == "map") return ShadowTechnique::Map;
-  throw std::invalid_argument("shadows '" + text + "' is not none, planar or map");
-}
-
-// The scene the options ask for, every option checked against the scene it applies to.
-SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
-  const bool luxoOnly = options.glass || options.lampShadow != "cone";
-  if (luxoOnly && options.scene != "luxo") throw std::invalid_argument("--lamp-shadow and --glass are for --scene luxo");
-  if (options.shadowsGiven && !file && options.scene != "luxo") {
-    throw std::invalid_argument("--shadows is for --scene luxo and scene files");
-  }
-  if ((!options.mesh.empty() || !options.texture.empty()) && options.scene != "gallery") {
-    throw std::invalid_argument("--mesh and --texture are shown by --scene gallery");
-  }
-  SceneRequest request{options.scene, std::nullopt, std::nullopt, options.lampShadow == "map" ? LampShadow::Map : LampShadow::Cone,
-                       options.glass, options.mesh, options.texture};
-  if (!options.animation.empty() && !file) throw std::invalid_argument("--animation is for glTF files and the scene files that include them");
-  request.animation = options.animation;
-  if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
-  if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
-  return request;
-}
 
 // The error map's ground truth, the camera set up as for the frame: made before the frame so that
 // a failure here leaves no file written.
@@ -90,16 +65,6 @@ void writeErrorMap(const Image8& truth, const Image8& image, const std::string& 
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - flipStart).count());
   }
   writeFlipMap(error, image, path, report);
-}
-
-// "phong, N = 32, 17984 triangles": what a frame drawn without a budget was drawn with.
-std::string frameChoices(const RenderCommandOptions& options, const SceneRequest& request, bool file, size_t triangles) {
-  std::string n = request.tessellation                 ? "N = " + std::to_string(*request.tessellation)
-                  : scenefile::isGltfPath(options.scene) ? "the glTF's meshes"
-                  : scenefile::isObjPath(options.scene)  ? "the OBJ's mesh"
-                                                         : "the file's N";
-  return std::string(file && !options.shadingGiven ? "the file's shading" : options.shading) + ", " + n + ", " +
-         std::to_string(triangles) + " triangles";
 }
 
 // "wrote 30 frames A .. B (2.10 s, 14.3 frames/s)"; `out` a frame pattern or standard output.
@@ -192,9 +157,6 @@ void printLoad(const std::string& file, const Scene& scene, std::chrono::steady_
 
 int runRender(const GlobalOptions& global, const RenderCommandOptions& options) {
   // Check every input before touching the device.
-  Size size = parseSize(options.size);
-  ShadingMode shading = parseShading(options.shading);
-  checkTimeAndFps(options.time, options.fps);
   const bool sequence = !options.frames.empty();
   FrameRange range = sequence ? parseFrameRange(options.frames) : FrameRange{0, 1};
   if (!options.shard.empty() && !sequence) throw std::invalid_argument("--shard splits a sequence: give --frames A:B too");
@@ -202,12 +164,12 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   const Shard shard = options.shard.empty() ? Shard{} : parseShard(options.shard);
   const FrameRange whole = range;
   range = shardFrames(range, shard);
-  checkSceneName(options.scene);
-  const bool file = !isBuiltinScene(options.scene);
-  const SceneRequest request = renderRequest(options, file);
   // Read the file before touching the device: a bad one fails fast and writes nothing.
   const auto loadStart = std::chrono::steady_clock::now();
-  Scene scene = makeScene(request);
+  RenderSetup setup = prepareRender(options);
+  Scene& scene = setup.scene;
+  const Size size = setup.size;
+  const bool file = setup.file;
   if (global.verbose && file) printLoad(options.scene, scene, std::chrono::steady_clock::now() - loadStart);
   std::string out = options.out.empty() ? sceneStem(options.scene) + (sequence ? "_%04d.png" : ".png") : options.out;
   const bool toStdout = isStandardOutput(out);  // every frame's PNG, one after another, on stdout
@@ -223,25 +185,19 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
   auto start = std::chrono::steady_clock::now();
   gpu::Context ctx(contextOptions(global));
   render::Renderer renderer(ctx, pipelineCachePath(ctx));
-  render::RenderOptions shadowOptions;
-  shadowOptions.shadowDensity = options.shadowDensity;
-  shadowOptions.shadowMapSize = uint32_t(options.shadowMapSize);
-  shadowOptions.coarseCasters = !options.fullCasters;
+  const render::RenderOptions shadowOptions = setup.renderOptions;
   if (sequence) keepFramesInHeap();
   PngQueue files;  // encodes frame k while frame k + 1 renders
   // One scene for the whole sequence (its meshes are uploaded once); every animation in it is a
   // closed-form function of time, so each frame is posed from its own time alone: frames are
   // independent and deterministic.
-  const double maxFlip = frameBudget(options, scene);
-  if (maxFlip == 0 && (options.shadingGiven || !file)) scene.setShading(shading);
-  scene.camera.aspect = float(size.width) / float(size.height);
-  scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+  const double maxFlip = setup.maxFlip;
   // The error map's ground truth first (the camera set up as for the frame), so that a failure
   // there leaves no file written.
   // (With a budget the frame is measured against the reference anyway.)
   const Image8 truth = options.errorMap.empty() || maxFlip > 0 ? Image8() : groundTruth(scene, size, options.time, global.verbose);
   std::optional<budget::BudgetRenderer> planner;
-  if (maxFlip > 0) planner.emplace(renderer, budget::BudgetSettings{maxFlip});
+  if (maxFlip > 0) planner.emplace(renderer, budgetSettings(options, maxFlip));
   std::string budgetLine;
   for (int64_t frame = range.first; frame < range.end; ++frame) {
     double time = sequence ? double(frame) / options.fps : options.time;
@@ -270,7 +226,7 @@ int runRender(const GlobalOptions& global, const RenderCommandOptions& options) 
     if (!sequence) {
       files.finish();  // written (or failed) before it is announced
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      const std::string what = planner ? budgetLine : frameChoices(options, request, file, renderer.lastFrame().triangles);
+      const std::string what = planner ? budgetLine : frameChoices(options, setup, renderer.lastFrame().triangles);
       std::fprintf(report, "wrote %s (%s, t = %g s, %ux%u, %s, %s, %.0f ms)\n",
                    toStdout ? "standard output" : std::filesystem::absolute(path).c_str(), options.scene.c_str(), time, size.width,
                    size.height, what.c_str(), ctx.deviceName().c_str(), ms);

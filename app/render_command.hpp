@@ -31,6 +31,7 @@ struct RenderCommandOptions {
   double fps = 30.0;
   double maxFlip = 0;    // > 0: the frame's error budget (--max-flip)
   int measureEvery = 1;  // with --max-flip and --frames: prove every K-th frame
+  std::string planCosts = "measured";  // with --max-flip: the device's fitted costs, or "fixed" ones (repeatable)
 };
 
 void addRenderCommand(CLI::App& app, RenderCommandOptions& options);

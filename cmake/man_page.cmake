@@ -4,7 +4,7 @@
 # included as a section of its own, so every option a command takes is on the page.
 set(include_file ${WORK}/motorka.h2m)
 set(sections "[DESCRIPTION]\nmotorka draws the scenes of a graphics course's incremental rendering engine with Vulkan, headless (render, bench) or in a window (demo), and measures what accuracy costs against an exact CPU reference.\n")
-foreach(command render demo bench)
+foreach(command render demo bench compare check)
   execute_process(COMMAND ${MOTORKA} ${command} --help OUTPUT_VARIABLE help RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "motorka ${command} --help failed (${status})")

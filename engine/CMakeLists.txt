@@ -90,7 +90,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp
                    DEPENDS ${PROJECT_SOURCE_DIR}/cmake/magma_table.py ${MOTORKA_MATPLOTLIB_COLORMAPS}
                    COMMENT "Reading the magma colour map from python3-matplotlib")
 add_library(motorka_image STATIC image/image.cpp image/image_decode.cpp image/output_file.cpp image/input_file.cpp image/input_paths.cpp
-            image/compare.cpp image/flip.cpp image/error_map.cpp image/png_encode.cpp image/png_queue.cpp image/run_deflate.cpp
+            image/compare.cpp image/flip.cpp image/flip_stats.cpp image/error_map.cpp image/png_encode.cpp image/png_queue.cpp image/run_deflate.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/magma_table.cpp)
 target_include_directories(motorka_image PUBLIC ${MOTORKA_ENGINE_INCLUDES})
 find_package(Threads REQUIRED)

@@ -7,6 +7,7 @@
 #include "geometry/polygon_mesh.hpp"
 #include "geometry/surfaces.hpp"
 #include "image/flip.hpp"
+#include "image/flip_stats.hpp"
 #include "image/image.hpp"
 #include "reference/ray_caster.hpp"
 #include "render/offscreen_renderer.hpp"

@@ -18,6 +18,7 @@ add_executable(motorka_cpu_tests
   cpu/polygon_mesh_test.cpp
   cpu/texture_test.cpp
   cpu/flip_test.cpp
+  cpu/flip_stats_test.cpp
   cpu/adaptive_test.cpp
   cpu/gltf_test.cpp
   cpu/gltf_features_test.cpp
@@ -153,6 +154,11 @@ set_tests_properties(cli PROPERTIES LABELS gpu ENVIRONMENT "${MOTORKA_SHELL_TEST
 # render --max-flip on every bundled scene, the scene file's budget, sequences, its errors.
 add_test(NAME budget_cli COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/budget_cli_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
 set_tests_properties(budget_cli PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
+# compare and check on a copy of examples/frame_tests: passing, failing cases, --update, a missing
+# golden, sizes, junit.xml, shards merged, bad suites.
+add_test(NAME check_suite COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_suite PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)

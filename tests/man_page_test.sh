@@ -7,7 +7,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 [ -s "$page" ] || fail "no manual page at $page"
 text=$(MANWIDTH=200 man -l "$page" 2>/dev/null) || fail "man -l $page"
 checked=0
-for command in "" render demo bench; do
+for command in "" render demo bench compare check; do
   help=$("$motorka" $command --help) || fail "motorka $command --help"
   if [ -n "$command" ]; then
     grep -q "COMMAND: ${command^^}" <<<"$text" || fail "the page has no section for '$command'"
@@ -18,4 +18,4 @@ for command in "" render demo bench; do
   done
 done
 [ "$checked" -gt 40 ] || fail "only $checked options found in the --help texts"
-echo "man page: $checked options of 4 commands, all on the page"
+echo "man page: $checked options of 6 commands, all on the page"
