@@ -35,7 +35,7 @@ h2{font-size:1.1em;margin:.2em 0} .badge{font-size:.75em;padding:.1em .5em;borde
 .failed .badge,.nogolden .badge{background:#c33} .error .badge{background:#a0a}
 .why{color:#b00;margin:.3em 0} table.figures{border-collapse:collapse;font-size:.9em;margin:.4em 0}
 table.figures td,table.figures th{border:1px solid #ddd;padding:.15em .6em;text-align:right} td.over{background:#fdd;font-weight:bold}
-.images{display:flex;flex-wrap:wrap;gap:1em} figure{margin:0} figure img{display:block;image-rendering:pixelated;border:1px solid #ccc;cursor:default}
+.images{display:flex;flex-wrap:wrap;gap:1em} figure{margin:0;width:min-content} figure img{display:block;image-rendering:pixelated;border:1px solid #ccc;cursor:default}
 figure.toggle img{cursor:pointer} figcaption{font-size:.85em;color:#444;margin-top:.2em}
 pre.command{background:#f0f0f0;padding:.4em .6em;overflow-x:auto;font-size:.85em} .none{color:#888;font-style:italic;padding:2em 1em;border:1px dashed #ccc}
 )";
@@ -74,28 +74,28 @@ void figures(std::ostringstream& h, const CaseResult& c) {
 }
 
 void images(std::ostringstream& h, const CaseResult& c) {
-  const std::string w = std::to_string(c.width), hh = std::to_string(c.height);
+  // The toggled picture takes each image's own size (a golden of another size shows as it is).
   auto img = [&](const std::string& src, const std::string& alt, const std::string& extra) {
-    h << "<img src=\"" << xmlEscape(src) << "\" alt=\"" << alt << "\" width=\"" << w << "\" height=\"" << hh << "\" loading=\"lazy\"" << extra << ">";
+    h << "<img src=\"" << xmlEscape(src) << "\" alt=\"" << alt << "\" loading=\"lazy\"" << extra << ">";
   };
+  const std::string size = " width=\"" + std::to_string(c.width) + "\" height=\"" + std::to_string(c.height) + "\"";
   h << "<div class=\"images\">";
   if (!c.goldenImage.empty() && !c.newImage.empty()) {
     h << "<figure class=\"toggle\">";
     img(c.goldenImage, "golden or new", " data-golden=\"" + xmlEscape(c.goldenImage) + "\" data-new=\"" + xmlEscape(c.newImage) + "\" data-showing=\"golden\"");
-    h << "<figcaption><span class=\"shown\">golden</span> (" << c.goldenWidth << "x" << c.goldenHeight
-      << ") <button type=\"button\">show new</button></figcaption></figure>";
+    h << "<figcaption><span class=\"shown\">golden</span> <button type=\"button\">show new</button></figcaption></figure>";
   } else {
     h << "<figure><div class=\"none\">no golden image</div><figcaption>golden</figcaption></figure>";
   }
   if (!c.newImage.empty()) {
     h << "<figure class=\"new\">";
-    img(c.newImage, "new", "");
-    h << "<figcaption>new (" << w << "x" << hh << ")</figcaption></figure>";
+    img(c.newImage, "new", size);
+    h << "<figcaption>new (" << c.width << "x" << c.height << ")</figcaption></figure>";
   }
   if (!c.flipImage.empty()) {
     h << "<figure class=\"map\">";
-    img(c.flipImage, "FLIP map", "");
-    h << "<figcaption>FLIP, golden against new (magma: black none, pale yellow the largest)</figcaption></figure>";
+    img(c.flipImage, "FLIP map", size);
+    h << "<figcaption>FLIP of new against golden (magma: black none, pale yellow the largest)</figcaption></figure>";
   }
   h << "</div>\n";
 }

@@ -143,6 +143,10 @@ set_tests_properties(compare_against_scipy PROPERTIES LABELS cpu ENVIRONMENT "${
 add_test(NAME report_in_a_browser COMMAND ${MOTORKA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py $<TARGET_FILE:motorka>)
 set_tests_properties(report_in_a_browser PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
+# check's index.html in headless Chromium: failures first, the golden/new toggle, the filter.
+add_test(NAME check_report_in_a_browser COMMAND ${MOTORKA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report_browser_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
+set_tests_properties(check_report_in_a_browser PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+
 # The manual page lists every subcommand and option.
 add_test(NAME man_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.sh $<TARGET_FILE:motorka> ${MOTORKA_MAN_PAGE})
 set_tests_properties(man_page PROPERTIES LABELS cpu)

@@ -228,6 +228,11 @@ cases_bad = [
     ('{"cases": [{"name": "a", "maxFlip": 0.01, "tess": 8}]}', r"excludes"),
     ('{"cases": [{"name": "a", "scene": "nowhere.json"}]}', r"nowhere\.json"),
     ('{"cases": [{"name": "a"}', r"bad\.json:1:"),
+    ('{"name": "x"}', r"a suite needs \"cases\""),
+    ('{"cases": [{"scene": "luxo"}]}', r"cases\[0\]: a case needs a \"name\""),
+    ('{"defaults": {"golden": "g.png"}, "cases": [{"name": "a"}]}', r"defaults\.golden: each case has its own golden"),
+    ('{"cases": [{"name": "a", "maxPixels": 2.5}]}', r"maxPixels is a whole number"),
+    ('{"cases": [{"name": "a", "glass": 1}]}', r"glass is true or false"),
 ]
 for text, pattern in cases_bad:
     (bad / "bad.json").write_text(text)

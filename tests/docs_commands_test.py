@@ -98,9 +98,9 @@ def expected_outputs(command):
         args = args[:args.index(":::")]
     sub = args[0] if args else ""
     outs = []
-    for flag in ("--out", "-o", "--error-map", "--screenshot"):
+    for flag in ("--out", "-o", "--error-map", "--screenshot", "--map"):
         if flag in args and args.index(flag) + 1 < len(args):
-            kind = "bench" if sub == "bench" and flag in ("--out", "-o") else "image"
+            kind = sub if sub in ("bench", "check") and flag in ("--out", "-o") else "image"
             outs.append((kind, args[args.index(flag) + 1]))
     if sub == "render" and not any(f in args for f in ("--out", "-o")):
         scene = args[args.index("--scene") + 1] if "--scene" in args else "luxo"
@@ -111,6 +111,8 @@ def expected_outputs(command):
 def check_output(work, kind, name):
     if kind == "bench":
         return None if (work / name / "results.md").is_file() else f"{name}/results.md was not written"
+    if kind == "check":
+        return None if (work / name / "index.html").is_file() and (work / name / "junit.xml").is_file() else f"{name}/index.html was not written"
     if re.search(r"%0?\d*d", name):
         pattern = re.sub(r"%0?\d*d", "*", name)
         return None if list(work.glob(pattern)) else f"no frames {name}"
