@@ -1,6 +1,8 @@
 #include "check_suite.hpp"
 
 #include "image/input_file.hpp"
+#include "image/input_paths.hpp"
+#include "scene/work_budget.hpp"
 #include "scene_file/located_json.hpp"
 #include "scene_file/one_line.hpp"
 #include "scene_source.hpp"
@@ -111,21 +113,48 @@ class SuiteReader {
     if (value.contains("golden")) {
       const Json& g = value.at("golden");
       if (!g.is_string() || g.get<std::string>().empty()) fail(scenefile::childPath(path, "golden"), "the golden image is a path (a string)");
-      c.golden = dir_ / g.get<std::string>();
-    } else {
-      c.golden = dir_ / "goldens" / (c.name + ".png");
+    }
+    // check writes goldens (--update, and the new frame beside a missing one): only where it may read.
+    const std::string golden = value.contains("golden") ? value.at("golden").get<std::string>() : "goldens/" + c.name + ".png";
+    try {
+      c.golden = resolveNamedOutput(golden, dir_).lexically_normal();
+    } catch (const InputPathError& e) {
+      fail(value.contains("golden") ? scenefile::childPath(path, "golden") : path, e.what());
     }
     if (!c.thresholds.any()) c.thresholds.maxMean = 0.0;
     // Parse the options now, so that a bad value fails the suite before anything is drawn.
     try {
-      (void)caseRenderOptions(c);
+      claimCaseMemory(caseRenderOptions(c), value, path);
     } catch (const CLI::ParseError& e) {
-      fail(path, "case '" + c.name + "': " + e.what());
+      // "--tess: Value 0 not in range 1 to 4096": at the case's key for that option, where it has one.
+      const std::string what = e.what();
+      std::string at = path;
+      for (const auto& item : value.items()) {
+        if (what.rfind("--" + dashed(item.key()) + ":", 0) == 0) at = scenefile::childPath(path, item.key());
+      }
+      fail(at, "case '" + c.name + "': " + what);
     }
     return c;
   }
 
  private:
+  // A case's frame, its golden and their FLIP take about 200 bytes a pixel (300 with a budget: the
+  // reference and its ids), measured at 2048x2048; a suite's sizes are a file's claim like any other.
+  void claimCaseMemory(const RenderCommandOptions& options, const Json& value, const std::string& path) const {
+    Size size;
+    try {
+      size = parseSize(options.size);
+    } catch (const std::invalid_argument& e) {
+      fail(value.contains("size") ? scenefile::childPath(path, "size") : path, e.what());
+    }
+    const uint64_t bytes = uint64_t(size.width) * size.height * (options.maxFlip > 0 ? 300 : 200);
+    try {
+      WorkMeter(processWorkBudget()).claimBytes(bytes, "a case at " + options.size + " (its frame, golden and FLIP)");
+    } catch (const BudgetError& e) {
+      fail(value.contains("size") ? scenefile::childPath(path, "size") : path, e.what());
+    }
+  }
+
   void readThreshold(const std::string& name, const Json& value, const std::string& at, FlipThresholds& t) const {
     if (name == "max-pixels") {
       if (!value.is_number_unsigned()) fail(at, "maxPixels is a whole number of pixels, 0 or more");
@@ -141,7 +170,7 @@ class SuiteReader {
   }
 
   std::string argValue(const std::string& name, const CLI::Option* option, const Json& value, const std::string& at) const {
-    const bool flag = option->get_type_size_max() == 0;
+    const bool flag = option->get_expected_max() == 0;  // CLI11 makes a flag an option expecting no value
     if (flag) {
       if (!value.is_boolean()) fail(at, name + " is true or false");
       return value.get<bool>() ? "" : std::string("\x01");  // \x01: leave the flag out
@@ -150,13 +179,13 @@ class SuiteReader {
       const std::string text = value.get<std::string>();
       if (text.empty()) fail(at, name + " is empty");
       if (!kPathOptions.count(name) || (name == "scene" && isBuiltinScene(text))) return text;
-      const std::string path = (dir_ / text).lexically_normal().string();
-      if (name == "scene") {
-        try {
-          checkSceneName(path);
-        } catch (const std::invalid_argument& e) {
-          fail(at, e.what());
-        }
+      // A suite names files as a scene file does: in its folder, the working directory or --allow-path.
+      std::string path;
+      try {
+        path = resolveNamedInput(text, dir_).lexically_normal().string();
+        if (name == "scene") checkSceneName(path);
+      } catch (const std::exception& e) {  // InputPathError, or not a scene checkSceneName knows
+        fail(at, e.what());
       }
       return path;
     }

@@ -3,7 +3,7 @@
 # help2man makes the page from `motorka --help` and `--version`; each subcommand's --help is
 # included as a section of its own, so every option a command takes is on the page.
 set(include_file ${WORK}/motorka.h2m)
-set(sections "[DESCRIPTION]\nmotorka draws the scenes of a graphics course's incremental rendering engine with Vulkan, headless (render, bench) or in a window (demo), and measures what accuracy costs against an exact CPU reference.\n")
+set(sections "[DESCRIPTION]\nmotorka draws the scenes of a graphics course's incremental rendering engine with Vulkan, headless (render, bench) or in a window (demo), measures what accuracy costs against an exact CPU reference, and tests frames against golden images (compare, check).\n")
 foreach(command render demo bench compare check)
   execute_process(COMMAND ${MOTORKA} ${command} --help OUTPUT_VARIABLE help RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
@@ -16,7 +16,7 @@ foreach(command render demo bench compare check)
   string(TOUPPER ${command} title)
   string(APPEND sections "[COMMAND: ${title}]\n.nf\n${help}.fi\n")
 endforeach()
-string(APPEND sections "[SEE ALSO]\nThe README and docs/ of the motorka sources: docs/scenes.md (scene files), docs/ground\\-truth.md (the reference), docs/architecture.md (the code).\n")
+string(APPEND sections "[SEE ALSO]\nThe README and docs/ of the motorka sources: docs/scenes.md (scene files), docs/ground\\-truth.md (the reference), docs/check.md (frame tests), docs/architecture.md (the code).\n")
 file(WRITE ${include_file} "${sections}")
 execute_process(COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section=1
                         "--name=a small, exact Vulkan 3D engine" --include=${include_file} --output=${OUT} ${MOTORKA}

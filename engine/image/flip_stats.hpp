@@ -24,7 +24,7 @@ struct FlipStats {
 };
 
 // Percentiles by nearest rank over the per-pixel values: the smallest value v such that at least
-// p of the pixels are <= v (so p99 of a frame with fewer than 1% differing pixels is 0).
+// p of the pixels are <= v (so p99 of a frame with at most 1% differing pixels is 0).
 FlipStats flipStats(const FlipResult& result, double pixelFlip = kDefaultPixelFlip);
 
 struct FlipThresholds {

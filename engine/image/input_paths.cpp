@@ -87,4 +87,25 @@ fs::path resolveNamedInput(const std::string& name, const fs::path& namingFolder
   return path;
 }
 
+fs::path resolveNamedOutput(const std::string& name, const fs::path& namingFolder) {
+  const fs::path folder = namingFolder.empty() ? fs::path(".") : namingFolder;
+  const fs::path path = folder / name;
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    resolveNamedInput(name, namingFolder);  // the same rule as for reading it, links followed
+    return path;
+  }
+  // Not there yet: where it would be, its existing folders' links followed.
+  const fs::path real = fs::weakly_canonical(path, ec);
+  std::vector<fs::path> roots = allowedInputFolders();
+  roots.push_back(canonicalFolder(folder));
+  roots.push_back(canonicalFolder(fs::current_path(ec)));
+  const bool inside = !ec && std::any_of(roots.begin(), roots.end(), [&](const fs::path& r) { return !r.empty() && within(real, r); });
+  if (!inside) {
+    throw InputPathError("'" + name + "' is outside the folders motorka may write in (the folder of the file that names it, "
+                         "the working directory and --allow-path folders)");
+  }
+  return path;
+}
+
 }  // namespace motorka

@@ -32,6 +32,10 @@ std::vector<std::filesystem::path> allowedInputFolders();
 // followed, or is not a regular file.
 std::filesystem::path resolveNamedInput(const std::string& name, const std::filesystem::path& namingFolder);
 
+// A file that `name` names for motorka to write (check's goldens): as resolveNamedInput where it
+// exists; where it does not, the place it would be must lie in the same folders.
+std::filesystem::path resolveNamedOutput(const std::string& name, const std::filesystem::path& namingFolder);
+
 // What a path that exists is when it is not a regular file ("a folder", "a FIFO", "a character
 // device", "a block device", "a socket"); empty for a regular file or one that does not exist.
 std::string nonRegularKind(const std::filesystem::path& path);

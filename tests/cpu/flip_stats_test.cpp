@@ -29,13 +29,13 @@ TEST(FlipStats, NearestRankPercentiles) {
 TEST(FlipStats, FewDifferingPixelsLeaveThePercentilesAtZero) {
   FlipResult r;
   r.perPixel.assign(1000, 0.0f);
-  for (int i = 0; i < 9; ++i) r.perPixel[size_t(i) * 100] = 0.5f;  // 0.9%: under the 99th percentile
-  r.mean = 4.5 / 1000;
+  for (int i = 0; i < 10; ++i) r.perPixel[size_t(i) * 100] = 0.5f;  // 1%: 99% are still at 0
+  r.mean = 5.0 / 1000;
   const FlipStats s = flipStats(r);
   EXPECT_EQ(s.p99, 0.0);
   EXPECT_EQ(s.max, 0.5);
-  EXPECT_EQ(s.pixelsOver, 9u);
-  r.perPixel[1] = 0.5f;  // the tenth: 1% of the pixels now reach 0.5
+  EXPECT_EQ(s.pixelsOver, 10u);
+  r.perPixel[1] = 0.5f;  // the eleventh: fewer than 99% are at 0 now
   EXPECT_EQ(flipStats(r).p99, 0.5);
 }
 
@@ -62,7 +62,7 @@ TEST(FlipThresholds, NamesEachThresholdExceeded) {
   EXPECT_TRUE(thresholdsExceeded(s, t).empty());
   EXPECT_FALSE(t.any());
   t.maxMean = 0.6;
-  t.maxP99 = 0.99;
+  t.maxP99 = s.p99;
   t.maxPixels = 750;
   EXPECT_TRUE(thresholdsExceeded(s, t).empty());  // each at its figure: not over
   t.maxMean = 0.5;

@@ -157,6 +157,20 @@ def cases(root):
         {"buffer": 0, "byteLength": 36, "extensions": {"EXT_meshopt_compression": {"buffer": 0, "byteLength": 36, "byteStride": 12,
                                                                                      "count": 2**30, "mode": "ATTRIBUTES"}}}])}, \
         "m.gltf", [], r"meshopt.*elements are more than its compressed bytes can hold"
+    # check's suites name scenes and goldens as scene files name textures, and claim frames.
+    check = lambda: ["check", "suite.json", "--out", "report", "--max-memory", "256M"]
+    yield "suite_deep", {"suite.json": '{"cases": ' + DEEP_ARRAYS + "}"}, "", check(), DEEP_LIMIT
+    yield "suite_scene_dotdot", {"suite.json": json.dumps({"cases": [{"name": "a", "scene": "../outside.gltf"}]})}, "", check(), \
+        r"cases\[0\]\.scene: '\.\./outside\.gltf' " + OUTSIDE
+    yield "suite_golden_dotdot", {"suite.json": json.dumps({"cases": [{"name": "a", "golden": "../outside.png"}]})}, "", check(), \
+        r"cases\[0\]\.golden: '\.\./outside\.png' " + OUTSIDE
+    yield "suite_golden_written_outside", {"suite.json": json.dumps({"cases": [{"name": "a", "golden": os.path.join(root, "new", "g.png")}]})}, \
+        "", check(), r"cases\[0\]\.golden: '.*g\.png' is outside the folders motorka may write in"
+    yield "suite_frame_claims_memory", {"suite.json": json.dumps({"cases": [{"name": "a", "size": "16384x16384"}]})}, "", check(), \
+        r"cases\[0\]\.size: a case at 16384x16384 \(its frame, golden and FLIP\) needs 50\.0 GiB: over --max-memory 256\.0 MiB"
+    yield "suite_long_name", {"suite.json": json.dumps({"cases": [{"name": "a" * 1_000_000}]})}, "", check(), r"cases\[0\]\.name: a case's name is 1 to 100"
+    yield "suite_too_many_cases", {"suite.json": json.dumps({"cases": [{"name": "c%d" % i} for i in range(10001)]})}, "", check(), \
+        r"10001 cases: a suite has at most 10000"
     deep_report = {"deep/results.json": DEEP_ARRAYS, "deep/results.csv": ""}
     yield "bench_compare_deep_report", deep_report, "", ["bench", "--compare", "deep", "deep"], r"deep/results\.json:1:129: nested deeper than 128 levels"
     # A real Draco cube (the fuzz seed), its vertex and face counts turned to 2^32 - 1.
