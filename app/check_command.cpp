@@ -33,7 +33,7 @@ std::string lpThreads() {
 }
 
 // A line per failing case on stderr, what --update wrote, the summary; the exit status.
-int finish(const CheckReport& report, const std::filesystem::path& out, bool updating) {
+int finish(const CheckReport& report, const std::filesystem::path& out, bool updating, bool verbose) {
   size_t passed = 0, failed = 0, missing = 0, errors = 0;
   bool resolved = true;
   for (const CaseResult& c : report.cases) {
@@ -47,6 +47,9 @@ int finish(const CheckReport& report, const std::filesystem::path& out, bool upd
     }
   }
   for (const CaseResult& c : report.cases) {
+    if (verbose && c.status == CaseStatus::Passed) {
+      std::printf("passed %s: FLIP %s (%.2f s; %s)\n", c.name.c_str(), describeFlipStats(c.stats).c_str(), c.seconds, c.drawnWith.c_str());
+    }
     if (updating && !c.updated.empty()) std::printf("updated %s (%s)\n", c.updated.c_str(), c.name.c_str());
   }
   std::printf("check %s: %zu of %zu cases passed, %zu failed, %zu without a golden, %zu errors (%.1f s); report %s, %s\n",
@@ -167,7 +170,7 @@ int runCheck(const GlobalOptions& global, const CheckOptions& options) {
     }
     const CheckReport report = mergeCheckShards(options.merge, out, global.commandLine);
     writeCheckReports(out, report);
-    return finish(report, out, false);
+    return finish(report, out, false, global.verbose);
   }
   if (options.suite.empty()) throw std::invalid_argument("check needs a SUITE file (or --merge FOLDERS)");
   const auto start = std::chrono::steady_clock::now();
@@ -193,7 +196,7 @@ int runCheck(const GlobalOptions& global, const CheckOptions& options) {
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeCheckReports(out, report);
   writeShardFile(out, suite, shard, indices);
-  const int status = finish(report, out, run.update != UpdateGoldens::None);
+  const int status = finish(report, out, run.update != UpdateGoldens::None, global.verbose);
   if (validation > 0) {
     std::fprintf(stderr, "motorka: error: %zu validation message(s)\n", validation);
     return 3;
