@@ -8,6 +8,7 @@ add_executable(motorka
   check_run.cpp
   check_report.cpp
   check_html.cpp
+  html_text.cpp
   render_budget.cpp
   input_limits.cpp
   progress_line.cpp

@@ -1,5 +1,6 @@
 #include "bench_html.hpp"
 
+#include "html_text.hpp"
 #include "image/output_file.hpp"
 
 #include <cmath>
@@ -9,20 +10,6 @@
 
 namespace motorka::app {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string number(double v, const char* format) {
   char text[64];
@@ -68,8 +55,8 @@ void writePlots(std::ostringstream& html, const std::filesystem::path& dir, cons
     const std::string svgName = p.file.substr(0, p.file.size() - 4) + ".svg";
     writeTextOutput((dir / svgName).string(), bench::plotSvg(p.series, p.spec));
     const bench::PlotLayout layout = bench::layoutPlot(p.series, p.spec);
-    html << "<figure class=\"plot\" data-scene=\"" << escape(p.scene) << "\">\n<div class=\"canvas\" style=\"width:" << p.spec.width
-         << "px;height:" << p.spec.height << "px\"><img src=\"" << escape(svgName) << "\" alt=\"" << escape(p.spec.title) << "\" width=\""
+    html << "<figure class=\"plot\" data-scene=\"" << xmlEscape(p.scene) << "\">\n<div class=\"canvas\" style=\"width:" << p.spec.width
+         << "px;height:" << p.spec.height << "px\"><img src=\"" << xmlEscape(svgName) << "\" alt=\"" << xmlEscape(p.spec.title) << "\" width=\""
          << p.spec.width << "\" height=\"" << p.spec.height << "\">\n<svg class=\"points\" width=\"" << p.spec.width << "\" height=\""
          << p.spec.height << "\" viewBox=\"0 0 " << p.spec.width << ' ' << p.spec.height << "\">\n";
     for (const bench::PlotLayout::Point& pt : layout.points) {
@@ -86,7 +73,7 @@ void writeTable(std::ostringstream& html, const std::vector<Row>& rows) {
   for (const Row& r : rows) {
     if (std::find(scenes.begin(), scenes.end(), sceneLabel(r.config.scene)) == scenes.end()) scenes.push_back(sceneLabel(r.config.scene));
   }
-  for (const std::string& s : scenes) html << "<option>" << escape(s) << "</option>";
+  for (const std::string& s : scenes) html << "<option>" << xmlEscape(s) << "</option>";
   html << "</select> shading <select id=\"filter-mode\"><option value=\"\">all</option><option>gouraud</option><option>phong</option>"
           "<option>npr</option><option>budget</option></select> (click a column's name to sort by it)</p>\n<table id=\"results\"><thead><tr>";
   const char* columns[] = {"scene", "shading", "N", "size", "shadows", "triangles", "GPU ms median", "GPU ms p95", "CPU ms", "wall ms",
@@ -97,13 +84,13 @@ void writeTable(std::ostringstream& html, const std::vector<Row>& rows) {
     const Row& r = rows[i];
     const Config& c = r.config;
     auto cell = [&](const std::string& text, double value) {
-      html << "<td data-value=\"" << (std::isfinite(value) ? number(value, "%.9g") : "1e300") << "\">" << escape(text) << "</td>";
+      html << "<td data-value=\"" << (std::isfinite(value) ? number(value, "%.9g") : "1e300") << "\">" << xmlEscape(text) << "</td>";
     };
-    html << "<tr data-row=\"" << i << "\" data-scene=\"" << escape(sceneLabel(c.scene)) << "\" data-mode=\"" << rowShading(c) << "\">";
-    html << "<td>" << escape(sceneLabel(c.scene)) << "</td><td>" << rowShading(c) << "</td>";
+    html << "<tr data-row=\"" << i << "\" data-scene=\"" << xmlEscape(sceneLabel(c.scene)) << "\" data-mode=\"" << rowShading(c) << "\">";
+    html << "<td>" << xmlEscape(sceneLabel(c.scene)) << "</td><td>" << rowShading(c) << "</td>";
     cell(nName(c), c.maxFlip > 0 ? -1 - c.maxFlip : c.targetError > 0 ? -c.targetError : double(c.n));
     cell(sizeName(c.size), double(c.size.width) * double(c.size.height));
-    html << "<td>" << escape(shadowsName(c)) << "</td>";
+    html << "<td>" << xmlEscape(shadowsName(c)) << "</td>";
     cell(std::to_string(r.triangles), double(r.triangles));
     cell(number(r.gpu.median, "%.3f"), r.gpu.median);
     cell(number(r.gpu.p95, "%.3f"), r.gpu.p95);
@@ -128,7 +115,7 @@ void writeCosts(std::ostringstream& html, const std::string& markdown) {
     if (bullet && !list) html << "<ul>\n";
     if (!bullet && list) html << "</ul>\n";
     list = bullet;
-    html << (bullet ? "<li>" : "<p>") << escape(bullet ? line.substr(2) : line) << (bullet ? "</li>\n" : "</p>\n");
+    html << (bullet ? "<li>" : "<p>") << xmlEscape(bullet ? line.substr(2) : line) << (bullet ? "</li>\n" : "</p>\n");
   }
   if (list) html << "</ul>\n";
 }
@@ -207,8 +194,8 @@ void writeHtmlReport(const std::filesystem::path& dir, const std::vector<Row>& r
                      const HtmlReport& report) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>motorka bench</title>\n<style>" << kStyle
-       << "</style></head><body>\n<h1>motorka bench</h1>\n<p>Device: " << escape(report.device) << " (" << escape(report.driver)
-       << "), LP_NUM_THREADS=" << escape(report.threads) << ".<br>Command: <code id=\"command\">" << escape(report.command)
+       << "</style></head><body>\n<h1>motorka bench</h1>\n<p>Device: " << xmlEscape(report.device) << " (" << xmlEscape(report.driver)
+       << "), LP_NUM_THREADS=" << xmlEscape(report.threads) << ".<br>Command: <code id=\"command\">" << xmlEscape(report.command)
        << "</code></p>\n<h2>The trade</h2>\n<p>Every configuration is a point: hover for what it is, click for its frame, the "
           "exact frame and the error map between them.</p>\n";
   html << "<div class=\"trade\"><div class=\"plots\">\n";

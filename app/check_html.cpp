@@ -2,6 +2,7 @@
 // shows golden | new | FLIP map; the first picture flips between golden and new in place (a click
 // or its button), which is how a reviewer sees a one-pixel shift that side by side hides.
 #include "check_report.hpp"
+#include "html_text.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -1,5 +1,6 @@
 #include "check_report.hpp"
 
+#include "html_text.hpp"
 #include "image/output_file.hpp"
 
 #include <algorithm>
@@ -17,24 +18,6 @@ std::string number(double v, const char* format) {
 }
 
 }  // namespace
-
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // XML 1.0 has no other control characters than these three.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r') out += "?";
-        else out += c;
-    }
-  }
-  return out;
-}
 
 namespace {
 

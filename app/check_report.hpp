@@ -21,8 +21,6 @@ struct CheckReport {
 nlohmann::json caseJson(const CaseResult& c);
 CaseResult caseFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception on a bad row
 
-// Text and attribute values for HTML and XML (the control characters XML 1.0 forbids become '?').
-std::string xmlEscape(const std::string& s);
 // "mean <= 0.001, p99 <= 0.05, 10 pixels over 0.1 at most"
 std::string thresholdsText(const FlipThresholds& t);
 

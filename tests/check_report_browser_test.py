@@ -14,28 +14,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.by import By
-except ImportError:
-    sys.exit("FAIL: python3-selenium is missing (tools/setup.sh installs it)")
-
-
-def fail(message):
-    print("FAIL:", message)
-    sys.exit(1)
-
-
-def browser():
-    chromedriver = shutil.which("chromedriver")
-    if not chromedriver:
-        fail("chromedriver is missing (tools/setup.sh installs chromium-driver)")
-    options = webdriver.ChromeOptions()
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1200,900"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(service=Service(chromedriver), options=options)
+from browser_support import browser, console_errors, fail
+from selenium.webdriver.common.by import By
 
 
 def main():
@@ -58,7 +38,7 @@ def main():
                              text=True, timeout=600, cwd=work)
         if run.returncode != 1:
             fail(f"check with a failing case: exit {run.returncode}\n{run.stderr[-2000:]}")
-        driver = browser()
+        driver = browser(1200, 900)
         try:
             check_page(driver, out, failing, len(suite["cases"]), screenshot)
         finally:
@@ -117,7 +97,7 @@ def check_page(driver, out, failing, count, screenshot):
     visible = [s for s in driver.find_elements(By.CSS_SELECTOR, "section.case") if s.is_displayed()]
     if [s.get_attribute("data-name") for s in visible] != [failing]:
         fail(f"failures only shows {[s.get_attribute('data-name') for s in visible]}")
-    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    errors = console_errors(driver)
     if errors:
         fail(f"console errors: {errors}")
 

@@ -18,30 +18,10 @@ import tempfile
 import time
 from pathlib import Path
 
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.action_chains import ActionChains
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.ui import Select
-except ImportError:
-    sys.exit("FAIL: python3-selenium is missing (tools/setup.sh installs it)")
-
-
-def fail(message):
-    print("FAIL:", message)
-    sys.exit(1)
-
-
-def browser():
-    chromedriver = shutil.which("chromedriver")
-    if not chromedriver:
-        fail("chromedriver is missing (tools/setup.sh installs chromium-driver)")
-    options = webdriver.ChromeOptions()
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,1200"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(service=Service(chromedriver), options=options)
+from browser_support import browser, console_errors, fail
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import Select
 
 
 def main():
@@ -56,7 +36,7 @@ def main():
         if run.returncode != 0:
             fail(f"bench --quick: exit {run.returncode}\n{run.stderr[-2000:]}")
         rows = json.loads((out / "results.json").read_text())
-        driver = browser()
+        driver = browser(1400, 1200)
         try:
             check_page(driver, out, rows, screenshot)
         finally:
@@ -137,7 +117,7 @@ def check_page(driver, out, rows, screenshot):
     if len(visible) != phong or any(tr.get_attribute("data-mode") != "phong" for tr in visible):
         fail(f"filtered by phong: {len(visible)} rows shown, {phong} expected")
 
-    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    errors = console_errors(driver)
     if errors:
         fail(f"console errors: {errors}")
 
