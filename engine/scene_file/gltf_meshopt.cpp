@@ -103,7 +103,8 @@ bool stubMeshoptFallbacks(nlohmann::json& j) {
     if (!b.is_object() || !b.contains("extensions") || !b["extensions"].is_object()) continue;
     for (const char* name : kNames) {
       const auto& e = b["extensions"];
-      if (e.contains(name) && e[name].is_object() && e[name].value("fallback", false) == true) {
+      // "fallback" is a boolean; any other value (a string, a number) is not a fallback buffer.
+      if (e.contains(name) && e[name].is_object() && e[name].contains("fallback") && e[name]["fallback"] == true) {
         b["uri"] = "data:application/octet-stream;base64,AAAAAA==";
         b["byteLength"] = 4;
         stubbed = true;

@@ -288,5 +288,19 @@ TEST_F(GltfFeatures, DracoCompressedPrimitivesDecodeToTheSameTriangles) {
   fails([](GltfBuilder&, json& p) { p["extensions"]["KHR_draco_mesh_compression"]["bufferView"] = 9; }, "buffer view 9 does not exist");
 }
 
+// A meshopt fallback buffer whose "fallback" is a string, not a boolean (found by fuzz_gltf; its
+// input is in the gltf corpus): the edit before tinygltf let a JSON type error escape. The file is
+// read as it is, either loaded or refused in one GltfError line.
+TEST(GltfMeshopt, AFallbackOfAnotherTypeIsNotATypeError) {
+  std::ifstream in(std::string(MOTORKA_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/meshopt_fallback_string.gltf", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1000u);
+  try {
+    (void)scenefile::parseGltf(bytes, "f.gltf", "", {.externalFiles = false});
+  } catch (const scenefile::GltfError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("f.gltf: ", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace motorka
