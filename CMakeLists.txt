@@ -53,6 +53,16 @@ if(MOTORKA_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The Python module (app/python, docs/python.md) is a shared library that links the engine's
+# static libraries, so they are built position-independent when it is on.
+option(MOTORKA_PYTHON "Build the Python module (pybind11, NumPy)" OFF)
+if(MOTORKA_PYTHON)
+  if(MOTORKA_SANITIZE OR MOTORKA_FUZZ)
+    message(FATAL_ERROR "MOTORKA_PYTHON is for the Release build: an instrumented module needs the sanitizers' runtime preloaded into Python")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(shaders_glsl)
 add_subdirectory(engine)
 add_subdirectory(app)

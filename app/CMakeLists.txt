@@ -1,5 +1,6 @@
-add_executable(motorka
-  main.cpp
+# What the commands do, apart from the demo's window: a library of its own, so that the Python
+# module (app/python) draws its frames through the very code that `render` does.
+add_library(motorka_cli STATIC
   render_command.cpp
   render_setup.cpp
   compare_command.cpp
@@ -12,13 +13,6 @@ add_executable(motorka
   render_budget.cpp
   input_limits.cpp
   progress_line.cpp
-  demo_command.cpp
-  demo_session.cpp
-  demo_input.cpp
-  demo_scenario.cpp
-  demo_hud.cpp
-  demo_views.cpp
-  demo_budget.cpp
   context_options.cpp
   bench_command.cpp
   bench_sweep.cpp
@@ -35,8 +29,21 @@ add_executable(motorka
   options.cpp
   scene_source.cpp)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(motorka PRIVATE motorka_present motorka_render motorka_reference motorka_budget motorka_bench CLI11::CLI11 glfw
-                      nlohmann_json::nlohmann_json motorka_warnings)
+target_include_directories(motorka_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motorka_cli PUBLIC motorka_render motorka_reference motorka_budget motorka_bench CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE motorka_warnings)
+target_compile_definitions(motorka_cli PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
+
+add_executable(motorka
+  main.cpp
+  demo_command.cpp
+  demo_session.cpp
+  demo_input.cpp
+  demo_scenario.cpp
+  demo_hud.cpp
+  demo_views.cpp
+  demo_budget.cpp)
+target_link_libraries(motorka PRIVATE motorka_cli motorka_present glfw motorka_warnings)
 target_compile_definitions(motorka PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
 set_target_properties(motorka PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -53,4 +60,8 @@ if(NOT MOTORKA_FUZZ)
   include(GNUInstallDirs)
   install(TARGETS motorka RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${MOTORKA_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
+
+if(MOTORKA_PYTHON)
+  add_subdirectory(python)
 endif()

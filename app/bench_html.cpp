@@ -11,12 +11,6 @@
 namespace motorka::app {
 namespace {
 
-std::string number(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 std::string nName(const Config& c) {
   if (c.maxFlip > 0) return "FLIP<=" + number(c.maxFlip, "%g");
   return c.targetError > 0 ? "E=" + number(c.targetError, "%g") : c.n > 0 ? std::to_string(c.n) : "file's";

@@ -10,12 +10,6 @@
 namespace motorka::app {
 namespace {
 
-std::string number(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 // The failing cases first (errors, then failures, then missing goldens), each group in suite order.
 std::vector<const CaseResult*> failuresFirst(const CheckReport& r) {
   std::vector<const CaseResult*> order;

@@ -11,16 +11,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string number(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
-}  // namespace
-
-namespace {
-
 Json optionalNumber(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 size_t count(const CheckReport& r, CaseStatus s) {

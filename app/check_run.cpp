@@ -8,9 +8,7 @@
 #include "image/output_file.hpp"
 #include "progress_line.hpp"
 #include "render/renderer.hpp"
-#include "render_budget.hpp"
 #include "render_setup.hpp"
-#include "scene/adaptive_tessellation.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -58,23 +56,14 @@ RenderedCase renderOne(render::Renderer& renderer, const CheckCase& c) {
   try {
     RenderCommandOptions options = caseRenderOptions(c);
     RenderSetup setup = prepareRender(options);
-    setup.scene.animate(0.0, options.time);
-    if (setup.maxFlip > 0) {
-      if (!hasArg(c, "--plan-costs")) {
-        options.planCosts = "fixed";
-        drawn.renderArgs.emplace_back("--plan-costs", "fixed");
-        r.command = caseRenderCommand(drawn, c.name + ".png");
-      }
-      budget::BudgetRenderer planner(renderer, budgetSettings(options, setup.maxFlip));
-      budget::BudgetFrame frame = planner.render(setup.scene, setup.size.width, setup.size.height, setup.renderOptions, true);
-      checkBudgetMet(frame, "");
-      r.drawnWith = budgetSummary(frame);
-      r.image = std::move(frame.image);
-    } else {
-      applyTargetErrors(setup.scene, setup.size.height);
-      r.image = renderer.render(setup.scene, setup.size.width, setup.size.height, setup.renderOptions);
-      r.drawnWith = frameChoices(options, setup, renderer.lastFrame().triangles);
+    if (setup.maxFlip > 0 && !hasArg(c, "--plan-costs")) {
+      options.planCosts = "fixed";
+      drawn.renderArgs.emplace_back("--plan-costs", "fixed");
+      r.command = caseRenderCommand(drawn, c.name + ".png");
     }
+    DrawnFrame frame = drawFrame(renderer, options, setup);
+    r.image = std::move(frame.image);
+    r.drawnWith = std::move(frame.drawnWith);
   } catch (const gpu::VulkanError&) {
     throw;  // the device: every case after this one would fail the same way
   } catch (const std::bad_alloc&) {

@@ -52,9 +52,9 @@ struct RenderLine {
   const CLI::Option* option(const std::string& name) const { return render->get_option_no_throw("--" + name); }
   // In the order render's --help lists them (--scene first), so that a case's command reads as usual.
   void sortLikeRender(std::vector<std::pair<std::string, std::string>>& args) const {
-    const auto options = render->get_options();
+    const auto listed = render->get_options();
     auto rank = [&](const std::string& o) {
-      return size_t(std::find_if(options.begin(), options.end(), [&](const CLI::Option* x) { return x->check_lname(o.substr(2)); }) - options.begin());
+      return size_t(std::find_if(listed.begin(), listed.end(), [&](const CLI::Option* x) { return x->check_lname(o.substr(2)); }) - listed.begin());
     };
     std::stable_sort(args.begin(), args.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
   }
@@ -247,10 +247,15 @@ CheckSuite readSuite(const std::string& file) {
   return suite;
 }
 
-RenderCommandOptions caseRenderOptions(const CheckCase& c) {
+RenderCommandOptions caseRenderOptions(const CheckCase& c) { return parseRenderArgs(c.renderArgs); }
+
+RenderCommandOptions parseRenderArgs(const std::vector<std::pair<std::string, std::string>>& options) {
   RenderLine line;
   std::vector<std::string> args = {"render"};
-  for (const auto& [option, value] : c.renderArgs) {
+  for (const auto& [option, value] : options) {
+    if (option.rfind("--", 0) == 0 && kNotForACase.count(option.substr(2))) {
+      throw std::invalid_argument(option + " is not an option of one frame drawn in memory");
+    }
     args.push_back(option);
     if (!value.empty()) args.push_back(value);
   }

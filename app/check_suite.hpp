@@ -33,6 +33,9 @@ CheckSuite readSuite(const std::string& file);
 
 // The case's options as `render` would take them from its command line.
 RenderCommandOptions caseRenderOptions(const CheckCase& c);
+// ("--tess", "32"), ("--glass", "") ...: parsed and checked by render's own command line (throws
+// CLI::ParseError); the options of a sequence or a file (--out, --frames, ...) are refused.
+RenderCommandOptions parseRenderArgs(const std::vector<std::pair<std::string, std::string>>& args);
 
 // "motorka render --scene luxo --size 320x240 ... --out OUT": the command that draws the case's frame.
 std::string caseRenderCommand(const CheckCase& c, const std::string& out);

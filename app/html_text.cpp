@@ -1,5 +1,7 @@
 #include "html_text.hpp"
 
+#include <cstdio>
+
 namespace motorka::app {
 
 std::string xmlEscape(const std::string& s) {
@@ -16,6 +18,12 @@ std::string xmlEscape(const std::string& s) {
     }
   }
   return out;
+}
+
+std::string number(double v, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
 }
 
 }  // namespace motorka::app

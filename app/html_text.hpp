@@ -8,4 +8,7 @@ namespace motorka::app {
 // XML 1.0 forbids (all below 0x20 but tab, newline and return) as '?'.
 std::string xmlEscape(const std::string& s);
 
+// A number through a printf format ("%.4f", "%g"), for the pages' figures.
+std::string number(double v, const char* format);
+
 }  // namespace motorka::app

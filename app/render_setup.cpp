@@ -1,6 +1,7 @@
 #include "render_setup.hpp"
 
 #include "render_budget.hpp"
+#include "scene/adaptive_tessellation.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "scene_file/obj_scene.hpp"
 
@@ -37,6 +38,21 @@ SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
 
 }  // namespace
 
+namespace {
+
+// What both kinds of scene share once the scene is made: the options that set it up for the frame.
+void finishSetup(const RenderCommandOptions& options, ShadingMode shading, RenderSetup& setup) {
+  setup.renderOptions.shadowDensity = options.shadowDensity;
+  setup.renderOptions.shadowMapSize = uint32_t(options.shadowMapSize);
+  setup.renderOptions.coarseCasters = !options.fullCasters;
+  setup.maxFlip = frameBudget(options, setup.scene);
+  if (setup.maxFlip == 0 && (options.shadingGiven || !setup.file)) setup.scene.setShading(shading);
+  setup.scene.camera.aspect = float(setup.size.width) / float(setup.size.height);
+  setup.scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+}
+
+}  // namespace
+
 RenderSetup prepareRender(const RenderCommandOptions& options) {
   RenderSetup setup;
   setup.size = parseSize(options.size);
@@ -46,14 +62,42 @@ RenderSetup prepareRender(const RenderCommandOptions& options) {
   setup.file = !isBuiltinScene(options.scene);
   setup.request = renderRequest(options, setup.file);
   setup.scene = makeScene(setup.request);
-  setup.renderOptions.shadowDensity = options.shadowDensity;
-  setup.renderOptions.shadowMapSize = uint32_t(options.shadowMapSize);
-  setup.renderOptions.coarseCasters = !options.fullCasters;
-  setup.maxFlip = frameBudget(options, setup.scene);
-  if (setup.maxFlip == 0 && (options.shadingGiven || !setup.file)) setup.scene.setShading(shading);
-  setup.scene.camera.aspect = float(setup.size.width) / float(setup.size.height);
-  setup.scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+  finishSetup(options, shading, setup);
   return setup;
+}
+
+RenderSetup prepareRender(const RenderCommandOptions& options, const scenefile::SceneDescription& description, const std::string& file) {
+  RenderSetup setup;
+  setup.size = parseSize(options.size);
+  const ShadingMode shading = parseShading(options.shading);
+  checkTimeAndFps(options.time, options.fps);
+  setup.file = true;
+  RenderCommandOptions named = options;
+  named.scene = file;  // the checks that name the scene name it so
+  setup.request = renderRequest(named, true);
+  setup.scene = makeScene(setup.request, description, file);
+  finishSetup(options, shading, setup);
+  return setup;
+}
+
+DrawnFrame drawFrame(render::Renderer& renderer, const RenderCommandOptions& options, RenderSetup& setup, bool measureGpuTime) {
+  DrawnFrame drawn;
+  setup.scene.animate(0.0, options.time);
+  render::RenderOptions renderOptions = setup.renderOptions;
+  renderOptions.measureGpuTime = measureGpuTime;
+  if (setup.maxFlip > 0) {
+    budget::BudgetRenderer planner(renderer, budgetSettings(options, setup.maxFlip));
+    budget::BudgetFrame frame = planner.render(setup.scene, setup.size.width, setup.size.height, renderOptions, true);
+    checkBudgetMet(frame, "");
+    drawn.drawnWith = budgetSummary(frame);
+    drawn.image = std::move(frame.image);
+  } else {
+    applyTargetErrors(setup.scene, setup.size.height);
+    drawn.image = renderer.render(setup.scene, setup.size.width, setup.size.height, renderOptions);
+    drawn.drawnWith = frameChoices(options, setup, renderer.lastFrame().triangles);
+  }
+  drawn.stats = renderer.lastFrame();
+  return drawn;
 }
 
 std::string frameChoices(const RenderCommandOptions& options, const RenderSetup& setup, size_t triangles) {

@@ -164,6 +164,18 @@ set_tests_properties(budget_cli PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "$
 add_test(NAME check_suite COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_test.py $<TARGET_FILE:motorka> ${PROJECT_SOURCE_DIR})
 set_tests_properties(check_suite PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
+# The Python module (-DMOTORKA_PYTHON=ON): pytest against the command line, and the notebook run
+# top to bottom, with the module of this build on PYTHONPATH and Debian's interpreter.
+if(MOTORKA_PYTHON)
+  set(MOTORKA_PYTHON_TEST_ENVIRONMENT PYTHONPATH=${PROJECT_BINARY_DIR}/python MOTORKA=$<TARGET_FILE:motorka>
+      MOTORKA_SOURCE_DIR=${PROJECT_SOURCE_DIR} PYDEVD_DISABLE_FILE_VALIDATION=1)
+  add_test(NAME python_module COMMAND ${MOTORKA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_motorka.py)
+  set_tests_properties(python_module PROPERTIES LABELS gpu TIMEOUT 600 ENVIRONMENT "${MOTORKA_PYTHON_TEST_ENVIRONMENT};MOTORKA_VALIDATION=1")
+  add_test(NAME python_notebook COMMAND ${MOTORKA_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/notebook_test.py
+           ${PROJECT_SOURCE_DIR}/docs/notebooks/trade.ipynb)
+  set_tests_properties(python_notebook PROPERTIES LABELS gpu TIMEOUT 900 ENVIRONMENT "${MOTORKA_PYTHON_TEST_ENVIRONMENT};MOTORKA_VALIDATION=1")
+endif()
+
 # Output targets: links, FIFOs, devices, '-', write errors, signals, concurrent writers.
 add_test(NAME output_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_test.sh $<TARGET_FILE:motorka>)
 set_tests_properties(output_targets PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Every motorka command that README.md and docs/ show, run as the page shows it.
 
-Each fenced block that holds a `./build/motorka` command is run with bash, in order, in a work
+Each fenced block that holds a `./build/motorka` command is run with bash (and each Python block
+that imports motorka with Debian's python3 and this build's module), in order, in a work
 folder of its page (the repository's scenes/, examples/ and tools/ linked into it), and must exit
 0 with what it names written: each --out, --error-map and --screenshot (a PNG, a frame pattern's
 frames, a bench folder's results.md), and each documented mean FLIP ("# mean FLIP 0.0788") within
@@ -35,7 +36,7 @@ from pathlib import Path
 
 NOT_RUN = [("tools/peer/", "needs vkmark built from its source"),
            ("perf record", "profiles a Mesa built with symbols")]
-MAIN_PREFIX = re.compile(r'^bash tools/setup\.sh && cmake -S \. -B build && cmake --build build -j"\$\(nproc\)" && ')
+MAIN_PREFIX = re.compile(r'^bash tools/setup\.sh && cmake -S \. -B build( -DMOTORKA_PYTHON=ON)? && cmake --build build -j"\$\(nproc\)" && ')
 
 WRAPPER = r'''#!/usr/bin/env bash
 real=%(real)s
@@ -130,6 +131,22 @@ def run_block(work, script, env, label):
     return result.stdout, None
 
 
+def run_python_block(work, lines, env, label, motorka, failures):
+    """A page's Python that imports motorka, run by Debian's python3 with the build's module, if
+    the build has one (-DMOTORKA_PYTHON=ON). Returns how many blocks ran (0 or 1)."""
+    module = Path(motorka).parent / "python"
+    if not (module / "motorka" / "__init__.py").is_file():
+        print(f"not run: {label} (this build has no Python module)")
+        return 0
+    python = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+    result = subprocess.run([python, "-c", "\n".join(lines)], cwd=work, env=dict(env, PYTHONPATH=str(module), MOTORKA_VALIDATION="1"),
+                            capture_output=True, text=True, timeout=600)
+    if result.returncode != 0:
+        failures.append(f"{label}: exit {result.returncode}\n--- stderr\n{result.stderr[-3000:]}")
+    print(f"ran {label}: python")
+    return 1
+
+
 def main():
     motorka, source = os.path.abspath(sys.argv[1]), Path(sys.argv[2]).resolve()
     pages = [source / "README.md"] + sorted((source / "docs").rglob("*.md"))
@@ -148,6 +165,9 @@ def main():
             env = dict(os.environ, XDG_CACHE_HOME=str(work / "cache"), HOME=str(work),
                        SLURM_ARRAY_TASK_ID="1", SLURM_ARRAY_TASK_COUNT="8")
             for start, lang, lines in blocks(page):
+                if lang == "python" and "import motorka" in "\n".join(lines):
+                    ran += run_python_block(work, lines, env, f"{rel}:{start}", motorka, failures)
+                    continue
                 if lang not in ("", "sh", "bash", "shell"):
                     continue
                 text = "\n".join(lines)

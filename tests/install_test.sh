@@ -18,6 +18,15 @@ inc="$dir/prefix/include/motorka"
 ls "$dir"/prefix/lib*/cmake/motorka/motorkaConfig.cmake >/dev/null || fail "no CMake package"
 [ -x "$dir/prefix/bin/motorka" ] || fail "the motorka executable was not installed"
 [ -s "$dir/prefix/share/man/man1/motorka.1" ] || fail "the manual page was not installed"
+# The Python package, where the build has it: installed under the prefix's dist-packages, and
+# importable from there alone (not from the build tree).
+if grep -q '^MOTORKA_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  python=$(sed -n 's/^MOTORKA_PYTHON_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+  site=$(ls -d "$dir"/prefix/lib/python3*/*-packages 2>/dev/null | head -1)
+  [ -f "$site/motorka/__init__.py" ] || fail "the Python package was not installed (in $dir/prefix/lib)"
+  (cd "$dir" && PYTHONPATH=$site "$python" -c "import motorka, sys; assert motorka.__file__.startswith('$site'); f = motorka.Renderer().render(motorka.Scene.builtin('slice'), size=(32, 24)); sys.exit(0 if f.shape == (24, 32, 4) else 1)") ||
+    fail "the installed Python package does not render"
+fi
 
 # find_package(motorka), with nothing from the build tree.
 cmake -S "$source/examples/hello_scene" -B "$dir/hello" -DCMAKE_PREFIX_PATH="$dir/prefix" >"$dir/configure.log" 2>&1 ||

@@ -17,6 +17,8 @@ packages=(
   python3-matplotlib  # its magma colour map, read at build time for the FLIP error maps
   chromium chromium-driver python3-selenium  # the benchmark's HTML report, tested in a real browser
   python3-scipy  # checks bench --compare's statistics against scipy's
+  pybind11-dev python3-dev python3-numpy  # the Python module (-DMOTORKA_PYTHON=ON)
+  python3-pytest python3-nbclient python3-ipykernel python3-pandas  # its tests, and the notebook run top to bottom
   parallel  # the sharding test runs shards through GNU parallel
   universal-ctags  # tools/code_size.sh counts function lengths with it (the house_rules test)
   help2man man-db  # the manual page, from the commands' --help; its test reads it with man

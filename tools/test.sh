@@ -12,7 +12,7 @@ jobs=$(nproc)
 step() { echo; echo "== $*"; }
 
 step "build and test (Release)"
-cmake -S . -B build >/dev/null
+cmake -S . -B build -DMOTORKA_PYTHON=ON >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
