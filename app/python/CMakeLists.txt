@@ -17,6 +17,7 @@ target_link_libraries(motorka_python PRIVATE motorka_cli motorka_warnings)
 target_compile_definitions(motorka_python PRIVATE MOTORKA_VERSION="${PROJECT_VERSION}")
 # The package's Python half, copied beside the module whenever it changes (CMake reruns on it).
 configure_file(motorka/__init__.py ${PROJECT_BINARY_DIR}/python/motorka/__init__.py COPYONLY)
+configure_file(motorka/py.typed ${PROJECT_BINARY_DIR}/python/motorka/py.typed COPYONLY)  # PEP 561: the package is typed
 
 # Where `cmake --install` puts the package: the interpreter's dist-packages (Debian's layout;
 # elsewhere site-packages) under the install prefix. Set MOTORKA_PYTHON_INSTALL_DIR to choose.
@@ -25,4 +26,4 @@ execute_process(COMMAND ${MOTORKA_PYTHON_EXECUTABLE} -c
                 OUTPUT_VARIABLE motorka_python_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(MOTORKA_PYTHON_INSTALL_DIR ${motorka_python_dir} CACHE STRING "Where the Python package is installed, under the prefix")
 install(TARGETS motorka_python LIBRARY DESTINATION ${MOTORKA_PYTHON_INSTALL_DIR}/motorka)
-install(FILES motorka/__init__.py DESTINATION ${MOTORKA_PYTHON_INSTALL_DIR}/motorka)
+install(FILES motorka/__init__.py motorka/py.typed DESTINATION ${MOTORKA_PYTHON_INSTALL_DIR}/motorka)

@@ -10,16 +10,22 @@ Every frame is drawn by the code that `motorka render` runs, with render's optio
 A bad option or scene raises ValueError with motorka's own one-line message. docs/python.md has
 the whole API.
 """
+from __future__ import annotations
+
 import json
 import os
 import shutil
 import tempfile
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy
 
 from . import _motorka
 
 __version__ = _motorka.__version__
+SizeLike = Union[Tuple[int, int], str]  # (width, height) or "WxH"
+SceneLike = Union["Scene", dict, str, os.PathLike]  # a Scene, a scene file's dict, or a path
+
 __all__ = ["Scene", "Renderer", "Frame", "reference", "flip", "error_map", "bench", "read_image", "write_image"]
 
 
@@ -28,7 +34,7 @@ class Frame(numpy.ndarray):
     gpu_ms, drawn_with). It is a NumPy array (its own copy: nothing is shared with motorka) that
     Jupyter shows as a picture."""
 
-    def __new__(cls, array, stats=None):
+    def __new__(cls, array: numpy.ndarray, stats: Optional[dict] = None) -> "Frame":
         frame = numpy.asarray(array).view(cls)
         frame.stats = stats
         return frame
@@ -36,7 +42,7 @@ class Frame(numpy.ndarray):
     def __array_finalize__(self, obj):
         self.stats = getattr(obj, "stats", None)
 
-    def _repr_png_(self):
+    def _repr_png_(self) -> Optional[bytes]:
         if self.ndim != 3 or self.shape[2] not in (3, 4) or self.dtype != numpy.uint8:
             return None  # a slice of a frame is an array like any other
         return _motorka.encode_png(numpy.ascontiguousarray(self))
@@ -51,17 +57,17 @@ class Scene:
         self._source = source
 
     @classmethod
-    def builtin(cls, name):
+    def builtin(cls, name: str) -> "Scene":
         """"luxo" (LuxoGrandpa), "gallery" or "slice"."""
         return cls(_motorka.SceneSource.builtin(name))
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: Union[str, os.PathLike]) -> "Scene":
         """A scene file (.json, docs/scenes.md), a glTF (.gltf, .glb) or an OBJ."""
         return cls(_motorka.SceneSource.load(os.fspath(path)))
 
     @classmethod
-    def from_dict(cls, scene, folder=None):
+    def from_dict(cls, scene: dict, folder: Union[str, os.PathLike, None] = None) -> "Scene":
         """A scene file's JSON as a dict, checked as a file is; relative paths (textures, meshes)
         lie in `folder` (default: the working directory). A ValueError names the key:
         "objects[0].material: no material named 'x'"."""
@@ -71,11 +77,11 @@ class Scene:
             raise ValueError(f"a scene is a dict of JSON values: {e}") from None
         return cls(_motorka.SceneSource.from_text(text, os.fspath(folder) if folder is not None else ""))
 
-    def to_dict(self):
+    def to_dict(self) -> dict:
         """The scene file's JSON as a dict (LuxoGrandpa and the gallery are scene files too)."""
         return json.loads(self._source.to_text())
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"motorka.Scene({self._source.describe()})"
 
 
@@ -115,18 +121,19 @@ class Renderer:
     contains it (or MOTORKA_DEVICE); `validation`: the Khronos layer on (or MOTORKA_VALIDATION=1),
     its messages counted in each frame's stats. Use one Renderer from one thread at a time."""
 
-    def __init__(self, device=None, validation=False):
+    def __init__(self, device: Optional[str] = None, validation: bool = False):
         self._renderer = _motorka.Renderer(device or "", bool(validation))
 
     @property
-    def device_name(self):
+    def device_name(self) -> str:
         return self._renderer.device_name
 
     @property
-    def driver(self):
+    def driver(self) -> str:
         return self._renderer.driver
 
-    def render(self, scene, *, shading=None, tess=None, size=(600, 600), time=0.0, shadows=None, max_flip=None, **options):
+    def render(self, scene: SceneLike, *, shading: Optional[str] = None, tess: Optional[int] = None, size: SizeLike = (600, 600),
+               time: float = 0.0, shadows: Optional[str] = None, max_flip: Optional[float] = None, **options: Any) -> Frame:
         """The frame as an (h, w, 4) uint8 Frame, with `stats`. Any of render's options by name:
         lamp_shadow, glass, shadow_density, shadow_map_size, full_casters, depth, animation,
         mesh, texture, plan_costs."""
@@ -135,29 +142,29 @@ class Renderer:
         return Frame(image, stats)
 
 
-def reference(scene, *, size=(600, 600), time=0.0, **options):
+def reference(scene: SceneLike, *, size: SizeLike = (600, 600), time: float = 0.0, **options: Any) -> Frame:
     """The exact frame: the CPU reference, ray cast on the exact geometry (docs/ground-truth.md)."""
     return Frame(_motorka.reference(_scene(scene), _render_args(dict(size=size, time=time, **options))))
 
 
-def flip(reference, test):
+def flip(reference: numpy.ndarray, test: numpy.ndarray) -> Tuple[float, numpy.ndarray]:
     """(mean FLIP, per-pixel map as an (h, w) float32 array) of `test` against `reference`."""
     return _motorka.flip(numpy.asarray(reference), numpy.asarray(test))
 
 
-def error_map(reference_or_map, test=None):
+def error_map(reference_or_map: numpy.ndarray, test: Optional[numpy.ndarray] = None) -> Frame:
     """The magma picture of a FLIP map (black: no difference; pale yellow: the largest), from
     flip()'s map or from two images."""
     flip_map = reference_or_map if test is None else flip(reference_or_map, test)[1]
     return Frame(_motorka.error_map(numpy.asarray(flip_map, dtype=numpy.float32)))
 
 
-def read_image(path):
+def read_image(path: Union[str, os.PathLike]) -> Frame:
     """A PNG or JPEG as an (h, w, 4) uint8 array."""
     return Frame(_motorka.read_image(os.fspath(path)))
 
 
-def write_image(path, image):
+def write_image(path: Union[str, os.PathLike], image: numpy.ndarray) -> None:
     """A PNG, written whole or not at all."""
     _motorka.write_image(os.fspath(path), numpy.asarray(image))
 
@@ -179,7 +186,9 @@ def _bench_args(options):
     return args
 
 
-def bench(*, scenes=None, modes=None, tess=None, sizes=None, out=None, as_frame=None, **options):
+def bench(*, scenes: Optional[Sequence[str]] = None, modes: Optional[Sequence[str]] = None, tess: Optional[Sequence[int]] = None,
+          sizes: Optional[Sequence[SizeLike]] = None, out: Union[str, os.PathLike, None] = None, as_frame: Optional[bool] = None,
+          **options: Any):
     """`motorka bench` with its options by name (frames, rounds, quick, budgets, no_adaptive, ...):
     the rows of its results.json, as a pandas DataFrame where pandas is installed (as_frame=False:
     a list of dicts). `out` keeps the bench's folder (index.html, plots); by default it is removed."""
