@@ -13,6 +13,7 @@
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/work_budget.hpp"
+#include "scene_file/gltf_loader.hpp"
 #include "scene_file/scene_file_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -112,6 +113,8 @@ PYBIND11_MODULE(_motorka, m) {
     } catch (const motorka::InputPathError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const motorka::BudgetError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const motorka::scenefile::GltfError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });

@@ -115,6 +115,13 @@ def test_bad_arguments_raise_value_error_with_motorkas_message(renderer):
         motorka.Scene.builtin("lux")
     with pytest.raises(ValueError, match=r"unknown scene|no such file"):
         motorka.Scene.load("nowhere.json")
+    bad_gltf = Path(os.environ.get("TMPDIR", "/tmp")) / f"motorka_bad_{os.getpid()}.gltf"
+    bad_gltf.write_text('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}], "nodes": [{"mesh": 0}]}')
+    try:
+        with pytest.raises(ValueError, match=re.escape(bad_gltf.name)):
+            renderer.render(motorka.Scene.load(bad_gltf), size=(32, 24))
+    finally:
+        bad_gltf.unlink()
     with pytest.raises(ValueError, match=r"not an image"):
         motorka.flip(numpy.zeros((4, 4), numpy.uint8), numpy.zeros((4, 4), numpy.uint8))
     with pytest.raises(ValueError, match=r"sizes differ|size"):
