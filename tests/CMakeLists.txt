@@ -215,7 +215,8 @@ set_tests_properties(soak_10000_frames PROPERTIES LABELS "gpu;soak" TIMEOUT 900 
 
 # The benchmark's quick smoke run and the peer workload.
 add_test(NAME bench_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:motorka>)
-set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
+# Alone: its --compare check times frames, which a test beside it on the same cores would slow.
+set_tests_properties(bench_quick PROPERTIES LABELS gpu TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MOTORKA_SHELL_TEST_ENVIRONMENT}")
 
 # The longest tests start first, so that on a fresh clone (no timings recorded yet) ctest -j does
 # not leave one of them running alone at the end. Costs: seconds in the sanitizer build on 2 cores.

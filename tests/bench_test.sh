@@ -120,28 +120,28 @@ mkdir -p "$dir/other_dir" && cp "$src/scenes/orrery.json" "$dir/other_dir/"
   fail "two scenes of one name were accepted"
 grep -q "share the name 'orrery'" "$dir/bad.err" || fail "two scenes of one name: $(cat "$dir/bad.err")"
 
-# bench --compare: a run against itself marks nothing; against a run at four times the
+# bench --compare: a run against itself marks nothing; against a run at eight times the
 # tessellations (paired in plan order, no configuration being in both) every row is slower, and
-# --fail-if-slower then fails; a configuration in one run only is listed, not compared. Four times
-# (16 times the triangles), so that the slowdown stands far out of the noise that a test beside
-# it on the same two cores makes: at twice the N a small frame's interval can reach 1.
+# --fail-if-slower then fails; a configuration in one run only is listed, not compared. Eight
+# times the N (64 times the triangles), and the test runs alone (RUN_SERIAL): the slowdown must
+# stand out of what a sanitized test beside it on the same two cores does to a small frame's time.
 common=(--scenes sphere --modes phong --sizes 160x120 --no-adaptive --no-engine-costs --frames 30 --rounds 1 --warm-up 2)
-"$motorka" bench "${common[@]}" --tessellations 64,128 --out "$dir/base" >/dev/null 2>&1 || fail "the base run"
-"$motorka" bench "${common[@]}" --tessellations 256,512 --out "$dir/double" >/dev/null 2>&1 || fail "the run at four times the N"
-"$motorka" bench "${common[@]}" --tessellations 64 --out "$dir/one" >/dev/null 2>&1 || fail "the one-row run"
+"$motorka" bench "${common[@]}" --tessellations 32,64 --out "$dir/base" >/dev/null 2>&1 || fail "the base run"
+"$motorka" bench "${common[@]}" --tessellations 256,512 --out "$dir/double" >/dev/null 2>&1 || fail "the run at eight times the N"
+"$motorka" bench "${common[@]}" --tessellations 32 --out "$dir/one" >/dev/null 2>&1 || fail "the one-row run"
 "$motorka" bench --compare "$dir/base" "$dir/base" --out "$dir/self" --fail-if-slower 0 >"$dir/self.out" ||
   { cat "$dir/self.out"; fail "a run against itself failed --fail-if-slower 0"; }
 grep -q "compared 2 configurations: 0 faster, 0 slower, 2 within the noise" "$dir/self.out" || { cat "$dir/self.out"; fail "self comparison"; }
 [ -s "$dir/self/compare.md" ] && grep -q '<table>' "$dir/self/compare.html" || fail "compare.md or compare.html missing"
-"$motorka" bench --compare "$dir/base" "$dir/double" --out "$dir/twice" >"$dir/twice.out" || fail "comparing with the run at four times the N"
-grep -q "paired in plan order" "$dir/twice.out" || fail "the run at four times the N was not paired in plan order"
-[ "$(grep -c ' slower$' "$dir/twice.out")" -eq 2 ] || { cat "$dir/twice.out"; fail "not both rows slower at four times the N"; }
+"$motorka" bench --compare "$dir/base" "$dir/double" --out "$dir/twice" >"$dir/twice.out" || fail "comparing with the run at eight times the N"
+grep -q "paired in plan order" "$dir/twice.out" || fail "the run at eight times the N was not paired in plan order"
+[ "$(grep -c ' slower$' "$dir/twice.out")" -eq 2 ] || { cat "$dir/twice.out"; fail "not both rows slower at eight times the N"; }
 grep -q '| \*\*slower\*\* |' "$dir/twice/compare.md" || fail "compare.md does not mark the slower rows"
 "$motorka" bench --compare "$dir/base" "$dir/double" --out "$dir/twice" --fail-if-slower 10 >/dev/null 2>"$dir/twice.err" &&
-  fail "--fail-if-slower 10 passed rows at four times the N"
+  fail "--fail-if-slower 10 passed rows at eight times the N"
 grep -q "slower beyond the noise by more than 10%" "$dir/twice.err" || fail "--fail-if-slower: $(cat "$dir/twice.err")"
 "$motorka" bench --compare "$dir/base" "$dir/one" --out "$dir/partial" >"$dir/partial.out" || fail "comparing with a one-row run"
-grep -q "compared 1 configurations" "$dir/partial.out" && grep -q "not compared: sphere,phong,128,.*only in" "$dir/partial.out" ||
+grep -q "compared 1 configurations" "$dir/partial.out" && grep -q "not compared: sphere,phong,64,.*only in" "$dir/partial.out" ||
   { cat "$dir/partial.out"; fail "a configuration in one run only is not listed"; }
 cp -r "$dir/base" "$dir/elsewhere" && sed -i 's/"device": "[^"]*"/"device": "another GPU"/' "$dir/elsewhere/results.json"
 "$motorka" bench --compare "$dir/base" "$dir/elsewhere" --out "$dir/machines" >/dev/null 2>"$dir/machines.err" || fail "comparing two devices"
