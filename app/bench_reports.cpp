@@ -73,10 +73,10 @@ CaptureCost captureFromJson(const nlohmann::json& j) {
 
 nlohmann::json readReportJson(const std::filesystem::path& file) {
   constexpr size_t kMaxReportBytes = size_t(64) << 20;
-  const std::string text = readInput(file.string(), kMaxReportBytes, "bench file");
+  const std::string text = readInput(file.string(), kMaxReportBytes, "report file");
   if (const auto deep = scenefile::findDepthExcess(text)) {
     throw std::runtime_error(file.string() + ":" + std::to_string(deep->line) + ":" + std::to_string(deep->column) +
-                             ": nested deeper than " + std::to_string(scenefile::kMaxJsonDepth) + " levels (not a bench file)");
+                             ": nested deeper than " + std::to_string(scenefile::kMaxJsonDepth) + " levels (not a file motorka wrote)");
   }
   try {
     return nlohmann::json::parse(text);

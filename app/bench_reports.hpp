@@ -23,7 +23,7 @@ void writeReports(const std::filesystem::path& dir, const std::vector<Row>& rows
 // A configuration as one line of text (the CSV's first columns): what shards and merges compare.
 std::string configKey(const Config& c);
 
-// A report file's JSON (at most 64 MiB); throws std::runtime_error naming the file.
+// A report file's JSON (bench's results and shard files, check's; at most 64 MiB); throws std::runtime_error naming the file.
 nlohmann::json readReportJson(const std::filesystem::path& file);
 
 // The inverses of what writeReports writes; throw std::runtime_error on a value they cannot read.

@@ -54,7 +54,7 @@ RenderedCase renderOne(render::Renderer& renderer, const CheckCase& c) {
   CheckCase drawn = c;
   r.command = caseRenderCommand(drawn, c.name + ".png");
   try {
-    RenderCommandOptions options = caseRenderOptions(c);
+    RenderCommandOptions options = c.options;
     RenderSetup setup = prepareRender(options);
     if (setup.maxFlip > 0 && !hasArg(c, "--plan-costs")) {
       options.planCosts = "fixed";

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 namespace motorka::app {
@@ -124,7 +125,8 @@ class SuiteReader {
     if (!c.thresholds.any()) c.thresholds.maxMean = 0.0;
     // Parse the options now, so that a bad value fails the suite before anything is drawn.
     try {
-      claimCaseMemory(caseRenderOptions(c), value, path);
+      c.options = parseRenderArgs(c.renderArgs);
+      claimCaseMemory(c.options, value, path);
     } catch (const CLI::ParseError& e) {
       // "--tess: Value 0 not in range 1 to 4096": at the case's key for that option, where it has one.
       const std::string what = e.what();
@@ -169,11 +171,13 @@ class SuiteReader {
     if (name == "pixel-flip") t.pixelFlip = v;
   }
 
-  std::string argValue(const std::string& name, const CLI::Option* option, const Json& value, const std::string& at) const {
+  // The option's value as render's command line takes it; nothing for a flag that is false.
+  std::optional<std::string> argValue(const std::string& name, const CLI::Option* option, const Json& value, const std::string& at) const {
     const bool flag = option->get_expected_max() == 0;  // CLI11 makes a flag an option expecting no value
     if (flag) {
       if (!value.is_boolean()) fail(at, name + " is true or false");
-      return value.get<bool>() ? "" : std::string("\x01");  // \x01: leave the flag out
+      if (!value.get<bool>()) return std::nullopt;  // false: the flag left out
+      return std::string();
     }
     if (value.is_string()) {
       const std::string text = value.get<std::string>();
@@ -193,10 +197,10 @@ class SuiteReader {
     fail(at, name + " is a string or a number, as on render's command line");
   }
 
-  static void setArg(CheckCase& c, const std::string& option, const std::string& value) {
+  static void setArg(CheckCase& c, const std::string& option, const std::optional<std::string>& value) {
     auto same = [&](const auto& a) { return a.first == option; };
     c.renderArgs.erase(std::remove_if(c.renderArgs.begin(), c.renderArgs.end(), same), c.renderArgs.end());
-    if (value != "\x01") c.renderArgs.emplace_back(option, value);
+    if (value) c.renderArgs.emplace_back(option, *value);
   }
 
   const LocatedJson& doc_;
@@ -246,8 +250,6 @@ CheckSuite readSuite(const std::string& file) {
   for (size_t i = 0; i < cases.size(); ++i) suite.cases.push_back(reader.readCase(cases[i], scenefile::childPath("cases", i), defaults, names));
   return suite;
 }
-
-RenderCommandOptions caseRenderOptions(const CheckCase& c) { return parseRenderArgs(c.renderArgs); }
 
 RenderCommandOptions parseRenderArgs(const std::vector<std::pair<std::string, std::string>>& options) {
   RenderLine line;

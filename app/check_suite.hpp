@@ -17,6 +17,7 @@ struct CheckCase {
   // ("--scene", "examples/frame_tests/scenes/shelf.json"), ...: render's options in the suite's
   // order, defaults first, paths resolved against the suite's folder; a flag has an empty value.
   std::vector<std::pair<std::string, std::string>> renderArgs;
+  RenderCommandOptions options;  // renderArgs as render's command line reads them (readSuite parses them once)
   std::filesystem::path golden;  // resolved
   FlipThresholds thresholds;     // none given anywhere: maxMean 0 (the frame must equal its golden)
 };
@@ -31,8 +32,6 @@ struct CheckSuite {
 // render's own command line. Throws scenefile::SceneFileError ("FILE:LINE:COLUMN: cases[1].tess: ...").
 CheckSuite readSuite(const std::string& file);
 
-// The case's options as `render` would take them from its command line.
-RenderCommandOptions caseRenderOptions(const CheckCase& c);
 // ("--tess", "32"), ("--glass", "") ...: parsed and checked by render's own command line (throws
 // CLI::ParseError); the options of a sequence or a file (--out, --frames, ...) are refused.
 RenderCommandOptions parseRenderArgs(const std::vector<std::pair<std::string, std::string>>& args);

@@ -40,8 +40,18 @@ SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
 
 namespace {
 
-// What both kinds of scene share once the scene is made: the options that set it up for the frame.
-void finishSetup(const RenderCommandOptions& options, ShadingMode shading, RenderSetup& setup) {
+// Both kinds of scene: the options checked, the scene made by `make`, then set up for the frame.
+template <typename MakeScene>
+RenderSetup setUp(const RenderCommandOptions& options, bool file, const std::string& sceneName, MakeScene make) {
+  RenderSetup setup;
+  setup.size = parseSize(options.size);
+  const ShadingMode shading = parseShading(options.shading);
+  checkTimeAndFps(options.time, options.fps);
+  setup.file = file;
+  RenderCommandOptions named = options;
+  named.scene = sceneName;  // the checks that name the scene name it so
+  setup.request = renderRequest(named, file);
+  setup.scene = make(setup.request);
   setup.renderOptions.shadowDensity = options.shadowDensity;
   setup.renderOptions.shadowMapSize = uint32_t(options.shadowMapSize);
   setup.renderOptions.coarseCasters = !options.fullCasters;
@@ -49,35 +59,18 @@ void finishSetup(const RenderCommandOptions& options, ShadingMode shading, Rende
   if (setup.maxFlip == 0 && (options.shadingGiven || !setup.file)) setup.scene.setShading(shading);
   setup.scene.camera.aspect = float(setup.size.width) / float(setup.size.height);
   setup.scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
+  return setup;
 }
 
 }  // namespace
 
 RenderSetup prepareRender(const RenderCommandOptions& options) {
-  RenderSetup setup;
-  setup.size = parseSize(options.size);
-  const ShadingMode shading = parseShading(options.shading);
-  checkTimeAndFps(options.time, options.fps);
   checkSceneName(options.scene);
-  setup.file = !isBuiltinScene(options.scene);
-  setup.request = renderRequest(options, setup.file);
-  setup.scene = makeScene(setup.request);
-  finishSetup(options, shading, setup);
-  return setup;
+  return setUp(options, !isBuiltinScene(options.scene), options.scene, [](const SceneRequest& r) { return makeScene(r); });
 }
 
 RenderSetup prepareRender(const RenderCommandOptions& options, const scenefile::SceneDescription& description, const std::string& file) {
-  RenderSetup setup;
-  setup.size = parseSize(options.size);
-  const ShadingMode shading = parseShading(options.shading);
-  checkTimeAndFps(options.time, options.fps);
-  setup.file = true;
-  RenderCommandOptions named = options;
-  named.scene = file;  // the checks that name the scene name it so
-  setup.request = renderRequest(named, true);
-  setup.scene = makeScene(setup.request, description, file);
-  finishSetup(options, shading, setup);
-  return setup;
+  return setUp(options, true, file, [&](const SceneRequest& r) { return makeScene(r, description, file); });
 }
 
 DrawnFrame drawFrame(render::Renderer& renderer, const RenderCommandOptions& options, RenderSetup& setup, bool measureGpuTime) {

@@ -68,17 +68,26 @@ std::string nonRegularKind(const fs::path& path) {
   }
 }
 
+namespace {
+
+// `real` (links followed) lies in the naming file's folder, the working directory or an allowed folder.
+bool insideAllowedFolders(const fs::path& real, const fs::path& namingFolder) {
+  std::error_code ec;
+  std::vector<fs::path> roots = allowedInputFolders();
+  roots.push_back(canonicalFolder(namingFolder));
+  roots.push_back(canonicalFolder(fs::current_path(ec)));
+  return std::any_of(roots.begin(), roots.end(), [&](const fs::path& r) { return !r.empty() && within(real, r); });
+}
+
+}  // namespace
+
 fs::path resolveNamedInput(const std::string& name, const fs::path& namingFolder) {
   const fs::path folder = namingFolder.empty() ? fs::path(".") : namingFolder;
   const fs::path path = folder / name;  // an absolute name replaces the folder
   std::error_code ec;
   const fs::path real = fs::canonical(path, ec);
   if (ec) throw InputPathError("no such file: " + path.string());
-  std::vector<fs::path> roots = allowedInputFolders();
-  roots.push_back(canonicalFolder(folder));
-  roots.push_back(canonicalFolder(fs::current_path(ec)));
-  const bool inside = std::any_of(roots.begin(), roots.end(), [&](const fs::path& r) { return !r.empty() && within(real, r); });
-  if (!inside) {
+  if (!insideAllowedFolders(real, folder)) {
     throw InputPathError("'" + name + "' is outside the folders motorka may read (" +
                          (real == fs::absolute(path, ec).lexically_normal() ? std::string() : "it leads to " + real.string() + "; ") +
                          "the folder of the file that names it, the working directory and --allow-path folders)");
@@ -97,11 +106,7 @@ fs::path resolveNamedOutput(const std::string& name, const fs::path& namingFolde
   }
   // Not there yet: where it would be, its existing folders' links followed.
   const fs::path real = fs::weakly_canonical(path, ec);
-  std::vector<fs::path> roots = allowedInputFolders();
-  roots.push_back(canonicalFolder(folder));
-  roots.push_back(canonicalFolder(fs::current_path(ec)));
-  const bool inside = !ec && std::any_of(roots.begin(), roots.end(), [&](const fs::path& r) { return !r.empty() && within(real, r); });
-  if (!inside) {
+  if (ec || !insideAllowedFolders(real, folder)) {
     throw InputPathError("'" + name + "' is outside the folders motorka may write in (the folder of the file that names it, "
                          "the working directory and --allow-path folders)");
   }

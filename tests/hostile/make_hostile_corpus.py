@@ -171,6 +171,18 @@ def cases(root):
     yield "suite_long_name", {"suite.json": json.dumps({"cases": [{"name": "a" * 1_000_000}]})}, "", check(), r"cases\[0\]\.name: a case's name is 1 to 100"
     yield "suite_too_many_cases", {"suite.json": json.dumps({"cases": [{"name": "c%d" % i} for i in range(10001)]})}, "", check(), \
         r"10001 cases: a suite has at most 10000"
+    # Shard folders given to check --merge: nested deep, and an image that leaves the folder.
+    yield "check_merge_deep_shard", {"deep/shard.json": DEEP_ARRAYS}, "", ["check", "--merge", "deep", "--out", "out"], \
+        r"deep/shard\.json:1:129: nested deeper than 128 levels"
+    escaping = {"name": "a", "status": "passed", "message": "", "exceeded": [], "compared": False, "width": 1, "height": 1,
+                "golden_width": 1, "golden_height": 1, "golden": "", "command": "", "drawn_with": "", "seconds": 0, "updated": "",
+                "new_image": "images/../../outside.png", "golden_image": "", "flip_image": "",
+                "thresholds": {"max_mean": 0, "max_p99": None, "max_pixels": None, "pixel_flip": 0.1}}
+    yield "check_merge_image_outside", {
+        "s/shard.json": json.dumps({"suite": "x", "suite_file": "x.json", "shard": 1, "of": 1, "plan": ["a"], "cases": [0]}),
+        "s/results.json": json.dumps({"suite": "x", "suite_file": "x.json", "device": "d", "driver": "d", "lp_num_threads": "default",
+                                      "command_line": "", "date": "", "seconds": 0, "cases": [escaping]})}, \
+        "", ["check", "--merge", "s", "--out", "out"], r"s: an image outside images/: images/\.\./\.\./outside\.png"
     deep_report = {"deep/results.json": DEEP_ARRAYS, "deep/results.csv": ""}
     yield "bench_compare_deep_report", deep_report, "", ["bench", "--compare", "deep", "deep"], r"deep/results\.json:1:129: nested deeper than 128 levels"
     # A real Draco cube (the fuzz seed), its vertex and face counts turned to 2^32 - 1.

@@ -97,6 +97,38 @@ def test_from_dict_errors_carry_the_key_path():
         motorka.Scene.from_dict({"objects": [{"name": object()}]})
 
 
+def test_hostile_dicts_end_in_one_line_quickly(renderer, tmp_path, monkeypatch):
+    """A dict from strangers: nested deep (past the JSON bound, and past Python's own), claiming a
+    huge mesh from a few keys, naming a file outside its folder. Each is a ValueError of one line
+    within seconds, before anything is tessellated."""
+    import time
+
+    def nested(levels):
+        d = {"objects": []}
+        for _ in range(levels):
+            d = {"objects": [], "camera": d}
+        return d
+
+    (tmp_path / "inside").mkdir()
+    monkeypatch.chdir(tmp_path / "inside")  # the working directory is a folder files may name too
+    motorka.write_image(tmp_path / "outside.png", numpy.zeros((4, 4, 4), numpy.uint8))
+    cases = [
+        (lambda: motorka.Scene.from_dict(nested(200)), r"nested deeper than 128 levels"),
+        (lambda: motorka.Scene.from_dict(nested(100_000)), r"a scene is a dict of JSON values"),
+        (lambda: renderer.render(motorka.Scene.from_dict({"objects": [
+            {"geometry": {"surface": "sphere", "n": 4096, "m": 4096}, "transform": {"translation": [i, 0, 0]}} for i in range(50)]}),
+            size=(64, 48)), r"over --max-triangles 64,000,000"),
+        (lambda: motorka.Scene.from_dict({"objects": [{"geometry": {"surface": "sphere"}, "texture": {"image": "../outside.png"}}]},
+                                         folder=tmp_path / "inside"), r"'\.\./outside\.png' is outside the folders motorka may read"),
+    ]
+    for make, message in cases:
+        start = time.monotonic()
+        with pytest.raises(ValueError, match=message) as raised:
+            make()
+        assert "\n" not in str(raised.value)
+        assert time.monotonic() - start < 5, message
+
+
 def test_bad_arguments_raise_value_error_with_motorkas_message(renderer):
     luxo = motorka.Scene.builtin("luxo")
     with pytest.raises(ValueError, match=r"--tess: Value 0 not in range 1 to 4096"):

@@ -73,7 +73,7 @@ class Scene:
         "objects[0].material: no material named 'x'"."""
         try:
             text = json.dumps(scene, indent=1, allow_nan=False)
-        except (TypeError, ValueError) as e:
+        except (TypeError, ValueError, RecursionError) as e:  # RecursionError: nested past Python's own depth
             raise ValueError(f"a scene is a dict of JSON values: {e}") from None
         return cls(_motorka.SceneSource.from_text(text, os.fspath(folder) if folder is not None else ""))
 
