@@ -10,7 +10,7 @@
 namespace motorka::app {
 namespace {
 
-const char* shortMode(ShadingMode m) { return m == ShadingMode::Gouraud ? "gouraud" : m == ShadingMode::Npr ? "npr" : "phong"; }
+const char* shortMode(ShadingMode m) { return shadingModeName(m); }
 
 // "ground=phong/23:0.00115; base=gouraud/16:0.00049": each object's mode, N ("mesh": its own
 // triangles) and measured share of the mean FLIP.

@@ -108,9 +108,9 @@ void addBenchCommand(CLI::App& app, BenchOptions& options) {
                     "Sweep these scenes (default sphere,luxo): sphere (the highlight sphere), luxo, gallery, slice, scene "
                     "files (.json) and glTF files (.gltf, .glb); a scene of meshes only is swept at its own geometry")
       ->delimiter(',');
-  bench->add_option("--modes", options.modes, "Sweep only these shading modes (default all three)")
+  bench->add_option("--modes", options.modes, "Sweep only these shading modes (default gouraud, phong and npr, and pbr for a glTF)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"gouraud", "phong", "npr"}));
+      ->check(CLI::IsMember({"gouraud", "phong", "npr", "pbr"}));
   bench->add_option("--tessellations", options.tessellations, "Sweep these N (default 4,8,...,512; --quick 4,16,64)")
       ->delimiter(',')
       ->check(CLI::Range(1, 4096));

@@ -31,7 +31,7 @@ int runPeer(const GlobalOptions& global, const BenchOptions& options) {
   // The mesh framed to its bounding sphere, spinning at 36 degrees per second about y.
   Scene scene;
   scene.clearColor = {0.0f, 0.0f, 0.0f, 1.0f};
-  scene.camera.aspect = float(size.width) / float(size.height);
+  scene.camera.setAspect(float(size.width) / float(size.height));
   scene.lights.push_back({glm::vec3(0.1f), glm::vec3(0.9f), glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)});
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const Vertex& v : mesh->data().vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);

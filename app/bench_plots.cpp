@@ -37,6 +37,8 @@ std::vector<ScenePlot> scenePlots(const std::vector<Row>& rows, const std::strin
       p.series.push_back({"shadow rows", {235, 150, 30}, {}, false});
       p.series.push_back({"error budget (--max-flip), measured", {20, 20, 20}, {}, true});
       p.series.push_back({"error budget, predicted", {150, 150, 150}, {}, false});
+      p.series.push_back({modeName(ShadingMode::Pbr), {200, 120, 20}, {}, true});
+      p.series.push_back({"gouraud, phong against the pbr reference", {120, 60, 20}, {}, false});
       p.rowOf.assign(p.series.size(), {});
       const std::string title = p.scene == "luxo" ? "LuxoGrandpa" : p.scene == "sphere" ? "Highlight sphere" : p.scene;
       p.spec.title = title + ", " + sizeName(c.size) + ": error against GPU time per frame, coarsest N left";
@@ -45,11 +47,13 @@ std::vector<ScenePlot> scenePlots(const std::vector<Row>& rows, const std::strin
       plots.push_back(p);
       plot = plots.end() - 1;
     }
-    const size_t s = c.maxFlip > 0       ? 5
+    const size_t s = c.againstPbr        ? 8
+                     : c.maxFlip > 0       ? 5
                      : c.targetError > 0 ? 3
                      : !sweepRow(c)      ? 4
                      : c.mode == ShadingMode::Gouraud ? 0
                      : c.mode == ShadingMode::Phong   ? 1
+                     : c.mode == ShadingMode::Pbr     ? 7
                                                       : 2;
     const Row& r = rows[i];
     const double ms = r.gpu.median > 0 ? r.gpu.median : r.wall.median;

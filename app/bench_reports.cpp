@@ -90,7 +90,8 @@ Row rowFromJson(const nlohmann::json& j) {
   Config& c = r.config;
   c.scene = j.at("scene").get<std::string>();
   const std::string shading = j.at("shading").get<std::string>();
-  c.mode = shading == "budget" ? ShadingMode::Phong : parseShading(shading);
+  c.againstPbr = shading.ends_with("_vs_pbr");
+  c.mode = shading == "budget" ? ShadingMode::Phong : parseShading(c.againstPbr ? shading.substr(0, shading.size() - 7) : shading);
   if (shading == "budget") c.maxFlip = j.at("max_flip").get<double>();
   c.n = j.at("n").get<int>();
   c.size = parseSize(j.at("size").get<std::string>());

@@ -123,7 +123,7 @@ class Runner {
     std::ofstream(file) << text;
     Scene scene = scenefile::loadSceneFile(file.string());
     std::filesystem::remove(file);
-    scene.camera.aspect = float(width_) / float(height_);
+    scene.camera.setAspect(float(width_) / float(height_));
     ViewCulling culling;
     culling.cameraClip = scene.camera.clipFromWorld();
     std::vector<DrawItem> draws;
@@ -143,7 +143,7 @@ class Runner {
     if (change) change(scene);
     r["load_ms"] = msSince(t0);
     r["objects"] = scene.objectCount();
-    scene.camera.aspect = float(width_) / float(height_);
+    scene.camera.setAspect(float(width_) / float(height_));
     gpu::Context ctx(contextOptions(global_));
     render::Renderer renderer(ctx);
     render::RenderOptions options;

@@ -12,6 +12,7 @@
 #include "reference/reference_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/adaptive_tessellation.hpp"
+#include "scene_file/gltf_loader.hpp"
 #include "scene_file/luxo_scene.hpp"
 #include "scene_source.hpp"
 
@@ -51,12 +52,15 @@ bool selected(const std::vector<T>& chosen, const T& value) {
 
 }  // namespace
 
-const char* modeName(ShadingMode m) { return m == ShadingMode::Gouraud ? "gouraud" : m == ShadingMode::Npr ? "npr" : "phong"; }
+const char* modeName(ShadingMode m) { return shadingModeName(m); }
 const char* shadowName(ShadowTechnique t) {
   return t == ShadowTechnique::None ? "none" : t == ShadowTechnique::Planar ? "planar" : "map";
 }
 const char* lampName(LampShadow l) { return l == LampShadow::Map ? "map" : "cone"; }
-const char* rowShading(const Config& c) { return c.maxFlip > 0 ? "budget" : modeName(c.mode); }
+const char* rowShading(const Config& c) {
+  if (c.againstPbr) return c.mode == ShadingMode::Gouraud ? "gouraud_vs_pbr" : "phong_vs_pbr";
+  return c.maxFlip > 0 ? "budget" : modeName(c.mode);
+}
 namespace {
 
 // <scene label>_<shading>_<N or E=target>_<size>_<shadows>_<lamp>[_density<D>]
@@ -75,10 +79,15 @@ std::string errorMapName(const Config& c) { return "error_" + configName(c) + ".
 std::string frameName(const Config& c) { return "frame_" + configName(c) + ".png"; }
 
 std::string referenceName(const Config& c) {
-  // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule.
-  // A budget row keeps the scene's own modes (an NPR object stays NPR): its reference is the scene's own.
+  // Gouraud and Phong approximate exact Blinn-Phong; NPR approximates the exact toon rule, pbr the
+  // exact metallic-roughness BRDF (and so do the course's modes in a row against it). A budget row
+  // keeps the scene's own modes (an NPR object stays NPR): its reference is the scene's own.
   return "reference_" + sceneLabel(c.scene) + "_" + sizeName(c.size) + "_" + shadowName(c.shadows) + "_" + lampName(c.lamp) +
-         (c.maxFlip > 0 ? "_budget" : c.mode == ShadingMode::Npr ? "_toon" : "") + ".png";
+         (c.maxFlip > 0                                  ? "_budget"
+          : c.mode == ShadingMode::Npr                   ? "_toon"
+          : c.mode == ShadingMode::Pbr || c.againstPbr ? "_pbr"
+                                                         : "") +
+         ".png";
 }
 
 std::string sceneLabel(const std::string& scene) { return scene == "sphere" ? scene : sceneStem(scene); }
@@ -137,7 +146,7 @@ Scene buildScene(const Config& c, std::string* choice) {
     scene = makeScene(request);
   }
   if (c.maxFlip == 0) scene.setShading(c.mode);
-  scene.camera.aspect = float(c.size.width) / float(c.size.height);
+  scene.camera.setAspect(float(c.size.width) / float(c.size.height));
   if (c.targetError > 0) {
     // Chosen for the frame whose error is measured; the choice is kept for the timed frames.
     scene.animate(0.0, kErrorTime);
@@ -151,8 +160,14 @@ Scene buildScene(const Config& c, std::string* choice) {
 std::vector<Config> plan(const SweepSelection& s) {
   const bool q = s.quick;
   const std::vector<std::string> scenes = s.scenes.empty() ? std::vector<std::string>{"sphere", "luxo"} : s.scenes;
-  const std::vector<ShadingMode> modes =
-      s.modes.empty() ? std::vector<ShadingMode>{ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr} : s.modes;
+  // A glTF's sweep has pbr among its default modes: the model it was authored for.
+  auto modesOf = [&s](const std::string& scene) {
+    if (!s.modes.empty()) return s.modes;
+    std::vector<ShadingMode> all{ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr};
+    if (scenefile::isGltfPath(scene)) all.push_back(ShadingMode::Pbr);
+    return all;
+  };
+  const std::vector<ShadingMode> modes = modesOf("");
   const std::vector<int> tessellations = !s.tessellations.empty() ? s.tessellations
                                          : q ? std::vector<int>{4, 16, 64}
                                              : std::vector<int>(budget::kTessellationLadder.begin(), budget::kTessellationLadder.end());
@@ -174,7 +189,7 @@ std::vector<Config> plan(const SweepSelection& s) {
     }
     if (surfaces) withSurfaces.push_back(scene);
     for (Size size : sizes)
-      for (ShadingMode mode : modes) {
+      for (ShadingMode mode : modesOf(scene)) {
         if (!surfaces) {
           configs.push_back({scene, mode, 0, size});
           continue;
@@ -200,6 +215,20 @@ std::vector<Config> plan(const SweepSelection& s) {
         c.shadowDensity = density;
         configs.push_back(c);
       }
+  }
+  // What the course's model costs in error on a model authored for pbr: its Gouraud and Phong frames
+  // against the pbr reference, a row each per scene (at the first size, the middle N), wherever pbr
+  // is swept.
+  for (const std::string& scene : order) {
+    const std::vector<ShadingMode> own = modesOf(scene);
+    if (!selected(own, ShadingMode::Pbr)) continue;
+    const bool surfaces = selected(withSurfaces, scene);
+    const int n = surfaces ? tessellations[tessellations.size() / 2] : 0;
+    for (ShadingMode mode : {ShadingMode::Gouraud, ShadingMode::Phong}) {
+      Config c{scene, mode, n, sizes.front()};
+      c.againstPbr = true;
+      configs.push_back(c);
+    }
   }
   // The error budget: per-object mode and N for a mean FLIP, on every scene at the first size, with
   // the shadows of the scene's tessellation sweep (LuxoGrandpa's: none but the lamp's cone).
@@ -250,7 +279,9 @@ void measureError(Row& row, Scene& scene, render::Renderer& renderer, std::map<s
   const std::string key = referenceName(c);
   auto ref = references.find(key);
   if (ref == references.end()) {
+    if (c.againstPbr) scene.setShading(ShadingMode::Pbr);  // the authored model's exact frame
     reference::ReferenceImage exact = reference::render(scene, c.size.width, c.size.height);
+    if (c.againstPbr) scene.setShading(c.mode);
     Image8 image = reference::toImage(exact);
     writePng((dir / key).string(), image);
     FlipReference prepared(image);
@@ -317,7 +348,7 @@ std::vector<Row> runSweep(gpu::Context& ctx, const std::vector<Config>& configs,
                            " " + sizeName(c.size) + (timing.rounds > 1 ? " round " + std::to_string(round + 1) : "");
         progress(done, total, what, std::chrono::duration<double>(Clock::now() - start).count());
         if (!budgeted) scene.setShading(c.mode);
-        scene.camera.aspect = float(c.size.width) / float(c.size.height);
+        scene.camera.setAspect(float(c.size.width) / float(c.size.height));
         Row& row = rows[i];
         if (round == 0) {
           row.config = c;

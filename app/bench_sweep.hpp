@@ -29,9 +29,13 @@ struct Config {
   double targetError = 0.0;  // > 0: tessellated per object for this error (n is then 0)
   double shadowDensity = 0.0;  // > 0: the shadow maps' texels per screen pixel for this row; 0: the rule's
   double maxFlip = 0.0;  // > 0: a budget row (bench --budgets): each object's mode and N planned for this mean FLIP
+  // The course's model against the authored one: a Gouraud or Phong frame measured against the
+  // pbr reference (the glTF's metallic-roughness BRDF), not its own mode's.
+  bool againstPbr = false;
 };
 
-// A budget row's shading column is "budget" (its objects mix modes); the others' their mode's name.
+// A budget row's shading column is "budget" (its objects mix modes); a row against the pbr reference
+// "<mode>_vs_pbr"; the others' their mode's name.
 const char* rowShading(const Config& c);
 
 struct Row {

@@ -57,7 +57,7 @@ std::vector<std::string> DemoBudget::status() const {
     lines.push_back(line);
   }
   for (const budget::ObjectChoice& c : frame_.objects) {
-    const char* mode = c.mode == ShadingMode::Gouraud ? "gouraud" : c.mode == ShadingMode::Npr ? "npr" : "phong";
+    const char* mode = shadingModeName(c.mode);
     std::snprintf(line, sizeof line, "%s: %s %s", c.name.c_str(), mode, c.n > 0 ? ("N " + std::to_string(c.n)).c_str() : "mesh");
     lines.push_back(line);
   }

@@ -33,7 +33,7 @@ std::vector<ShadingMode> parseSplit(const std::string& text) {
     modes.push_back(mode);
     rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
   }
-  if (!text.empty() && modes.size() < 2) throw std::invalid_argument("--split needs two or three modes, e.g. gouraud,phong");
+  if (!text.empty() && (modes.size() < 2 || modes.size() > 3)) throw std::invalid_argument("--split needs two or three modes, e.g. gouraud,phong");
   return modes;
 }
 
@@ -49,8 +49,8 @@ void addDemoCommand(CLI::App& app, DemoOptions& options) {
   demo->add_option("--vsync", options.vsync, "on: FIFO; off: MAILBOX or IMMEDIATE")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  demo->add_option("--shading", options.shading, "gouraud, phong or npr to start with (a file: its own unless given)")
-      ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+  demo->add_option("--shading", options.shading, "gouraud, phong, npr or pbr to start with (a file: its own unless given; a glTF: pbr)")
+      ->check(CLI::IsMember({"gouraud", "phong", "npr", "pbr"}))
       ->each([&options](const std::string&) { options.shadingGiven = true; })
       ->capture_default_str();
   demo->add_option("--tess", options.tessellation, "Tessellation N to start with (a file: its own unless given)")

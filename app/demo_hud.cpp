@@ -1,9 +1,11 @@
 #include "demo_hud.hpp"
 
 #include "demo_input.hpp"
+#include "render/renderer.hpp"
 
 #include <GLFW/glfw3.h>
 #include <algorithm>
+#include <iterator>
 #include <cstdio>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -47,14 +49,15 @@ constexpr ImGuiWindowFlags kLabelFlags = ImGuiWindowFlags_NoDecoration | ImGuiWi
 // The shading mode and the split view's modes.
 void shadingControls(DemoState& s) {
   int mode = int(s.shading);
-  const char* names[] = {"Gouraud", "Phong", "NPR"};
-  const ShadingMode modes[] = {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr};
-  for (int i = 0; i < 3; ++i) {
+  const char* names[] = {"Gouraud", "Phong", "NPR", "PBR"};
+  const ShadingMode modes[] = {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr, ShadingMode::Pbr};
+  constexpr int kModes = int(std::size(modes));
+  for (int i = 0; i < kModes; ++i) {
     if (i) ImGui::SameLine();
     if (ImGui::RadioButton(names[i], int(modes[i]) == mode)) s.shading = modes[i], s.shadingChosen = true;
   }
   ImGui::TextUnformatted("split view:");
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < kModes; ++i) {
     ImGui::SameLine();
     bool on = std::find(s.split.begin(), s.split.end(), modes[i]) != s.split.end();
     const std::string id = std::string(names[i]) + "##split";
@@ -62,7 +65,7 @@ void shadingControls(DemoState& s) {
       std::vector<ShadingMode> next;
       for (ShadingMode m : modes)
         if ((m == modes[i]) ? on : std::find(s.split.begin(), s.split.end(), m) != s.split.end()) next.push_back(m);
-      s.split = next;
+      if (next.size() <= render::kMaxSplitParts) s.split = next;  // a fourth is not taken
     }
   }
 }

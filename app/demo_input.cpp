@@ -25,6 +25,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
     case GLFW_KEY_1: s.shading = ShadingMode::Gouraud, s.shadingChosen = true; break;
     case GLFW_KEY_2: s.shading = ShadingMode::Phong, s.shadingChosen = true; break;
     case GLFW_KEY_3: s.shading = ShadingMode::Npr, s.shadingChosen = true; break;
+    case GLFW_KEY_4: s.shading = ShadingMode::Pbr, s.shadingChosen = true; break;
     case GLFW_KEY_EQUAL:
     case GLFW_KEY_KP_ADD:
       s.tessellation = std::min(512, s.tessellation * 2);

@@ -27,7 +27,7 @@ std::string glfwError() {
 }
 
 const char* shadingName(ShadingMode m) {
-  return m == ShadingMode::Gouraud ? "Gouraud" : m == ShadingMode::Npr ? "NPR" : "Phong";
+  return m == ShadingMode::Gouraud ? "Gouraud" : m == ShadingMode::Npr ? "NPR" : m == ShadingMode::Pbr ? "PBR" : "Phong";
 }
 const char* shadowName(ShadowTechnique t) {
   return t == ShadowTechnique::None ? "no shadows" : t == ShadowTechnique::Planar ? "planar shadows" : "shadow maps";
@@ -176,7 +176,7 @@ void DemoSession::updateScene() {
     budget_.reset();
   }
   pose(scene_, baseOrbit_, state_, source_.file, t_);
-  scene_.camera.aspect = float(width_) / float(height_);
+  scene_.camera.setAspect(float(width_) / float(height_));
   if (state_.targetError) applyTargetErrors(scene_, uint32_t(height_));
   if (state_.maxFlip) {
     if (!headless_) headless_ = std::make_unique<render::Renderer>(ctx_);
@@ -205,7 +205,7 @@ void DemoSession::updateErrorMap() {
       // reference's thread (the demo goes on animating its own).
       Scene posed = source_.build(choices(state_));
       pose(posed, posed.orbit, state_, source_.file, t_);
-      posed.camera.aspect = scene_.camera.aspect;
+      posed.camera.setAspect(scene_.camera.aspect);
       if (state_.targetError) applyTargetErrors(posed, uint32_t(height_));
       Image8 frame = headless_->render(posed, uint32_t(width_), uint32_t(height_));
       errorJob_.start(std::move(posed), std::move(frame));
@@ -237,7 +237,7 @@ render::RenderOptions DemoSession::splitOptions() {
   options.measureGpuTime = true;
   options.splitWidth = layout.partWidth;
   for (size_t i = 0; i < state_.split.size(); ++i) options.split.push_back({layout.x[i], state_.split[i]});
-  scene_.camera.aspect = float(layout.partWidth) / float(height_);
+  scene_.camera.setAspect(float(layout.partWidth) / float(height_));
   const std::vector<double>& ms = presenter_.lastSplitMilliseconds();
   for (size_t i = 0; i < state_.split.size(); ++i) {
     char text[96];

@@ -79,6 +79,7 @@ ShadingMode parseShading(const std::string& text) {
   if (text == "gouraud") return ShadingMode::Gouraud;
   if (text == "phong") return ShadingMode::Phong;
   if (text == "npr") return ShadingMode::Npr;
+  if (text == "pbr") return ShadingMode::Pbr;
   throw std::invalid_argument("shading '" + text + "' is not gouraud, phong or npr");
 }
 

@@ -45,7 +45,7 @@ bool inShard(size_t configuration, Shard shard);
 constexpr double kMaxFps = 10000.0;
 void checkTimeAndFps(double time, double fps);
 
-// "gouraud", "phong" or "npr".
+// "gouraud", "phong", "npr" or "pbr".
 ShadingMode parseShading(const std::string& text);
 
 // A printf-style pattern with exactly one integer conversion (%d, %04d, ...) and no other

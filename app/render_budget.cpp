@@ -3,6 +3,7 @@
 #include "progress_line.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace motorka::app {
@@ -58,7 +59,7 @@ budget::BudgetRenderer::Progress budgetProgress() {
 }
 
 std::string budgetSummary(const budget::BudgetFrame& f) {
-  size_t modes[3] = {0, 0, 0};
+  size_t modes[std::size(kShadingModes)] = {};
   int low = 0, high = 0;
   size_t triangles = 0;
   for (const budget::ObjectChoice& c : f.objects) {
@@ -70,9 +71,8 @@ std::string budgetSummary(const budget::BudgetFrame& f) {
   if (f.measuredFlip >= 0) std::snprintf(measured, sizeof measured, "mean FLIP %.5f measured", f.measuredFlip);
   else std::snprintf(measured, sizeof measured, "not measured");
   std::string mix;
-  static const char* names[3] = {"gouraud", "phong", "npr"};
-  for (size_t m = 0; m < 3; ++m)
-    if (modes[m]) mix += (mix.empty() ? "" : ", ") + std::to_string(modes[m]) + " " + names[m];
+  for (ShadingMode m : kShadingModes)
+    if (modes[size_t(m)]) mix += (mix.empty() ? "" : ", ") + std::to_string(modes[size_t(m)]) + " " + shadingModeName(m);
   std::string n = high ? (low == high ? ", N " + std::to_string(low) : ", N " + std::to_string(low) + "-" + std::to_string(high)) : "";
   std::snprintf(text, sizeof text, "--max-flip %g: %s (%.5f predicted); %s%s, %zu triangles; shadow density %g; planned in %.2f s (%d frame%s drawn, %d plan%s)",
                 f.maxFlip, measured, f.predictedFlip, mix.c_str(), n.c_str(), triangles, f.shadowDensity, f.planSeconds,

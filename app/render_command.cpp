@@ -98,8 +98,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
                      "Output PNG (default <scene>.png, a file's name without .json; '-': standard output); with --frames a pattern like "
                      "'frame_%04d.png' (or '-': the frames' PNGs one after another)");
   render->add_option("--size", options.size, "Image size WxH")->capture_default_str();
-  CLI::Option* shadingOption = render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel) or npr (toon) for every object (default: phong, a file: its own)")
-      ->check(CLI::IsMember({"gouraud", "phong", "npr"}))
+  CLI::Option* shadingOption = render->add_option("--shading", options.shading, "gouraud (per vertex), phong (per pixel), npr (toon) or pbr (glTF's metallic-roughness BRDF, per pixel) for every object "
+                                                  "(default: phong; a scene file: its own; a glTF: pbr)")
+      ->check(CLI::IsMember({"gouraud", "phong", "npr", "pbr"}))
       ->each([&options](const std::string&) { options.shadingGiven = true; })
       ->capture_default_str();
   CLI::Option* tessOption = render->add_option("--tess", options.tessellation, "Tessellation N (= M) of every surface (a file: of those that do not set their own; default 32 or the file's)")
@@ -119,6 +120,9 @@ void addRenderCommand(CLI::App& app, RenderCommandOptions& options) {
       ->check(CLI::IsMember({"cone", "map"}))
       ->capture_default_str();
   render->add_flag("--glass", options.glass, "luxo: add a translucent glass pane (blended pass)");
+  render->add_flag("--strict", options.strict,
+                   "Make every warning about the scene's files an error (a texture that is missing or cannot be read, "
+                   "a part of a glTF that is not drawn): for CI");
   render->add_option("--shadow-density", options.shadowDensity,
                      "Shadow map texels per screen pixel, along a line, where the casters' shadows fall (more: closer to the "
                      "exact shadow, slower; the rule of docs/shadows.md, floor 384 and cap 1024 texels)")

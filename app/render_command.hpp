@@ -22,6 +22,7 @@ struct RenderCommandOptions {
   std::string lampShadow = "cone";
   std::string depth = "reversed";
   bool glass = false;
+  bool strict = false;           // a warning about the scene's files is an error
   bool shadingGiven = false, tessellationGiven = false, shadowsGiven = false;  // on the command line
   int tessellation = 32;
   double shadowDensity = 1.0;  // shadow texels per screen pixel along a line (docs/shadows.md's rule)

@@ -31,6 +31,7 @@ SceneRequest renderRequest(const RenderCommandOptions& options, bool file) {
                        options.glass, options.mesh, options.texture};
   if (!options.animation.empty() && !file) throw std::invalid_argument("--animation is for glTF files and the scene files that include them");
   request.animation = options.animation;
+  request.strict = options.strict;
   if (options.tessellationGiven || !file) request.tessellation = options.tessellation;
   if (options.shadowsGiven || !file) request.shadows = parseShadows(options.shadows);
   return request;
@@ -57,7 +58,7 @@ RenderSetup setUp(const RenderCommandOptions& options, bool file, const std::str
   setup.renderOptions.coarseCasters = !options.fullCasters;
   setup.maxFlip = frameBudget(options, setup.scene);
   if (setup.maxFlip == 0 && (options.shadingGiven || !setup.file)) setup.scene.setShading(shading);
-  setup.scene.camera.aspect = float(setup.size.width) / float(setup.size.height);
+  setup.scene.camera.setAspect(float(setup.size.width) / float(setup.size.height));
   setup.scene.camera.depth = options.depth == "standard" ? DepthMode::Standard : DepthMode::Reversed;
   return setup;
 }

@@ -34,7 +34,7 @@ void overrideShadows(Scene& scene, const scenefile::SceneDescription& descriptio
 }
 
 Scene makeScene(const SceneRequest& r, const scenefile::SceneDescription& description, const std::string& file) {
-  Scene scene = scenefile::buildScene(description, std::filesystem::path(file).parent_path().string(), {r.tessellation, r.animation});
+  Scene scene = scenefile::buildScene(description, std::filesystem::path(file).parent_path().string(), {r.tessellation, r.animation, std::nullopt, r.strict});
   if (r.shadows && !description.gltf.empty()) {
     // A glTF light has no technique of its own: --shadows gives every one the technique asked for.
     for (Light& light : scene.lights) {

@@ -21,6 +21,7 @@ struct SceneRequest {
   bool glass = false;                        // luxo only
   std::string mesh, texture;                 // gallery only
   std::string animation;                     // a glTF's animation (--animation): empty for its first
+  bool strict = false;                       // --strict: a warning about its files is an error
 };
 
 bool isBuiltinScene(const std::string& scene);

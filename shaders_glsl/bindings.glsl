@@ -25,6 +25,8 @@ layout(set = MOTORKA_SET_SHADOW_MAPS, binding = 0) uniform sampler2DArrayShadow 
 
 layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
 layout(set = MOTORKA_SET_TEXTURE, binding = 1) uniform sampler2D emissionTexture;
+layout(set = MOTORKA_SET_TEXTURE, binding = 2) uniform sampler2D metallicRoughnessTexture;
+layout(set = MOTORKA_SET_TEXTURE, binding = 3) uniform sampler2D occlusionTexture;
 
 layout(push_constant) uniform Push {
   PushData draw;
@@ -39,6 +41,7 @@ layout(constant_id = MOTORKA_SPEC_DEFORM) const bool kDeform = false;
 layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
 layout(constant_id = MOTORKA_SPEC_ALPHA) const int kAlphaMode = MOTORKA_ALPHA_OPAQUE;
 layout(constant_id = MOTORKA_SPEC_EMISSION_MAP) const bool kEmissionMap = false;
+layout(constant_id = MOTORKA_SPEC_PBR_MAPS) const uint kPbrMaps = 0u;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14). So how many lights look up maps (they come first, see

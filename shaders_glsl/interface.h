@@ -12,8 +12,9 @@
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
-#define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture, binding 1: its emission map
-                               // (a white texel for either it lacks)
+#define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture, binding 1: its emission map,
+                               // 2: its metallic-roughness map, 3: its occlusion map (pbr)
+                               // (a white texel for each it lacks)
 
 // Shader variants (motorka_add_shaders builds each from one source with its defines): every
 // mode's vertex stage writes only what its fragment stage reads.
@@ -25,6 +26,7 @@
 #define MOTORKA_SHADING_GOURAUD 0
 #define MOTORKA_SHADING_PHONG 1
 #define MOTORKA_SHADING_NPR 2
+#define MOTORKA_SHADING_PBR 3    // glTF's metallic-roughness BRDF (metal_rough.glsl)
 #define MOTORKA_SPEC_DEFORM 1        // 1: the vertex stage evaluates the course's flag
 #define MOTORKA_SPEC_LIGHTS 2        // the number of lights the frame has (the lighting loops' bound)
 #define MOTORKA_SPEC_SHADOW_LIGHTS 3 // lights 0 .. n-1 look up shadow maps (the renderer orders them so)
@@ -36,6 +38,7 @@
 #define MOTORKA_SPEC_CUBE_LIGHTS 8         // of those, lights 0 .. n-1 have a cube (six views)
 #define MOTORKA_SPEC_ALPHA 9               // how the fragment's alpha is used (MOTORKA_ALPHA_*)
 #define MOTORKA_SPEC_EMISSION_MAP 10       // 1: the emission is multiplied by set 1's binding 1 (textured variants)
+#define MOTORKA_SPEC_PBR_MAPS 11           // pbr, textured: bit 0 the metallic-roughness map, bit 1 the occlusion map
 #define MOTORKA_ALPHA_OPAQUE 0             // written as 1
 #define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
 #define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque
@@ -60,8 +63,8 @@ using mat4 = glm::mat4;
 
 // A light as the course has it: ambient La, emitted Le, homogeneous position (w = 0: directional).
 struct LightData {
-  vec4 La;
-  vec4 Le;
+  vec4 La;  // w: pbr's falloff: < 0 none (a course light), else Le / d^2 in a window, w = 1 / range^2 (0: no range)
+  vec4 Le;  // w: pbr's spot: the cosine of the inner cone (full light), above cone.w for a smooth edge
   vec4 position;  // camera-relative; a directional light's xyz (w = 0) normalized
   vec4 cone;  // xyz: unit axis, w: cosine of the half-angle; w <= -1: no cone (the angle test)
   uvec4 shadow;  // x: first shadow view, y: views (0 none, 1 a cone's map, 6 a point light's cube),
@@ -88,6 +91,9 @@ struct FrameData {
 // matrix, composed on the CPU in double precision (camera-relative: P * V * T(-eye) * M, or a
 // shadow view's matrix times M), and the material. Push constants are uniform to the driver, so
 // lavapipe reads them once per draw instead of gathering a storage buffer record per lane.
+// pbr reads the same members as the metallic-roughness parameters: ambient rgb: the base colour
+// times the sum of the lights' La, a: metallic; kd rgb: the base colour (linear); ks x: roughness,
+// y: occlusion strength, w: 1 for an unlit material.
 struct PushData {
   mat4 clip;
   vec4 ambient;    // rgb: ka * the sum of the lights' La; a: the material's specular tint

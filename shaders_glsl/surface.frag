@@ -5,7 +5,7 @@
 //   MOTORKA_DEPTH_MASK     a shadow map's alpha-masked caster: no colour, only the mask;
 //   MOTORKA_ALPHA_MASKED   with either of the last two: cut by the mask as the colour pass is;
 //   MOTORKA_GOURAUD        the interpolated colours;
-//   MOTORKA_PER_PIXEL      Phong or NPR (kShading), shaded here;
+//   MOTORKA_PER_PIXEL      Phong, NPR or pbr (kShading), shaded here;
 //   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd;
 //   MOTORKA_VERTEX_COLOURS per pixel: so does the interpolated vertex colour.
 // Then the material's emission is added, and the alpha is used as kAlphaMode says.
@@ -31,6 +31,7 @@ layout(location = 3) in vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];  // see surfac
 #endif
 #if defined(MOTORKA_PER_PIXEL)
 #include "lighting.glsl"
+#include "metal_rough.glsl"
 #endif
 
 #if !defined(MOTORKA_DEPTH_MASK)
@@ -52,6 +53,39 @@ vec4 finish(vec3 color, float alpha) {
   return vec4(color, kAlphaMode == MOTORKA_ALPHA_BLEND ? alpha : 1.0);
 }
 
+#if defined(MOTORKA_PER_PIXEL)
+// pbr: the base colour texture decoded from sRGB, times the vertex colour and the base colour
+// factor; metallic and roughness times the metallic-roughness map's blue and green; the
+// occlusion map's red at its strength; unlit: the base colour alone (KHR_materials_unlit).
+vec3 metalRoughColour(vec3 N, vec3 V, vec4 sampled, vec4 vertexColourHere) {
+  vec3 tint = srgbToLinear(sampled.rgb) * vertexColourHere.rgb;
+  MetalRoughPoint p = MetalRoughPoint(push.draw.kd.rgb * tint, push.draw.ambient.a, push.draw.ks.x, 1.0);
+#if defined(MOTORKA_TEXTURED)
+  if (hasBit(kPbrMaps, 0u)) {
+    vec4 mr = texture(metallicRoughnessTexture, texcoord);
+    p.metallic *= mr.b;
+    p.roughness *= mr.g;
+  }
+  if (hasBit(kPbrMaps, 1u)) p.occlusion = 1.0 + push.draw.ks.y * (texture(occlusionTexture, texcoord).r - 1.0);
+#endif
+  return mix(metalRough(N, V, wPos, p, push.draw.ambient.rgb * tint), p.base, float(push.draw.ks.w > 0.5));
+}
+
+// The linear colour plus the emission (its map decoded from sRGB), encoded to sRGB; alpha as finish's.
+vec4 finishLinear(vec3 color, float alpha) {
+#if defined(MOTORKA_TEXTURED)
+  color += kEmissionMap ? emission() * srgbToLinear(texture(emissionTexture, texcoord).rgb) : emission();
+#else
+  color += emission();
+#endif
+  if (kAlphaMode == MOTORKA_ALPHA_MASK) {
+    if (alpha < 1.0) discard;
+    return vec4(linearToSrgb(color), 1.0);
+  }
+  return vec4(linearToSrgb(color), kAlphaMode == MOTORKA_ALPHA_BLEND ? alpha : 1.0);
+}
+#endif
+
 void main() {
   // The counter's store makes depth testing happen after shading in counting pipelines, so they
   // count every rasterized fragment: what culling saves, not what early depth tests save.
@@ -59,13 +93,16 @@ void main() {
   atomicAdd(counters.fragments, 1u);
 #endif
 #if defined(MOTORKA_TEXTURED) || defined(MOTORKA_ALPHA_MASKED)
-  vec4 texel = texture(diffuseTexture, texcoord);
+  const vec4 sampled = texture(diffuseTexture, texcoord);
 #else
-  vec4 texel = vec4(1.0);
+  const vec4 sampled = vec4(1.0);
 #endif
 #if defined(MOTORKA_VERTEX_COLOURS) && (defined(MOTORKA_PER_PIXEL) || defined(MOTORKA_ALPHA_MASKED))
-  texel *= vertexColour;
+  const vec4 vertexColourHere = vertexColour;
+#else
+  const vec4 vertexColourHere = vec4(1.0);
 #endif
+  vec4 texel = sampled * vertexColourHere;
   vec3 texColor = texel.rgb;
 #if defined(MOTORKA_ALPHA_MASKED)
   if (push.draw.kd.a * texel.a < 1.0) discard;
@@ -84,6 +121,10 @@ void main() {
   vec3 N = facing(normalize(wNormal), V);
   Surface s = objectSurface();
   vec3 color;
+  if (kShading == MOTORKA_SHADING_PBR) {
+    outColor = finishLinear(metalRoughColour(N, V, sampled, vertexColourHere), push.draw.kd.a * texel.a);
+    return;
+  }
   if (kShading == MOTORKA_SHADING_NPR) {
     color = toon(N, V, wPos, s, texColor);
   } else {

@@ -16,6 +16,9 @@ add_executable(motorka_cpu_tests
   cpu/surfaces_test.cpp
   cpu/luxo_test.cpp
   cpu/polygon_mesh_test.cpp
+  cpu/wild_files_test.cpp
+  cpu/metal_rough_test.cpp
+  cpu/framing_test.cpp
   cpu/texture_test.cpp
   cpu/flip_test.cpp
   cpu/flip_stats_test.cpp
@@ -59,6 +62,7 @@ add_executable(motorka_gpu_tests
   gpu/scene_file_render_test.cpp
   gpu/gltf_render_test.cpp
   gpu/gltf_features_render_test.cpp
+  gpu/metal_rough_render_test.cpp
   gpu/error_map_test.cpp
   gpu/ground_truth_test.cpp
   gpu/view_culling_test.cpp

@@ -102,7 +102,7 @@ src=$(cd "$(dirname "$0")/.." && pwd)
 for f in pareto_orrery.png pareto_table.png pareto_gallery.png; do [ -s "$dir/user/$f" ] || fail "bench --scenes: no $f"; done
 ucsv="$dir/user/results.csv"
 [ "$(grep -c '^orrery,' "$ucsv")" -eq 9 ] || fail "orrery: expected 9 rows (3 modes x N = 4, 16, 64)"
-[ "$(grep -c '^table,' "$ucsv")" -eq 3 ] || fail "table.gltf: expected 3 rows (3 modes at its own geometry)"
+[ "$(grep -c '^table,' "$ucsv")" -eq 6 ] || fail "table.gltf: expected 6 rows (4 modes at its own geometry, gouraud and phong against pbr)"
 [ "$(grep -c '^gallery,' "$ucsv")" -eq 9 ] || fail "gallery: expected 9 rows"
 csv="$ucsv"
 for scene in orrery gallery; do
@@ -113,6 +113,13 @@ for scene in orrery gallery; do
 done
 table=$(awk -F, '$1 == "table" && $2 == "phong" { print $18; exit }' "$ucsv")
 less "$table" 0.001 || fail "table.gltf, Phong: mean FLIP $table, not below 0.001 (only silhouettes may differ)"
+# pbr against its own exact reference, and the course's Phong against the authored pbr one: what
+# Blinn-Phong costs in error on this model is far above what drawing it costs.
+pbr=$(awk -F, '$1 == "table" && $2 == "pbr" { print $18; exit }' "$ucsv")
+course=$(awk -F, '$1 == "table" && $2 == "phong_vs_pbr" { print $18; exit }' "$ucsv")
+less "$pbr" 0.001 || fail "table.gltf, pbr: mean FLIP $pbr, not below 0.001"
+less "$(awk -v p="$pbr" 'BEGIN { print 10 * p + 0.001 }')" "$course" || fail "table.gltf: Phong against pbr ($course) not clearly above pbr's own error ($pbr)"
+[ -s "$dir/user/reference_table_320x240_none_cone_pbr.png" ] || fail "no pbr reference for table.gltf"
 "$motorka" bench --scenes nowhere.json --out "$dir/bad" >/dev/null 2>"$dir/bad.err" && fail "--scenes nowhere.json was accepted"
 [ "$(wc -l <"$dir/bad.err")" -eq 1 ] && grep -q "nowhere.json" "$dir/bad.err" || fail "--scenes nowhere.json: $(cat "$dir/bad.err")"
 mkdir -p "$dir/other_dir" && cp "$src/scenes/orrery.json" "$dir/other_dir/"

@@ -89,7 +89,8 @@ struct BudgetRenderer::Impl {
     t.original = d.geometry;
     t.referenceN = currentTessellation(*d.geometry);
     t.ownMode = o.shading;
-    t.choosesMode = !o.keepsShading && o.shading != ShadingMode::Npr;
+    // NPR and pbr are other looks, not cheaper or dearer ways to the same one: kept, their N chosen.
+    t.choosesMode = !o.keepsShading && o.shading != ShadingMode::Npr && o.shading != ShadingMode::Pbr;
     t.choosesN = t.referenceN > 0 && !o.keepsTessellation;
     t.flat = isFlat(*d.geometry);
     t.objectRadius = boundingRadius(*d.geometry);
@@ -185,7 +186,7 @@ struct BudgetRenderer::Impl {
     CostSample s;
     s.milliseconds = ms;
     for (size_t i = 0; i < f.draws.size(); ++i) {
-      const size_t m = size_t(ways[i].mode);
+      const size_t m = costIndex(ways[i].mode);
       s.triangles[m] += double(triangles(*f.objects[i], ways[i].n));
       s.pixels[m] += pixelsNow(f, i);
     }
@@ -554,7 +555,7 @@ std::string describeChoices(const BudgetFrame& frame) {
   std::string text;
   char line[256];
   for (const ObjectChoice& c : frame.objects) {
-    const char* mode = c.mode == ShadingMode::Gouraud ? "gouraud" : c.mode == ShadingMode::Npr ? "npr" : "phong";
+    const char* mode = shadingModeName(c.mode);
     std::string n = c.n > 0 ? "N = " + std::to_string(c.n) + (c.nKept ? " (its own)" : "") : "its mesh";
     std::snprintf(line, sizeof line, "%s: %s%s, %s, %zu triangles, %zu pixels: FLIP %.5f predicted", c.name.c_str(), mode,
                   c.modeKept ? " (its own)" : "", n.c_str(), c.triangles, c.pixels, c.predicted);

@@ -7,7 +7,7 @@
 namespace motorka::budget {
 
 double CostModel::cost(ShadingMode mode, double triangles, double pixels) const {
-  const size_t m = size_t(mode);
+  const size_t m = costIndex(mode);
   return perTriangle[m] * triangles + perPixel[m] * pixels;
 }
 

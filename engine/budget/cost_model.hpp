@@ -16,10 +16,14 @@
 
 namespace motorka::budget {
 
+// The course's modes by index; pbr is costed as Phong (both shade per pixel; its BRDF's extra
+// arithmetic is within what the fit absorbs).
+inline size_t costIndex(ShadingMode mode) { return mode == ShadingMode::Pbr ? size_t(ShadingMode::Phong) : size_t(mode); }
+
 struct CostSample {
   double milliseconds;
   // Per mode (Gouraud, Phong, NPR): the triangles and the covered pixels of the objects drawn in it.
-  std::array<double, 3> triangles{}, pixels{};
+  std::array<double, 3> triangles{}, pixels{};  // by costIndex
 };
 
 struct CostModel {

@@ -84,7 +84,9 @@ void checkNumbers(const std::string& text, const std::string& name) {
       comment |= word[0] == '#' && !weights;
       if (comment || tag) continue;
       double value = 0;
-      auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+      // As strtod reads a decimal number: from_chars takes no '+', which "+1" may have.
+      const size_t sign = word.size() > 1 && word[0] == '+' && word[1] != '-' && word[1] != '+' ? 1 : 0;
+      auto [end, ec] = std::from_chars(word.data() + sign, word.data() + word.size(), value);
       if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
         throw std::runtime_error(name + ":" + std::to_string(number) + ": '" + word + "' is not a finite number");
       }
@@ -238,6 +240,25 @@ std::string readObjFile(const std::string& path) {
   return text.str();
 }
 
+// OBJ is ASCII (UTF-8 in practice); a UTF-16 file reads as no lines at all to the parser, so it is
+// named as what it is. A UTF-8 byte order mark would make the first line's keyword unknown.
+std::string_view withoutByteOrderMark(std::string_view text, const std::string& name) {
+  const bool bom = text.size() >= 2 && ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff'));
+  const bool noBom = text.size() >= 4 && ((text[0] != '\0' && text[1] == '\0' && text[2] != '\0' && text[3] == '\0') ||
+                                          (text[0] == '\0' && text[1] != '\0' && text[2] == '\0' && text[3] != '\0'));
+  const bool utf16 = bom || noBom;
+  if (utf16) throw std::runtime_error("cannot load mesh " + name + ": it is UTF-16 text; OBJ is read as ASCII or UTF-8 (save it so)");
+  if (text.substr(0, 3) == "\xef\xbb\xbf") text.remove_prefix(3);
+  return text;
+}
+
+// Windows exports name files with backslashes ("maps\wall.jpg", ".\wall.jpg"); no name here
+// means a backslash itself.
+std::string withSlashes(std::string name) {
+  std::replace(name.begin(), name.end(), '\\', '/');
+  return name;
+}
+
 void checkObjText(const std::string& objText, const std::string& name) {
   try {
     checkNumbers(objText, name);
@@ -259,6 +280,7 @@ std::string readMaterialLibraries(const std::string& objText, const std::filesys
     words >> keyword;
     if (keyword != "mtllib") continue;
     while (words >> library) {
+      library = withSlashes(library);
       std::string content;
       if (readLibrary) {
         std::optional<std::string> read = readLibrary(library);
@@ -287,7 +309,10 @@ ObjMaterial objMaterial(const tinyobj::material_t& m, const std::filesystem::pat
   out.ks = {m.specular[0], m.specular[1], m.specular[2]};
   out.shininess = float(m.shininess);
   out.dissolve = float(m.dissolve);
-  if (!m.diffuse_texname.empty()) out.diffuseMap = (folder / m.diffuse_texname).string(), out.diffuseMapName = m.diffuse_texname;
+  if (!m.diffuse_texname.empty()) {
+    out.diffuseMapName = withSlashes(m.diffuse_texname);
+    out.diffuseMap = (folder / out.diffuseMapName).string();
+  }
   return out;
 }
 
@@ -313,7 +338,13 @@ std::shared_ptr<PolygonMesh> PolygonMesh::load(const std::string& path, bool clo
   return readNamingMemory(path, [&](const std::string& text) { return parse(text, path, closed); });
 }
 
-std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& objText, const std::string& name, bool closed) {
+std::shared_ptr<PolygonMesh> PolygonMesh::parse(const std::string& file, const std::string& name, bool closed) {
+  const std::string_view text = withoutByteOrderMark(file, name);
+  const std::string objText = text.size() == file.size() ? std::string() : std::string(text);
+  return parseText(objText.empty() ? file : objText, name, closed);
+}
+
+std::shared_ptr<PolygonMesh> PolygonMesh::parseText(const std::string& objText, const std::string& name, bool closed) {
   checkObjText(objText, name);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
@@ -332,7 +363,10 @@ std::vector<ObjPart> PolygonMesh::loadParts(const std::string& path, bool closed
   return readNamingMemory(path, [&](const std::string& text) { return partsOf(text, path, closed, readLibrary); });
 }
 
-std::vector<ObjPart> PolygonMesh::partsOf(const std::string& objText, const std::string& path, bool closed, const LibraryReader& readLibrary) {
+std::vector<ObjPart> PolygonMesh::partsOf(const std::string& file, const std::string& path, bool closed, const LibraryReader& readLibrary) {
+  const std::string_view text = withoutByteOrderMark(file, path);
+  const std::string stripped = text.size() == file.size() ? std::string() : std::string(text);
+  const std::string& objText = stripped.empty() ? file : stripped;
   checkObjText(objText, path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   const std::string mtlText = readMaterialLibraries(objText, folder, path, readLibrary);

@@ -61,6 +61,7 @@ class PolygonMesh final : public Geometry {
   const MeshData& data() const { return mesh_; }
 
  private:
+  static std::shared_ptr<PolygonMesh> parseText(const std::string& objText, const std::string& name, bool closed);
   static std::vector<ObjPart> partsOf(const std::string& objText, const std::string& path, bool closed, const LibraryReader& readLibrary);
   PolygonMesh(MeshData mesh, bool closed);
   MeshData mesh_;

@@ -1,5 +1,6 @@
 #include "reference/surface_shading.hpp"
 
+#include "scene/metal_rough.hpp"
 #include "scene/shading_model.hpp"
 
 #include <algorithm>
@@ -57,11 +58,38 @@ glm::dvec4 sampleTexel(const Texture& texture, glm::dvec2 uv) {
          ay * ((1 - ax) * texel(texture, x0, y0 + 1) + ax * texel(texture, x0 + 1, y0 + 1));
 }
 
+namespace {
+
+// pbr at the hit as the fragment stage makes it (shaders_glsl/surface.frag, metalRoughColour): the
+// textures filtered as stored, then decoded; the linear sum encoded to sRGB.
+glm::dvec3 metalRoughRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const glm::dvec3& N,
+                              const glm::dvec3& V, const Hit& hit) {
+  const Material& m = item.material;
+  const Material::MetalRough r = metalRoughOf(m);
+  const glm::dvec3 sampled = item.texture ? sampleTexture(*item.texture, hit.uv) : glm::dvec3(1.0);
+  MetalRoughPoint p;
+  p.base = glm::dvec3(r.baseColor) * srgbToLinear(sampled) * glm::dvec3(hit.colour);
+  p.metallic = r.metallic;
+  p.roughness = r.roughness;
+  if (r.metallicRoughnessMap) {
+    const glm::dvec3 mr = sampleTexture(*r.metallicRoughnessMap, hit.uv);
+    p.metallic *= mr.b;
+    p.roughness *= mr.g;
+  }
+  if (r.occlusionMap) p.occlusion = 1.0 + double(r.occlusionStrength) * (sampleTexture(*r.occlusionMap, hit.uv).r - 1.0);
+  const glm::dvec3 emitted = glm::dvec3(m.emission) * (m.emissionMap ? srgbToLinear(sampleTexture(*m.emissionMap, hit.uv)) : glm::dvec3(1.0));
+  const glm::dvec3 reflected = m.unlit ? p.base : metalRough(N, V, hit.position, p, lights, coneExempt);
+  return linearToSrgb(reflected + emitted);
+}
+
+}  // namespace
+
 glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const Ray& ray,
                            const Hit& hit) {
   const glm::dvec3 V = glm::normalize(ray.origin - hit.position);
   glm::dvec3 N = hit.normal;
   if (!item.geometry->closed() && glm::dot(N, V) < 0) N = -N;  // open surfaces: two-sided, as the shaders
+  if (item.shading == ShadingMode::Pbr) return metalRoughRadiance(item, coneExempt, lights, N, V, hit);
   const Material& m = item.material;
   const glm::dvec3 texColor(baseColour(item, hit));
   const glm::dvec3 emitted = glm::dvec3(m.emission) * (m.emissionMap ? sampleTexture(*m.emissionMap, hit.uv) : glm::dvec3(1.0));

@@ -102,6 +102,10 @@ void Renderer::Impl::bindInstances(VkCommandBuffer cmd, Slot& slot, size_t count
 void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t count, DrawState& state) {
   const Draw& d = *batch->draw;
   gi::PushData push = d.push;
+  // A split view's part in another mode than the item's, one of them pbr: pbr reads other values.
+  if (batch->key.pass == Pass::Color && (batch->key.shading == ShadingMode::Pbr) != (d.item->shading == ShadingMode::Pbr)) {
+    push = materialPush(*d.item, d.index, frame.ambientLight, batch->key.shading);
+  }
   VkPipeline pipeline;
   uint32_t firstInstance = 0;
   if (count == 1) {

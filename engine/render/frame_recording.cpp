@@ -29,7 +29,10 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   PipelineKey key;
   key.shading = shading;
   key.emissionMap = d.item->material.emissionMap != nullptr;
-  key.textured = d.item->texture != nullptr || key.emissionMap;  // the map needs the texture coordinates
+  if (const auto& r = d.item->material.metalRough; r && shading == ShadingMode::Pbr) {
+    key.pbrMaps = (r->metallicRoughnessMap ? 1u : 0u) | (r->occlusionMap ? 2u : 0u);
+  }
+  key.textured = d.item->texture != nullptr || key.emissionMap || key.pbrMaps != 0;  // maps need the texture coordinates
   key.vertexColours = d.mesh->hasColours;
   key.skinned = !d.item->jointMatrices.empty() && d.mesh->hasSkin;
   key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;

@@ -23,7 +23,7 @@ OffscreenRenderer::OffscreenRenderer(const OffscreenOptions& options) : impl_(st
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 Image8 OffscreenRenderer::render(Scene& scene, uint32_t width, uint32_t height, const RenderOptions& options) {
-  if (height > 0) scene.camera.aspect = float(width) / float(height);
+  if (height > 0) scene.camera.setAspect(float(width) / float(height));
   applyTargetErrors(scene, height);
   return impl_->renderer.render(scene, width, height, options);
 }

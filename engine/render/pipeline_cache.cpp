@@ -15,6 +15,7 @@ uint32_t shadingConstant(ShadingMode mode) {
   switch (mode) {
     case ShadingMode::Gouraud: return MOTORKA_SHADING_GOURAUD;
     case ShadingMode::Npr: return MOTORKA_SHADING_NPR;
+    case ShadingMode::Pbr: return MOTORKA_SHADING_PBR;
     case ShadingMode::Phong: break;
   }
   return MOTORKA_SHADING_PHONG;
@@ -78,7 +79,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   constexpr uint32_t kSpecCount =
       1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
                     MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
-                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP});
+                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP, MOTORKA_SPEC_PBR_MAPS});
   std::vector<uint32_t>& spec = desc.specialization.values;
   spec.assign(kSpecCount, 0u);
   spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
@@ -91,6 +92,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
   spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
   spec[MOTORKA_SPEC_EMISSION_MAP] = key.emissionMap ? 1u : 0u;
+  spec[MOTORKA_SPEC_PBR_MAPS] = key.pbrMaps;
   spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
   const bool colours = key.vertexColours;
   desc.vertexBindings = vertexBindings(colours, key.skinned);

@@ -26,6 +26,7 @@ struct PipelineKey {
   bool skinned = false;        // binding 2 and the *_skinned vertex stages
   AlphaUse alpha = AlphaUse::Opaque;
   bool emissionMap = false;  // textured: the emission is multiplied by the emission map
+  uint32_t pbrMaps = 0;      // pbr, textured: MOTORKA_SPEC_PBR_MAPS's bits
   bool cullBack = false;
   bool mirrored = false;  // the object's transform mirrors: its front faces wind clockwise
   Topology topology = Topology::TriangleStrips;

@@ -11,6 +11,7 @@
 #include "interface.h"
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
+#include "scene/metal_rough.hpp"
 #include "scene/skin.hpp"
 #include "render/shadow_maps.hpp"
 
@@ -76,18 +77,6 @@ gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
   return o;
 }
 
-// The per-draw push constants but for the clip matrix, which depends on the view.
-gi::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight) {
-  gi::PushData p{};
-  const Material& m = item.material;
-  p.ambient = glm::vec4(m.unlit ? m.ka : m.ka * ambientLight, m.specularTint);
-  p.kd = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.kd, m.alphaCutoff > 0.0f ? m.alpha / m.alphaCutoff : m.alpha);
-  p.ks = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.ks, m.shininess);
-  const glm::uvec3 emitted = glm::floatBitsToUint(m.emission);
-  p.object = glm::uvec4(index, emitted);
-  return p;
-}
-
 bool finite(const glm::vec4& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
 
 // NaN or infinity anywhere in what the user gave is refused with one clear error.
@@ -141,7 +130,9 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
     glm::dvec4 p(l.position);
     glm::vec4 relative(glm::dvec3(p) - eye * p.w, p.w);  // a direction (w = 0) stays as it is
     if (p.w == 0.0) relative = glm::vec4(glm::normalize(glm::dvec3(p)), 0.0);  // the shaders take it as unit
-    f.lights[i] = {glm::vec4(l.La, 0.0f), glm::vec4(l.Le, 0.0f), relative,
+    // pbr's falloff and smooth spot edge ride in the w of La and Le (interface.h's LightData).
+    const float invRange2 = !l.photometric ? -1.0f : l.range > 0.0f ? float(1.0 / (double(l.range) * double(l.range))) : 0.0f;
+    f.lights[i] = {glm::vec4(l.La, invRange2), glm::vec4(l.Le, l.testsCone() ? l.innerConeCos : -2.0f), relative,
                    glm::vec4(l.coneAxis, l.testsCone() ? l.coneCos : -2.0f), plan.perLight[i]};
   }
   for (size_t i = 0; i < plan.views.size(); ++i) {
@@ -156,6 +147,26 @@ gi::FrameData frameData(const Scene& scene, const std::vector<Light>& lights, co
 
 }  // namespace
 
+gi::PushData Renderer::Impl::materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight, ShadingMode shading) {
+  gi::PushData p{};
+  const Material& m = item.material;
+  if (shading == ShadingMode::Pbr) {  // the metallic-roughness parameters (interface.h's PushData)
+    const Material::MetalRough r = metalRoughOf(m);
+    p.ambient = glm::vec4(r.baseColor * ambientLight, r.metallic);
+    p.kd = glm::vec4(r.baseColor, m.alphaCutoff > 0.0f ? m.alpha / m.alphaCutoff : m.alpha);
+    p.ks = glm::vec4(r.roughness, r.occlusionStrength, 0.0f, m.unlit ? 1.0f : 0.0f);
+    p.object = glm::uvec4(index, glm::floatBitsToUint(m.emission));
+    return p;
+  }
+  p.ambient = glm::vec4(m.unlit ? m.ka : m.ka * ambientLight, m.specularTint);
+  p.kd = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.kd, m.alphaCutoff > 0.0f ? m.alpha / m.alphaCutoff : m.alpha);
+  p.ks = glm::vec4(m.unlit ? glm::vec3(0.0f) : m.ks, m.shininess);
+  const glm::uvec3 emitted = glm::floatBitsToUint(m.emission);
+  p.object = glm::uvec4(index, emitted);
+  return p;
+}
+
+
 
 Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath) : ctx(context) {
   setLayout = gpu::createDescriptorSetLayout(
@@ -165,10 +176,11 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
             {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
       "frame");
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}}, "shadow map");
-  textureLayout = gpu::createDescriptorSetLayout(
-      ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
-      "texture");
+  std::vector<VkDescriptorSetLayoutBinding> textureBindings;
+  for (uint32_t b = 0; b < kTextureBindings; ++b) {
+    textureBindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+  }
+  textureLayout = gpu::createDescriptorSetLayout(ctx, textureBindings, "texture");
   pipelineLayout = gpu::createPipelineLayout(ctx, {setLayout.get(), textureLayout.get(), shadowLayout.get()},
                                              {{kStages, 0, sizeof(gi::PushData)}});
   constexpr uint32_t slots = kFramesInFlight;
@@ -219,21 +231,27 @@ const gpu::GpuTexture& Renderer::Impl::uploaded(const std::shared_ptr<const Text
   return it->second.texture;
 }
 
-VkDescriptorSet Renderer::Impl::textureSet(const std::shared_ptr<const Texture>& texture, const std::shared_ptr<const Texture>& emission) {
-  const auto key = std::make_pair(texture.get(), emission.get());
+VkDescriptorSet Renderer::Impl::textureSet(const DrawItem& item, bool drawnInPbr) {
+  const Material& m = item.material;
+  // pbr's maps are bound (and uploaded) only where pbr draws them.
+  const bool pbr = drawnInPbr && m.metalRough;
+  const std::array<std::shared_ptr<const Texture>, kTextureBindings> maps{
+      item.texture, m.emissionMap, pbr ? m.metalRough->metallicRoughnessMap : nullptr, pbr ? m.metalRough->occlusionMap : nullptr};
+  std::array<const Texture*, kTextureBindings> key{};
+  for (size_t b = 0; b < maps.size(); ++b) key[b] = maps[b].get();
   if (auto it = textureSets.find(key); it != textureSets.end()) return it->second;
   constexpr uint32_t kSetsPerPool = 64;
   if (texturePoolFree == 0) {
-    texturePools.push_back(
-        gpu::createDescriptorPool(ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kSetsPerPool}}, "texture"));
+    texturePools.push_back(gpu::createDescriptorPool(
+        ctx, kSetsPerPool, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kTextureBindings * kSetsPerPool}}, "texture"));
     texturePoolFree = kSetsPerPool;
   }
   --texturePoolFree;
   VkDescriptorSet set = gpu::allocateDescriptorSet(ctx, texturePools.back().get(), textureLayout.get(), "texture");
-  const gpu::GpuTexture& base = uploaded(texture);
-  gpu::writeImageDescriptor(ctx, set, 0, base.image.view.get(), base.sampler.get());
-  const gpu::GpuTexture& glow = uploaded(emission);
-  gpu::writeImageDescriptor(ctx, set, 1, glow.image.view.get(), glow.sampler.get());
+  for (uint32_t b = 0; b < kTextureBindings; ++b) {
+    const gpu::GpuTexture& t = uploaded(maps[b]);
+    gpu::writeImageDescriptor(ctx, set, b, t.image.view.get(), t.sampler.get());
+  }
   return textureSets.emplace(key, set).first->second;
 }
 
@@ -358,11 +376,14 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   const glm::dmat4 cameraClip = cameraClipFromWorld(scene.camera);
   glm::vec3 ambientLight(0.0f);  // the ambient term is the same at every point: summed once here
   for (const Light& l : lights) ambientLight += l.La;
+  frame.ambientLight = ambientLight;
+  bool pbrPart = false;  // a split view's part drawn in pbr: every item's pbr maps are bound
+  for (const RenderOptions::SplitPart& part : frame.parts) pbrPart |= part.shading == ShadingMode::Pbr;
   for (uint32_t i = 0; i < frame.items.size(); ++i) {
     const DrawItem& item = frame.items[i];
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
-    Draw d{i, &gpuMesh, textureSet(item.texture, item.material.emissionMap), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
-           materialPush(item, i, ambientLight), scene.coneExemptMask(item.object)};
+    Draw d{i, &gpuMesh, textureSet(item, pbrPart || item.shading == ShadingMode::Pbr), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
+           materialPush(item, i, ambientLight, item.shading), scene.coneExemptMask(item.object)};
     if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow && frame.shadowed) frame.casters.push_back(d);
   }
@@ -489,7 +510,7 @@ void Renderer::releaseUnused() {
   // A set whose textures went is not drawn with again (its descriptors stay in their pool).
   std::erase_if(impl_->textureSets, [&](const auto& entry) {
     auto gone = [&](const Texture* t) { return t && !impl_->textures.count(t); };
-    return gone(entry.first.first) || gone(entry.first.second);
+    return std::any_of(entry.first.begin(), entry.first.end(), gone);
   });
 }
 

@@ -89,6 +89,7 @@ struct Renderer::Impl {
     glm::vec4 divider{0.0f};
     glm::vec4 clearColor{0.0f};
     float clearDepth = 0.0f;
+    glm::vec3 ambientLight{0.0f};  // the sum of the lights' La
     // A frame like a new one that keeps its lists' memory: a frame of many objects would
     // otherwise map and fault in megabytes anew each time.
     void reset();
@@ -130,7 +131,12 @@ struct Renderer::Impl {
 
   // Set 1 for an object: its texture (binding 0) and its material's emission map (binding 1),
   // a white texel for either that it lacks.
-  VkDescriptorSet textureSet(const std::shared_ptr<const Texture>& texture, const std::shared_ptr<const Texture>& emission);
+  // Set 1 for a draw: its texture, emission map and (pbr) metallic-roughness and occlusion maps.
+  static constexpr uint32_t kTextureBindings = 4;
+  VkDescriptorSet textureSet(const DrawItem& item, bool drawnInPbr);
+  // The per-draw push constants but for the clip matrix, which depends on the view: the material
+  // as `shading` reads it (pbr reads the metallic-roughness parameters), the object's index.
+  static gpu_interface::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight, ShadingMode shading);
   const gpu::GpuTexture& uploaded(const std::shared_ptr<const Texture>& texture);
   TextureBinding makeBinding(std::shared_ptr<const Texture> source, const Image8& pixels, bool mipmaps,
                              TextureFilter filter);
@@ -215,7 +221,7 @@ struct Renderer::Impl {
   std::vector<gpu::UniqueDescriptorPool> texturePools;
   uint32_t texturePoolFree = 0;
   std::unordered_map<const Texture*, TextureBinding> textures;
-  std::map<std::pair<const Texture*, const Texture*>, VkDescriptorSet> textureSets;  // by (texture, emission map)
+  std::map<std::array<const Texture*, kTextureBindings>, VkDescriptorSet> textureSets;  // by its maps
   std::optional<TextureBinding> white;  // what an object without a texture or emission map samples
   std::optional<PipelineCache> pipelines;
   // Holding the geometry keeps its address from being reused by another while the mesh is cached.

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <stdexcept>
@@ -16,6 +17,42 @@ glm::mat4 Camera::viewRotation() const {
   glm::dmat4 V = viewDouble();
   V[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
   return glm::mat4(V);
+}
+
+void Camera::setAspect(float widthOverHeight) {
+  aspect = widthOverHeight;
+  if (framing) frame(*framing);
+}
+
+void Camera::frame(const Framing& box) {
+  framing = box;
+  const glm::dvec3 centre = (box.low + box.high) * 0.5;
+  const glm::dvec3 w = glm::normalize(box.direction);
+  up = {0.0f, 1.0f, 0.0f};
+  const glm::dmat4 V = lookAtView(centre + w, centre, glm::dvec3(up));
+  const glm::dvec3 u(V[0][0], V[1][0], V[2][0]), v(V[0][1], V[1][1], V[2][1]);
+  const double tanY = std::tan(double(fov) * 0.5) / 1.05, tanX = tanY * double(aspect > 0.0f ? aspect : 1.0f);
+  // A corner at (x, y, z) in the view's axes (z toward the eye) lies at depth D - z from an eye at
+  // distance D: inside the view where |x| <= tanX (D - z) and |y| <= tanY (D - z).
+  double distance = 0.0, nearest = std::numeric_limits<double>::max(), farthest = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner((k & 1) ? box.high.x : box.low.x, (k & 2) ? box.high.y : box.low.y, (k & 4) ? box.high.z : box.low.z);
+    const glm::dvec3 p = corner - centre;
+    const double x = glm::dot(p, u), y = glm::dot(p, v), z = glm::dot(p, w);
+    distance = std::max({distance, z + std::abs(x) / tanX, z + std::abs(y) / tanY});
+  }
+  const double radius = std::max(glm::length(box.high - box.low) * 0.5, 1e-6);
+  distance = std::max(distance, radius * 1e-3);
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner((k & 1) ? box.high.x : box.low.x, (k & 2) ? box.high.y : box.low.y, (k & 4) ? box.high.z : box.low.z);
+    const double depthThere = distance - glm::dot(corner - centre, w);
+    nearest = std::min(nearest, depthThere);
+    farthest = std::max(farthest, depthThere);
+  }
+  lookat = centre;
+  eye = centre + w * distance;
+  nearPlane = float(std::max(nearest * 0.5, distance * 1e-3));
+  farPlane = float(std::max(farthest * 1.5, double(nearPlane) * 2.0));
 }
 
 glm::mat4 Camera::projection() const { return perspectiveVulkan(fov, aspect, nearPlane, farPlane, depth); }

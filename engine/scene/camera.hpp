@@ -5,10 +5,18 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <limits>
+#include <optional>
 
 namespace motorka {
 
 enum class DepthMode { Standard, Reversed };
+
+// A model's box that the camera keeps whole in view from a direction (a model file without a
+// camera): setAspect places the eye again for each aspect ratio.
+struct Framing {
+  glm::dvec3 low{0.0}, high{0.0};        // world space
+  glm::dvec3 direction{0.0, 0.0, 1.0};   // unit, from the box's centre toward the eye
+};
 
 struct Camera {
   // Positions in double: a camera far from the origin (1e5) still sits exactly where it is put.
@@ -20,6 +28,13 @@ struct Camera {
   float nearPlane = 0.1f;    // the seed's fp
   float farPlane = 100.0f;   // the seed's bp; +infinity for an infinite far plane
   DepthMode depth = DepthMode::Reversed;
+  std::optional<Framing> framing;  // set: eye, lookat, near and far follow the aspect ratio
+
+  // Sets the aspect ratio; with a framing, moves the eye so that the box fits (frame()).
+  void setAspect(float widthOverHeight);
+  // Looks at the box's centre from its direction, as close as keeps each of its eight corners
+  // inside the field of view both ways (5% to spare on each side), near and far planes around it.
+  void frame(const Framing& box);
 
   glm::mat4 view() const;
   // The view's rotation alone (the eye at the origin), for camera-relative rendering.

@@ -31,6 +31,16 @@ struct Light {
   bool coneTest = true;
   ShadowTechnique shadow = ShadowTechnique::None;
 
+  // How --shading pbr takes Le (scene/metal_rough.hpp; the course's Blinn-Phong takes it as it is).
+  // Photometric (KHR_lights_punctual): a directional light's Le is lux x colour; a point or spot
+  // light's candela x colour, over d^2 inside a window that reaches 0 at `range` (0: no range).
+  // Else (the course's lights): Le is what a white diffuse surface facing the light reflects, so
+  // the irradiance is pi Le, everywhere the same. A spot's edge is smooth from innerConeCos (full)
+  // to coneCos (none); innerConeCos <= coneCos: a hard edge.
+  bool photometric = false;
+  float range = 0.0f;
+  float innerConeCos = -2.0f;
+
   // A light mounted on an object follows the hierarchy: each frame its position, axis and cone
   // are computed from that object's M, the same matrix the shaders use (see Scene::resolveLights).
   // `housing` (usually the mount itself, the lamp's shade) receives the light without the test:

@@ -1,6 +1,7 @@
 #pragma once
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 
 namespace motorka {
 
@@ -31,6 +32,22 @@ struct Material {
   // The colour as it is, without lights (KHR_materials_unlit): ka, times the texture and vertex
   // colours; kd and ks are not used.
   bool unlit = false;
+
+  // glTF's metallic-roughness material as the file gives it, drawn by --shading pbr
+  // (scene/metal_rough.hpp). Without it (the course's materials, an OBJ's) pbr takes base colour
+  // kd, metallic 0 and the roughness of the shininess (metalRoughOf).
+  struct MetalRough {
+    glm::vec3 baseColor{1.0f};  // linear, glTF's baseColorFactor (the texture and vertex colours multiply it)
+    float metallic = 1.0f, roughness = 1.0f;
+    // Its metallicRoughnessTexture: blue multiplies metallic, green roughness (linear values).
+    std::shared_ptr<const Texture> metallicRoughnessMap;
+    // Its occlusionTexture (red, linear) at `occlusionStrength`: 1 + strength (red - 1) multiplies
+    // the ambient term.
+    std::shared_ptr<const Texture> occlusionMap;
+    float occlusionStrength = 1.0f;
+    bool operator==(const MetalRough&) const = default;
+  };
+  std::optional<MetalRough> metalRough;
   // Drawn in the blended pass, back to front, and no shadow caster: alpha below 1 (unless masked:
   // a masked alpha only decides what is cut) or blended.
   bool transparent() const { return blended || (alpha < 1.0f && !(alphaCutoff > 0.0f)); }

@@ -12,7 +12,20 @@
 
 namespace motorka {
 
-enum class ShadingMode { Gouraud, Phong, Npr };
+// The course's three modes, and glTF's metallic-roughness BRDF per pixel (scene/metal_rough.hpp).
+enum class ShadingMode { Gouraud, Phong, Npr, Pbr };
+inline constexpr ShadingMode kShadingModes[] = {ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Npr, ShadingMode::Pbr};
+
+// "gouraud", "phong", "npr", "pbr": the command line's and the scene file's names.
+inline const char* shadingModeName(ShadingMode mode) {
+  switch (mode) {
+    case ShadingMode::Gouraud: return "gouraud";
+    case ShadingMode::Npr: return "npr";
+    case ShadingMode::Pbr: return "pbr";
+    case ShadingMode::Phong: break;
+  }
+  return "phong";
+}
 
 // wLight = Lpos.xyz * wPos.w - wPos.xyz * Lpos.w with wPos.w = 1.
 inline glm::dvec3 lightVector(const Light& light, const glm::dvec3& worldPos) {

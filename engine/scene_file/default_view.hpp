@@ -9,9 +9,9 @@ namespace motorka::scenefile {
 // A light from above, right and in front of the default view (white, 0.9; ambient 0.25).
 Light defaultLight();
 
-// The camera looks at the centre of the drawn geometry's world bounding box from the direction
-// kDefaultViewDirection, far enough that the sphere around the box fills the vertical field of
-// view (with 5% to spare), near and far planes around that sphere.
+// The camera looks at the centre of the drawn geometry's world bounding box (over the animation
+// that plays, skins posed) from the direction kDefaultViewDirection, as close as keeps the whole
+// box in view at the camera's aspect ratio; Camera::setAspect frames it again for another.
 void frameScene(Scene& scene);
 
 }  // namespace motorka::scenefile

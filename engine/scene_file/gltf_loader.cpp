@@ -50,11 +50,19 @@ std::string firstLine(std::string text) {
 }
 
 // Images come to us as bytes; the engine's decoder (PNG, JPEG) turns them into RGBA, each claimed
-// from the meter (if any) by its header's size before its pixels are made.
+// from the meter (if any) by its header's size before its pixels are made. One that cannot be
+// decoded is left empty, its reason kept: its materials are drawn without it (GltfMaterials); one
+// over the budget or out of memory is an error.
+struct ImageDecoding {
+  WorkMeter* meter = nullptr;
+  std::map<int, std::string> failures;  // by image index: why it was not decoded
+};
+
 bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                      const unsigned char* bytes, int size, void* user) {
+  ImageDecoding& decoding = *static_cast<ImageDecoding*>(user);
   try {
-    WorkMeter* meter = static_cast<WorkMeter*>(user);
+    WorkMeter* meter = decoding.meter;
     const std::string what = "image " + std::to_string(index);
     Image8 decoded = decodeImage(std::string(reinterpret_cast<const char*>(bytes), size_t(std::max(size, 0))), what,
                                  meter ? textureAdmission(*meter, what) : ImageAdmission{});
@@ -65,9 +73,15 @@ bool decodeGltfImage(tinygltf::Image* image, const int index, std::string* err, 
     image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
     image->image = std::move(decoded.rgba);
     return true;
-  } catch (const std::exception& e) {
+  } catch (const BudgetError& e) {
     *err += e.what();
     return false;
+  } catch (const std::bad_alloc&) {
+    *err += "out of memory decoding image " + std::to_string(index);
+    return false;
+  } catch (const std::exception& e) {
+    decoding.failures[index] = e.what();
+    return true;
   }
 }
 
@@ -120,8 +134,8 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 
 class Converter {
  public:
-  Converter(const tinygltf::Model& model, std::string name, const GltfReadOptions& options)
-      : m_(model), name_(name), options_(options), accessors_(model, name, options.meter), materials_(model, name, out_.warnings),
+  Converter(const tinygltf::Model& model, std::string name, const GltfReadOptions& options, const std::map<int, std::string>& imageFailures)
+      : m_(model), name_(name), options_(options), accessors_(model, name, options.meter), materials_(model, name, out_.warnings, imageFailures),
         primitives_(model, accessors_, name, out_.warnings) {}
   GltfContent convert();
 
@@ -230,7 +244,12 @@ void Converter::light(const tinygltf::Node& n, int node, const Object& object) {
   for (size_t i = 0; i < 3 && i < l.color.size(); ++i) colour[int(i)] = std::max(0.0, l.color[i]);
   if (!std::isfinite(l.intensity) || l.intensity < 0) fail("light " + std::to_string(size_t(k)) + ": intensity must be a finite number >= 0");
   // The course's lights do not fall off with distance: the intensity scales the emission as it is.
+  // Under --shading pbr a point or spot light's falls off as KHR_lights_punctual says (candela / d^2
+  // in its range window, the spot's smooth edge); a directional light's is lux, everywhere the same.
   out.Le = glm::vec3(colour * l.intensity);
+  if (!std::isfinite(l.range) || l.range < 0) fail("light " + std::to_string(size_t(k)) + ": range must be a finite number > 0");
+  out.photometric = true;
+  out.range = float(l.range);
   out.La = glm::vec3(0.1f) * glm::min(out.Le, glm::vec3(1.0f));
   out.mount.object = &object;
   out.mount.housing = nullptr;
@@ -244,6 +263,7 @@ void Converter::light(const tinygltf::Node& n, int node, const Object& object) {
       out.coneCos = float(std::cos(a));
       out.mount.localAxis = {0, 0, -1};
       out.mount.localRim = glm::vec3(glm::dvec3(std::sin(a), 0.0, -std::cos(a)));
+      out.innerConeCos = float(std::cos(std::clamp(l.spot.innerConeAngle, 0.0, a)));
     }
   } else {
     fail("light " + std::to_string(size_t(k)) + ": unknown type '" + l.type + "'");
@@ -410,7 +430,8 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
   });
   tinygltf::TinyGLTF loader;
   FileAccess access{options.externalFiles, baseDir, options.meter};
-  loader.SetImageLoader(decodeGltfImage, options.meter);
+  ImageDecoding decoding{options.meter, {}};
+  loader.SetImageLoader(decodeGltfImage, &decoding);
   loader.SetFsCallbacks({fileExists, expandPath, readWholeFile, refuseWrite, &access});
   tinygltf::Model model;
   std::string err, warn;
@@ -427,7 +448,7 @@ GltfContent parseGltf(const std::string& file, const std::string& name, const st
     }
   }
   decodeMeshoptViews(model, name, options.meter);
-  return Converter(model, name, options).convert();
+  return Converter(model, name, options, decoding.failures).convert();
 }
 
 GltfContent loadGltf(const std::string& path, const GltfReadOptions& options) {

@@ -66,6 +66,14 @@ std::shared_ptr<const Texture> GltfMaterials::texture(int index) {
   const tinygltf::Texture& t = m_.textures[size_t(index)];
   if (t.source < 0 || size_t(t.source) >= m_.images.size()) fail("texture " + std::to_string(index) + ": no image");
   const tinygltf::Image& image = m_.images[size_t(t.source)];
+  if (image.image.empty()) {  // missing or undecodable: the material is drawn without it
+    const auto failure = imageFailures_.find(t.source);
+    warnOnce("image " + std::to_string(t.source) + " " +
+             (failure != imageFailures_.end() ? "cannot be decoded (" + failure->second + ")" : "cannot be read") +
+             ": drawn without it");
+    textures_[index] = nullptr;
+    return nullptr;
+  }
   if (image.component != 4 || image.bits != 8 || image.width <= 0 || image.height <= 0 ||
       image.image.size() != size_t(image.width) * size_t(image.height) * 4) {
     fail("image " + std::to_string(t.source) + " was not decoded");
@@ -140,16 +148,35 @@ GltfSurface GltfMaterials::surface(int index) {
     out.texture = texture(pbr.baseColorTexture.index);
     std::tie(out.texcoord, out.uvTransform) = coordinates(pbr.baseColorTexture);
   }
-  if (m.emissiveTexture.index >= 0) {
-    // One set of coordinates per object: the emission map is read at the base colour texture's.
-    mat.emissionMap = texture(m.emissiveTexture.index);
-    const auto [set, transform] = coordinates(m.emissiveTexture);
-    if (!out.texture) {
+  // One set of coordinates per object: every other map is read at the base colour texture's (or
+  // the first map's).
+  bool coordinatesTaken = out.texture != nullptr;
+  auto mapAt = [&](const tinygltf::TextureInfo& info, const char* what) {
+    std::shared_ptr<const Texture> map = texture(info.index);
+    const auto [set, transform] = coordinates(info);
+    if (!coordinatesTaken) {
       std::tie(out.texcoord, out.uvTransform) = std::tie(set, transform);
+      coordinatesTaken = true;
     } else if (set != out.texcoord || transform != out.uvTransform) {
-      warnOnce("an emissive texture is read at its material's base colour texture coordinates, not its own");
+      warnOnce(std::string("an ") + what + " is read at its material's base colour texture coordinates, not its own");
     }
+    return map;
+  };
+  if (m.emissiveTexture.index >= 0) mat.emissionMap = mapAt(m.emissiveTexture, "emissive texture");
+  Material::MetalRough authored;
+  authored.baseColor = glm::vec3(colour);
+  authored.metallic = float(metallic);
+  authored.roughness = float(roughness);
+  if (pbr.metallicRoughnessTexture.index >= 0) authored.metallicRoughnessMap = mapAt(pbr.metallicRoughnessTexture, "metallic-roughness texture");
+  if (m.occlusionTexture.index >= 0) {
+    tinygltf::TextureInfo info;
+    info.index = m.occlusionTexture.index;
+    info.texCoord = m.occlusionTexture.texCoord;
+    info.extensions = m.occlusionTexture.extensions;
+    authored.occlusionMap = mapAt(info, "occlusion texture");
+    authored.occlusionStrength = float(std::isfinite(m.occlusionTexture.strength) ? std::clamp(m.occlusionTexture.strength, 0.0, 1.0) : 1.0);
   }
+  mat.metalRough = authored;
   return out;
 }
 

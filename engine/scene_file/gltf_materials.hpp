@@ -27,8 +27,10 @@ struct GltfSurface {
 
 class GltfMaterials {
  public:
-  GltfMaterials(const tinygltf::Model& model, std::string name, std::vector<std::string>& warnings)
-      : m_(model), name_(std::move(name)), warnings_(warnings) {}
+  // `imageFailures`: why images (by index) were not decoded; their textures are left out, warned.
+  GltfMaterials(const tinygltf::Model& model, std::string name, std::vector<std::string>& warnings,
+                const std::map<int, std::string>& imageFailures)
+      : m_(model), name_(std::move(name)), warnings_(warnings), imageFailures_(imageFailures) {}
   // Material `index` (-1: the specification's default material).
   GltfSurface surface(int index);
 
@@ -39,6 +41,7 @@ class GltfMaterials {
   const tinygltf::Model& m_;
   std::string name_;
   std::vector<std::string>& warnings_;
+  const std::map<int, std::string>& imageFailures_;
   std::map<int, std::shared_ptr<const Texture>> textures_;
 };
 

@@ -34,11 +34,13 @@ PolygonMesh::LibraryReader objMaterialLibraries(const std::string& objPath) {
   };
 }
 
-std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter) {
-  return objParts(PolygonMesh::loadParts(path, closed, objMaterialLibraries(path)), path, stem, meter);
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter,
+                                              std::vector<std::string>* warnings) {
+  return objParts(PolygonMesh::loadParts(path, closed, objMaterialLibraries(path)), path, stem, meter, warnings);
 }
 
-std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem, WorkMeter* meter) {
+std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem, WorkMeter* meter,
+                                              std::vector<std::string>* warnings) {
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   std::vector<std::unique_ptr<Object>> out;
   for (ObjPart& part : parts) {
@@ -49,11 +51,31 @@ std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const 
     if (part.material) {
       object->material = objMaterial(*part.material);
       if (!part.material->diffuseMap.empty()) {
-        try {
-          const std::string map = resolveNamedInput(part.material->diffuseMapName, folder).string();
-          object->texture = loadTexture(map, TextureFilter::Trilinear, meter ? textureAdmission(*meter, "the texture " + map) : ImageAdmission{});
-        } catch (const std::exception& e) {
-          throw std::runtime_error(path + ": material " + part.material->name + ": map_Kd: " + e.what());
+        const std::string where = path + ": material " + part.material->name + ": map_Kd: ";
+        auto leaveOut = [&](const std::string& why) {  // missing or unreadable: drawn without it
+          if (!warnings) throw std::runtime_error(where + why);
+          const std::string line = where + why + " (drawn without it)";
+          if (std::find(warnings->begin(), warnings->end(), line) == warnings->end()) warnings->push_back(line);
+        };
+        std::error_code ec;
+        if (!std::filesystem::exists(folder / part.material->diffuseMapName, ec)) {
+          leaveOut("'" + part.material->diffuseMapName + "' does not exist");
+        } else {
+          std::string map;
+          try {  // outside the folders files may be read from, or not a file: refused
+            map = resolveNamedInput(part.material->diffuseMapName, folder).string();
+          } catch (const InputPathError& e) {
+            throw std::runtime_error(where + e.what());
+          }
+          try {
+            object->texture = loadTexture(map, TextureFilter::Trilinear, meter ? textureAdmission(*meter, "the texture " + map) : ImageAdmission{});
+          } catch (const BudgetError&) {
+            throw;
+          } catch (const std::bad_alloc&) {
+            throw;
+          } catch (const std::exception& e) {
+            leaveOut(e.what());
+          }
         }
       }
     } else {
@@ -64,10 +86,10 @@ std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const 
   return out;
 }
 
-Scene objScene(const std::string& path, WorkMeter* meter) {
+Scene objScene(const std::string& path, WorkMeter* meter, std::vector<std::string>* warnings) {
   Scene scene;
   scene.clearColor = {0.05f, 0.05f, 0.07f, 1.0f};
-  for (auto& object : objParts(path, false, std::filesystem::path(path).stem().string(), meter)) scene.add(std::move(object));
+  for (auto& object : objParts(path, false, std::filesystem::path(path).stem().string(), meter, warnings)) scene.add(std::move(object));
   scene.lights.push_back(defaultLight());
   frameScene(scene);
   return scene;

@@ -21,17 +21,19 @@ Material objMaterial(const ObjMaterial& m);
 // An object per part of the OBJ (PolygonMesh::loadParts), named `stem`/material, with its MTL
 // material and map_Kd texture. The material libraries and their maps must lie where the OBJ may
 // name files (image/input_paths.hpp); `meter` (if given) claims each part's mesh and texture.
-// Throws std::runtime_error naming the file for what loadParts refuses, and for a map_Kd that
-// does not load.
-std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter = nullptr);
+// Throws std::runtime_error naming the file for what loadParts refuses and for a map_Kd outside
+// those folders. A map_Kd that is missing or cannot be decoded leaves its material untextured,
+// with a line added to `warnings` (without `warnings`, it is an error too).
+std::vector<std::unique_ptr<Object>> objParts(const std::string& path, bool closed, const std::string& stem, WorkMeter* meter = nullptr,
+                                              std::vector<std::string>* warnings = nullptr);
 // The same from parts already read.
 std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const std::string& path, const std::string& stem,
-                                              WorkMeter* meter = nullptr);
+                                              WorkMeter* meter = nullptr, std::vector<std::string>* warnings = nullptr);
 // Reads the material libraries the OBJ at `objPath` names (mtllib) from its folder under those
 // rules, each at most kMaxMaterialLibraryBytes (nothing for one that does not exist).
 PolygonMesh::LibraryReader objMaterialLibraries(const std::string& objPath);
 
 // The parts, lit and framed. Throws as objParts.
-Scene objScene(const std::string& path, WorkMeter* meter = nullptr);
+Scene objScene(const std::string& path, WorkMeter* meter = nullptr, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace motorka::scenefile

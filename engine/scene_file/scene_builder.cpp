@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <numbers>
+#include <string_view>
 #include <unordered_map>
 
 namespace motorka::scenefile {
@@ -76,7 +77,7 @@ class Builder {
  public:
   Builder(const SceneDescription& d, std::filesystem::path base, const BuildOptions& options)
       : d_(d), base_(std::move(base)), n_(options.tessellation.value_or(d.tessellation)), animation_(options.animation),
-        meter_(options.budget.value_or(processWorkBudget())) {}
+        strict_(options.strict), meter_(options.budget.value_or(processWorkBudget())) {}
 
   Scene build();
 
@@ -94,11 +95,14 @@ class Builder {
   }
   std::shared_ptr<const Texture> texture(const TextureDesc& t);
   Light light(const LightDesc& l);
+  // Each warning on stderr; strict (--strict), the first is an error at `at` instead.
+  void report(const std::vector<std::string>& warnings, const SourceRef& at) const;
 
   const SceneDescription& d_;
   std::filesystem::path base_;
   int n_;
   std::string animation_;
+  bool strict_;
   WorkMeter meter_;
   // What was made, by its description: identical geometry is one mesh, uploaded once.
   std::unordered_map<GeometryDesc, std::shared_ptr<const Geometry>, GeometryHash> geometries_;
@@ -112,6 +116,15 @@ class Builder {
   };
   std::vector<IncludedLight> includedLights_;
 };
+
+void Builder::report(const std::vector<std::string>& warnings, const SourceRef& at) const {
+  if (strict_ && !warnings.empty()) {
+    std::string_view first = warnings.front();
+    if (first.starts_with(at.file + ": ")) first.remove_prefix(at.file.size() + 2);  // named once
+    failAt(at, "warning: " + std::string(first) + " (an error with --strict)");
+  }
+  for (const std::string& warning : warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+}
 
 std::shared_ptr<const Geometry> Builder::geometry(const GeometryDesc& described, const std::string& what) {
   GeometryDesc g = described;
@@ -174,7 +187,10 @@ bool Builder::meshWithItsMaterials(const ObjectDesc& o, Object& object) {
       geometries_.emplace(key, parts[0].mesh);
       return false;
     }
-    for (auto& part : objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name, &meter_)) {
+    std::vector<std::string> warnings;
+    auto made = objParts(std::move(parts), path, o.name.empty() ? std::filesystem::path(g.mesh).stem().string() : o.name, &meter_, &warnings);
+    report(warnings, g.meshAt);
+    for (auto& part : made) {
       meter_.claimTriangles(part->geometry->size().triangles, "'" + part->name + "'");
       part->shading = object.shading;
       part->castsShadow = object.castsShadow;
@@ -283,7 +299,7 @@ std::unique_ptr<Object> Builder::objectOf(const ObjectDesc& o) {
     } catch (const std::runtime_error& e) {  // GltfError, BudgetError
       failAt(o.gltfAt, e.what());
     }
-    for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+    report(content.warnings, o.gltfAt);
     for (const Light& l : content.lights) includedLights_.push_back({l, o.gltfAt});
     for (auto& root : content.roots) {
       root->forEach([&](Object& part) {
@@ -331,7 +347,9 @@ Light Builder::light(const LightDesc& l) {
 
 Scene Builder::build() {
   if (!d_.obj.empty()) {
-    Scene scene = objScene((base_ / d_.obj).string(), &meter_);
+    std::vector<std::string> warnings;
+    Scene scene = objScene((base_ / d_.obj).string(), &meter_, &warnings);
+    report(warnings, {(base_ / d_.obj).string(), "", 0, 0});
     for (auto& root : scene.objects) claimDrawn(*root, d_.obj);
     scene.setShading(d_.shading);
     return scene;
@@ -344,7 +362,7 @@ Scene Builder::build() {
     } catch (const BudgetError& e) {
       throw GltfError(path + ": " + e.what());
     }
-    for (const std::string& warning : content.warnings) std::fprintf(stderr, "motorka: warning: %s\n", warning.c_str());
+    report(content.warnings, {path, "", 0, 0});
     Scene scene = gltfScene(std::move(content));
     scene.setShading(d_.shading);
     return scene;

@@ -15,6 +15,7 @@ struct BuildOptions {
   std::optional<int> tessellation;  // replaces the file's scene-wide N (the command line's --tess)
   std::string animation;            // the animation a glTF plays (--animation): empty for its first
   std::optional<WorkBudget> budget;  // what it may make (scene/work_budget.hpp); unset: processWorkBudget()
+  bool strict = false;  // a warning about its files (a texture left out, a part not drawn) is an error (--strict)
 };
 
 // `baseDir`: the folder that relative mesh and texture paths start from. Throws SceneFileError

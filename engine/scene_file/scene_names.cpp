@@ -67,14 +67,7 @@ const char* surfaceName(SurfaceKind kind) {
   return "?";
 }
 
-const char* shadingName(ShadingMode mode) {
-  switch (mode) {
-    case ShadingMode::Gouraud: return "gouraud";
-    case ShadingMode::Phong: return "phong";
-    case ShadingMode::Npr: return "npr";
-  }
-  return "?";
-}
+const char* shadingName(ShadingMode mode) { return shadingModeName(mode); }
 
 const char* shadowName(ShadowTechnique technique) {
   switch (technique) {

@@ -388,7 +388,7 @@ ObjectDesc Reader::objectNode(const json& j, const std::string& path, const Scen
   }
   if (const json* v = find(j, "texture")) o.texture = texture(*v, p("texture"));
   if (const json* v = find(j, "shading")) {
-    o.shading = choice<ShadingMode>(*v, p("shading"), {{"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}, {"npr", ShadingMode::Npr}});
+    o.shading = choice<ShadingMode>(*v, p("shading"), {{"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}, {"npr", ShadingMode::Npr}, {"pbr", ShadingMode::Pbr}});
   }
   if (const json* v = find(j, "visible")) o.visible = boolean(*v, p("visible"));
   if (const json* v = find(j, "castsShadow")) o.castsShadow = boolean(*v, p("castsShadow"));
@@ -498,7 +498,7 @@ SceneDescription Reader::scene() {
     s.maxFlip = number(require(*v, "budget", "maxFlip"), "budget.maxFlip", 0.0, 1.0, true, true);
   }
   if (const json* v = find(root, "shading")) {
-    s.shading = choice<ShadingMode>(*v, "shading", {{"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}, {"npr", ShadingMode::Npr}});
+    s.shading = choice<ShadingMode>(*v, "shading", {{"gouraud", ShadingMode::Gouraud}, {"phong", ShadingMode::Phong}, {"npr", ShadingMode::Npr}, {"pbr", ShadingMode::Pbr}});
   }
   if (const json* v = find(root, "clearColor")) {
     if (v->is_array() && v->size() == 3) {
@@ -562,6 +562,8 @@ SceneDescription readSceneFile(const std::string& path, const ReadOptions& optio
     }
     SceneDescription model;
     (isObjPath(path) ? model.obj : model.gltf) = std::filesystem::path(path).filename().string();
+    // A glTF is drawn with the BRDF its materials were authored for; an OBJ's MTL is a Phong model.
+    if (!model.gltf.empty()) model.shading = ShadingMode::Pbr;
     return model;
   }
   std::string text;

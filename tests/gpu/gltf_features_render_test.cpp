@@ -376,6 +376,7 @@ TEST_F(GltfFeatures, AnAnimatedCubesFrameAtTIsItsHandComputedPose) {
     return scene(b, {b.add("nodes", node)}, animated ? "animated" : "posed", glm::dvec3(-0.3, -0.4, -1));
   };
   Scene animated = file(true, glm::dvec3(0), 0.0);
+  animated.setShading(ShadingMode::Phong);  // against the course's reference below
   EXPECT_DOUBLE_EQ(animated.animationSpan(), 2.0);
   animated.animate(0.0, 0.0);
   const Image8 first = renderer().render(animated, 160, 120);
@@ -385,9 +386,9 @@ TEST_F(GltfFeatures, AnAnimatedCubesFrameAtTIsItsHandComputedPose) {
   EXPECT_GT(test::differingPixels(first, later), 500u);
   // At t = 0.5: a quarter of the way, (-0.5, 0.125, 0), and a quarter of the half turn.
   Scene posed = file(false, glm::dvec3(-0.5, 0.125, 0), 0.25 * 3.14159265358979);
+  posed.setShading(ShadingMode::Phong);
   const Image8 expected = renderer().render(posed, 160, 120);
   EXPECT_LE(test::differingPixels(expected, later), 8u);  // the rotation reaches float by two routes
-  animated.setShading(ShadingMode::Phong);
   expectReferenceAgrees(animated, later, "animated");
   // Past its length the animation starts again.
   animated.animate(0.0, 2.5);

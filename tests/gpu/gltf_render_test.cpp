@@ -93,6 +93,7 @@ TEST_F(GltfRender, ACubeRendersAsTheSameSceneFromAFile) {
   Scene fromFile = scenefile::loadSceneFile((dir_ / "cube.json").string());
 
   for (Scene* s : {&fromGltf, &fromFile}) s->camera.aspect = 4.0f / 3.0f;
+  fromGltf.setShading(ShadingMode::Phong);  // the course's model, as the scene file says it
   Image8 a = renderer().render(fromGltf, 160, 120);
   const render::FrameStats stats = renderer().lastFrame();
   Image8 c = renderer().render(fromFile, 160, 120);

@@ -133,7 +133,7 @@ def test_bad_arguments_raise_value_error_with_motorkas_message(renderer):
     luxo = motorka.Scene.builtin("luxo")
     with pytest.raises(ValueError, match=r"--tess: Value 0 not in range 1 to 4096"):
         renderer.render(luxo, tess=0)
-    with pytest.raises(ValueError, match=r"--shading: phongg not in \{gouraud,phong,npr\}"):
+    with pytest.raises(ValueError, match=r"--shading: phongg not in \{gouraud,phong,npr,pbr\}"):
         renderer.render(luxo, shading="phongg")
     with pytest.raises(ValueError, match=r"--tesselation"):
         renderer.render(luxo, tesselation=8)

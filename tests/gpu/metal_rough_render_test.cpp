@@ -1,0 +1,211 @@
+// --shading pbr on the device: glTF's metallic-roughness BRDF (scene/metal_rough.hpp) drawn by the
+// per-pixel stages. Known answers: a white dielectric under a photometric spot light, at the spot's
+// centre and through its smooth edge; an occlusion texture darkening its texels' ambient only; a
+// metallic-roughness texture the same as the factors it holds. The metallic x roughness spheres
+// against the exact reference (mean FLIP below 0.002) and a split view's pbr part as the frame drawn
+// alone. Validation clean (the fixture).
+#include "image/flip.hpp"
+#include "reference/reference_renderer.hpp"
+#include "scene/metal_rough.hpp"
+#include "scene_file/scene_builder.hpp"
+#include "support/gltf_builder.hpp"
+#include "support/gpu_fixture.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <unistd.h>
+
+namespace motorka {
+namespace {
+
+using nlohmann::json;
+
+constexpr uint32_t kWidth = 160, kHeight = 120;
+
+class MetalRough : public test::GpuTest {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("motorka_metal_rough_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::filesystem::remove_all(dir_);
+    GpuTest::TearDown();
+  }
+  // A camera at z = 6 looking down -z (yfov 0.8) around `nodes` and `lights` (KHR_lights_punctual,
+  // each on a node of its own given by `lightNodes`), loaded as the glTF scene a user opens.
+  Scene load(test::GltfBuilder& b, std::vector<int> nodes, const std::string& name) {
+    b.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.5}, {"zfar", 30}}}});
+    nodes.push_back(b.add("nodes", {{"camera", 0}, {"translation", {0, 0, 6}}}));
+    b.scene(nodes);
+    const std::string path = (dir_ / (name + ".gltf")).string();
+    std::ofstream(path) << b.embedded();
+    Scene s = scenefile::loadSceneFile(path);
+    s.camera.aspect = float(kWidth) / float(kHeight);
+    return s;
+  }
+  int texture(test::GltfBuilder& b, const Image8& image, const std::string& name) {
+    writePng((dir_ / (name + ".png")).string(), image);
+    b.add("images", {{"uri", name + ".png"}});
+    b.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}});
+    return b.add("textures", {{"source", int(b.json["images"].size() - 1)}, {"sampler", int(b.json["samplers"].size() - 1)}});
+  }
+  // The pixel where the camera sees the point (x, y, 0) of the z = 0 plane.
+  static std::pair<uint32_t, uint32_t> pixelOf(double x, double y) {
+    const double t = std::tan(0.4);
+    return {uint32_t((x / (6.0 * t * kWidth / kHeight) * 0.5 + 0.5) * kWidth), uint32_t((0.5 - y / (6.0 * t) * 0.5) * kHeight)};
+  }
+  // The point of the z = 0 plane at that pixel's centre.
+  static glm::dvec3 pointAt(std::pair<uint32_t, uint32_t> pixel) {
+    const double t = std::tan(0.4);
+    return {((pixel.first + 0.5) / kWidth * 2.0 - 1.0) * 6.0 * t * kWidth / kHeight, (1.0 - (pixel.second + 0.5) / kHeight * 2.0) * 6.0 * t, 0.0};
+  }
+  std::filesystem::path dir_;
+};
+
+int mesh(test::GltfBuilder& b, json primitive) { return b.add("meshes", {{"primitives", {std::move(primitive)}}}); }
+
+json whiteDielectric() { return {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}; }
+
+TEST_F(MetalRough, AGltfIsDrawnInPbrAndASpotLightFallsOffAsKhrLightsPunctualSays) {
+  test::GltfBuilder b;
+  json quad = test::quadPrimitive(b, -3.0f, -3.0f, 3.0f, 3.0f);
+  quad["material"] = b.add("materials", whiteDielectric());
+  // At the spot's centre N = L = V: F = 0.04, D = 1 / pi, V = 1 / 4 at roughness 1, so the BRDF times
+  // N.L is (0.96 + 0.01) / pi; the spot 2 from the plane delivers I / 4. I makes it 0.5, linear.
+  const double intensity = 0.5 * 4.0 * std::numbers::pi / 0.97;
+  b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+  b.json["extensions"]["KHR_lights_punctual"]["lights"] = {
+      {{"type", "spot"}, {"intensity", intensity}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.5}}}}};
+  const int light = b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 0, 2}}});
+  Scene s = load(b, {b.add("nodes", {{"mesh", mesh(b, quad)}}), light}, "spot");
+  ASSERT_EQ(s.lights.size(), 1u);
+  s.lights[0].La = glm::vec3(0.0f);
+  bool allPbr = true;
+  for (const DrawItem& d : s.collectDraws()) allPbr &= d.shading == ShadingMode::Pbr;
+  EXPECT_TRUE(allPbr) << "a glTF is drawn with the BRDF it was authored for";
+  const Image8 image = renderer().render(s, kWidth, kHeight);
+  writePng(test::testOutputPath("pbr_spot.png"), image);
+  const auto centre = pixelOf(0.0, 0.0);
+  EXPECT_NEAR(int(image.at(centre.first, centre.second)[0]), int(std::lround(255.0 * linearToSrgb(0.5))), 2);
+  // Through the smooth edge (tan 0.2 = 0.41 to tan 0.5 = 1.09 from the centre, 2 below the spot):
+  // each pixel as the formulas give it at the point it sees; past the outer cone, black.
+  const std::vector<Light> lights = s.resolveLights();
+  MetalRoughPoint white;
+  white.base = glm::dvec3(1.0);
+  for (double x : {0.3, 0.6, 0.8, 1.0, 1.4}) {
+    const auto at = pixelOf(x, 0.0);
+    const glm::dvec3 p = pointAt(at);
+    const glm::dvec3 V = glm::normalize(glm::dvec3(0, 0, 6) - p);
+    const double expected = linearToSrgb(metalRough(glm::dvec3(0, 0, 1), V, p, white, lights).r);
+    EXPECT_NEAR(double(image.at(at.first, at.second)[0]), 255.0 * expected, 3.0) << "x = " << x;
+  }
+  const auto outside = pixelOf(1.4, 0.0);
+  EXPECT_EQ(int(image.at(outside.first, outside.second)[0]), 0);
+  // The course's Phong is another model: no falloff, no Fresnel, no 1 / pi (here: saturated).
+  s.setShading(ShadingMode::Phong);
+  const Image8 phong = renderer().render(s, kWidth, kHeight);
+  EXPECT_GT(int(phong.at(centre.first, centre.second)[0]) - int(image.at(centre.first, centre.second)[0]), 20);
+}
+
+TEST_F(MetalRough, AnOcclusionTextureDarkensTheAmbientOfItsTexelsOnly) {
+  for (double strength : {1.0, 0.5}) {
+    test::GltfBuilder b;
+    json quad = test::quadPrimitive(b, -2.0f, -1.0f, 2.0f, 1.0f);
+    Image8 occlusion;  // left texel occluded (red 0), right open (red 255)
+    occlusion.width = 2;
+    occlusion.height = 1;
+    occlusion.rgba = {0, 255, 255, 255, 255, 0, 0, 255};
+    json material = whiteDielectric();
+    material["occlusionTexture"] = {{"index", texture(b, occlusion, "occlusion")}, {"strength", strength}};
+    quad["material"] = b.add("materials", material);
+    b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+    // A light behind the quad: only the ambient term reaches its front.
+    b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 1.0}}};
+    const int light = b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"rotation", {0, 1, 0, 0}}});
+    Scene s = load(b, {b.add("nodes", {{"mesh", mesh(b, quad)}}), light}, "occlusion");
+    s.lights[0].La = glm::vec3(0.25f);
+    const Image8 image = renderer().render(s, kWidth, kHeight);
+    writePng(test::testOutputPath("pbr_occlusion.png"), image);
+    const auto left = pixelOf(-1.0, 0.0), right = pixelOf(1.0, 0.0);
+    EXPECT_NEAR(int(image.at(left.first, left.second)[0]), int(std::lround(255.0 * linearToSrgb(0.25 * (1.0 - strength)))), 2);
+    EXPECT_NEAR(int(image.at(right.first, right.second)[0]), int(std::lround(255.0 * linearToSrgb(0.25))), 2);
+    const Image8 exact = reference::toImage(reference::render(s, kWidth, kHeight));
+    EXPECT_LT(flip(exact, image).mean, 0.002) << "strength " << strength;
+    // Phong has no occlusion: both halves alike.
+    s.setShading(ShadingMode::Phong);
+    const Image8 phong = renderer().render(s, kWidth, kHeight);
+    EXPECT_EQ(phong.at(left.first, left.second), phong.at(right.first, right.second));
+  }
+}
+
+TEST_F(MetalRough, AMetallicRoughnessTextureIsTheFactorsItHolds) {
+  auto draw = [&](bool textured) {
+    test::GltfBuilder b;
+    json quad = test::quadPrimitive(b, -2.0f, -1.5f, 2.0f, 1.5f);
+    json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.3, 0.2, 1}}, {"metallicFactor", textured ? 1.0 : 0.6},
+                                               {"roughnessFactor", textured ? 1.0 : 0.4}}}};
+    if (textured) {
+      Image8 mr;  // green: roughness 0.4 (102), blue: metallic 0.6 (153)
+      mr.width = mr.height = 1;
+      mr.rgba = {0, 102, 153, 255};
+      material["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", texture(b, mr, "mr")}};
+    }
+    quad["material"] = b.add("materials", material);
+    b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+    b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 20.0}}};
+    const int light = b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0.5, 0.5, 2.5}}});
+    Scene s = load(b, {b.add("nodes", {{"mesh", mesh(b, quad)}}), light}, textured ? "mr_textured" : "mr_factors");
+    return renderer().render(s, kWidth, kHeight);
+  };
+  const Image8 factors = draw(false), textured = draw(true);
+  writePng(test::testOutputPath("pbr_metallic_roughness_texture.png"), textured);
+  int worst = 0;
+  for (uint32_t y = 0; y < kHeight; ++y)
+    for (uint32_t x = 0; x < kWidth; ++x)
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(factors.at(x, y)[c]) - int(textured.at(x, y)[c])));
+  EXPECT_LE(worst, 2) << "texel values 102 / 255 and 153 / 255 against the factors 0.4 and 0.6";
+  const auto centre = pixelOf(0.5, 0.5);
+  EXPECT_GT(int(factors.at(centre.first, centre.second)[0]), 100) << "lit where the light is";
+}
+
+TEST_F(MetalRough, TheMetallicRoughnessSpheresMatchTheirReferenceAndPhongDoesNot) {
+  Scene s = scenefile::loadSceneFile(std::string(MOTORKA_SOURCE_DIR) + "/scenes/metal_rough.gltf");
+  s.camera.aspect = float(kWidth) / float(kHeight);
+  const Image8 image = renderer().render(s, 2 * kWidth, 2 * kHeight);
+  writePng(test::testOutputPath("pbr_metal_rough.png"), image);
+  const Image8 exact = reference::toImage(reference::render(s, 2 * kWidth, 2 * kHeight));
+  writePng(test::testOutputPath("pbr_metal_rough_reference.png"), exact);
+  const double pbr = flip(exact, image).mean;
+  EXPECT_LT(pbr, 0.002);
+  s.setShading(ShadingMode::Phong);
+  const double phong = flip(exact, renderer().render(s, 2 * kWidth, 2 * kHeight)).mean;
+  EXPECT_GT(phong, 10.0 * pbr) << "the course's model is measurably another: " << phong << " against " << pbr;
+}
+
+TEST_F(MetalRough, ASplitViewsPbrPartIsThePbrFrameAlone) {
+  constexpr uint32_t kPart = 120, kDivider = 2;
+  Scene s = scenefile::loadSceneFile(std::string(MOTORKA_SOURCE_DIR) + "/scenes/metal_rough.gltf");
+  s.camera.aspect = float(kPart) / float(kHeight);
+  s.setShading(ShadingMode::Phong);
+  render::RenderOptions split;
+  split.splitWidth = kPart;
+  split.split = {{0, ShadingMode::Phong}, {kPart + kDivider, ShadingMode::Pbr}};
+  const Image8 whole = renderer().render(s, 2 * kPart + kDivider, kHeight, split);
+  for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Pbr}) {
+    s.setShading(mode);
+    const Image8 alone = renderer().render(s, kPart, kHeight);
+    const uint32_t x0 = mode == ShadingMode::Pbr ? kPart + kDivider : 0;
+    int worst = 0;
+    for (uint32_t y = 0; y < kHeight; ++y)
+      for (uint32_t x = 0; x < kPart; ++x)
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(whole.at(x0 + x, y)[c]) - int(alone.at(x, y)[c])));
+    EXPECT_LE(worst, 1) << shadingModeName(mode);
+  }
+}
+
+}  // namespace
+}  // namespace motorka
