@@ -10,6 +10,7 @@ add_library(motorka_geometry STATIC
   geometry/box.cpp
   geometry/geometry.cpp
   geometry/polygon_mesh.cpp
+  geometry/tangents.cpp
   geometry/vertex_reuse.cpp
   geometry/coarse_grids.cpp)
 target_include_directories(motorka_geometry PUBLIC ${MOTORKA_ENGINE_INCLUDES})

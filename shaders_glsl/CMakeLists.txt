@@ -22,12 +22,24 @@ foreach(textured "" "_textured")
     list(APPEND colour_vertex_variants
       gouraud${textured}${coloured}.vert=surface.vert:MOTORKA_GOURAUD${defines}
       per_pixel${textured}${coloured}.vert=surface.vert:MOTORKA_PER_PIXEL${defines})
-    list(APPEND colour_variants per_pixel${textured}${coloured}.frag=surface.frag:MOTORKA_PER_PIXEL${defines})
-    foreach(k RANGE 1 ${max_lights})
-      list(APPEND colour_vertex_variants
-        per_pixel${textured}${coloured}_shadows${k}.vert=surface.vert:MOTORKA_PER_PIXEL${defines},MOTORKA_VERTEX_SHADOWS=${k})
-      list(APPEND colour_variants
-        per_pixel${textured}${coloured}_shadows${k}.frag=surface.frag:MOTORKA_PER_PIXEL${defines},MOTORKA_VERTEX_SHADOWS=${k})
+    # A textured mesh with a normal map (MOTORKA_NORMAL_MAPPED): per pixel, its tangents too (_normal).
+    set(normal_suffixes "")
+    if(textured)
+      set(normal_suffixes "_normal")
+    endif()
+    foreach(normal "" ${normal_suffixes})
+      set(all "${defines}")
+      if(normal)
+        string(APPEND all ",MOTORKA_NORMAL_MAPPED")
+        list(APPEND colour_vertex_variants per_pixel${textured}${coloured}${normal}.vert=surface.vert:MOTORKA_PER_PIXEL${all})
+      endif()
+      list(APPEND colour_variants per_pixel${textured}${coloured}${normal}.frag=surface.frag:MOTORKA_PER_PIXEL${all})
+      foreach(k RANGE 1 ${max_lights})
+        list(APPEND colour_vertex_variants
+          per_pixel${textured}${coloured}${normal}_shadows${k}.vert=surface.vert:MOTORKA_PER_PIXEL${all},MOTORKA_VERTEX_SHADOWS=${k})
+        list(APPEND colour_variants
+          per_pixel${textured}${coloured}${normal}_shadows${k}.frag=surface.frag:MOTORKA_PER_PIXEL${all},MOTORKA_VERTEX_SHADOWS=${k})
+      endforeach()
     endforeach()
   endforeach()
 endforeach()

@@ -27,6 +27,7 @@ layout(set = MOTORKA_SET_TEXTURE, binding = 0) uniform sampler2D diffuseTexture;
 layout(set = MOTORKA_SET_TEXTURE, binding = 1) uniform sampler2D emissionTexture;
 layout(set = MOTORKA_SET_TEXTURE, binding = 2) uniform sampler2D metallicRoughnessTexture;
 layout(set = MOTORKA_SET_TEXTURE, binding = 3) uniform sampler2D occlusionTexture;
+layout(set = MOTORKA_SET_TEXTURE, binding = 4) uniform sampler2D normalTexture;
 
 layout(push_constant) uniform Push {
   PushData draw;

@@ -13,7 +13,8 @@
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
 #define MOTORKA_SET_TEXTURE 1  // set 1, binding 0: the object's texture, binding 1: its emission map,
-                               // 2: its metallic-roughness map, 3: its occlusion map (pbr)
+                               // 2: its metallic-roughness map, 3: its occlusion map (pbr), 4: its
+                               // normal map
                                // (a white texel for each it lacks)
 
 // Shader variants (motorka_add_shaders builds each from one source with its defines): every
@@ -109,7 +110,7 @@ struct ObjectData {
   mat4 normalMatrix;  // upper 3x3: sign(det) * cofactor(M): the inverse transpose up to a positive
                       // factor, and defined for a zero scale too (a flattened solid keeps its normals)
   vec4 deform;     // the flag: W, H, D, K
-  vec4 deformPhase;  // x: the flag's phase
+  vec4 deformPhase;  // x: the flag's phase; y: the normal map's scale (Material::normalScale)
   uvec4 skin;        // x: a skinned object's first joint matrix (the *_skinned vertex stages)
 };
 

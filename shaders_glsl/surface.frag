@@ -7,7 +7,8 @@
 //   MOTORKA_GOURAUD        the interpolated colours;
 //   MOTORKA_PER_PIXEL      Phong, NPR or pbr (kShading), shaded here;
 //   MOTORKA_TEXTURED       with either of the last two: the texture's colour multiplies ka and kd;
-//   MOTORKA_VERTEX_COLOURS per pixel: so does the interpolated vertex colour.
+//   MOTORKA_VERTEX_COLOURS per pixel: so does the interpolated vertex colour;
+//   MOTORKA_NORMAL_MAPPED  per pixel, textured: the normal map turns the normal in its tangent frame.
 // Then the material's emission is added, and the alpha is used as kAlphaMode says.
 #include "bindings.glsl"
 
@@ -28,6 +29,9 @@ layout(location = 11) in vec4 vertexColour;
 #endif
 #if defined(MOTORKA_VERTEX_SHADOWS)
 layout(location = 3) in vec4 shadowClips[MOTORKA_VERTEX_SHADOWS];  // see surface.vert
+#endif
+#if defined(MOTORKA_NORMAL_MAPPED)
+layout(location = 12) in vec4 wTangent;  // see surface.vert
 #endif
 #if defined(MOTORKA_PER_PIXEL)
 #include "lighting.glsl"
@@ -52,6 +56,20 @@ vec4 finish(vec3 color, float alpha) {
   }
   return vec4(color, kAlphaMode == MOTORKA_ALPHA_BLEND ? alpha : 1.0);
 }
+
+#if defined(MOTORKA_NORMAL_MAPPED)
+// glTF's tangent-space normal: the map's (x, y, z) * 2 - 1, x and y times the scale, in the frame of
+// the tangent (made orthogonal to N), the bitangent cross(N, T) times the handedness, and N. The
+// same as reference/surface_shading.cpp's mappedNormal.
+vec3 mappedNormal(vec3 N) {
+  vec3 T = unitOrZero(wTangent.xyz - N * dot(N, wTangent.xyz));
+  vec3 B = cross(N, T) * (wTangent.w < 0.0 ? -1.0 : 1.0);
+  vec3 m = texture(normalTexture, texcoord).xyz * 2.0 - 1.0;
+  m.xy *= abs(wTangent.w);
+  vec3 turned = T * m.x + B * m.y + N * m.z;
+  return dot(turned, turned) > 0.0 ? normalize(turned) : N;
+}
+#endif
 
 #if defined(MOTORKA_PER_PIXEL)
 // pbr: the base colour texture decoded from sRGB, times the vertex colour and the base colour
@@ -118,7 +136,11 @@ void main() {
   outColor = finish(gouraudColor.rgb, gouraudColor.a);
 #else
   vec3 V = normalize(frame.eye.xyz - wPos);
+#if defined(MOTORKA_NORMAL_MAPPED)
+  vec3 N = facing(mappedNormal(normalize(wNormal)), V);
+#else
   vec3 N = facing(normalize(wNormal), V);
+#endif
   Surface s = objectSurface();
   vec3 color;
   if (kShading == MOTORKA_SHADING_PBR) {

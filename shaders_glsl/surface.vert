@@ -10,7 +10,8 @@
 //   MOTORKA_PER_PIXEL   world position and normal, shaded per pixel (Phong, NPR);
 //   MOTORKA_TEXTURED    with either of the last two: the texture coordinates too;
 //   MOTORKA_VERTEX_COLOURS  with either: the vertex's colour multiplies the material's (Gouraud:
-//                       here; per pixel: handed on).
+//                       here; per pixel: handed on);
+//   MOTORKA_NORMAL_MAPPED   per pixel, textured: the world tangent too, for the normal map.
 // The object-to-clip matrix comes composed from the CPU (push.draw.clip); world positions are
 // camera-relative (the eye at the origin), as the lights in the frame's data are.
 #include "bindings.glsl"
@@ -59,6 +60,10 @@ layout(location = 3) in vec4 inColour;
 layout(location = 4) in uvec4 inJoints;
 layout(location = 5) in vec4 inWeights;
 #endif
+#if defined(MOTORKA_NORMAL_MAPPED)
+layout(location = 18) in vec4 inTangent;   // after the instanced attributes (6 .. 17)
+layout(location = 12) out vec4 wTangent;   // xyz: world tangent; w: handedness x the normal map's scale
+#endif
 
 #if defined(MOTORKA_GOURAUD) && defined(MOTORKA_TEXTURED)
 layout(location = 0) out vec4 gouraudModulated;  // rgb: what the texture multiplies; a: alpha
@@ -94,6 +99,9 @@ void flag(vec2 uv, out vec3 position, out vec3 normal) {
 
 void main() {
   vec3 position = inPosition, normal = inNormal;
+#if defined(MOTORKA_NORMAL_MAPPED)
+  vec3 tangent = inTangent.xyz;
+#endif
   if (kDeform) flag(inTexcoord, position, normal);
 #if defined(MOTORKA_SKINNED)
   // Linear-blend skinning (scene/skin.hpp): the weighted sum of the vertex's joint matrices.
@@ -102,6 +110,9 @@ void main() {
               inWeights.z * joints[first + inJoints.z] + inWeights.w * joints[first + inJoints.w];
   position = (skin * vec4(position, 1.0)).xyz;
   normal = mat3(skin) * normal;
+#if defined(MOTORKA_NORMAL_MAPPED)
+  tangent = mat3(skin) * tangent;
+#endif
 #endif
   gl_Position = clipMatrix() * vec4(position, 1.0);
 #if !defined(MOTORKA_DEPTH_ONLY)
@@ -131,6 +142,10 @@ void main() {
 #elif defined(MOTORKA_PER_PIXEL)
   wPos = worldPos;
   wNormal = worldNormal;
+#if defined(MOTORKA_NORMAL_MAPPED)
+  // A tangent lies in the surface: it goes with M itself (the normal with its cofactor).
+  wTangent = vec4(mat3(objectM()) * tangent, inTangent.w * OBJECT.deformPhase.y);
+#endif
 #if defined(MOTORKA_VERTEX_SHADOWS)
   vec3 unitNormal = normalize(worldNormal);
   for (uint i = kCubeShadowLights; i < kShadowLights; ++i)

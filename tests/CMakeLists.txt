@@ -62,7 +62,7 @@ add_executable(motorka_gpu_tests
   gpu/scene_file_render_test.cpp
   gpu/gltf_render_test.cpp
   gpu/gltf_features_render_test.cpp
-  gpu/metal_rough_render_test.cpp
+  gpu/as_authored_render_test.cpp
   gpu/error_map_test.cpp
   gpu/ground_truth_test.cpp
   gpu/view_culling_test.cpp

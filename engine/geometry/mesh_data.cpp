@@ -35,6 +35,11 @@ void MeshData::append(const MeshData& other) {
     if (other.colours.empty()) colours.resize(vertices.size() + other.vertices.size(), glm::vec4(1.0f));
     else colours.insert(colours.end(), other.colours.begin(), other.colours.end());
   }
+  if (!tangents.empty() || !other.tangents.empty()) {
+    tangents.resize(vertices.size(), glm::vec4(1, 0, 0, 1));
+    if (other.tangents.empty()) tangents.resize(vertices.size() + other.vertices.size(), glm::vec4(1, 0, 0, 1));
+    else tangents.insert(tangents.end(), other.tangents.begin(), other.tangents.end());
+  }
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
 }
 

@@ -35,6 +35,10 @@ struct MeshData {
   // empty for a mesh that no skin moves.
   std::vector<glm::uvec4> joints;
   std::vector<glm::vec4> weights;
+  // Per-vertex tangents for a normal map (glTF's TANGENT, or geometry/tangents.hpp): xyz unit, in
+  // the direction of increasing u; w = +-1, the bitangent being cross(normal, xyz) * w. Empty for
+  // a mesh without a normal map.
+  std::vector<glm::vec4> tangents;
   Topology topology = Topology::TriangleStrips;
 
   // Indices that name a vertex (everything but the restart markers): the seed's strip vertex count.

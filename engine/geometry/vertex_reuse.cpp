@@ -56,6 +56,12 @@ MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapO
     meshopt_remapVertexBuffer(out.colours.data(), mesh.colours.data(), mesh.colours.size(), sizeof(glm::vec4), remap.data());
     out.colours.resize(used);
   }
+  if (!mesh.tangents.empty()) {
+    if (mesh.tangents.size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's tangents are not one per vertex");
+    out.tangents.resize(mesh.vertices.size());
+    meshopt_remapVertexBuffer(out.tangents.data(), mesh.tangents.data(), mesh.tangents.size(), sizeof(glm::vec4), remap.data());
+    out.tangents.resize(used);
+  }
   static_assert(kUnusedVertex == ~0u, "meshoptimizer marks unused vertices ~0u");
   if (remapOut) *remapOut = std::move(remap);
   return out;

@@ -24,6 +24,7 @@ struct Hit {
   int item;             // index into the draw list
   glm::dvec2 uv;        // the surface's parameters there (texture coordinates)
   glm::dvec4 colour{1.0};  // a mesh's vertex colour there (interpolated), else white
+  glm::dvec4 tangent{0.0};  // a mesh's tangent there (world xyz, interpolated; w the handedness), else 0
 };
 
 }  // namespace motorka::reference

@@ -60,6 +60,19 @@ glm::dvec4 sampleTexel(const Texture& texture, glm::dvec2 uv) {
 
 namespace {
 
+// The normal map's normal at the hit, as the fragment stage makes it (surface.frag's mappedNormal).
+glm::dvec3 mappedNormal(const DrawItem& item, const Hit& hit, const glm::dvec3& N) {
+  const glm::dvec3 t = glm::dvec3(hit.tangent) - N * glm::dot(N, glm::dvec3(hit.tangent));
+  const double length = glm::length(t);
+  const glm::dvec3 T = length > 0 ? t / length : glm::dvec3(0.0);
+  const glm::dvec3 B = glm::cross(N, T) * (hit.tangent.w < 0 ? -1.0 : 1.0);
+  glm::dvec3 m = sampleTexture(*item.material.normalMap, hit.uv) * 2.0 - 1.0;
+  m.x *= double(item.material.normalScale);
+  m.y *= double(item.material.normalScale);
+  const glm::dvec3 turned = T * m.x + B * m.y + N * m.z;
+  return glm::dot(turned, turned) > 0 ? glm::normalize(turned) : N;
+}
+
 // pbr at the hit as the fragment stage makes it (shaders_glsl/surface.frag, metalRoughColour): the
 // textures filtered as stored, then decoded; the linear sum encoded to sRGB.
 glm::dvec3 metalRoughRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const glm::dvec3& N,
@@ -88,6 +101,8 @@ glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std:
                            const Hit& hit) {
   const glm::dvec3 V = glm::normalize(ray.origin - hit.position);
   glm::dvec3 N = hit.normal;
+  // A normal map in every mode: Gouraud's frame is measured against what the map shows too.
+  if (item.material.normalMap && hit.tangent != glm::dvec4(0.0)) N = mappedNormal(item, hit, N);
   if (!item.geometry->closed() && glm::dot(N, V) < 0) N = -N;  // open surfaces: two-sided, as the shaders
   if (item.shading == ShadingMode::Pbr) return metalRoughRadiance(item, coneExempt, lights, N, V, hit);
   const Material& m = item.material;

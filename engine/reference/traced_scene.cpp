@@ -223,6 +223,11 @@ struct TracedScene::Impl {
       const auto& c = part.mesh.colours;
       hit.colour = alpha * glm::dvec4(c[tri[0]]) + beta * glm::dvec4(c[tri[1]]) + gamma * glm::dvec4(c[tri[2]]);
     }
+    if (!part.mesh.tangents.empty()) {  // through M itself, as the vertex stage takes it
+      const auto& g = part.mesh.tangents;
+      const glm::dvec3 t = alpha * glm::dvec3(g[tri[0]]) + beta * glm::dvec3(g[tri[1]]) + gamma * glm::dvec3(g[tri[2]]);
+      hit.tangent = glm::dvec4(glm::dmat3(part.P) * t, g[tri[0]].w);
+    }
     return hit;
   }
 

@@ -147,6 +147,10 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t c
       const VkBuffer skin = d.mesh->skin.get();
       vkCmdBindVertexBuffers(cmd, 2, 1, &skin, offsets);
     }
+    if (d.mesh->hasTangents) {
+      const VkBuffer tangents = d.mesh->tangents.get();
+      vkCmdBindVertexBuffers(cmd, kTangentBinding, 1, &tangents, offsets);
+    }
     state.mesh = d.mesh;
   }
   const CasterLevel* level = batch->level;

@@ -32,7 +32,9 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   if (const auto& r = d.item->material.metalRough; r && shading == ShadingMode::Pbr) {
     key.pbrMaps = (r->metallicRoughnessMap ? 1u : 0u) | (r->occlusionMap ? 2u : 0u);
   }
-  key.textured = d.item->texture != nullptr || key.emissionMap || key.pbrMaps != 0;  // maps need the texture coordinates
+  // Gouraud lights its vertices with their own normals: a normal map is for the per-pixel modes.
+  key.normalMapped = shading != ShadingMode::Gouraud && d.item->material.normalMap && d.mesh->hasTangents;
+  key.textured = d.item->texture != nullptr || key.emissionMap || key.pbrMaps != 0 || key.normalMapped;  // maps need the texture coordinates
   key.vertexColours = d.mesh->hasColours;
   key.skinned = !d.item->jointMatrices.empty() && d.mesh->hasSkin;
   key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;

@@ -37,6 +37,12 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
     gpuMesh.skin = gpu::uploadBuffer(ctx, interleaved.data(), interleaved.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "skin");
     gpuMesh.hasSkin = true;
   }
+  if (!mesh.tangents.empty()) {
+    if (mesh.tangents.size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's tangents are not one per vertex");
+    gpuMesh.tangents = gpu::uploadBuffer(ctx, mesh.tangents.data(), mesh.tangents.size() * sizeof(glm::vec4),
+                                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "tangents");
+    gpuMesh.hasTangents = true;
+  }
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();
@@ -102,14 +108,15 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
   }
 }
 
-std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin) {
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin, bool tangents) {
   std::vector<VkVertexInputBindingDescription> out{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   if (colours) out.push_back({1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
   if (skin) out.push_back({2, 2 * sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
+  if (tangents) out.push_back({kTangentBinding, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX});
   return out;
 }
 
-std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin) {
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin, bool tangents) {
   std::vector<VkVertexInputAttributeDescription> out{
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
@@ -120,6 +127,7 @@ std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bo
     out.push_back({4, 2, VK_FORMAT_R32G32B32A32_UINT, 0});
     out.push_back({5, 2, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(sizeof(glm::vec4))});
   }
+  if (tangents) out.push_back({18, kTangentBinding, VK_FORMAT_R32G32B32A32_SFLOAT, 0});
   return out;
 }
 

@@ -23,6 +23,8 @@ struct GpuMesh {
   bool hasColours = false;
   gpu::Buffer skin;     // binding 2: per vertex its uvec4 joints and vec4 weights; only for a skinned mesh
   bool hasSkin = false;
+  gpu::Buffer tangents;  // binding 4 (kTangentBinding), a vec4 per vertex; only for a normal-mapped mesh
+  bool hasTangents = false;
   uint32_t indexCount = 0;
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;
@@ -57,12 +59,15 @@ void checkMeshFits(const MeshSize& size, const MeshLimits& limits, const std::st
 
 // The vertex layout of motorka::Vertex, binding 0; with `colours`, binding 1 too: a vec4 per vertex
 // at location 3 (the pipelines of meshes with vertex colours).
-// With `skin`, binding 2: the joints at location 4 and the weights at 5.
-std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin = false);
-std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin = false);
+// With `skin`, binding 2: the joints at location 4 and the weights at 5. With `tangents`,
+// kTangentBinding: a vec4 per vertex at location 18.
+std::vector<VkVertexInputBindingDescription> vertexBindings(bool colours, bool skin = false, bool tangents = false);
+std::vector<VkVertexInputAttributeDescription> vertexAttributes(bool colours, bool skin = false, bool tangents = false);
 // An instanced draw's InstanceData (interface.h) at binding kInstanceBinding, one per instance:
 // clip matrix and object index, and but for depth passes M and the normal matrix.
 constexpr uint32_t kInstanceBinding = 3;
+// A normal-mapped mesh's tangents (MeshData::tangents) at location 18 (the *_normal variants).
+constexpr uint32_t kTangentBinding = 4;
 VkVertexInputBindingDescription instanceBinding();
 std::vector<VkVertexInputAttributeDescription> instanceAttributes(bool depthOnly);
 

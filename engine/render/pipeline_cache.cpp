@@ -37,6 +37,7 @@ std::pair<std::string, std::string> variants(const PipelineKey& key) {
     return {base + (key.vertexColours ? "_coloured.vert" : ".vert"), base + (key.countFragments ? "_counting.frag" : ".frag")};
   }
   if (key.vertexColours) base += "_coloured";
+  if (key.normalMapped) base += "_normal";  // textured only
   // Per pixel, the lights with one shadow view get their looked-up points from the vertex stage:
   // the variant with exactly that many varyings.
   const uint32_t oneView = key.shadowLightCount - key.cubeLightCount;
@@ -95,8 +96,8 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   spec[MOTORKA_SPEC_PBR_MAPS] = key.pbrMaps;
   spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
   const bool colours = key.vertexColours;
-  desc.vertexBindings = vertexBindings(colours, key.skinned);
-  desc.vertexAttributes = vertexAttributes(colours, key.skinned);
+  desc.vertexBindings = vertexBindings(colours, key.skinned, key.normalMapped);
+  desc.vertexAttributes = vertexAttributes(colours, key.skinned, key.normalMapped);
   if (key.instanced) {
     // Only what the variant declares: a depth pass's stage reads no M or normal matrix.
     const bool depthOnly = key.pass != Pass::Color;

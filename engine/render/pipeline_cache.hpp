@@ -27,6 +27,7 @@ struct PipelineKey {
   AlphaUse alpha = AlphaUse::Opaque;
   bool emissionMap = false;  // textured: the emission is multiplied by the emission map
   uint32_t pbrMaps = 0;      // pbr, textured: MOTORKA_SPEC_PBR_MAPS's bits
+  bool normalMapped = false;  // per pixel, textured: the normal map and the mesh's tangents (kTangentBinding)
   bool cullBack = false;
   bool mirrored = false;  // the object's transform mirrors: its front faces wind clockwise
   Topology topology = Topology::TriangleStrips;

@@ -74,6 +74,7 @@ gi::ObjectData objectData(const DrawItem& item, const glm::dvec3& eye) {
     o.deform = glm::vec4(float(f.W), float(f.H), float(f.D), float(f.K));
     o.deformPhase = glm::vec4(float(item.wave->phase), 0.0f, 0.0f, 0.0f);
   }
+  o.deformPhase.y = item.material.normalScale;
   return o;
 }
 
@@ -231,12 +232,13 @@ const gpu::GpuTexture& Renderer::Impl::uploaded(const std::shared_ptr<const Text
   return it->second.texture;
 }
 
-VkDescriptorSet Renderer::Impl::textureSet(const DrawItem& item, bool drawnInPbr) {
+VkDescriptorSet Renderer::Impl::textureSet(const DrawItem& item, bool drawnInPbr, bool drawnPerPixel) {
   const Material& m = item.material;
   // pbr's maps are bound (and uploaded) only where pbr draws them.
   const bool pbr = drawnInPbr && m.metalRough;
   const std::array<std::shared_ptr<const Texture>, kTextureBindings> maps{
-      item.texture, m.emissionMap, pbr ? m.metalRough->metallicRoughnessMap : nullptr, pbr ? m.metalRough->occlusionMap : nullptr};
+      item.texture, m.emissionMap, pbr ? m.metalRough->metallicRoughnessMap : nullptr, pbr ? m.metalRough->occlusionMap : nullptr,
+      drawnPerPixel ? m.normalMap : nullptr};
   std::array<const Texture*, kTextureBindings> key{};
   for (size_t b = 0; b < maps.size(); ++b) key[b] = maps[b].get();
   if (auto it = textureSets.find(key); it != textureSets.end()) return it->second;
@@ -377,12 +379,16 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   glm::vec3 ambientLight(0.0f);  // the ambient term is the same at every point: summed once here
   for (const Light& l : lights) ambientLight += l.La;
   frame.ambientLight = ambientLight;
-  bool pbrPart = false;  // a split view's part drawn in pbr: every item's pbr maps are bound
-  for (const RenderOptions::SplitPart& part : frame.parts) pbrPart |= part.shading == ShadingMode::Pbr;
+  // A split view's part drawn in pbr (per pixel): every item's pbr maps (normal maps) are bound.
+  bool pbrPart = false, perPixelPart = false;
+  for (const RenderOptions::SplitPart& part : frame.parts) {
+    pbrPart |= part.shading == ShadingMode::Pbr;
+    perPixelPart |= part.shading != ShadingMode::Gouraud;
+  }
   for (uint32_t i = 0; i < frame.items.size(); ++i) {
     const DrawItem& item = frame.items[i];
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
-    Draw d{i, &gpuMesh, textureSet(item, pbrPart || item.shading == ShadingMode::Pbr), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
+    Draw d{i, &gpuMesh, textureSet(item, pbrPart || item.shading == ShadingMode::Pbr, perPixelPart || item.shading != ShadingMode::Gouraud), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
            materialPush(item, i, ambientLight, item.shading), scene.coneExemptMask(item.object)};
     if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow && frame.shadowed) frame.casters.push_back(d);

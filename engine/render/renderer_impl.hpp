@@ -131,9 +131,10 @@ struct Renderer::Impl {
 
   // Set 1 for an object: its texture (binding 0) and its material's emission map (binding 1),
   // a white texel for either that it lacks.
-  // Set 1 for a draw: its texture, emission map and (pbr) metallic-roughness and occlusion maps.
-  static constexpr uint32_t kTextureBindings = 4;
-  VkDescriptorSet textureSet(const DrawItem& item, bool drawnInPbr);
+  // Set 1 for a draw: its texture, emission map, (pbr) metallic-roughness and occlusion maps and
+  // its normal map.
+  static constexpr uint32_t kTextureBindings = 5;
+  VkDescriptorSet textureSet(const DrawItem& item, bool drawnInPbr, bool drawnPerPixel);
   // The per-draw push constants but for the clip matrix, which depends on the view: the material
   // as `shading` reads it (pbr reads the metallic-roughness parameters), the object's index.
   static gpu_interface::PushData materialPush(const DrawItem& item, uint32_t index, const glm::vec3& ambientLight, ShadingMode shading);

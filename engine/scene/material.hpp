@@ -24,6 +24,11 @@ struct Material {
   // Multiplies the emission where set (glTF's emissiveTexture), read at the object's texture
   // coordinates.
   std::shared_ptr<const Texture> emissionMap;
+  // A tangent-space normal map (glTF's normalTexture, linear RGB = (x, y, z) * 0.5 + 0.5) read at the
+  // object's texture coordinates, its x and y scaled by normalScale (>= 0), in the per-pixel modes
+  // and the reference; Gouraud lights its vertices with their own normals.
+  std::shared_ptr<const Texture> normalMap;
+  float normalScale = 1.0f;
   // Above 0: alpha-masked (glTF's MASK): drawn opaque where alpha (x texture x vertex colour
   // alpha) is at least the cutoff, not at all elsewhere.
   float alphaCutoff = 0.0f;

@@ -20,6 +20,11 @@ MeshData skinnedMesh(const MeshData& mesh, const std::vector<glm::mat4>& joints)
     const glm::vec3 n = glm::mat3(skin) * v.normal;
     const float length = glm::length(n);
     v.normal = length > 0 ? n / length : v.normal;
+    if (!out.tangents.empty()) {  // a tangent turns with the skin, as the vertex stage turns it
+      const glm::vec3 t = glm::mat3(skin) * glm::vec3(out.tangents[i]);
+      const float tl = glm::length(t);
+      if (tl > 0) out.tangents[i] = glm::vec4(t / tl, out.tangents[i].w);
+    }
   }
   return out;
 }

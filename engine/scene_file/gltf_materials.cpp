@@ -177,6 +177,14 @@ GltfSurface GltfMaterials::surface(int index) {
     authored.occlusionStrength = float(std::isfinite(m.occlusionTexture.strength) ? std::clamp(m.occlusionTexture.strength, 0.0, 1.0) : 1.0);
   }
   mat.metalRough = authored;
+  if (m.normalTexture.index >= 0) {
+    tinygltf::TextureInfo info;
+    info.index = m.normalTexture.index;
+    info.texCoord = m.normalTexture.texCoord;
+    info.extensions = m.normalTexture.extensions;
+    mat.normalMap = mapAt(info, "normal texture");
+    mat.normalScale = float(std::isfinite(m.normalTexture.scale) ? std::max(m.normalTexture.scale, 0.0) : 1.0);
+  }
   return out;
 }
 

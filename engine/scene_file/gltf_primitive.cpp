@@ -1,5 +1,7 @@
 #include "scene_file/gltf_primitive.hpp"
 
+#include "geometry/tangents.hpp"
+
 #include "scene_file/gltf_draco.hpp"
 
 #define TINYGLTF_NO_STB_IMAGE
@@ -18,6 +20,7 @@ struct GltfPrimitives::Arrays {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> texcoords;
   std::vector<glm::vec4> colours;
+  std::vector<glm::vec4> tangents;  // TANGENT, read where the material has a normal map
   std::vector<glm::uvec4> joints;  // JOINTS_0 and WEIGHTS_0 (weights made to sum to 1)
   std::vector<glm::vec4> weights;
   std::optional<std::vector<uint32_t>> list;  // none: the vertices in order
@@ -128,10 +131,18 @@ GltfPrimitives::Arrays GltfPrimitives::arrays(const tinygltf::Primitive& p, cons
     warnings_.push_back(name_ + ": " + what + ": its texture reads " + uvSet + ", which it does not have");
   }
   if (source.has("COLOR_0")) a.colours = source.colours();
+  if (surface.material.normalMap && source.has("TANGENT") && source.has("NORMAL")) {
+    if (source.components("TANGENT") != 4) fail(what + " TANGENT: must be VEC4");
+    a.tangents = source.vectors<4>("TANGENT");
+    for (glm::vec4& t : a.tangents) {  // xyz unit, w a sign (the file's w may be off by rounding)
+      const float length = glm::length(glm::vec3(t));
+      t = length > 0 && std::isfinite(length) ? glm::vec4(glm::vec3(t) / length, t.w < 0 ? -1.0f : 1.0f) : glm::vec4(1, 0, 0, 1);
+    }
+  }
   if (source.has("JOINTS_0") && source.has("WEIGHTS_0")) skinAttributes(source, a);
   const size_t n = a.positions.size();
   if ((!a.normals.empty() && a.normals.size() != n) || (!a.texcoords.empty() && a.texcoords.size() != n) ||
-      (!a.colours.empty() && a.colours.size() != n) || (!a.joints.empty() && (a.joints.size() != n || a.weights.size() != n))) {
+      (!a.colours.empty() && a.colours.size() != n) || (!a.tangents.empty() && a.tangents.size() != n) || (!a.joints.empty() && (a.joints.size() != n || a.weights.size() != n))) {
     fail(what + ": its attributes have different counts");
   }
   if (draco) {
@@ -191,6 +202,8 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
     data.colours = std::move(a.colours);
     data.joints = std::move(a.joints);
     data.weights = std::move(a.weights);
+    data.tangents = std::move(a.tangents);
+    if (surface.material.normalMap && data.tangents.empty()) generateTangents(data);
     return data;
   }
   // No normals: flat shading, each triangle its own three vertices with the face's normal.
@@ -209,6 +222,7 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
       }
     }
   }
+  if (surface.material.normalMap) generateTangents(data);  // flat: TANGENT goes with NORMAL
   return data;
 }
 

@@ -1,9 +1,11 @@
-// --shading pbr on the device: glTF's metallic-roughness BRDF (scene/metal_rough.hpp) drawn by the
-// per-pixel stages. Known answers: a white dielectric under a photometric spot light, at the spot's
-// centre and through its smooth edge; an occlusion texture darkening its texels' ambient only; a
-// metallic-roughness texture the same as the factors it holds. The metallic x roughness spheres
-// against the exact reference (mean FLIP below 0.002) and a split view's pbr part as the frame drawn
-// alone. Validation clean (the fixture).
+// glTF drawn as authored, on the device. --shading pbr, glTF's metallic-roughness BRDF
+// (scene/metal_rough.hpp): a white dielectric under a photometric spot light, at the spot's centre
+// and through its smooth edge; an occlusion texture darkening its texels' ambient only; a
+// metallic-roughness texture the same as the factors it holds; the metallic x roughness spheres
+// against the exact reference (mean FLIP below 0.002); a split view's pbr part as the frame drawn
+// alone. Normal maps: a plane lit from one side is bright where its map tilts toward the light, with
+// the file's tangents or generated ones, and with its texture coordinates mirrored. Validation clean
+// (the fixture).
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/metal_rough.hpp"
@@ -13,6 +15,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <glm/gtx/quaternion.hpp>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <unistd.h>
@@ -24,11 +27,11 @@ using nlohmann::json;
 
 constexpr uint32_t kWidth = 160, kHeight = 120;
 
-class MetalRough : public test::GpuTest {
+class AsAuthored : public test::GpuTest {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("motorka_metal_rough_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("motorka_as_authored_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override {
@@ -70,7 +73,7 @@ int mesh(test::GltfBuilder& b, json primitive) { return b.add("meshes", {{"primi
 
 json whiteDielectric() { return {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 1}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}; }
 
-TEST_F(MetalRough, AGltfIsDrawnInPbrAndASpotLightFallsOffAsKhrLightsPunctualSays) {
+TEST_F(AsAuthored, AGltfIsDrawnInPbrAndASpotLightFallsOffAsKhrLightsPunctualSays) {
   test::GltfBuilder b;
   json quad = test::quadPrimitive(b, -3.0f, -3.0f, 3.0f, 3.0f);
   quad["material"] = b.add("materials", whiteDielectric());
@@ -111,7 +114,7 @@ TEST_F(MetalRough, AGltfIsDrawnInPbrAndASpotLightFallsOffAsKhrLightsPunctualSays
   EXPECT_GT(int(phong.at(centre.first, centre.second)[0]) - int(image.at(centre.first, centre.second)[0]), 20);
 }
 
-TEST_F(MetalRough, AnOcclusionTextureDarkensTheAmbientOfItsTexelsOnly) {
+TEST_F(AsAuthored, AnOcclusionTextureDarkensTheAmbientOfItsTexelsOnly) {
   for (double strength : {1.0, 0.5}) {
     test::GltfBuilder b;
     json quad = test::quadPrimitive(b, -2.0f, -1.0f, 2.0f, 1.0f);
@@ -142,7 +145,7 @@ TEST_F(MetalRough, AnOcclusionTextureDarkensTheAmbientOfItsTexelsOnly) {
   }
 }
 
-TEST_F(MetalRough, AMetallicRoughnessTextureIsTheFactorsItHolds) {
+TEST_F(AsAuthored, AMetallicRoughnessTextureIsTheFactorsItHolds) {
   auto draw = [&](bool textured) {
     test::GltfBuilder b;
     json quad = test::quadPrimitive(b, -2.0f, -1.5f, 2.0f, 1.5f);
@@ -172,7 +175,7 @@ TEST_F(MetalRough, AMetallicRoughnessTextureIsTheFactorsItHolds) {
   EXPECT_GT(int(factors.at(centre.first, centre.second)[0]), 100) << "lit where the light is";
 }
 
-TEST_F(MetalRough, TheMetallicRoughnessSpheresMatchTheirReferenceAndPhongDoesNot) {
+TEST_F(AsAuthored, TheMetallicRoughnessSpheresMatchTheirReferenceAndPhongDoesNot) {
   Scene s = scenefile::loadSceneFile(std::string(MOTORKA_SOURCE_DIR) + "/scenes/metal_rough.gltf");
   s.camera.aspect = float(kWidth) / float(kHeight);
   const Image8 image = renderer().render(s, 2 * kWidth, 2 * kHeight);
@@ -186,7 +189,7 @@ TEST_F(MetalRough, TheMetallicRoughnessSpheresMatchTheirReferenceAndPhongDoesNot
   EXPECT_GT(phong, 10.0 * pbr) << "the course's model is measurably another: " << phong << " against " << pbr;
 }
 
-TEST_F(MetalRough, ASplitViewsPbrPartIsThePbrFrameAlone) {
+TEST_F(AsAuthored, ASplitViewsPbrPartIsThePbrFrameAlone) {
   constexpr uint32_t kPart = 120, kDivider = 2;
   Scene s = scenefile::loadSceneFile(std::string(MOTORKA_SOURCE_DIR) + "/scenes/metal_rough.gltf");
   s.camera.aspect = float(kPart) / float(kHeight);
@@ -205,6 +208,59 @@ TEST_F(MetalRough, ASplitViewsPbrPartIsThePbrFrameAlone) {
         for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(whole.at(x0 + x, y)[c]) - int(alone.at(x, y)[c])));
     EXPECT_LE(worst, 1) << shadingModeName(mode);
   }
+}
+
+// A 2x1 normal map: the left texel tilted toward +x in tangent space, the right toward -x; and a
+// 1x1 one tilted toward +y (up the image).
+Image8 normalMap(bool sideways) {
+  Image8 map;
+  map.width = sideways ? 2 : 1;
+  map.height = 1;
+  map.rgba = sideways ? std::vector<uint8_t>{204, 128, 230, 255, 51, 128, 230, 255} : std::vector<uint8_t>{128, 204, 230, 255};
+  return map;
+}
+
+TEST_F(AsAuthored, ANormalMappedPlaneIsBrightWhereItsMapTiltsTowardTheLight) {
+  for (bool mirrored : {false, true})
+    for (bool fileTangents : {false, true}) {
+      const std::string what = std::string(mirrored ? "mirrored" : "plain") + (fileTangents ? ", the file's tangents" : ", generated tangents");
+      for (bool sideways : {true, false}) {
+        test::GltfBuilder b;
+        json quad = test::quadPrimitive(b, -2.0f, -1.5f, 2.0f, 1.5f);
+        if (mirrored) quad["attributes"]["TEXCOORD_0"] = b.vec2s({{1, 1}, {0, 1}, {0, 0}, {1, 0}});  // u runs right to left
+        if (fileTangents) quad["attributes"]["TANGENT"] = b.vec4s(std::vector<glm::vec4>(4, mirrored ? glm::vec4(-1, 0, 0, -1) : glm::vec4(1, 0, 0, 1)));
+        json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 1}}, {"metallicFactor", 0.0}}},
+                         {"normalTexture", {{"index", texture(b, normalMap(sideways), "normal")}}}};
+        quad["material"] = b.add("materials", material);
+        b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+        b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 3.0}}};
+        // The light comes from +x (sideways) or +y, 53 degrees from the plane's normal.
+        const glm::dquat turn = glm::rotation(glm::dvec3(0, 0, -1), sideways ? glm::dvec3(-0.8, 0, -0.6) : glm::dvec3(0, -0.8, -0.6));
+        const int light = b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"rotation", {turn.x, turn.y, turn.z, turn.w}}});
+        Scene s = load(b, {b.add("nodes", {{"mesh", mesh(b, quad)}}), light}, "normal");
+        s.lights[0].La = glm::vec3(0.0f);
+        for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Pbr, ShadingMode::Gouraud}) {
+          s.setShading(mode);
+          const Image8 image = renderer().render(s, kWidth, kHeight);
+          writePng(test::testOutputPath("normal_map_" + std::to_string(int(mode)) + ".png"), image);
+          const auto left = pixelOf(-1.0, 0.0), right = pixelOf(1.0, 0.0);
+          const int l = image.at(left.first, left.second)[0], r = image.at(right.first, right.second)[0];
+          if (!sideways) {  // tilted up the image toward the light above: lit as if facing it (the handedness)
+            if (mode != ShadingMode::Gouraud) EXPECT_GT(l, 150) << what << ", mode " << int(mode);
+            continue;
+          }
+          if (mode == ShadingMode::Gouraud) {  // lit with the vertices' normals: no map
+            EXPECT_EQ(l, r) << what;
+            continue;
+          }
+          // Left: N.L = 0.6 x 0.8 + 0.8 x 0.6 = 0.96; right: 0.
+          EXPECT_GT(l, 150) << what << ", mode " << int(mode);
+          EXPECT_LT(r, 40) << what << ", mode " << int(mode);  // Phong's highlight ignores N.L
+          const Image8 exact = reference::toImage(reference::render(s, kWidth, kHeight));
+          EXPECT_LT(flip(exact, image).mean, 0.002) << what << ", mode " << int(mode);
+        }
+      }
+    }
 }
 
 }  // namespace
