@@ -153,7 +153,8 @@ target_link_libraries(motorka_present PUBLIC motorka_render motorka_imgui_backen
 # (Debian's libembree-dev), the closed-form caster beside it as its oracle.
 find_package(embree 3 REQUIRED)
 add_library(motorka_reference STATIC reference/ray.cpp reference/surface_refinement.cpp reference/surface_shading.cpp
-            reference/traced_scene.cpp reference/reference_renderer.cpp reference/ray_caster.cpp)
+            reference/traced_scene.cpp reference/reference_renderer.cpp reference/ray_caster.cpp
+            reference/point_line_raster.cpp)
 target_link_libraries(motorka_reference PUBLIC motorka_scene PRIVATE embree Threads::Threads ${MOTORKA_WARNINGS})
 
 # The error budget (--max-flip): per-object choices planned from a model that measured frames calibrate.

@@ -43,6 +43,7 @@ layout(constant_id = MOTORKA_SPEC_TWO_SIDED) const bool kTwoSided = false;
 layout(constant_id = MOTORKA_SPEC_ALPHA) const int kAlphaMode = MOTORKA_ALPHA_OPAQUE;
 layout(constant_id = MOTORKA_SPEC_EMISSION_MAP) const bool kEmissionMap = false;
 layout(constant_id = MOTORKA_SPEC_PBR_MAPS) const uint kPbrMaps = 0u;
+layout(constant_id = MOTORKA_SPEC_POINTS) const bool kPoints = false;
 // lavapipe runs a branch's code under a mask even where no lane takes it: a frame without shadow
 // maps paid for the 3x3 PCF of every light until the lookups were compiled out (Phong at 1280x720
 // took 38 ms instead of 14). So how many lights look up maps (they come first, see

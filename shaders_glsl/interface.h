@@ -40,6 +40,7 @@
 #define MOTORKA_SPEC_ALPHA 9               // how the fragment's alpha is used (MOTORKA_ALPHA_*)
 #define MOTORKA_SPEC_EMISSION_MAP 10       // 1: the emission is multiplied by set 1's binding 1 (textured variants)
 #define MOTORKA_SPEC_PBR_MAPS 11           // pbr, textured: bit 0 the metallic-roughness map, bit 1 the occlusion map
+#define MOTORKA_SPEC_POINTS 12             // 1: a point list, whose vertex stage writes gl_PointSize (1)
 #define MOTORKA_ALPHA_OPAQUE 0             // written as 1
 #define MOTORKA_ALPHA_BLEND 1              // written, for blending: kd.a x texture x vertex colour
 #define MOTORKA_ALPHA_MASK 2               // that product times 1 / cutoff: below 1 discarded, else opaque

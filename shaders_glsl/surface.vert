@@ -115,6 +115,7 @@ void main() {
 #endif
 #endif
   gl_Position = clipMatrix() * vec4(position, 1.0);
+  if (kPoints) gl_PointSize = 1.0;  // a point list must say its size
 #if !defined(MOTORKA_DEPTH_ONLY)
   vec4 world = objectM() * vec4(position, 1.0);
   vec3 worldPos = world.xyz / world.w;

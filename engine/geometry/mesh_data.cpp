@@ -10,6 +10,7 @@ size_t MeshData::stripVertexCount() const {
 }
 
 size_t MeshData::triangleCount() const {
+  if (isPointsOrLines(topology)) return 0;
   if (topology == Topology::Triangles) return indices.size() / 3;
   size_t triangles = 0, run = 0;
   for (uint32_t index : indices) {

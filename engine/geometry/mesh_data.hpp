@@ -21,7 +21,10 @@ struct Vertex {
 enum class Topology {
   TriangleStrips,  // strips in one index list, separated by kPrimitiveRestart (tessellated surfaces)
   Triangles,       // an indexed triangle list (loaded meshes)
+  Lines,           // index pairs (glTF's LINES, LINE_LOOP, LINE_STRIP; OBJ's l), drawn unlit
+  Points,          // one index a point (glTF's POINTS, OBJ's p), drawn unlit, a pixel each
 };
+inline bool isPointsOrLines(Topology t) { return t == Topology::Lines || t == Topology::Points; }
 
 // One vertex buffer and one index buffer: a whole geometry is one draw call.
 struct MeshData {

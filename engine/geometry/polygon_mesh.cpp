@@ -215,6 +215,50 @@ MeshData build(const tinyobj::ObjReader& reader, const std::string& name, int ma
   return mesh;
 }
 
+// The file's polylines (l, as pairs) or points (p) over all its shapes, as one mesh: positions,
+// texture coordinates where given, vertex colours as faces take them; empty where it has none.
+MeshData pointsOrLines(const tinyobj::ObjReader& reader, const std::string& name, Topology topology) {
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  MeshData mesh;
+  mesh.topology = topology;
+  const bool hasColours = attrib.colors.size() == attrib.vertices.size() &&
+                          std::any_of(attrib.colors.begin(), attrib.colors.end(), [](float c) { return c != 1.0f; });
+  const int positions = int(attrib.vertices.size() / 3), texcoords = int(attrib.texcoords.size() / 2);
+  auto add = [&](const tinyobj::index_t& idx) {
+    if (idx.vertex_index < 0 || idx.vertex_index >= positions || idx.texcoord_index < -1 || idx.texcoord_index >= texcoords) {
+      throw std::runtime_error(name + ": a line or point refers to a vertex or texture coordinate that does not exist");
+    }
+    Vertex v{};
+    v.position = {attrib.vertices[3 * size_t(idx.vertex_index)], attrib.vertices[3 * size_t(idx.vertex_index) + 1],
+                  attrib.vertices[3 * size_t(idx.vertex_index) + 2]};
+    if (!finite(v.position.x) || !finite(v.position.y) || !finite(v.position.z)) throw std::runtime_error(name + ": a vertex position is not a finite number");
+    v.normal = {0, 0, 1};  // unlit: not used
+    if (idx.texcoord_index >= 0) v.texcoord = {attrib.texcoords[2 * size_t(idx.texcoord_index)], attrib.texcoords[2 * size_t(idx.texcoord_index) + 1]};
+    if (hasColours) {
+      const float* c = &attrib.colors[3 * size_t(idx.vertex_index)];
+      mesh.colours.push_back(glm::vec4(glm::clamp(glm::vec3(c[0], c[1], c[2]), 0.0f, 1.0f), 1.0f));
+    }
+    mesh.indices.push_back(uint32_t(mesh.vertices.size()));
+    mesh.vertices.push_back(v);
+  };
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    if (topology == Topology::Points) {
+      for (const tinyobj::index_t& idx : shape.points.indices) add(idx);
+      continue;
+    }
+    size_t offset = 0;
+    for (int count : shape.lines.num_line_vertices) {
+      if (count < 0 || offset + size_t(count) > shape.lines.indices.size()) throw std::runtime_error(name + ": a line's vertices are missing");
+      for (int k = 1; k < count; ++k) {
+        add(shape.lines.indices[offset + size_t(k) - 1]);
+        add(shape.lines.indices[offset + size_t(k)]);
+      }
+      offset += size_t(count);
+    }
+  }
+  return mesh;
+}
+
 std::shared_ptr<PolygonMesh> finish(tinyobj::ObjReader& reader, bool ok, const std::string& name) {
   if (!ok) throw std::runtime_error("cannot load mesh " + name + ": " + firstLine(reader.Error()));
   // tinyobjloader reports some malformed input only as a warning (e.g. an index out of range).
@@ -380,8 +424,18 @@ std::vector<ObjPart> PolygonMesh::partsOf(const std::string& file, const std::st
   try {
     const auto& materials = reader.GetMaterials();
     std::set<int> used;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) used.insert(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end());
+    bool faces = false;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+      used.insert(shape.mesh.material_ids.begin(), shape.mesh.material_ids.end());
+      faces |= !shape.mesh.indices.empty();
+    }
     if (materials.empty() || used.empty()) used = {kAllMaterials};
+    // Its lines and points: a part each, without a material (drawn unlit in the default colour).
+    for (Topology t : {Topology::Lines, Topology::Points}) {
+      MeshData drawn = pointsOrLines(reader, path, t);
+      if (!drawn.indices.empty()) parts.push_back({PolygonMesh::fromPointsOrLines(std::move(drawn), path), std::nullopt});
+    }
+    if (!faces && !parts.empty()) return parts;
     for (int id : used) {
       ObjPart part;
       part.mesh = std::shared_ptr<PolygonMesh>(new PolygonMesh(build(reader, path, id), closed));
@@ -394,6 +448,17 @@ std::vector<ObjPart> PolygonMesh::partsOf(const std::string& file, const std::st
     throw std::runtime_error("cannot load mesh " + std::string(e.what()));
   }
   return parts;
+}
+
+std::shared_ptr<PolygonMesh> PolygonMesh::fromPointsOrLines(MeshData mesh, const std::string& name) {
+  const size_t per = mesh.topology == Topology::Lines ? 2 : 1;
+  if (!isPointsOrLines(mesh.topology) || mesh.indices.empty() || mesh.indices.size() % per != 0) {
+    throw std::runtime_error(name + ": not a whole number of " + (per == 2 ? "lines" : "points"));
+  }
+  for (uint32_t index : mesh.indices) {
+    if (index >= mesh.vertices.size()) throw std::runtime_error(name + ": an index is past the vertices");
+  }
+  return std::shared_ptr<PolygonMesh>(new PolygonMesh(std::move(mesh), false));
 }
 
 std::shared_ptr<PolygonMesh> PolygonMesh::fromTriangles(MeshData mesh, bool closed, const std::string& name) {

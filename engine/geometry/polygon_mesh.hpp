@@ -54,8 +54,10 @@ class PolygonMesh final : public Geometry {
   // An indexed triangle list made elsewhere (a glTF primitive); throws std::runtime_error naming
   // `name` unless it is a whole number of triangles whose indices name vertices.
   static std::shared_ptr<PolygonMesh> fromTriangles(MeshData mesh, bool closed, const std::string& name);
+  // Points or lines (Topology::Points, Topology::Lines): whole primitives whose indices name vertices.
+  static std::shared_ptr<PolygonMesh> fromPointsOrLines(MeshData mesh, const std::string& name);
   MeshData mesh() const override { return mesh_; }
-  MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size(), mesh_.indices.size() / 3}; }
+  MeshSize size() const override { return {mesh_.vertices.size(), mesh_.indices.size(), mesh_.triangleCount()}; }
   bool closed() const override { return closed_; }
   Box bounds() const override { return bounds_; }
   const MeshData& data() const { return mesh_; }

@@ -26,6 +26,13 @@ MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapO
       throw std::invalid_argument("an index names no vertex");
     }
   }
+  if (isPointsOrLines(mesh.topology)) {  // no triangles to reorder: as they are, with no remap
+    if (remapOut) {
+      remapOut->resize(mesh.vertices.size());
+      for (size_t i = 0; i < remapOut->size(); ++i) (*remapOut)[i] = uint32_t(i);
+    }
+    return mesh;
+  }
   std::vector<uint32_t> list = triangleList(mesh);
   MeshData out;
   out.topology = Topology::Triangles;

@@ -1,5 +1,7 @@
 #include "reference/reference_renderer.hpp"
 
+#include "reference/point_line_raster.hpp"
+
 #include "reference/surface_shading.hpp"
 #include "reference/traced_scene.hpp"
 #include "scene/shading_model.hpp"
@@ -53,6 +55,7 @@ struct Tracer {
     const size_t i = size_t(y) * width + x;
     const std::optional<Hit> opaque = traced.nearest(ray, std::numeric_limits<double>::infinity(), TracedScene::Filter::Opaque);
     if (opaque) {
+      image.distance[i] = glm::length(opaque->position - glm::dvec3(scene.camera.eye));
       image.item[i] = opaque->item;
       image.radiance[i] = shade(ray, *opaque, &image.shadowedBy[i]);
     }
@@ -77,7 +80,8 @@ ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::
                       ReferenceStats* stats) {
   ReferenceImage image{width, height, std::vector<int>(size_t(width) * height, -1),
                        std::vector<glm::dvec3>(size_t(width) * height, glm::dvec3(scene.clearColor)),
-                       std::vector<int>(size_t(width) * height, -1)};
+                       std::vector<int>(size_t(width) * height, -1),
+                       std::vector<double>(size_t(width) * height, std::numeric_limits<double>::infinity())};
   const auto start = Clock::now();
   const std::vector<DrawItem> draws = scene.collectDraws();
   const std::vector<Light> lights = scene.resolveLights();
@@ -103,6 +107,7 @@ ReferenceImage render(const Scene& scene, uint32_t width, uint32_t height, std::
   for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  rasterizePointsAndLines(scene, draws, image);
   if (stats) *stats = {built, secondsSince(start) - built, traced.triangles(), threads};
   return image;
 }

@@ -24,6 +24,8 @@ struct ReferenceImage {
   std::vector<glm::dvec3> radiance;  // per pixel: unclamped where opaque (the clear colour on background)
   std::vector<int> shadowedBy;       // per pixel: the draw whose shadow falls on that surface there (the
                                      // first light it blocks), -1 for none; empty: not traced
+  std::vector<double> distance;      // per pixel: the eye's distance to the nearest opaque surface or
+                                     // point or line drawn there; infinity for none
 };
 
 // What a reference frame cost.

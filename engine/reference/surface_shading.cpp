@@ -97,6 +97,17 @@ glm::dvec3 metalRoughRadiance(const DrawItem& item, unsigned coneExempt, const s
 
 }  // namespace
 
+glm::dvec3 unlitColour(const DrawItem& item, const glm::dvec4& vertexColour, glm::dvec2 uv) {
+  const Material& m = item.material;
+  const glm::dvec3 tex = item.texture ? sampleTexture(*item.texture, uv) : glm::dvec3(1.0);
+  const glm::dvec3 glow = m.emissionMap ? sampleTexture(*m.emissionMap, uv) : glm::dvec3(1.0);
+  if (item.shading == ShadingMode::Pbr) {
+    const glm::dvec3 base = glm::dvec3(metalRoughOf(m).baseColor) * srgbToLinear(tex) * glm::dvec3(vertexColour);
+    return linearToSrgb(base + glm::dvec3(m.emission) * (m.emissionMap ? srgbToLinear(glow) : glm::dvec3(1.0)));
+  }
+  return glm::dvec3(m.ka) * tex * glm::dvec3(vertexColour) + glm::dvec3(m.emission) * glow;
+}
+
 glm::dvec3 surfaceRadiance(const DrawItem& item, unsigned coneExempt, const std::vector<Light>& lights, const Ray& ray,
                            const Hit& hit) {
   const glm::dvec3 V = glm::normalize(ray.origin - hit.position);

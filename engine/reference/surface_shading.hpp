@@ -24,6 +24,11 @@ double surfaceAlpha(const DrawItem& item, const Hit& hit);
 // False where an alpha-masked surface (Material::alphaCutoff) is cut away: the ray goes on through.
 bool maskKeeps(const DrawItem& item, const Hit& hit);
 
+// The colour of an unlit point or line at texture coordinate `uv` with its (interpolated) vertex
+// colour, as the renderer draws it: pbr's base colour (encoded to sRGB), or ka, times the texture
+// and vertex colours, and the emission added. NPR draws them as Phong does.
+glm::dvec3 unlitColour(const DrawItem& item, const glm::dvec4& vertexColour, glm::dvec2 uv);
+
 // The radiance leaving `hit` toward the ray's origin. `lights` are the frame's (resolved) lights
 // with Le set to 0 for each one that an occlusion ray found blocked; `coneExempt` the item's
 // housing bits. Open surfaces are two-sided, as in the shaders. An unlit material gives ka times

@@ -313,6 +313,7 @@ TracedScene::TracedScene(const std::vector<DrawItem>& draws, const Camera& camer
       part.size = std::max({glm::length(glm::dvec3(part.P[0])), glm::length(glm::dvec3(part.P[1])), glm::length(glm::dvec3(part.P[2]))});
       part.mesh = skinnedMesh(item.geometry->mesh(), item.jointMatrices);  // as it is, unless skinned
       const std::vector<uint32_t>& idx = part.mesh.indices;
+      if (isPointsOrLines(part.mesh.topology)) continue;  // no surface: rasterized (point_line_raster.hpp)
       if (part.mesh.topology == Topology::Triangles) {
         part.triangles = idx;
       } else {  // strips separated by restarts

@@ -27,7 +27,9 @@ ShadingMode Renderer::Impl::partShading(const Draw& d, uint32_t part) const {
 
 PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   PipelineKey key;
-  key.shading = shading;
+  // Points and lines are unlit (their material's colour): NPR's silhouette test needs a surface's
+  // normal, so they take Phong's unlit colour, which is the same colour.
+  key.shading = isPointsOrLines(d.mesh->topology) && shading == ShadingMode::Npr ? ShadingMode::Phong : shading;
   key.emissionMap = d.item->material.emissionMap != nullptr;
   if (const auto& r = d.item->material.metalRough; r && shading == ShadingMode::Pbr) {
     key.pbrMaps = (r->metallicRoughnessMap ? 1u : 0u) | (r->occlusionMap ? 2u : 0u);

@@ -45,6 +45,39 @@ std::pair<std::string, std::string> variants(const PipelineKey& key) {
   return {base + ".vert", base + (key.countFragments ? "_counting.frag" : ".frag")};
 }
 
+// Each value at its MOTORKA_SPEC_* id (the shaders' constant_id).
+std::vector<uint32_t> specializationValues(const PipelineKey& key) {
+  constexpr uint32_t kSpecCount =
+      1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
+                    MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
+                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP, MOTORKA_SPEC_PBR_MAPS, MOTORKA_SPEC_POINTS});
+  std::vector<uint32_t> spec(kSpecCount, 0u);
+  spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
+  spec[MOTORKA_SPEC_DEFORM] = key.deform ? 1u : 0u;
+  spec[MOTORKA_SPEC_LIGHTS] = key.lights;
+  spec[MOTORKA_SPEC_SHADOW_LIGHTS] = key.shadowLightCount;
+  spec[MOTORKA_SPEC_CONE_LIGHTS] = key.coneLights;
+  spec[MOTORKA_SPEC_EXEMPT_LIGHTS] = key.exemptLights;
+  spec[MOTORKA_SPEC_TWO_SIDED] = key.twoSided ? 1u : 0u;
+  spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
+  spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
+  spec[MOTORKA_SPEC_EMISSION_MAP] = key.emissionMap ? 1u : 0u;
+  spec[MOTORKA_SPEC_PBR_MAPS] = key.pbrMaps;
+  spec[MOTORKA_SPEC_POINTS] = key.topology == Topology::Points ? 1u : 0u;
+  spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
+  return spec;
+}
+
+VkPrimitiveTopology primitiveTopology(Topology t) {
+  switch (t) {
+    case Topology::Triangles: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    case Topology::Lines: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    case Topology::Points: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    case Topology::TriangleStrips: break;
+  }
+  return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+}
+
 // Shadow maps: the caster's depth pushed away from the light (reversed-Z: toward 0), by a
 // constant and by the polygon's slope, so a lit surface does not shadow itself (acne).
 constexpr float kShadowBiasConstant = -2.0f, kShadowBiasSlope = -2.5f;
@@ -76,25 +109,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   desc.vertex = module(vertexName);
   desc.fragment = module(fragmentName);
   desc.layout = layout_;
-  // Each value at its MOTORKA_SPEC_* id (the shaders' constant_id).
-  constexpr uint32_t kSpecCount =
-      1 + std::max({MOTORKA_SPEC_SHADING, MOTORKA_SPEC_DEFORM, MOTORKA_SPEC_LIGHTS, MOTORKA_SPEC_SHADOW_LIGHTS,
-                    MOTORKA_SPEC_CONE_LIGHTS, MOTORKA_SPEC_EXEMPT_LIGHTS, MOTORKA_SPEC_TWO_SIDED,
-                    MOTORKA_SPEC_DIRECTIONAL_LIGHTS, MOTORKA_SPEC_CUBE_LIGHTS, MOTORKA_SPEC_ALPHA, MOTORKA_SPEC_EMISSION_MAP, MOTORKA_SPEC_PBR_MAPS});
-  std::vector<uint32_t>& spec = desc.specialization.values;
-  spec.assign(kSpecCount, 0u);
-  spec[MOTORKA_SPEC_SHADING] = shadingConstant(key.shading);
-  spec[MOTORKA_SPEC_DEFORM] = key.deform ? 1u : 0u;
-  spec[MOTORKA_SPEC_LIGHTS] = key.lights;
-  spec[MOTORKA_SPEC_SHADOW_LIGHTS] = key.shadowLightCount;
-  spec[MOTORKA_SPEC_CONE_LIGHTS] = key.coneLights;
-  spec[MOTORKA_SPEC_EXEMPT_LIGHTS] = key.exemptLights;
-  spec[MOTORKA_SPEC_TWO_SIDED] = key.twoSided ? 1u : 0u;
-  spec[MOTORKA_SPEC_DIRECTIONAL_LIGHTS] = key.directionalLights;
-  spec[MOTORKA_SPEC_CUBE_LIGHTS] = key.cubeLightCount;
-  spec[MOTORKA_SPEC_EMISSION_MAP] = key.emissionMap ? 1u : 0u;
-  spec[MOTORKA_SPEC_PBR_MAPS] = key.pbrMaps;
-  spec[MOTORKA_SPEC_ALPHA] = key.alpha == AlphaUse::Mask ? MOTORKA_ALPHA_MASK : key.alpha == AlphaUse::Blend ? MOTORKA_ALPHA_BLEND : MOTORKA_ALPHA_OPAQUE;
+  desc.specialization.values = specializationValues(key);
   const bool colours = key.vertexColours;
   desc.vertexBindings = vertexBindings(colours, key.skinned, key.normalMapped);
   desc.vertexAttributes = vertexAttributes(colours, key.skinned, key.normalMapped);
@@ -104,8 +119,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
     desc.vertexBindings.push_back(instanceBinding());
     for (const VkVertexInputAttributeDescription& a : instanceAttributes(depthOnly)) desc.vertexAttributes.push_back(a);
   }
-  desc.topology = key.topology == Topology::Triangles ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST
-                                                      : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+  desc.topology = primitiveTopology(key.topology);
   desc.primitiveRestart = key.topology == Topology::TriangleStrips;
   // Tessellation winds front faces counter-clockwise in world space; the projection's y flip
   // keeps them counter-clockwise in Vulkan's framebuffer coordinates.

@@ -169,7 +169,9 @@ std::shared_ptr<const Geometry> Converter::geometry(int mesh, size_t index, cons
   auto key = std::make_pair(mesh, index);
   if (auto it = made.find(key); it != made.end()) return it->second;
   const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(index);
-  auto geometry = PolygonMesh::fromTriangles(primitives_.read(mesh, index, surface), surface.closed, name_ + " " + what);
+  MeshData data = primitives_.read(mesh, index, surface);
+  auto geometry = isPointsOrLines(data.topology) ? PolygonMesh::fromPointsOrLines(std::move(data), name_ + " " + what)
+                                                 : PolygonMesh::fromTriangles(std::move(data), surface.closed, name_ + " " + what);
   made[key] = geometry;
   return geometry;
 }
@@ -179,19 +181,18 @@ void Converter::primitives(int mesh, Object& object, int skin) {
   const auto& list = m_.meshes[size_t(mesh)].primitives;
   for (size_t i = 0; i < list.size(); ++i) {
     const tinygltf::Primitive& p = list[i];
-    if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-      out_.warnings.push_back(name_ + ": mesh " + std::to_string(mesh) + " primitive " + std::to_string(i) +
-                              ": points and lines are not drawn");
-      continue;
-    }
+    if (p.mode < -1 || p.mode > TINYGLTF_MODE_TRIANGLE_FAN) fail("mesh " + std::to_string(mesh) + " primitive " + std::to_string(i) + ": unknown mode " + std::to_string(p.mode));
+    const bool pointsOrLines = p.mode >= TINYGLTF_MODE_POINTS && p.mode <= TINYGLTF_MODE_LINE_STRIP;
     auto part = std::make_unique<Object>();
     part->name = object.name + "/" + std::to_string(i);
-    const GltfSurface surface = materials_.surface(p.material);
+    GltfSurface surface = materials_.surface(p.material);
+    // Points and lines have no surface to light: drawn in their material's colour (as unlit), no
+    // maps but the base colour's, casting no shadow.
+    if (pointsOrLines) surface.material.unlit = true, surface.material.normalMap = nullptr;
     part->material = surface.material;
     part->texture = surface.texture;
     part->geometry = geometry(mesh, i, surface);
-    part->castsShadow = !part->material.transparent();
+    part->castsShadow = !part->material.transparent() && !pointsOrLines;
     if (skin >= 0) skinnedParts_.emplace_back(part.get(), skin);
     object.add(std::move(part));
   }
@@ -378,7 +379,7 @@ GltfContent Converter::convert() {
   makeSkins();
   bool drawable = false;
   for (auto& root : out_.roots) root->forEach([&](Object& o) { drawable |= o.geometry != nullptr; });
-  if (!drawable) fail("no triangles to draw");
+  if (!drawable) fail("nothing to draw (no triangles, lines or points)");
   return std::move(out_);
 }
 

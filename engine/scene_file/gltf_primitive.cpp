@@ -176,6 +176,19 @@ std::vector<uint32_t> GltfPrimitives::triangles(const tinygltf::Primitive& p, st
   return out;
 }
 
+// Points stay as they are; a loop and a strip become pairs (a loop closed back to its first vertex).
+std::vector<uint32_t> GltfPrimitives::pointsOrLines(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const {
+  if (p.mode == TINYGLTF_MODE_POINTS) return list;
+  if (p.mode == TINYGLTF_MODE_LINE) {
+    if (list.size() % 2 != 0) fail(what + ": " + std::to_string(list.size()) + " indices are not whole lines");
+    return list;
+  }
+  std::vector<uint32_t> out;
+  for (size_t i = 1; i < list.size(); ++i) out.insert(out.end(), {list[i - 1], list[i]});
+  if (p.mode == TINYGLTF_MODE_LINE_LOOP && list.size() > 2) out.insert(out.end(), {list.back(), list.front()});
+  return out;
+}
+
 MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface) const {
   const tinygltf::Primitive& p = m_.meshes[size_t(mesh)].primitives[index];
   const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(index);
@@ -186,16 +199,26 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
     sequence.resize(a.positions.size());
     for (size_t i = 0; i < sequence.size(); ++i) sequence[i] = uint32_t(i);
   }
-  const std::vector<uint32_t> list = triangles(p, a.list ? std::move(*a.list) : std::move(sequence), what);
-  if (list.empty()) fail(what + ": no triangles");
-  MeshData data;
-  data.topology = Topology::Triangles;
   auto vertex = [&](uint32_t k) {
     Vertex v{a.positions[k], a.normals.empty() ? glm::vec3(0) : a.normals[k], a.texcoords.empty() ? glm::vec2(0) : a.texcoords[k]};
     const float length = glm::length(v.normal);
     v.normal = length > 0 ? v.normal / length : glm::vec3(0, 0, 1);
     return v;
   };
+  MeshData data;
+  if (p.mode >= TINYGLTF_MODE_POINTS && p.mode <= TINYGLTF_MODE_LINE_STRIP) {  // unlit: no normals made
+    data.topology = p.mode == TINYGLTF_MODE_POINTS ? Topology::Points : Topology::Lines;
+    for (size_t k = 0; k < a.positions.size(); ++k) data.vertices.push_back(vertex(uint32_t(k)));
+    data.indices = pointsOrLines(p, a.list ? std::move(*a.list) : std::move(sequence), what);
+    if (data.indices.empty()) fail(what + ": no " + (p.mode == TINYGLTF_MODE_POINTS ? "points" : "lines"));
+    data.colours = std::move(a.colours);
+    data.joints = std::move(a.joints);
+    data.weights = std::move(a.weights);
+    return data;
+  }
+  const std::vector<uint32_t> list = triangles(p, a.list ? std::move(*a.list) : std::move(sequence), what);
+  if (list.empty()) fail(what + ": no triangles");
+  data.topology = Topology::Triangles;
   if (!a.normals.empty()) {
     for (size_t k = 0; k < a.positions.size(); ++k) data.vertices.push_back(vertex(uint32_t(k)));
     data.indices = list;

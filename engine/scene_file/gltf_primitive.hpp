@@ -2,7 +2,8 @@
 // A glTF mesh primitive's triangles as a MeshData: its attributes from accessors or from its
 // KHR_draco_mesh_compression buffer view; POSITION, NORMAL (flat normals where missing, as the
 // specification asks), the TEXCOORD_n set its texture reads (through the texture's transform) and
-// COLOR_0; strips and fans made lists; every index checked. Used by gltf_loader.cpp.
+// COLOR_0; strips and fans made lists; points kept, lines, loops and strips made pairs; every
+// index checked. Used by gltf_loader.cpp.
 #include "geometry/mesh_data.hpp"
 #include "scene_file/gltf_accessors.hpp"
 #include "scene_file/gltf_materials.hpp"
@@ -28,6 +29,7 @@ class GltfPrimitives {
   struct Arrays;
   Arrays arrays(const tinygltf::Primitive& p, const std::string& what, const GltfSurface& surface) const;
   std::vector<uint32_t> triangles(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const;
+  std::vector<uint32_t> pointsOrLines(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const;
   [[noreturn]] void fail(const std::string& message) const { accessors_.fail(message); }
 
   const tinygltf::Model& m_;

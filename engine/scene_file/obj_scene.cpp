@@ -81,6 +81,10 @@ std::vector<std::unique_ptr<Object>> objParts(std::vector<ObjPart> parts, const 
     } else {
       object->material.ka = object->material.kd = glm::vec3(0.7f);
     }
+    if (isPointsOrLines(part.mesh->data().topology)) {  // l and p: unlit, in the material's colour
+      object->material.unlit = true;
+      object->castsShadow = false;
+    }
     out.push_back(std::move(object));
   }
   return out;

@@ -117,13 +117,18 @@ TEST_F(Gltf, StripsAndFansBecomeListsWithTheirWinding) {
   json strip = {{"attributes", {{"POSITION", b.vec3s(p)}}}, {"mode", 5}};
   std::vector<glm::vec3> around = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}};
   json fan = {{"attributes", {{"POSITION", b.vec3s(around)}}}, {"mode", 6}};
-  json lines = {{"attributes", {{"POSITION", b.vec3s(p)}}}, {"mode", 1}};
+  json lines = {{"attributes", {{"POSITION", b.vec3s(p)}}}, {"mode", 3}};  // a line strip: 4 segments
   b.scene({b.add("nodes", {{"mesh", b.add("meshes", {{"primitives", {strip, fan, lines}}})}})});
   scenefile::GltfContent content = load("modes.gltf", b.embedded());
-  EXPECT_EQ(content.warnings.size(), 1u);  // the lines
+  EXPECT_TRUE(content.warnings.empty());
   Scene scene = sceneOf(std::move(content));
   auto draws = scene.collectDraws();
-  ASSERT_EQ(draws.size(), 2u);
+  ASSERT_EQ(draws.size(), 3u);
+  const MeshData strokes = draws[2].geometry->mesh();
+  EXPECT_EQ(strokes.topology, Topology::Lines);
+  EXPECT_EQ(strokes.indices, (std::vector<uint32_t>{0, 1, 1, 2, 2, 3, 3, 4}));
+  EXPECT_TRUE(draws[2].material.unlit);
+  draws.pop_back();
   for (const DrawItem& d : draws) {
     MeshData mesh = d.geometry->mesh();
     EXPECT_EQ(mesh.triangleCount(), 3u);
@@ -295,7 +300,12 @@ TEST_F(Gltf, BadFilesAreOneClearLine) {
         }), "not whole triangles");
   fails("cycle.gltf", cube([](GltfBuilder& b) { b.json["nodes"][0]["children"] = {0}; }), "reached twice");
   fails("required.gltf", cube([](GltfBuilder& b) { b.json["extensionsRequired"] = {"EXT_unheard_of"}; }), "EXT_unheard_of");
-  fails("lines.gltf", cube([](GltfBuilder& b) { b.json["meshes"][0]["primitives"][0]["mode"] = 1; }), "no triangles to draw");
+  fails("odd_lines.gltf", cube([](GltfBuilder& b) {
+          std::vector<uint16_t> three = {0, 1, 2};
+          b.json["meshes"][0]["primitives"][0]["indices"] = b.indices16(three);
+          b.json["meshes"][0]["primitives"][0]["mode"] = 1;
+        }), "not whole lines");
+  fails("nothing.gltf", cube([](GltfBuilder& b) { b.json["nodes"][0].erase("mesh"); }), "nothing to draw");
   fails("nan.gltf", cube([](GltfBuilder& b) {
           std::vector<glm::vec3> p(24, glm::vec3(std::numeric_limits<float>::quiet_NaN()));
           b.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = b.vec3s(p);

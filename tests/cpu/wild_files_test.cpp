@@ -1,6 +1,7 @@
 // OBJ, MTL and glTF files as they are found in the wild: Windows path separators, a texture that is
 // missing or cannot be decoded (one warning, the material drawn without it; --strict makes it an
-// error), numbers with a '+' as strtod reads them, a UTF-8 byte order mark, and UTF-16 named as such.
+// error), numbers with a '+' as strtod reads them, a UTF-8 byte order mark, UTF-16 named as such,
+// and OBJ's lines and points (l, p) kept as unlit parts of their own.
 #include "geometry/polygon_mesh.hpp"
 #include "scene_file/gltf_loader.hpp"
 #include "scene_file/obj_scene.hpp"
@@ -135,6 +136,36 @@ TEST_F(WildFiles, Utf16IsNamedAndAByteOrderMarkIsSkipped) {
   }
   auto mesh = PolygonMesh::parse("\xef\xbb\xbf" + text, "bom.obj");
   EXPECT_EQ(mesh->data().vertices.size(), 3u);
+}
+
+TEST_F(WildFiles, ObjLinesAndPointsArePartsOfTheirOwnDrawnUnlit) {
+  write("shapes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 2 2\nf 1 2 3\nl 1 2 3\np 4\np 1\n");
+  auto parts = scenefile::objParts((dir_ / "shapes.obj").string(), false, "shapes");
+  ASSERT_EQ(parts.size(), 3u);
+  size_t faces = 0;
+  for (const auto& part : parts) {
+    const MeshData mesh = part->geometry->mesh();
+    if (mesh.topology == Topology::Lines) {
+      EXPECT_EQ(mesh.indices.size(), 4u) << "a polyline of three vertices is two segments";
+      EXPECT_EQ(mesh.vertices[mesh.indices[3]].position, glm::vec3(0, 1, 0));
+    } else if (mesh.topology == Topology::Points) {
+      ASSERT_EQ(mesh.indices.size(), 2u);
+      EXPECT_EQ(mesh.vertices[mesh.indices[0]].position, glm::vec3(2, 2, 2));
+    } else {
+      ++faces;
+      EXPECT_FALSE(part->material.unlit);
+      continue;
+    }
+    EXPECT_TRUE(part->material.unlit);
+    EXPECT_FALSE(part->castsShadow);
+    EXPECT_EQ(part->geometry->size().triangles, 0u);
+  }
+  EXPECT_EQ(faces, 1u);
+  // An OBJ of lines alone is a scene too, no longer "no faces".
+  write("wire.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n");
+  Scene wire = scenefile::loadSceneFile((dir_ / "wire.obj").string());
+  ASSERT_EQ(wire.collectDraws().size(), 1u);
+  EXPECT_EQ(wire.collectDraws()[0].geometry->mesh().topology, Topology::Lines);
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 // metallic-roughness texture the same as the factors it holds; the metallic x roughness spheres
 // against the exact reference (mean FLIP below 0.002); a split view's pbr part as the frame drawn
 // alone. Normal maps: a plane lit from one side is bright where its map tilts toward the light, with
-// the file's tangents or generated ones, and with its texture coordinates mirrored. Validation clean
-// (the fixture).
+// the file's tangents or generated ones, and with its texture coordinates mirrored. Points, lines,
+// line loops and strips drawn where their vertices say, in their material's colour, as the
+// reference rasterizes them. Validation clean (the fixture).
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/metal_rough.hpp"
@@ -261,6 +262,48 @@ TEST_F(AsAuthored, ANormalMappedPlaneIsBrightWhereItsMapTiltsTowardTheLight) {
         }
       }
     }
+}
+
+TEST_F(AsAuthored, PointsLinesLoopsAndStripsAreDrawnWhereTheirVerticesSay) {
+  test::GltfBuilder b;
+  // World positions of pixel centres on the z = 0 plane, so that a vertex lands in a known pixel.
+  auto at = [](uint32_t x, uint32_t y) { return glm::vec3(pointAt({x, y})); };
+  auto primitive = [&](int mode, std::vector<glm::vec3> p, std::vector<float> rgb) {
+    json prim = {{"attributes", {{"POSITION", b.vec3s(p)}}}, {"mode", mode}};
+    prim["material"] = b.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1}}, {"metallicFactor", 0.0}}}});
+    return prim;
+  };
+  const std::vector<json> prims{
+      primitive(0, {at(10, 10), at(20, 10), at(30, 12)}, {1, 0, 0}),            // points
+      primitive(1, {at(10, 30), at(60, 30), at(10, 40), at(10, 80)}, {0, 1, 0}),  // two lines
+      primitive(2, {at(80, 20), at(140, 20), at(140, 60)}, {0, 0, 1}),           // a loop: a triangle's outline
+      primitive(3, {at(80, 90), at(110, 90), at(110, 110)}, {1, 1, 0})};         // a strip
+  json primitives = json::array();
+  for (const json& p : prims) primitives.push_back(p);
+  const int m = b.add("meshes", {{"primitives", primitives}});
+  Scene s = load(b, {b.add("nodes", {{"mesh", m}})}, "primitives");
+  for (ShadingMode mode : {ShadingMode::Pbr, ShadingMode::Phong, ShadingMode::Npr, ShadingMode::Gouraud}) {
+    s.setShading(mode);
+    const Image8 image = renderer().render(s, kWidth, kHeight);
+    writePng(test::testOutputPath("primitives_" + std::string(shadingModeName(mode)) + ".png"), image);
+    auto colour = [&](uint32_t x, uint32_t y) { return std::array<int, 3>{image.at(x, y)[0], image.at(x, y)[1], image.at(x, y)[2]}; };
+    const std::array<int, 3> red{255, 0, 0}, green{0, 255, 0}, blue{0, 0, 255}, yellow{255, 255, 0};
+    for (auto [x, y] : {std::pair{10u, 10u}, {20u, 10u}, {30u, 12u}}) EXPECT_EQ(colour(x, y), red) << x << "," << y;
+    EXPECT_NE(colour(11, 10), red);
+    for (uint32_t x : {15u, 35u, 55u}) EXPECT_EQ(colour(x, 30), green) << "the first line, x " << x;
+    for (uint32_t y : {45u, 60u, 75u}) EXPECT_EQ(colour(10, y), green) << "the second line, y " << y;
+    EXPECT_NE(colour(35, 33), green);
+    EXPECT_NE(colour(35, 50), green) << "no line from the first pair to the second";
+    for (auto [x, y] : {std::pair{110u, 20u}, {140u, 40u}, {110u, 40u}}) EXPECT_EQ(colour(x, y), blue) << "the loop at " << x << "," << y;
+    for (auto [x, y] : {std::pair{95u, 90u}, {110u, 100u}}) EXPECT_EQ(colour(x, y), yellow) << "the strip at " << x << "," << y;
+    EXPECT_NE(colour(95, 100), yellow) << "a strip is not closed";
+    const render::FrameStats stats = renderer().lastFrame();
+    EXPECT_EQ(stats.triangles, 0u);
+    // The reference rasterizes them by Vulkan's rule: the same pixels, bar a rare tie.
+    const Image8 exact = reference::toImage(reference::render(s, kWidth, kHeight));
+    writePng(test::testOutputPath("primitives_" + std::string(shadingModeName(mode)) + "_reference.png"), exact);
+    EXPECT_LE(test::differingPixels(exact, image), 6u) << shadingModeName(mode);
+  }
 }
 
 }  // namespace
