@@ -64,6 +64,7 @@ add_library(motorka_scene STATIC
   scene/texture.cpp
   scene/animated_object.cpp
   scene/skin.cpp
+  scene/morph.cpp
   scene/view_culling.cpp
   scene/work_budget.cpp
   ${MOTORKA_SCENE_READER_SOURCES}

@@ -83,11 +83,15 @@ set(vertex_stages depth.vert=surface.vert:MOTORKA_DEPTH_ONLY ${masked_variants} 
 # attributes, interface.h's InstanceData; skinned objects are drawn one by one). Fragment stages
 # do not change.
 motorka_vertex_twins(skinned_variants _skinned MOTORKA_SKINNED ${vertex_stages})
+# And a morphed twin of each of those and of the skinned ones (<name>[_skinned]_morphed.vert,
+# MOTORKA_MORPHED: glTF's morph targets from MOTORKA_BINDING_MORPHS; drawn one by one).
+motorka_vertex_twins(morphed_variants _morphed MOTORKA_MORPHED ${vertex_stages} ${skinned_variants})
 motorka_vertex_twins(instanced_variants _instanced MOTORKA_INSTANCED ${vertex_stages})
 
 motorka_add_shaders(TARGET motorka_shaders SOURCES
   depth.vert=surface.vert:MOTORKA_DEPTH_ONLY
   ${skinned_variants}
+  ${morphed_variants}
   ${instanced_variants}
   ${masked_variants}
   ${colour_vertex_variants}

@@ -15,6 +15,12 @@ layout(std430, set = 0, binding = MOTORKA_BINDING_JOINTS) readonly buffer Joints
 };
 #endif
 
+#if defined(MOTORKA_MORPHED)
+layout(std430, set = 0, binding = MOTORKA_BINDING_MORPHS) readonly buffer Morphs {
+  vec4 morphs[];
+};
+#endif
+
 #if defined(MOTORKA_COUNT_FRAGMENTS)
 layout(std430, set = 0, binding = MOTORKA_BINDING_COUNTERS) buffer Counters {
   uint fragments;

@@ -9,6 +9,9 @@
 #define MOTORKA_BINDING_OBJECTS 1
 #define MOTORKA_BINDING_COUNTERS 2  // uint counters, written by counting pipelines only
 #define MOTORKA_BINDING_JOINTS 3    // mat4 per joint of the frame's skinned objects (ObjectData.skin)
+#define MOTORKA_BINDING_MORPHS 4    // vec4s: per morphed object, its target weights (four a vec4), then
+                                    // per target and vertex its position, normal and tangent deltas
+                                    // (ObjectData.skin yzw: the first vec4, the targets, the vertices)
 #define MOTORKA_SET_SHADOW_MAPS 2  // set 2, binding 0: sampler2DArrayShadow, one layer per drawn shadow view
                                    // (a one-texel stand-in while the shadow maps are being drawn)
 #define MOTORKA_MAX_SHADOW_VIEWS 12    // e.g. two point lights (6 faces each), or one and six spots
@@ -112,7 +115,8 @@ struct ObjectData {
                       // factor, and defined for a zero scale too (a flattened solid keeps its normals)
   vec4 deform;     // the flag: W, H, D, K
   vec4 deformPhase;  // x: the flag's phase; y: the normal map's scale (Material::normalScale)
-  uvec4 skin;        // x: a skinned object's first joint matrix (the *_skinned vertex stages)
+  uvec4 skin;        // x: a skinned object's first joint matrix (the *_skinned vertex stages); yzw: a
+                     // morphed object's block of morphs (MOTORKA_BINDING_MORPHS, *_morphed stages)
 };
 
 // One per instance of an instanced draw (objects that share a mesh, a pipeline and a material:

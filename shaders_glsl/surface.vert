@@ -103,6 +103,22 @@ void main() {
   vec3 tangent = inTangent.xyz;
 #endif
   if (kDeform) flag(inTexcoord, position, normal);
+#if defined(MOTORKA_MORPHED)
+  // glTF's morph targets (scene/morph.hpp), before the skin: each target's deltas times its weight.
+  {
+    const uint first = OBJECT.skin.y, targets = OBJECT.skin.z, vertices = OBJECT.skin.w;
+    const uint deltas = first + (targets + 3u) / 4u;
+    for (uint t = 0u; t < targets; ++t) {
+      const float w = morphs[first + t / 4u][t % 4u];
+      const uint at = deltas + 3u * (t * vertices + uint(gl_VertexIndex));
+      position += w * morphs[at].xyz;
+      normal += w * morphs[at + 1u].xyz;
+#if defined(MOTORKA_NORMAL_MAPPED)
+      tangent += w * morphs[at + 2u].xyz;
+#endif
+    }
+  }
+#endif
 #if defined(MOTORKA_SKINNED)
   // Linear-blend skinning (scene/skin.hpp): the weighted sum of the vertex's joint matrices.
   uint first = OBJECT.skin.x;

@@ -19,6 +19,7 @@ add_executable(motorka_cpu_tests
   cpu/wild_files_test.cpp
   cpu/metal_rough_test.cpp
   cpu/framing_test.cpp
+  cpu/morph_test.cpp
   cpu/texture_test.cpp
   cpu/flip_test.cpp
   cpu/flip_stats_test.cpp

@@ -42,6 +42,13 @@ struct MeshData {
   // the direction of increasing u; w = +-1, the bitangent being cross(normal, xyz) * w. Empty for
   // a mesh without a normal map.
   std::vector<glm::vec4> tangents;
+  // glTF's morph targets: per target, per vertex, what a weight of 1 adds to the position, the
+  // normal and the tangent (each array empty where the target leaves that attribute alone).
+  struct MorphTarget {
+    std::vector<glm::vec3> positions, normals, tangents;
+    bool operator==(const MorphTarget&) const = default;
+  };
+  std::vector<MorphTarget> targets;
   Topology topology = Topology::TriangleStrips;
 
   // Indices that name a vertex (everything but the restart markers): the seed's strip vertex count.

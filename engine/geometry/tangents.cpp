@@ -18,6 +18,10 @@ uint32_t vertexFor(MeshData& mesh, std::vector<int>& sideOf, std::vector<uint32_
     mesh.vertices.push_back(mesh.vertices[v]);
     if (!mesh.colours.empty()) mesh.colours.push_back(mesh.colours[v]);
     if (!mesh.joints.empty()) mesh.joints.push_back(mesh.joints[v]), mesh.weights.push_back(mesh.weights[v]);
+    for (MeshData::MorphTarget& t : mesh.targets) {
+      for (auto* deltas : {&t.positions, &t.normals, &t.tangents})
+        if (!deltas->empty()) deltas->push_back((*deltas)[v]);
+    }
     sideOf.push_back(sign);
     twinOf.push_back(UINT32_MAX);
   }

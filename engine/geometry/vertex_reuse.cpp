@@ -69,6 +69,18 @@ MeshData orderForVertexReuse(const MeshData& mesh, std::vector<uint32_t>* remapO
     meshopt_remapVertexBuffer(out.tangents.data(), mesh.tangents.data(), mesh.tangents.size(), sizeof(glm::vec4), remap.data());
     out.tangents.resize(used);
   }
+  out.targets.resize(mesh.targets.size());
+  for (size_t t = 0; t < mesh.targets.size(); ++t) {
+    const MeshData::MorphTarget& from = mesh.targets[t];
+    MeshData::MorphTarget& to = out.targets[t];
+    for (auto [src, dst] : {std::pair{&from.positions, &to.positions}, {&from.normals, &to.normals}, {&from.tangents, &to.tangents}}) {
+      if (src->empty()) continue;
+      if (src->size() != mesh.vertices.size()) throw std::invalid_argument("a mesh's morph target is not one delta per vertex");
+      dst->resize(mesh.vertices.size());
+      meshopt_remapVertexBuffer(dst->data(), src->data(), src->size(), sizeof(glm::vec3), remap.data());
+      dst->resize(used);
+    }
+  }
   static_assert(kUnusedVertex == ~0u, "meshoptimizer marks unused vertices ~0u");
   if (remapOut) *remapOut = std::move(remap);
   return out;

@@ -1,6 +1,7 @@
 #include "reference/traced_scene.hpp"
 
 #include "reference/surface_shading.hpp"
+#include "scene/morph.hpp"
 #include "scene/skin.hpp"
 
 #include "reference/surface_refinement.hpp"
@@ -311,7 +312,7 @@ TracedScene::TracedScene(const std::vector<DrawItem>& draws, const Camera& camer
       part.P = fromWorld * item.M;
       part.normals = normalMatrix(part.P);
       part.size = std::max({glm::length(glm::dvec3(part.P[0])), glm::length(glm::dvec3(part.P[1])), glm::length(glm::dvec3(part.P[2]))});
-      part.mesh = skinnedMesh(item.geometry->mesh(), item.jointMatrices);  // as it is, unless skinned
+      part.mesh = posedMesh(item);  // as it is, unless morphed or skinned
       const std::vector<uint32_t>& idx = part.mesh.indices;
       if (isPointsOrLines(part.mesh.topology)) continue;  // no surface: rasterized (point_line_raster.hpp)
       if (part.mesh.topology == Topology::Triangles) {

@@ -82,7 +82,7 @@ void Renderer::Impl::groupDraws(std::vector<Draw>& draws, bool colour) {
 }
 
 bool Renderer::Impl::sameBatch(const PassDraw& a, const PassDraw& b) {
-  if (a.key.skinned) return false;  // no instanced twin: each skin has joints of its own
+  if (a.key.skinned || a.key.morphed) return false;  // no instanced twin: each has joints or weights of its own
   if (a.draw->mesh != b.draw->mesh || a.level != b.level || !(a.key == b.key)) return false;
   if (a.key.pass != Pass::Color && a.key.alpha != AlphaUse::Mask) return true;  // depth alone: no material read
   return a.draw->texture == b.draw->texture && sameMaterial(a.draw->push, b.draw->push);

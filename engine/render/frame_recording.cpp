@@ -39,6 +39,7 @@ PipelineKey Renderer::Impl::colorKey(const Draw& d, ShadingMode shading) const {
   key.textured = d.item->texture != nullptr || key.emissionMap || key.pbrMaps != 0 || key.normalMapped;  // maps need the texture coordinates
   key.vertexColours = d.mesh->hasColours;
   key.skinned = !d.item->jointMatrices.empty() && d.mesh->hasSkin;
+  key.morphed = !d.item->morphWeights.empty() && d.mesh->morphTargets > 0;
   key.alpha = d.item->material.alphaCutoff > 0.0f ? AlphaUse::Mask : AlphaUse::Opaque;
   key.cullBack = frame.cullBackFaces && d.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(d.item->M);
@@ -80,6 +81,7 @@ PipelineKey Renderer::Impl::planarShadowKey(const Draw& caster) const {
   key.depthFormat = frame.depthFormat;
   key.deform = caster.item->wave.has_value();
   key.skinned = !caster.item->jointMatrices.empty() && caster.mesh->hasSkin;
+  key.morphed = !caster.item->morphWeights.empty() && caster.mesh->morphTargets > 0;
   maskedCaster(caster, key);
   return key;
 }
@@ -103,6 +105,7 @@ PipelineKey Renderer::Impl::shadowDepthKey(const Draw& caster) const {
   key.cullBack = frame.cullBackFaces && caster.item->geometry->closed();
   key.mirrored = key.cullBack && mirrors(caster.item->M);
   key.skinned = !caster.item->jointMatrices.empty() && caster.mesh->hasSkin;
+  key.morphed = !caster.item->morphWeights.empty() && caster.mesh->morphTargets > 0;
   maskedCaster(caster, key);
   return key;
 }

@@ -43,6 +43,21 @@ GpuMesh uploadMesh(gpu::Context& ctx, const MeshData& mesh) {
                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "tangents");
     gpuMesh.hasTangents = true;
   }
+  if (!mesh.targets.empty()) {
+    const size_t n = mesh.vertices.size();
+    gpuMesh.morphTargets = uint32_t(mesh.targets.size());
+    gpuMesh.morphVertices = uint32_t(n);
+    gpuMesh.morphDeltas.assign(3 * n * mesh.targets.size(), glm::vec4(0.0f));
+    for (size_t t = 0; t < mesh.targets.size(); ++t) {
+      const MeshData::MorphTarget& target = mesh.targets[t];
+      for (size_t i = 0; i < n; ++i) {
+        glm::vec4* at = &gpuMesh.morphDeltas[3 * (t * n + i)];
+        if (target.positions.size() == n) at[0] = glm::vec4(target.positions[i], 0.0f);
+        if (target.normals.size() == n) at[1] = glm::vec4(target.normals[i], 0.0f);
+        if (target.tangents.size() == n) at[2] = glm::vec4(target.tangents[i], 0.0f);
+      }
+    }
+  }
   gpuMesh.indexCount = uint32_t(mesh.indices.size());
   gpuMesh.topology = mesh.topology;
   gpuMesh.triangleCount = mesh.triangleCount();

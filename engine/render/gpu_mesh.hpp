@@ -25,6 +25,10 @@ struct GpuMesh {
   bool hasSkin = false;
   gpu::Buffer tangents;  // binding 4 (kTangentBinding), a vec4 per vertex; only for a normal-mapped mesh
   bool hasTangents = false;
+  // A morphed mesh's target deltas in the uploaded vertices' order: per target, per vertex, its
+  // position, normal and tangent deltas (three vec4s), copied into each frame's morph buffer.
+  std::vector<glm::vec4> morphDeltas;
+  uint32_t morphTargets = 0, morphVertices = 0;
   uint32_t indexCount = 0;
   Topology topology = Topology::TriangleStrips;
   size_t triangleCount = 0;

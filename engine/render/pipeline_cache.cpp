@@ -105,6 +105,7 @@ VkPipeline PipelineCache::get(const PipelineKey& key) {
   gpu::GraphicsPipelineDesc desc;
   auto [vertexName, fragmentName] = variants(key);
   if (key.skinned) vertexName.insert(vertexName.size() - 5, "_skinned");  // before ".vert"
+  if (key.morphed) vertexName.insert(vertexName.size() - 5, "_morphed");
   if (key.instanced) vertexName.insert(vertexName.size() - 5, "_instanced");
   desc.vertex = module(vertexName);
   desc.fragment = module(fragmentName);

@@ -24,6 +24,7 @@ struct PipelineKey {
   bool textured = false;
   bool vertexColours = false;  // the mesh has them: binding 1, the *_coloured variants
   bool skinned = false;        // binding 2 and the *_skinned vertex stages
+  bool morphed = false;        // morph targets: the *_morphed vertex stages (after _skinned)
   AlphaUse alpha = AlphaUse::Opaque;
   bool emissionMap = false;  // textured: the emission is multiplied by the emission map
   uint32_t pbrMaps = 0;      // pbr, textured: MOTORKA_SPEC_PBR_MAPS's bits

@@ -12,6 +12,7 @@
 #include "render/gpu_mesh.hpp"
 #include "render/pipeline_cache.hpp"
 #include "scene/metal_rough.hpp"
+#include "scene/morph.hpp"
 #include "scene/skin.hpp"
 #include "render/shadow_maps.hpp"
 
@@ -106,8 +107,8 @@ glm::dmat4 cameraClipFromWorld(const Camera& camera) { return camera.clipFromWor
 
 // The flag's wave moves its vertices in the vertex stage: its box is the wave's, not the mesh's.
 Box drawBounds(const DrawItem& item, const GpuMesh& mesh) {
-  if (!item.jointMatrices.empty()) {  // where the skin puts the vertices this frame (skinned on the CPU)
-    const MeshData posed = skinnedMesh(item.geometry->mesh(), item.jointMatrices);
+  if (!item.jointMatrices.empty() || !item.morphWeights.empty()) {  // where the skin and targets put the vertices this frame (posed on the CPU)
+    const MeshData posed = posedMesh(item);
     Box box{glm::dvec3(posed.vertices[0].position), glm::dvec3(posed.vertices[0].position)};
     for (const Vertex& v : posed.vertices) box.lo = glm::min(box.lo, glm::dvec3(v.position)), box.hi = glm::max(box.hi, glm::dvec3(v.position));
     return box;
@@ -174,7 +175,8 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
       ctx, {{MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kStages, nullptr},
             {MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
+            {MOTORKA_BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+            {MOTORKA_BINDING_MORPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}},
       "frame");
   shadowLayout = gpu::createDescriptorSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kStages, nullptr}}, "shadow map");
   std::vector<VkDescriptorSetLayoutBinding> textureBindings;
@@ -187,7 +189,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
   constexpr uint32_t slots = kFramesInFlight;
   pool = gpu::createDescriptorPool(ctx, 2 * slots + 1,
                                    {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * slots},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * slots},
                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots + 1}},
                                    "frame");
   counterBuffer = gpu::createHostBuffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "counters", /*forReading=*/true);
@@ -198,6 +200,7 @@ Renderer::Impl::Impl(gpu::Context& context, const std::string& pipelineCachePath
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slot.frameBuffer.get());
     gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, counterBuffer.get());
     reserveJoints(slot, 16);
+    reserveMorphs(slot, 16);
   }
   standInSet = gpu::allocateDescriptorSet(ctx, pool.get(), shadowLayout.get(), "shadow stand-in");
   pipelines.emplace(ctx, pipelineLayout.get(), pipelineCachePath);
@@ -287,6 +290,13 @@ void Renderer::Impl::ensureTarget(uint32_t width, uint32_t height, VkFormat dept
   vkDeviceWaitIdle(ctx.device());  // a frame in flight may still use the old target
   target.reset();
   target.emplace(ctx, VkExtent2D{width, height}, depthFormat);
+}
+
+void Renderer::Impl::reserveMorphs(Slot& slot, size_t vec4s) {
+  if (vec4s <= slot.morphCapacity && slot.morphBuffer.get()) return;
+  slot.morphCapacity = std::max<size_t>(vec4s, 16);
+  slot.morphBuffer = gpu::createHostBuffer(ctx, slot.morphCapacity * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph targets");
+  gpu::writeBufferDescriptor(ctx, slot.set, MOTORKA_BINDING_MORPHS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slot.morphBuffer.get());
 }
 
 void Renderer::Impl::reserveJoints(Slot& slot, size_t count) {
@@ -399,6 +409,40 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   }
 }
 
+// Each morphed item's block in the slot's morph buffer: its weights (four a vec4), then its mesh's
+// deltas; the block's first vec4, target and vertex counts left in frame.objects[i].skin.yzw.
+// Returns the vec4s written.
+size_t Renderer::Impl::writeMorphs(Slot& slot) {
+  frame.objects.assign(frame.items.size(), gi::ObjectData{});
+  std::vector<const GpuMesh*> meshesOf(frame.items.size(), nullptr);
+  size_t total = 0;
+  for (size_t i = 0; i < frame.items.size(); ++i) {
+    if (frame.items[i].morphWeights.empty()) continue;
+    const GpuMesh& m = mesh(frame.items[i].geometry, frame.items[i].name);
+    if (m.morphTargets == 0) continue;
+    meshesOf[i] = &m;
+    total += (m.morphTargets + 3) / 4 + m.morphDeltas.size();
+  }
+  if (total == 0) return 0;
+  reserveMorphs(slot, total);
+  auto* out = static_cast<glm::vec4*>(slot.morphBuffer.mapped);
+  size_t at = 0;
+  for (size_t i = 0; i < frame.items.size(); ++i) {
+    const GpuMesh* m = meshesOf[i];
+    if (!m) continue;
+    frame.objects[i].skin = glm::uvec4(0u, uint32_t(at), m->morphTargets, m->morphVertices);
+    const std::vector<float>& w = frame.items[i].morphWeights;
+    for (uint32_t t = 0; t < (m->morphTargets + 3) / 4; ++t, ++at) {
+      glm::vec4 four(0.0f);
+      for (uint32_t k = 0; k < 4; ++k) four[int(k)] = 4 * t + k < w.size() && 4 * t + k < m->morphTargets ? w[4 * t + k] : 0.0f;
+      out[at] = four;
+    }
+    std::memcpy(out + at, m->morphDeltas.data(), m->morphDeltas.size() * sizeof(glm::vec4));
+    at += m->morphDeltas.size();
+  }
+  return at;
+}
+
 void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights, Slot& slot) {
   const bool mapped = frame.shadowLayers > 0;
   gi::FrameData data = frameData(scene, lights, frame.shadow, frame.viewLayer, float(std::max(frame.shadowSize, 1u)),
@@ -408,13 +452,15 @@ void Renderer::Impl::upload(const Scene& scene, const std::vector<Light>& lights
   auto* objects = static_cast<gi::ObjectData*>(slot.objectBuffer.mapped);
   auto* joints = static_cast<glm::mat4*>(slot.jointBuffer.mapped);
   uint32_t joint = 0;
-  frame.objects.resize(frame.items.size());
+  const size_t morphs = writeMorphs(slot);
   for (size_t i = 0; i < frame.items.size(); ++i) {
     gi::ObjectData& o = frame.objects[i];
+    const glm::uvec3 morph(o.skin.y, o.skin.z, o.skin.w);  // writeMorphs' block of this item
     o = objectData(frame.items[i], glm::dvec3(scene.camera.eye));
-    o.skin = glm::uvec4(joint, 0u, 0u, 0u);
+    o.skin = glm::uvec4(joint, morph);
     for (const glm::mat4& J : frame.items[i].jointMatrices) joints[joint++] = J;
   }
+  if (morphs > 0) gpu::flush(ctx, slot.morphBuffer);
   if (!frame.objects.empty()) std::memcpy(objects, frame.objects.data(), frame.objects.size() * sizeof(gi::ObjectData));
   gpu::flush(ctx, slot.objectBuffer);
   if (joint > 0) gpu::flush(ctx, slot.jointBuffer);

@@ -42,6 +42,8 @@ struct Renderer::Impl {
     size_t objectCapacity = 0;
     gpu::Buffer jointBuffer;  // the frame's skinned objects' joint matrices
     size_t jointCapacity = 0;
+    gpu::Buffer morphBuffer;  // the frame's morphed objects' weights and deltas (MOTORKA_BINDING_MORPHS)
+    size_t morphCapacity = 0;  // vec4s
     gpu::Buffer instanceBuffer;  // the frame's instanced draws' InstanceData (a vertex buffer, kInstanceBinding)
     size_t instanceCapacity = 0;
     VkDescriptorSet set = VK_NULL_HANDLE;        // set 0: frame, objects, counters
@@ -149,6 +151,8 @@ struct Renderer::Impl {
   void ensureShadowMaps(uint32_t views, uint32_t size);
   void reserveObjects(Slot& slot, size_t count);
   void reserveJoints(Slot& slot, size_t count);
+  void reserveMorphs(Slot& slot, size_t vec4s);
+  size_t writeMorphs(Slot& slot);
   // The shading of a draw in a part of the frame: the part's mode in a split view, else its own.
   ShadingMode partShading(const Draw& d, uint32_t part) const;
   PipelineKey colorKey(const Draw& d, ShadingMode shading) const;

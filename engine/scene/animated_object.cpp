@@ -10,6 +10,9 @@ void AnimatedObject::animate(double, double t1) {
   if (tracks.angle) transform.angle = float(tracks.angle->at(t1));
   if (tracks.rotation) transform.setRotation(tracks.rotation->at(t1));
   if (wavePhase && wave) wave->phase = wavePhase->at(t1);
+  if (morphWeights) {
+    for (size_t k = 0; k < weightTracks.size() && k < morphWeights->size(); ++k) (*morphWeights)[k] = float(weightTracks[k].at(t1));
+  }
 }
 
 double AnimatedObject::animationSpan() const {
@@ -19,6 +22,7 @@ double AnimatedObject::animationSpan() const {
   if (tracks.angle) s = std::max(s, tracks.angle->span(true));
   if (tracks.rotation) s = std::max(s, tracks.rotation->span());
   if (wavePhase) s = std::max(s, wavePhase->span(true));
+  for (const Track<double>& w : weightTracks) s = std::max(s, w.span());
   return s;
 }
 

@@ -18,6 +18,9 @@ class AnimatedObject final : public Object {
  public:
   TransformTracks tracks;
   std::optional<Track<double>> wavePhase;  // radians; needs `wave`
+  // A glTF weights channel: a track per morph target, written into morphWeights (shared with the
+  // parts that draw the node's mesh).
+  std::vector<Track<double>> weightTracks;
 
   void animate(double t0, double t1) override;
   double animationSpan() const override;

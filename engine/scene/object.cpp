@@ -11,6 +11,7 @@ void Object::collectDraws(RenderState state, std::vector<DrawItem>& out) const {
   if (geometry && visible) {
     out.push_back({geometry, state.M, state.Minv, state.material, state.texture, shading, wave,
                    castsShadow && !material.transparent(), planarShadowReceiver, this, name});
+    if (morphWeights) out.back().morphWeights = *morphWeights;
   }
   for (const auto& child : children) child->collectDraws(state, out);
 }

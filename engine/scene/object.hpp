@@ -47,6 +47,7 @@ struct DrawItem {
   const class Object* object;
   std::string name;
   std::vector<glm::mat4> jointMatrices;  // a skinned mesh's joints this frame (scene/skin.hpp); else empty
+  std::vector<float> morphWeights;       // a morphed mesh's target weights this frame (scene/morph.hpp); else empty
   bool inView = true;  // false: outside the camera's view, kept to cast shadows (scene/view_culling.hpp)
 };
 
@@ -55,6 +56,9 @@ class Object {
   std::string name;
   std::shared_ptr<const Geometry> geometry;  // null for a pure transform node (a joint)
   std::shared_ptr<const Skin> skin;          // set: the geometry's joints follow these objects
+  // Set: the geometry's morph target weights (glTF's: the node's, shared by its primitives' parts,
+  // which an animation's weights channel sets each frame).
+  std::shared_ptr<std::vector<float>> morphWeights;
   Material material;
   std::shared_ptr<const Texture> texture;
   ShadingMode shading = ShadingMode::Phong;

@@ -24,7 +24,7 @@ size_t measure(const Object& o, std::vector<SubtreeBounds>& out) {
   if (o.geometry && o.visible) {
     s.draws = 1;
     s.casters = o.castsShadow && !o.material.transparent();
-    s.unbounded = o.skin != nullptr;
+    s.unbounded = o.skin != nullptr || o.morphWeights != nullptr;  // posed each frame: no fixed box
     s.own = ownBounds(o);
     s.box = s.own;
   }
@@ -69,7 +69,7 @@ class Walk {
       const bool castsShadow = o.castsShadow && !o.material.transparent();
       if (seen || (castsShadow && casts(state.M, s.own))) {
         out_.push_back({o.geometry, state.M, state.Minv, state.material, state.texture, o.shading, o.wave, castsShadow,
-                        o.planarShadowReceiver, &o, o.name, {}, seen});
+                        o.planarShadowReceiver, &o, o.name, {}, o.morphWeights ? *o.morphWeights : std::vector<float>{}, seen});
         culling_.castOnly += seen ? 0 : 1;
       } else {
         ++culling_.culled;

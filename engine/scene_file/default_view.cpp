@@ -1,6 +1,6 @@
 #include "scene_file/default_view.hpp"
 
-#include "scene/skin.hpp"
+#include "scene/morph.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +27,7 @@ void addDrawnBounds(const Scene& scene, glm::dvec3& low, glm::dvec3& high) {
   std::vector<DrawItem> draws = scene.collectDraws();
   scene.poseSkins(draws);
   for (const DrawItem& item : draws) {
-    const MeshData mesh = item.jointMatrices.empty() ? item.geometry->mesh() : skinnedMesh(item.geometry->mesh(), item.jointMatrices);
+    const MeshData mesh = posedMesh(item);
     for (const Vertex& v : mesh.vertices) {
       const glm::dvec3 p(item.M * glm::dvec4(glm::dvec3(v.position), 1.0));
       low = glm::min(low, p);

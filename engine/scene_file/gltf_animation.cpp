@@ -61,6 +61,46 @@ Track<T> track(const tinygltf::AnimationSampler& s, const GltfAccessors& accesso
 }
 
 glm::dvec3 vector3(const glm::vec3& v) { return glm::dvec3(v); }
+
+// A weights channel: K weights a key (K the node's mesh's targets), in-tangents, values and
+// out-tangents K each for CUBICSPLINE; one scalar track per target.
+std::vector<Track<double>> weightTracks(const tinygltf::Model& m, int node, const tinygltf::AnimationSampler& s, const GltfAccessors& accessors,
+                                        const std::string& what) {
+  const tinygltf::Node& n = m.nodes[size_t(node)];
+  size_t targets = 0;
+  if (n.mesh >= 0 && size_t(n.mesh) < m.meshes.size()) {
+    for (const auto& p : m.meshes[size_t(n.mesh)].primitives) targets = std::max(targets, p.targets.size());
+  }
+  if (targets == 0) accessors.fail(what + ": animates the weights of a node whose mesh has no morph targets");
+  Track<double> shape;
+  shape.interpolation = interpolationOf(s.interpolation, accessors, what);
+  shape.loop = true;
+  const std::vector<float> times = accessors.values(s.input, what + " input", 1);
+  const std::vector<float> values = accessors.values(s.output, what + " output", 1);
+  const size_t per = shape.interpolation == Interpolation::CubicSpline ? 3 : 1;
+  if (values.size() != times.size() * per * targets) {
+    accessors.fail(what + ": " + std::to_string(values.size()) + " weights for " + std::to_string(times.size()) + " key times and " +
+                   std::to_string(targets) + " targets");
+  }
+  std::vector<Track<double>> out(targets, shape);
+  for (size_t k = 0; k < times.size(); ++k) {
+    if (times[k] < 0.0f || (k > 0 && !(times[k] > times[k - 1]))) accessors.fail(what + ": key times must increase from 0 (key " + std::to_string(k) + ")");
+    for (size_t t = 0; t < targets; ++t) {
+      Keyframe<double> key;
+      key.time = double(times[k]);
+      const size_t at = k * per * targets + t;
+      if (per == 3) {
+        key.inTangent = values[at];
+        key.value = values[at + targets];
+        key.outTangent = values[at + 2 * targets];
+      } else {
+        key.value = values[at];
+      }
+      out[t].keys.push_back(key);
+    }
+  }
+  return out;
+}
 glm::dquat quaternion(const glm::vec4& v) { return glm::dquat(double(v.w), double(v.x), double(v.y), double(v.z)); }
 
 }  // namespace
@@ -72,7 +112,6 @@ std::optional<GltfAnimation> readAnimation(const tinygltf::Model& m, const GltfA
   const tinygltf::Animation& a = m.animations[size_t(index)];
   GltfAnimation out;
   out.name = a.name.empty() ? "animation " + std::to_string(index) : a.name;
-  bool warnedWeights = false;
   for (size_t c = 0; c < a.channels.size(); ++c) {
     const tinygltf::AnimationChannel& ch = a.channels[c];
     const std::string what = "animation " + std::to_string(index) + " channel " + std::to_string(c);
@@ -85,9 +124,9 @@ std::optional<GltfAnimation> readAnimation(const tinygltf::Model& m, const GltfA
       out.nodes[ch.target_node].scale = track<glm::dvec3, 3>(s, accessors, what, vector3);
     } else if (ch.target_path == "rotation") {
       out.nodes[ch.target_node].rotation = track<glm::dquat, 4>(s, accessors, what, quaternion);
+    } else if (ch.target_path == "weights") {
+      out.weights[ch.target_node] = weightTracks(m, ch.target_node, s, accessors, what);
     } else {
-      if (ch.target_path == "weights" && !warnedWeights) warnings.push_back(name + ": morph target weights are not animated");
-      warnedWeights = warnedWeights || ch.target_path == "weights";
       continue;
     }
     const double last = double(accessors.values(s.input, what + " input", 1).back());
@@ -99,6 +138,8 @@ std::optional<GltfAnimation> readAnimation(const tinygltf::Model& m, const GltfA
     if (tracks.scale) tracks.scale->loopSpan = out.length;
     if (tracks.rotation) tracks.rotation->loopSpan = out.length;
   }
+  for (auto& [node, tracks] : out.weights)
+    for (Track<double>& t : tracks) t.loopSpan = out.length;
   return out;
 }
 

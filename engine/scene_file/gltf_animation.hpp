@@ -21,6 +21,7 @@ struct GltfAnimation {
   std::string name;  // the file's, or "animation K"
   double length = 0.0;  // seconds: the last key of any channel
   std::map<int, TransformTracks> nodes;  // by node index
+  std::map<int, std::vector<Track<double>>> weights;  // by node index: a track per morph target
 };
 
 // The animation `which` names: empty for the first, a number for that index, else its name.

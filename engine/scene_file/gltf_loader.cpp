@@ -147,6 +147,7 @@ class Converter {
   void makeSkins();
   std::shared_ptr<const Geometry> geometry(int mesh, size_t primitive, const GltfSurface& surface);
   void light(const tinygltf::Node& n, int index, const Object& object);
+  std::shared_ptr<std::vector<float>> morphWeights(const tinygltf::Node& n) const;
   void camera(const tinygltf::Node& n, const glm::dmat4& world);
   static Transform transform(const tinygltf::Node& n);
 
@@ -193,6 +194,7 @@ void Converter::primitives(int mesh, Object& object, int skin) {
     part->texture = surface.texture;
     part->geometry = geometry(mesh, i, surface);
     part->castsShadow = !part->material.transparent() && !pointsOrLines;
+    if (!p.targets.empty()) part->morphWeights = object.morphWeights;  // the node's, shared
     if (skin >= 0) skinnedParts_.emplace_back(part.get(), skin);
     object.add(std::move(part));
   }
@@ -225,6 +227,19 @@ Transform Converter::transform(const tinygltf::Node& n) {
   out.scale = glm::vec3(s);
   out.setRotation(q);
   return out;
+}
+
+// A node's morph target weights: its own, else its mesh's, else 0 (none for a mesh without targets).
+std::shared_ptr<std::vector<float>> Converter::morphWeights(const tinygltf::Node& n) const {
+  if (n.mesh < 0 || size_t(n.mesh) >= m_.meshes.size()) return nullptr;
+  const tinygltf::Mesh& mesh = m_.meshes[size_t(n.mesh)];
+  size_t targets = 0;
+  for (const auto& p : mesh.primitives) targets = std::max(targets, p.targets.size());
+  if (targets == 0) return nullptr;
+  const std::vector<double>& given = n.weights.size() == targets ? n.weights : mesh.weights;
+  auto weights = std::make_shared<std::vector<float>>(targets, 0.0f);
+  for (size_t t = 0; t < targets && t < given.size(); ++t) (*weights)[t] = std::isfinite(given[t]) ? float(given[t]) : 0.0f;
+  return weights;
 }
 
 void Converter::light(const tinygltf::Node& n, int node, const Object& object) {
@@ -305,11 +320,13 @@ std::unique_ptr<Object> Converter::node(int index, size_t depth, const glm::dmat
   visited_[size_t(index)] = true;
   const tinygltf::Node& n = m_.nodes[size_t(index)];
   std::unique_ptr<Object> object = std::make_unique<Object>();
-  if (animation_ && animation_->nodes.count(index)) {  // the animation drives it
+  if (animation_ && (animation_->nodes.count(index) || animation_->weights.count(index))) {  // the animation drives it
     auto animated = std::make_unique<AnimatedObject>();
-    animated->tracks = animation_->nodes.at(index);
+    if (animation_->nodes.count(index)) animated->tracks = animation_->nodes.at(index);
+    if (animation_->weights.count(index)) animated->weightTracks = animation_->weights.at(index);
     object = std::move(animated);
   }
+  object->morphWeights = morphWeights(n);
   object->name = n.name.empty() ? "node " + std::to_string(index) : n.name;
   object->transform = transform(n);
   const glm::dmat4 world = parent * object->transform.matrix();

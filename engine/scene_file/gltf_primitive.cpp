@@ -176,6 +176,29 @@ std::vector<uint32_t> GltfPrimitives::triangles(const tinygltf::Primitive& p, st
   return out;
 }
 
+// The primitive's morph targets: POSITION, NORMAL and TANGENT deltas, one per vertex each.
+std::vector<MeshData::MorphTarget> GltfPrimitives::morphTargets(const tinygltf::Primitive& p, const std::string& what, size_t vertices) const {
+  std::vector<MeshData::MorphTarget> out;
+  for (size_t t = 0; t < p.targets.size(); ++t) {
+    MeshData::MorphTarget target;
+    for (const auto& [attribute, accessor] : p.targets[t]) {
+      const std::string where = what + " target " + std::to_string(t) + " " + attribute;
+      std::vector<glm::vec3>* into = attribute == "POSITION" ? &target.positions : attribute == "NORMAL" ? &target.normals
+                                     : attribute == "TANGENT"  ? &target.tangents : nullptr;
+      if (!into) continue;  // another attribute's deltas (texture coordinates, colours): not morphed
+      *into = accessors_.vectors<3>(accessor, where);
+      if (into->size() != vertices) fail(where + ": " + std::to_string(into->size()) + " deltas for " + std::to_string(vertices) + " vertices");
+      for (const glm::vec3& d : *into) {
+        if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) > kMaxCoordinate) {
+          fail(where + ": a delta is not a finite number up to 1e18");
+        }
+      }
+    }
+    out.push_back(std::move(target));
+  }
+  return out;
+}
+
 // Points stay as they are; a loop and a strip become pairs (a loop closed back to its first vertex).
 std::vector<uint32_t> GltfPrimitives::pointsOrLines(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const {
   if (p.mode == TINYGLTF_MODE_POINTS) return list;
@@ -193,7 +216,6 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
   const tinygltf::Primitive& p = m_.meshes[size_t(mesh)].primitives[index];
   const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(index);
   Arrays a = arrays(p, what, surface);
-  if (!p.targets.empty()) warnings_.push_back(name_ + ": " + what + ": morph targets are not supported (the base shape is drawn)");
   std::vector<uint32_t> sequence;
   if (!a.list) {
     sequence.resize(a.positions.size());
@@ -206,11 +228,13 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
     return v;
   };
   MeshData data;
+  const std::vector<MeshData::MorphTarget> targets = morphTargets(p, what, a.positions.size());
   if (p.mode >= TINYGLTF_MODE_POINTS && p.mode <= TINYGLTF_MODE_LINE_STRIP) {  // unlit: no normals made
     data.topology = p.mode == TINYGLTF_MODE_POINTS ? Topology::Points : Topology::Lines;
     for (size_t k = 0; k < a.positions.size(); ++k) data.vertices.push_back(vertex(uint32_t(k)));
     data.indices = pointsOrLines(p, a.list ? std::move(*a.list) : std::move(sequence), what);
     if (data.indices.empty()) fail(what + ": no " + (p.mode == TINYGLTF_MODE_POINTS ? "points" : "lines"));
+    data.targets = targets;
     data.colours = std::move(a.colours);
     data.joints = std::move(a.joints);
     data.weights = std::move(a.weights);
@@ -226,10 +250,13 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
     data.joints = std::move(a.joints);
     data.weights = std::move(a.weights);
     data.tangents = std::move(a.tangents);
+    data.targets = targets;
     if (surface.material.normalMap && data.tangents.empty()) generateTangents(data);
     return data;
   }
-  // No normals: flat shading, each triangle its own three vertices with the face's normal.
+  // No normals: flat shading, each triangle its own three vertices with the face's normal (its
+  // targets move the corners; the face normal stays the base shape's).
+  data.targets.resize(targets.size());
   for (size_t t = 0; t < list.size(); t += 3) {
     Vertex v[3] = {vertex(list[t]), vertex(list[t + 1]), vertex(list[t + 2])};
     const glm::vec3 face = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
@@ -239,6 +266,8 @@ MeshData GltfPrimitives::read(int mesh, size_t index, const GltfSurface& surface
       data.indices.push_back(uint32_t(data.vertices.size()));
       data.vertices.push_back(v[k]);
       if (!a.colours.empty()) data.colours.push_back(a.colours[list[t + size_t(k)]]);
+      for (size_t m = 0; m < targets.size(); ++m)
+        if (!targets[m].positions.empty()) data.targets[m].positions.push_back(targets[m].positions[list[t + size_t(k)]]);
       if (!a.joints.empty()) {
         data.joints.push_back(a.joints[list[t + size_t(k)]]);
         data.weights.push_back(a.weights[list[t + size_t(k)]]);

@@ -29,6 +29,7 @@ class GltfPrimitives {
   struct Arrays;
   Arrays arrays(const tinygltf::Primitive& p, const std::string& what, const GltfSurface& surface) const;
   std::vector<uint32_t> triangles(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const;
+  std::vector<MeshData::MorphTarget> morphTargets(const tinygltf::Primitive& p, const std::string& what, size_t vertices) const;
   std::vector<uint32_t> pointsOrLines(const tinygltf::Primitive& p, std::vector<uint32_t> list, const std::string& what) const;
   [[noreturn]] void fail(const std::string& message) const { accessors_.fail(message); }
 

@@ -191,14 +191,15 @@ TEST_F(GltfFeatures, EmissionAlphaModesUnlitAndTheTextureTransformAreTaken) {
   EXPECT_NEAR(flat.material.ka.b, 0.6f, 1e-6);
 }
 
-TEST_F(GltfFeatures, MorphTargetsAreWarnedOfAndUnknownRequiredExtensionsRefused) {
+TEST_F(GltfFeatures, MorphTargetsAreReadAndUnknownRequiredExtensionsRefused) {
   GltfBuilder b;
   json p = test::quadPrimitive(b, -1, -1, 1, 1);
   p["targets"] = {{{"POSITION", b.vec3s(std::vector<glm::vec3>(4, glm::vec3(0, 0, 1)))}}};
   const scenefile::GltfContent c = load(b, p);
-  ASSERT_EQ(c.warnings.size(), 1u);
-  EXPECT_NE(c.warnings[0].find("morph targets are not supported (the base shape is drawn)"), std::string::npos) << c.warnings[0];
-  EXPECT_EQ(meshOf(c).vertices[0].position.z, 0.0f);
+  EXPECT_TRUE(c.warnings.empty());
+  EXPECT_EQ(meshOf(c).vertices[0].position.z, 0.0f);  // the base shape, its target beside it
+  ASSERT_EQ(meshOf(c).targets.size(), 1u);
+  EXPECT_EQ(meshOf(c).targets[0].positions.at(2), glm::vec3(0, 0, 1));
 
   GltfBuilder r;
   r.json["extensionsRequired"] = r.json["extensionsUsed"] = {"EXT_unheard_of"};

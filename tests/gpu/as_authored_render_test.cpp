@@ -6,7 +6,8 @@
 // alone. Normal maps: a plane lit from one side is bright where its map tilts toward the light, with
 // the file's tangents or generated ones, and with its texture coordinates mirrored. Points, lines,
 // line loops and strips drawn where their vertices say, in their material's colour, as the
-// reference rasterizes them. Validation clean (the fixture).
+// reference rasterizes them. A morphed cube (weights from the mesh, the node and an animation) drawn
+// as the cube of its hand-computed vertices. Validation clean (the fixture).
 #include "image/flip.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/metal_rough.hpp"
@@ -304,6 +305,55 @@ TEST_F(AsAuthored, PointsLinesLoopsAndStripsAreDrawnWhereTheirVerticesSay) {
     writePng(test::testOutputPath("primitives_" + std::string(shadingModeName(mode)) + "_reference.png"), exact);
     EXPECT_LE(test::differingPixels(exact, image), 6u) << shadingModeName(mode);
   }
+}
+
+TEST_F(AsAuthored, AMorphedCubeIsDrawnAsTheCubeOfItsHandComputedVertices) {
+  // The target lifts the top (y = 1) by 2 and turns its normals; at weight 0.5 the top is at y = 2.
+  auto file = [&](bool morphed, bool animated, const std::string& name) {
+    test::GltfBuilder b;
+    test::CubeArrays c = test::cubeArrays();
+    json p = test::cubePrimitive(b);
+    if (morphed) {
+      std::vector<glm::vec3> lift;
+      for (const glm::vec3& v : c.p) lift.push_back(v.y > 0 ? glm::vec3(0, 2, 0) : glm::vec3(0));
+      p["targets"] = {{{"POSITION", b.vec3s(lift)}}};
+    } else {
+      for (glm::vec3& v : c.p) v.y += v.y > 0 ? 1.0f : 0.0f;
+      p["attributes"]["POSITION"] = b.vec3s(c.p);
+    }
+    p["material"] = b.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.5, 0.2, 1}}, {"metallicFactor", 0.0}}}});
+    json mesh = {{"primitives", {p}}};
+    if (morphed && !animated) mesh["weights"] = {0.5};
+    const glm::dquat q = glm::angleAxis(0.6, glm::normalize(glm::dvec3(1, 1, 0)));
+    const int node = b.add("nodes", {{"mesh", b.add("meshes", mesh)}, {"rotation", {q.x, q.y, q.z, q.w}}, {"scale", {0.6, 0.6, 0.6}}});
+    if (animated) {
+      const std::vector<float> times{0, 2}, w{0, 1};
+      const int t = b.accessor(times.data(), 8, 5126, "SCALAR", 2);
+      const int v = b.accessor(w.data(), 8, 5126, "SCALAR", 2);
+      b.add("animations", {{"samplers", {{{"input", t}, {"output", v}}}}, {"channels", {{{"sampler", 0}, {"target", {{"node", node}, {"path", "weights"}}}}}}});
+    }
+    b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+    b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 3.0}}};
+    const glm::dquat turn = glm::rotation(glm::dvec3(0, 0, -1), glm::normalize(glm::dvec3(-0.3, -0.5, -1)));
+    const int light = b.add("nodes", {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"rotation", {turn.x, turn.y, turn.z, turn.w}}});
+    return load(b, {node, light}, name);
+  };
+  Scene expected = file(false, false, "expected"), morphed = file(true, false, "morphed"), animated = file(true, true, "animated");
+  animated.animate(0.0, 1.0);  // halfway: weight 0.5
+  for (ShadingMode mode : {ShadingMode::Pbr, ShadingMode::Gouraud}) {
+    for (Scene* s : {&expected, &morphed, &animated}) s->setShading(mode);
+    const Image8 want = renderer().render(expected, kWidth, kHeight);
+    const Image8 got = renderer().render(morphed, kWidth, kHeight);
+    writePng(test::testOutputPath("morph_" + std::string(shadingModeName(mode)) + ".png"), got);
+    EXPECT_LE(test::differingPixels(want, got), 8u) << shadingModeName(mode);
+    EXPECT_LE(test::differingPixels(want, renderer().render(animated, kWidth, kHeight)), 8u) << shadingModeName(mode);
+  }
+  // The reference morphs on the CPU as the vertex stage does.
+  const Image8 exact = reference::toImage(reference::render(morphed, kWidth, kHeight));
+  EXPECT_LT(flip(exact, renderer().render(morphed, kWidth, kHeight)).mean, 0.002);
+  // Weight 0: the base cube, another picture.
+  animated.animate(0.0, 0.0);
+  EXPECT_GT(test::differingPixels(renderer().render(expected, kWidth, kHeight), renderer().render(animated, kWidth, kHeight)), 200u);
 }
 
 }  // namespace
