@@ -21,17 +21,29 @@ struct MetalRoughPoint {
   float metallic, roughness, occlusion;
 };
 
-// lightFalloff: pi for a course light (La.w < 0); 1 for a photometric directional one; a photometric
-// point light's inverse square in its range window (La.w = 1 / range^2); a spot's smooth edge (Le.w
-// above cone.w). Selects on the light's values (see addBlinnPhong).
+// sRGB's curve continued past 1 (metal_rough.hpp's srgbToLinearBeyondOne).
+vec3 srgbToLinearBeyondOne(vec3 c) {
+  c = max(c, vec3(0.0));
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
+}
+
+// lightIrradiance: a photometric light's Le; a course light's (La.w < 0) pi Le, decoded.
+vec3 lightIrradiance(uint i) {
+  vec3 Le = frame.lights[i].Le.rgb;
+  return frame.lights[i].La.w < 0.0 ? kPi * srgbToLinearBeyondOne(Le) : Le;
+}
+
+// lightFalloff: 1 for a course light (La.w < 0) and a directional one; a photometric point light's
+// inverse square in its range window (La.w = 1 / range^2); a spot's smooth edge (Le.w above
+// cone.w). Selects on the light's values (see addBlinnPhong).
 float lightFalloff(uint i, vec3 worldPos) {
   float invRange2 = frame.lights[i].La.w;
-  if (hasBit(kDirectionalLights, i)) return invRange2 < 0.0 ? kPi : 1.0;
+  if (hasBit(kDirectionalLights, i)) return 1.0;
   vec3 toLight = frame.lights[i].position.xyz - worldPos;
   float d2 = dot(toLight, toLight);
   float scaled = d2 * invRange2;
   float window = clamp(1.0 - scaled * scaled, 0.0, 1.0) / max(d2, 1e-30);
-  float attenuation = invRange2 < 0.0 ? kPi : window;
+  float attenuation = invRange2 < 0.0 ? 1.0 : window;
   float outerCos = frame.lights[i].cone.w, innerCos = frame.lights[i].Le.w;
   float cd = dot(-toLight * inversesqrt(max(d2, 1e-37)), frame.lights[i].cone.xyz);
   float t = clamp((cd - outerCos) / max(0.001, innerCos - outerCos), 0.0, 1.0);
@@ -59,10 +71,10 @@ void addMetalRough(uint i, float shadow, vec3 N, vec3 V, vec3 worldPos, MetalRou
   vec3 L = towardLight(i, worldPos);
   float E = lightReaches(i, worldPos, N) * shadow * lightFalloff(i, worldPos);
   if (!hasBit(kDirectionalLights, i)) E *= float(dot(L, L) > 0.0);  // a point light on the surface
-  r += metalRoughBrdfCos(N, V, L, p) * frame.lights[i].Le.rgb * E;
+  r += metalRoughBrdfCos(N, V, L, p) * lightIrradiance(i) * E;
 }
 
-// `ambient`: the sum of the lights' La times the base colour (the push constants' with the
+// `ambient`: the sum of the lights' decoded La times the base colour (the push constants' with the
 // texture's and vertex colours' part multiplied in).
 vec3 metalRough(vec3 N, vec3 V, vec3 worldPos, MetalRoughPoint p, vec3 ambient) {
   vec3 r = ambient * p.occlusion;

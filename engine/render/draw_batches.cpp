@@ -104,7 +104,8 @@ void Renderer::Impl::draw(VkCommandBuffer cmd, const PassDraw* batch, uint32_t c
   gi::PushData push = d.push;
   // A split view's part in another mode than the item's, one of them pbr: pbr reads other values.
   if (batch->key.pass == Pass::Color && (batch->key.shading == ShadingMode::Pbr) != (d.item->shading == ShadingMode::Pbr)) {
-    push = materialPush(*d.item, d.index, frame.ambientLight, batch->key.shading);
+    const bool pbr = batch->key.shading == ShadingMode::Pbr;
+    push = materialPush(*d.item, d.index, pbr ? frame.ambientLightLinear : frame.ambientLight, batch->key.shading);
   }
   VkPipeline pipeline;
   uint32_t firstInstance = 0;

@@ -387,7 +387,8 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
   // Opaque objects in tree order; transparent ones back to front (sorted in upload()).
   const glm::dmat4 cameraClip = cameraClipFromWorld(scene.camera);
   glm::vec3 ambientLight(0.0f);  // the ambient term is the same at every point: summed once here
-  for (const Light& l : lights) ambientLight += l.La;
+  frame.ambientLightLinear = glm::vec3(0.0f);  // pbr's: each La decoded from sRGB (scene/metal_rough.hpp)
+  for (const Light& l : lights) ambientLight += l.La, frame.ambientLightLinear += glm::vec3(ambientRadiance(l));
   frame.ambientLight = ambientLight;
   // A split view's part drawn in pbr (per pixel): every item's pbr maps (normal maps) are bound.
   bool pbrPart = false, perPixelPart = false;
@@ -399,7 +400,8 @@ void Renderer::Impl::collectFrameDraws(const Scene& scene, const std::vector<Lig
     const DrawItem& item = frame.items[i];
     const GpuMesh& gpuMesh = mesh(item.geometry, item.name);
     Draw d{i, &gpuMesh, textureSet(item, pbrPart || item.shading == ShadingMode::Pbr, perPixelPart || item.shading != ShadingMode::Gouraud), &item, drawBounds(item, gpuMesh), cameraClip * item.M,
-           materialPush(item, i, ambientLight, item.shading), scene.coneExemptMask(item.object)};
+           materialPush(item, i, item.shading == ShadingMode::Pbr ? frame.ambientLightLinear : ambientLight, item.shading),
+           scene.coneExemptMask(item.object)};
     if (item.inView) (item.material.transparent() ? frame.transparent : frame.opaque).push_back(d);
     if (item.castsShadow && frame.shadowed) frame.casters.push_back(d);
   }

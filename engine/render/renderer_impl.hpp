@@ -91,7 +91,8 @@ struct Renderer::Impl {
     glm::vec4 divider{0.0f};
     glm::vec4 clearColor{0.0f};
     float clearDepth = 0.0f;
-    glm::vec3 ambientLight{0.0f};  // the sum of the lights' La
+    glm::vec3 ambientLight{0.0f};        // the sum of the lights' La
+    glm::vec3 ambientLightLinear{0.0f};  // pbr's: of each La decoded from sRGB
     // A frame like a new one that keeps its lists' memory: a frame of many objects would
     // otherwise map and fault in megabytes anew each time.
     void reset();

@@ -11,8 +11,8 @@
 // E is what the light delivers: a glTF light's intensity (candela; a directional light's lux) times
 // its colour, over d^2 and inside its range window (1 - (d / range)^4 clamped to [0, 1]) and its spot's
 // smooth cone ((cos - cos outer) / (cos inner - cos outer), clamped, squared); a course light's
-// pi Le (no falloff): the irradiance under which a white Lambertian surface reflects Le, as the
-// course's kd Le cos does. Colours are linear: the base colour and emission textures are decoded from
+// pi Le, Le decoded from sRGB (no falloff): the irradiance under which a white Lambertian surface
+// shows Le, as the course's kd Le cos does. Every La is decoded too (lightIrradiance, ambientRadiance). Colours are linear: the base colour and emission textures are decoded from
 // sRGB, and the sum encoded to sRGB for the colour target, which stores what it is given.
 #include "scene/light.hpp"
 #include "scene/material.hpp"
@@ -47,17 +47,33 @@ inline double linearToSrgb(double c) {
   return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 inline glm::dvec3 srgbToLinear(const glm::dvec3& c) { return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)}; }
+// The same curve continued past 1 (a light's Le may exceed 1), 0 below 0.
+inline double srgbToLinearBeyondOne(double c) {
+  c = std::max(c, 0.0);
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+inline glm::dvec3 srgbToLinearBeyondOne(const glm::dvec3& c) {
+  return {srgbToLinearBeyondOne(c.r), srgbToLinearBeyondOne(c.g), srgbToLinearBeyondOne(c.b)};
+}
+
+// What a light gives per unit of N.L, before its falloff: a photometric light's Le (lux or candela
+// times its colour, linear); a course light's Le is a display value, what a white diffuse surface
+// facing it shows: the irradiance pi Le, Le decoded from sRGB. Ambient light (La) is a display
+// value for every light: decoded.
+inline glm::dvec3 lightIrradiance(const Light& light) {
+  return light.photometric ? glm::dvec3(light.Le) : std::numbers::pi * srgbToLinearBeyondOne(glm::dvec3(light.Le));
+}
+inline glm::dvec3 ambientRadiance(const Light& light) { return srgbToLinearBeyondOne(glm::dvec3(light.La)); }
 inline glm::dvec3 linearToSrgb(const glm::dvec3& c) { return {linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b)}; }
 
-// What light i delivers at `worldPos` per unit of N.L (before the BRDF) for each unit of its Le,
-// its shadow and angle test aside: pi for a course light; 1 for a photometric directional light; a
-// photometric point light's inverse square in its range window; times a spot's smooth edge.
+// How much of lightIrradiance reaches `worldPos`, its shadow and angle test aside: all of a course
+// light's and a directional one's; a photometric point light's inverse square in its range
+// window; times a spot's smooth edge.
 inline double lightFalloff(const Light& light, const glm::dvec3& worldPos) {
-  if (!light.photometric && light.position.w == 0.0f) return std::numbers::pi;
   if (light.position.w == 0.0f) return 1.0;
   const glm::dvec3 toLight = glm::dvec3(light.position) - worldPos;
   const double d2 = glm::dot(toLight, toLight);
-  double attenuation = std::numbers::pi;
+  double attenuation = 1.0;
   if (light.photometric) {
     if (!(d2 > 0.0)) return 0.0;
     const double r = double(light.range);
@@ -104,18 +120,19 @@ struct MetalRoughPoint {
   double metallic = 0.0, roughness = 1.0, occlusion = 1.0;
 };
 
-// The linear radiance toward V: every light (its Le, falloff, angle test or housing rule; a
-// shadowed light arrives with Le = 0) through the BRDF, plus ambient = sum La x base x occlusion.
+// The linear radiance toward V: every light (lightIrradiance, falloff, angle test or housing rule;
+// a shadowed light arrives with Le = 0) through the BRDF, plus ambient = sum of the decoded La x
+// base x occlusion.
 inline glm::dvec3 metalRough(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& worldPos, const MetalRoughPoint& p,
                              std::span<const Light> lights, unsigned coneExempt = 0) {
   glm::dvec3 radiance(0.0);
   for (size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
-    radiance += glm::dvec3(light.La) * p.base * p.occlusion;
+    radiance += ambientRadiance(light) * p.base * p.occlusion;
     const glm::dvec3 toLight = lightVector(light, worldPos);
     if (glm::dot(toLight, toLight) == 0.0 || !lightReaches(light, worldPos, N, (coneExempt & (1u << i)) != 0)) continue;
     const glm::dvec3 L = glm::normalize(toLight);
-    radiance += metalRoughBrdfCos(N, V, L, p.base, p.metallic, p.roughness) * glm::dvec3(light.Le) * lightFalloff(light, worldPos);
+    radiance += metalRoughBrdfCos(N, V, L, p.base, p.metallic, p.roughness) * lightIrradiance(light) * lightFalloff(light, worldPos);
   }
   return radiance;
 }

@@ -70,22 +70,29 @@ TEST(MetalRoughLights, ASpotsEdgeIsSmoothFromItsInnerToItsOuterCone) {
   EXPECT_EQ(lightFalloff(spot, glm::dvec3(std::tan(0.6), 0, 0)), 0.0);
 }
 
-TEST(MetalRoughLights, ACourseLightGivesAWhiteLambertianItsLe) {
-  Light sun;  // the course's: Le is what a white diffuse surface facing it reflects
+TEST(MetalRoughLights, ACourseLightGivesAWhiteLambertianItsLeAsItIsShown) {
+  Light sun;  // the course's: Le is what a white diffuse surface facing it shows
   sun.position = {0, 0, 1, 0};
   sun.Le = glm::vec3(0.8f);
   sun.La = glm::vec3(0.0f);
-  EXPECT_NEAR(lightFalloff(sun, glm::dvec3(0.0)), kPi, 1e-12);
+  EXPECT_NEAR(lightFalloff(sun, glm::dvec3(0.0)), 1.0, 1e-12);
+  EXPECT_NEAR(lightIrradiance(sun).r, kPi * srgbToLinear(0.8), 1e-6);  // Le is a float
   MetalRoughPoint white;
   const Light lights[] = {sun};
-  // pi x (0.96 + 0.01 F D V share) / pi x 0.8: the dielectric's Fresnel keeps 4% from the diffuse.
-  EXPECT_NEAR(metalRough(kUp, kUp, glm::dvec3(0.0), white, lights).r, 0.8 * (0.96 + 0.01), 1e-6);
-  sun.photometric = true;  // a glTF directional light: lux
+  // pi decoded(0.8) x (0.96 + 0.01) / pi: the dielectric's Fresnel keeps 3% from the Lambertian's.
+  const double r = metalRough(kUp, kUp, glm::dvec3(0.0), white, lights).r;
+  EXPECT_NEAR(r, srgbToLinear(0.8) * 0.97, 1e-6);
+  EXPECT_NEAR(linearToSrgb(r), 0.8, 0.012) << "shown as about the Le it has";
+  sun.photometric = true;  // a glTF directional light: lux, linear
   const Light lux[] = {sun};
   EXPECT_NEAR(metalRough(kUp, kUp, glm::dvec3(0.0), white, lux).r, 0.8 * 0.97 / kPi, 1e-6);
+  sun.Le = glm::vec3(2.0f);  // a course Le past 1: the curve continued
+  EXPECT_NEAR(lightIrradiance(sun).r, 2.0, 1e-12);  // photometric: as it is
+  sun.photometric = false;
+  EXPECT_GT(lightIrradiance(sun).r, kPi * 1.0);
 }
 
-TEST(MetalRoughLights, TheAmbientTermIsLaTimesBaseTimesOcclusion) {
+TEST(MetalRoughLights, TheAmbientTermIsTheDecodedLaTimesBaseTimesOcclusion) {
   Light dark;
   dark.Le = glm::vec3(0.0f);
   dark.La = glm::vec3(0.2f);
@@ -94,8 +101,8 @@ TEST(MetalRoughLights, TheAmbientTermIsLaTimesBaseTimesOcclusion) {
   p.occlusion = 0.5;
   const Light lights[] = {dark};
   const glm::dvec3 r = metalRough(kUp, kUp, glm::dvec3(0.0), p, lights);
-  EXPECT_NEAR(r.r, 0.2 * 0.5 * 0.5, 1e-7);
-  EXPECT_NEAR(r.b, 0.2 * 0.25 * 0.5, 1e-7);
+  EXPECT_NEAR(r.r, srgbToLinear(0.2) * 0.5 * 0.5, 1e-7);  // La decoded: a display value, as the course's
+  EXPECT_NEAR(r.b, srgbToLinear(0.2) * 0.25 * 0.5, 1e-7);
 }
 
 TEST(MetalRoughColour, SrgbRoundTripsAndMatchesItsKnownPoints) {

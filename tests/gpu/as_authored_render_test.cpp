@@ -136,8 +136,10 @@ TEST_F(AsAuthored, AnOcclusionTextureDarkensTheAmbientOfItsTexelsOnly) {
     const Image8 image = renderer().render(s, kWidth, kHeight);
     writePng(test::testOutputPath("pbr_occlusion.png"), image);
     const auto left = pixelOf(-1.0, 0.0), right = pixelOf(1.0, 0.0);
-    EXPECT_NEAR(int(image.at(left.first, left.second)[0]), int(std::lround(255.0 * linearToSrgb(0.25 * (1.0 - strength)))), 2);
-    EXPECT_NEAR(int(image.at(right.first, right.second)[0]), int(std::lround(255.0 * linearToSrgb(0.25))), 2);
+    // La 0.25 is shown as 0.25 where nothing occludes it (decoded, lit, encoded).
+    const double ambient = srgbToLinear(0.25);
+    EXPECT_NEAR(int(image.at(left.first, left.second)[0]), int(std::lround(255.0 * linearToSrgb(ambient * (1.0 - strength)))), 2);
+    EXPECT_NEAR(int(image.at(right.first, right.second)[0]), 64, 2);
     const Image8 exact = reference::toImage(reference::render(s, kWidth, kHeight));
     EXPECT_LT(flip(exact, image).mean, 0.002) << "strength " << strength;
     // Phong has no occlusion: both halves alike.
