@@ -149,6 +149,17 @@ def cases(root):
     yield "gltf_buffer_percent_encoded", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": "%2e%2e%2Foutside.bin"}])}, "m.gltf", [], r"'\.\./outside\.bin' " + OUTSIDE
     yield "gltf_buffer_absolute", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": os.path.join(root, "outside.bin")}])}, "m.gltf", [], OUTSIDE
     yield "gltf_buffer_fifo", {"m.gltf": gltf(buffers=[{"byteLength": 36, "uri": "fifo.bin"}]), "fifo.bin": fifo}, "m.gltf", [], r"'fifo\.bin' is a FIFO, not a file"
+    # Morph targets, weights channels and lines: each checked against the vertices it moves or joins.
+    one = {"bufferView": 0, "componentType": 5126, "count": 1, "type": "VEC3"}
+    yield "gltf_morph_target_short", {"m.gltf": gltf(
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "targets": [{"POSITION": 1}]}]}],
+        accessors=[{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}, one])}, \
+        "m.gltf", [], r"target 0 POSITION: 1 deltas for 3 vertices"
+    yield "gltf_weights_without_targets", {"m.gltf": gltf(animations=[{"samplers": [{"input": 0, "output": 0}],
+                                                                        "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}]}])}, \
+        "m.gltf", [], r"animates the weights of a node whose mesh has no morph targets|input"
+    yield "gltf_lines_odd", {"m.gltf": gltf(meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "mode": 1}]}])}, \
+        "m.gltf", [], r"3 indices are not whole lines"
     textured = dict(materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], textures=[{"source": 0}])
     yield "gltf_image_dotdot", {"m.gltf": gltf(images=[{"uri": "../outside.png"}], **textured)}, "m.gltf", [], r"'\.\./outside\.png' " + OUTSIDE
     yield "gltf_image_bomb", {"m.gltf": gltf(images=[{"uri": data_uri(png(16384, 4096), "image/png")}], **textured)}, \
