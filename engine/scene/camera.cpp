@@ -29,8 +29,11 @@ void Camera::frame(const Framing& box) {
   const glm::dvec3 centre = (box.low + box.high) * 0.5;
   const glm::dvec3 w = glm::normalize(box.direction);
   up = {0.0f, 1.0f, 0.0f};
-  const glm::dmat4 V = lookAtView(centre + w, centre, glm::dvec3(up));
-  const glm::dvec3 u(V[0][0], V[1][0], V[2][0]), v(V[0][1], V[1][1], V[2][1]);
+  // The view's axes from the direction alone (lookAtView's, without an eye: a box 1e18 from the
+  // origin has no eye one unit from its centre in double).
+  const glm::dvec3 side = glm::cross(glm::dvec3(up), w);
+  const glm::dvec3 u = glm::length(side) > 1e-9 ? glm::normalize(side) : glm::normalize(glm::cross(glm::dvec3(1, 0, 0), w));
+  const glm::dvec3 v = glm::cross(w, u);
   const double tanY = std::tan(double(fov) * 0.5) / 1.05, tanX = tanY * double(aspect > 0.0f ? aspect : 1.0f);
   // A corner at (x, y, z) in the view's axes (z toward the eye) lies at depth D - z from an eye at
   // distance D: inside the view where |x| <= tanX (D - z) and |y| <= tanY (D - z).
@@ -42,7 +45,8 @@ void Camera::frame(const Framing& box) {
     distance = std::max({distance, z + std::abs(x) / tanX, z + std::abs(y) / tanY});
   }
   const double radius = std::max(glm::length(box.high - box.low) * 0.5, 1e-6);
-  distance = std::max(distance, radius * 1e-3);
+  // Far enough that the eye is another point than the centre in double, however far out the box.
+  distance = std::max({distance, radius * 1e-3, 1e-9 * std::max(1.0, glm::length(centre))});
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 corner((k & 1) ? box.high.x : box.low.x, (k & 2) ? box.high.y : box.low.y, (k & 4) ? box.high.z : box.low.z);
     const double depthThere = distance - glm::dot(corner - centre, w);

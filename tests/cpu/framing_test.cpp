@@ -67,6 +67,19 @@ TEST(Framing, LongThinModelsFitWholeAtEveryAspect) {
   }
 }
 
+TEST(Framing, AModelFarOutOrAPointIsFramedWithAnEyeOfItsOwn) {
+  // fuzz_gltf: a box 1e18 from the origin has no point one unit from its centre in double.
+  for (const auto& [low, high] : std::vector<std::pair<glm::dvec3, glm::dvec3>>{{glm::dvec3(1e18), glm::dvec3(1e18 + 4e3)},
+                                                                               {glm::dvec3(1e18), glm::dvec3(1e18)},
+                                                                               {glm::dvec3(0.0), glm::dvec3(0.0)}}) {
+    Camera camera;
+    ASSERT_NO_THROW(camera.frame({low, high, glm::normalize(glm::dvec3(0.6, 0.5, 0.8))}));
+    EXPECT_NE(camera.eye, camera.lookat);
+    EXPECT_NO_THROW(camera.viewDouble());
+    EXPECT_LT(camera.nearPlane, camera.farPlane);
+  }
+}
+
 TEST(Framing, AnAnimatedModelIsFramedOverItsAnimation) {
   Scene scene = boxScene({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5});
   // The box travels from x = 0 to x = 10 over two seconds.
