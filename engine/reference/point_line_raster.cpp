@@ -15,6 +15,19 @@ struct Projected {
   glm::dvec3 world;
 };
 
+// Window coordinates that name pixels (or lie just outside): others are no pixel at all, and the
+// casts to a pixel index are defined only for them.
+bool nearImage(const glm::dvec2& p, const ReferenceImage& image) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && p.x > -2.0 && p.y > -2.0 && p.x < double(image.width) + 2.0 &&
+         p.y < double(image.height) + 2.0;
+}
+
+// The pixels [lo, hi] a segment's box covers, clamped to the image (its ends may lie far outside).
+std::pair<glm::dvec2, glm::dvec2> clampedBox(const glm::dvec2& a, const glm::dvec2& b, const ReferenceImage& image) {
+  const glm::dvec2 top(double(image.width) - 1.0, double(image.height) - 1.0);
+  return {glm::clamp(glm::floor(glm::min(a, b) - 1.0), glm::dvec2(0.0), top), glm::clamp(glm::ceil(glm::max(a, b) + 1.0), glm::dvec2(0.0), top)};
+}
+
 struct Raster {
   const Scene& scene;
   ReferenceImage& image;
@@ -51,7 +64,7 @@ void rasterizePointsAndLines(const Scene& scene, const std::vector<DrawItem>& dr
     if (mesh.topology == Topology::Points) {
       for (uint32_t k : mesh.indices) {
         const Projected p = raster.project(vertexAt(k));
-        if (!(p.w > nearPlane)) continue;
+        if (!(p.w > nearPlane) || !nearImage(p.window, image)) continue;
         raster.fragment(long(std::floor(p.window.x)), long(std::floor(p.window.y)), p.world,
                         unlitColour(item, colourAt(k), mesh.vertices[k].texcoord), int(d));
       }
@@ -63,10 +76,10 @@ void rasterizePointsAndLines(const Scene& scene, const std::vector<DrawItem>& dr
       if (!(a.w > nearPlane && b.w > nearPlane)) continue;  // a segment through the near plane: left out
       const glm::dvec2 along = b.window - a.window;
       const double length2 = glm::dot(along, along);
-      if (!(length2 > 0)) continue;
-      const glm::dvec2 lo = glm::floor(glm::min(a.window, b.window) - 1.0), hi = glm::ceil(glm::max(a.window, b.window) + 1.0);
-      for (long y = long(std::max(lo.y, 0.0)); y <= long(std::min(hi.y, double(image.height) - 1)); ++y)
-        for (long x = long(std::max(lo.x, 0.0)); x <= long(std::min(hi.x, double(image.width) - 1)); ++x) {
+      if (!(length2 > 0) || !std::isfinite(length2)) continue;
+      const auto [lo, hi] = clampedBox(a.window, b.window, image);
+      for (long y = long(lo.y); y <= long(hi.y); ++y)
+        for (long x = long(lo.x); x <= long(hi.x); ++x) {
           const glm::dvec2 c(double(x) + 0.5, double(y) + 0.5);
           const double s = glm::dot(c - a.window, along) / length2;  // along the segment, 0 to 1
           const glm::dvec2 offset = c - (a.window + s * along);

@@ -11,7 +11,10 @@ void AnimatedObject::animate(double, double t1) {
   if (tracks.rotation) transform.setRotation(tracks.rotation->at(t1));
   if (wavePhase && wave) wave->phase = wavePhase->at(t1);
   if (morphWeights) {
-    for (size_t k = 0; k < weightTracks.size() && k < morphWeights->size(); ++k) (*morphWeights)[k] = float(weightTracks[k].at(t1));
+    // A spline through float keys may overshoot what a float holds: kept within +-1e6.
+    for (size_t k = 0; k < weightTracks.size() && k < morphWeights->size(); ++k) {
+      (*morphWeights)[k] = float(std::clamp(weightTracks[k].at(t1), -1e6, 1e6));
+    }
   }
 }
 

@@ -238,7 +238,7 @@ std::shared_ptr<std::vector<float>> Converter::morphWeights(const tinygltf::Node
   if (targets == 0) return nullptr;
   const std::vector<double>& given = n.weights.size() == targets ? n.weights : mesh.weights;
   auto weights = std::make_shared<std::vector<float>>(targets, 0.0f);
-  for (size_t t = 0; t < targets && t < given.size(); ++t) (*weights)[t] = std::isfinite(given[t]) ? float(given[t]) : 0.0f;
+  for (size_t t = 0; t < targets && t < given.size(); ++t) (*weights)[t] = std::isfinite(given[t]) ? float(std::clamp(given[t], -1e6, 1e6)) : 0.0f;
   return weights;
 }
 
@@ -265,7 +265,7 @@ void Converter::light(const tinygltf::Node& n, int node, const Object& object) {
   out.Le = glm::vec3(colour * l.intensity);
   if (!std::isfinite(l.range) || l.range < 0) fail("light " + std::to_string(size_t(k)) + ": range must be a finite number > 0");
   out.photometric = true;
-  out.range = float(l.range);
+  out.range = float(std::min(l.range, 1e30));  // a float holds it
   out.La = glm::vec3(0.1f) * glm::min(out.Le, glm::vec3(1.0f));
   out.mount.object = &object;
   out.mount.housing = nullptr;

@@ -183,7 +183,7 @@ GltfSurface GltfMaterials::surface(int index) {
     info.texCoord = m.normalTexture.texCoord;
     info.extensions = m.normalTexture.extensions;
     mat.normalMap = mapAt(info, "normal texture");
-    mat.normalScale = float(std::isfinite(m.normalTexture.scale) ? std::max(m.normalTexture.scale, 0.0) : 1.0);
+    mat.normalScale = float(std::isfinite(m.normalTexture.scale) ? std::clamp(m.normalTexture.scale, 0.0, 1e6) : 1.0);
   }
   return out;
 }
