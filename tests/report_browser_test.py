@@ -24,6 +24,18 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select
 
 
+
+def until(condition, seconds=20.0):
+    """Polls `condition` until it holds or `seconds` pass (the checks after it then say what is wrong)."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        try:
+            if condition():
+                return
+        except Exception:  # an element mid-update: try again
+            pass
+        time.sleep(0.1)
+
 def main():
     motorka = sys.argv[1]
     screenshot = sys.argv[2] if len(sys.argv) > 2 else None
@@ -61,7 +73,8 @@ def check_page(driver, out, rows, screenshot):
     row = rows[int(point.get_attribute("data-row"))]
     ActionChains(driver).move_to_element(point).perform()
     tooltip = driver.find_element(By.ID, "tooltip")
-    time.sleep(0.2)
+    # A loaded machine draws late: each state is waited for (up to 20 s), not slept on.
+    until(lambda: tooltip.is_displayed() and row["scene"] in tooltip.text)
     text = tooltip.text
     if not tooltip.is_displayed() or row["scene"] not in text or row["shading"] not in text:
         fail(f"the tooltip of {row['scene']} {row['shading']} reads {text!r}")
@@ -73,7 +86,8 @@ def check_page(driver, out, rows, screenshot):
 
     # Click it: the frame, the reference and the error map, all loaded.
     ActionChains(driver).click(point).perform()
-    time.sleep(0.5)
+    until(lambda: all(driver.execute_script("return arguments[0].complete && arguments[0].naturalWidth", driver.find_element(By.ID, i))
+                      for i in ("img-frame", "img-reference", "img-error")))
     for image_id in ("img-frame", "img-reference", "img-error"):
         img = driver.find_element(By.ID, image_id)
         width = driver.execute_script("return arguments[0].complete && arguments[0].naturalWidth", img)
@@ -87,7 +101,7 @@ def check_page(driver, out, rows, screenshot):
     if not budget:
         fail("no point of a budget row")
     ActionChains(driver).move_to_element(budget[0]).click(budget[0]).perform()
-    time.sleep(0.5)
+    until(lambda: "against uniform" in driver.find_element(By.ID, "images-title").text)
     title = driver.find_element(By.ID, "images-title").text
     choice = rows[int(budget[0].get_attribute("data-row"))]["adaptive_choice"].split("; ")[0]
     if "against uniform" not in title or choice not in title:
