@@ -52,6 +52,16 @@ std::pair<int, glm::dmat3> coordinates(const tinygltf::TextureInfo& info) {
   return out;
 }
 
+// An occlusion or normal texture's reference as a plain one (its strength or scale read apart).
+template <class Info>
+tinygltf::TextureInfo plainInfo(const Info& given) {
+  tinygltf::TextureInfo info;
+  info.index = given.index;
+  info.texCoord = given.texCoord;
+  info.extensions = given.extensions;
+  return info;
+}
+
 }  // namespace
 
 void GltfMaterials::warnOnce(const std::string& line) {
@@ -169,20 +179,12 @@ GltfSurface GltfMaterials::surface(int index) {
   authored.roughness = float(roughness);
   if (pbr.metallicRoughnessTexture.index >= 0) authored.metallicRoughnessMap = mapAt(pbr.metallicRoughnessTexture, "metallic-roughness texture");
   if (m.occlusionTexture.index >= 0) {
-    tinygltf::TextureInfo info;
-    info.index = m.occlusionTexture.index;
-    info.texCoord = m.occlusionTexture.texCoord;
-    info.extensions = m.occlusionTexture.extensions;
-    authored.occlusionMap = mapAt(info, "occlusion texture");
+    authored.occlusionMap = mapAt(plainInfo(m.occlusionTexture), "occlusion texture");
     authored.occlusionStrength = float(std::isfinite(m.occlusionTexture.strength) ? std::clamp(m.occlusionTexture.strength, 0.0, 1.0) : 1.0);
   }
   mat.metalRough = authored;
   if (m.normalTexture.index >= 0) {
-    tinygltf::TextureInfo info;
-    info.index = m.normalTexture.index;
-    info.texCoord = m.normalTexture.texCoord;
-    info.extensions = m.normalTexture.extensions;
-    mat.normalMap = mapAt(info, "normal texture");
+    mat.normalMap = mapAt(plainInfo(m.normalTexture), "normal texture");
     mat.normalScale = float(std::isfinite(m.normalTexture.scale) ? std::clamp(m.normalTexture.scale, 0.0, 1e6) : 1.0);
   }
   return out;
