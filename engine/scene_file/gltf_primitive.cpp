@@ -186,6 +186,10 @@ std::vector<MeshData::MorphTarget> GltfPrimitives::morphTargets(const tinygltf::
       std::vector<glm::vec3>* into = attribute == "POSITION" ? &target.positions : attribute == "NORMAL" ? &target.normals
                                      : attribute == "TANGENT"  ? &target.tangents : nullptr;
       if (!into) continue;  // another attribute's deltas (texture coordinates, colours): not morphed
+      // Its count first: a target of another size is refused before its elements are read.
+      if (accessor >= 0 && size_t(accessor) < m_.accessors.size() && m_.accessors[size_t(accessor)].count != vertices) {
+        fail(where + ": " + std::to_string(m_.accessors[size_t(accessor)].count) + " deltas for " + std::to_string(vertices) + " vertices");
+      }
       *into = accessors_.vectors<3>(accessor, where);
       if (into->size() != vertices) fail(where + ": " + std::to_string(into->size()) + " deltas for " + std::to_string(vertices) + " vertices");
       for (const glm::vec3& d : *into) {

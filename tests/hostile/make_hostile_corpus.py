@@ -158,6 +158,16 @@ def cases(root):
     yield "gltf_weights_without_targets", {"m.gltf": gltf(animations=[{"samplers": [{"input": 0, "output": 0}],
                                                                         "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}]}])}, \
         "m.gltf", [], r"animates the weights of a node whose mesh has no morph targets|input"
+    # 20,000 targets naming one unbacked accessor of 3 million zeros: 340 KB claiming gigabytes.
+    big = {"componentType": 5126, "count": 3_000_000, "type": "VEC3"}
+    yield "gltf_morph_target_bomb", {"m.gltf": gltf(
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "targets": [{"POSITION": 1}] * 20_000}]}],
+        accessors=[{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}, big])}, \
+        "m.gltf", [], r"target 0 POSITION: 3000000 deltas for 3 vertices"
+    yield "gltf_morph_targets_over_memory", {"m.gltf": gltf(
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "targets": [{"POSITION": 0}] * 20_000}]}],
+        accessors=[dict(big, min=[0, 0, 0], max=[1, 1, 0])])}, \
+        "m.gltf", [], r"target [0-9]+ POSITION .*over --max-memory 256\.0 MiB"
     yield "gltf_lines_odd", {"m.gltf": gltf(meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "mode": 1}]}])}, \
         "m.gltf", [], r"3 indices are not whole lines"
     textured = dict(materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}], textures=[{"source": 0}])
